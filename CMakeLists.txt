@@ -1,0 +1,40 @@
+cmake_minimum_required(VERSION 3.22)
+project(subtask VERSION 0.1.0 LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+option(SUBTASK_WERROR "Treat compiler warnings as errors (CI turns this on)" OFF)
+option(SUBTASK_SANITIZE "Build with AddressSanitizer and UBSan" OFF)
+option(SUBTASK_BUILD_TESTS "Build the test suite" ON)
+option(SUBTASK_BUILD_BENCH "Build the benchmark program (needs Google Benchmark and Orocos KDL)" ON)
+
+# Warnings for the project's own targets only (never for imported ones).
+add_library(subtask_warnings INTERFACE)
+target_compile_options(subtask_warnings INTERFACE -Wall -Wextra -Wpedantic -Wshadow
+  $<$<BOOL:${SUBTASK_WERROR}>:-Werror>)
+if(SUBTASK_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
+find_package(Eigen3 3.4 REQUIRED NO_MODULE)
+find_package(urdfdom REQUIRED)
+find_package(Simbody REQUIRED)
+find_package(nlohmann_json 3 REQUIRED)
+
+add_subdirectory(core)
+add_subdirectory(plant_node)
+add_subdirectory(cli)
+
+if(SUBTASK_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()
+if(SUBTASK_BUILD_BENCH)
+  add_subdirectory(bench)
+endif()

@@ -1,0 +1,14 @@
+// Subcommands of the `subtask` program. Each takes the arguments after its name and returns the
+// process exit code (0 success, 1 runtime failure, 2 bad usage or input).
+#pragma once
+
+#include <string>
+#include <vector>
+
+namespace subtask::cli {
+
+using Args = std::vector<std::string>;
+
+int model_command(const Args& args);
+
+}  // namespace subtask::cli

@@ -1,0 +1,26 @@
+// Builds a RobotModel from a URDF file (urdfdom): the serial chain from a base link to a tip link.
+#pragma once
+
+#include <string>
+
+#include "subtask/robot_model.hpp"
+
+namespace subtask {
+
+struct UrdfChainOptions {
+  std::string base_link;          // empty: the URDF's root link
+  std::string tip_link;           // empty: the single leaf link (the flange)
+  Matrix3 R_TE = Matrix3::Identity();  // tool offset: E in the tip link frame
+  Vector3 p_TE = Vector3::Zero();      // [m]
+};
+
+// Throws ModelError naming the file and the problem: missing file, malformed XML, unknown link,
+// no chain between the links, an unsupported joint type, missing limits, non-positive mass,
+// physically invalid inertia, more than kMaxJoints joints.
+RobotModel load_urdf(const std::string& path, const UrdfChainOptions& options = {});
+
+// The same from URDF text; `source` names it in error messages.
+RobotModel parse_urdf(const std::string& xml, const std::string& source,
+                      const UrdfChainOptions& options = {});
+
+}  // namespace subtask

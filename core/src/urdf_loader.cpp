@@ -1,0 +1,241 @@
+#include "subtask/urdf_loader.hpp"
+
+#include <Eigen/Eigenvalues>
+#include <Eigen/Geometry>
+#include <console_bridge/console.h>
+#include <fstream>
+#include <sstream>
+#include <urdf_parser/urdf_parser.h>
+#include <vector>
+
+namespace subtask {
+namespace {
+
+// Collects urdfdom's console messages during one parse, so they end up in our error text
+// instead of on stderr.
+class CapturedLog : public console_bridge::OutputHandler {
+ public:
+  CapturedLog() { console_bridge::useOutputHandler(this); }
+  ~CapturedLog() override { console_bridge::restorePreviousOutputHandler(); }
+  CapturedLog(const CapturedLog&) = delete;
+  CapturedLog& operator=(const CapturedLog&) = delete;
+
+  void log(const std::string& text, console_bridge::LogLevel level, const char*, int) override {
+    if (level >= console_bridge::CONSOLE_BRIDGE_LOG_ERROR) errors_ += (errors_.empty() ? "" : "; ") + text;
+  }
+  const std::string& errors() const { return errors_; }
+
+ private:
+  std::string errors_;
+};
+
+struct Transform {
+  Matrix3 R = Matrix3::Identity();
+  Vector3 p = Vector3::Zero();
+  Transform operator*(const Transform& other) const { return {R * other.R, p + R * other.p}; }
+};
+
+Transform to_transform(const urdf::Pose& pose) {
+  const Eigen::Quaterniond quat(pose.rotation.w, pose.rotation.x, pose.rotation.y,
+                                pose.rotation.z);
+  return {quat.normalized().toRotationMatrix(),
+          Vector3(pose.position.x, pose.position.y, pose.position.z)};
+}
+
+class ChainBuilder {
+ public:
+  ChainBuilder(const urdf::ModelInterface& urdf, std::string source)
+      : urdf_(urdf), source_(std::move(source)) {}
+
+  RobotModel build(const UrdfChainOptions& options) {
+    const std::string base = options.base_link.empty() ? root_name() : options.base_link;
+    const std::string tip = options.tip_link.empty() ? single_leaf(base) : options.tip_link;
+    require_link(base, "base");
+    require_link(tip, "tip");
+
+    RobotModel model;
+    model.name = urdf_.getName();
+    model.base_link = base;
+    model.tip_link = tip;
+
+    Transform pending;  // fixed transforms since the last revolute joint (or B)
+    int moving = -1;    // index of the joint whose body the current link belongs to
+    for (const urdf::Joint* joint : chain(base, tip)) {
+      const Transform origin = to_transform(joint->parent_to_joint_origin_transform);
+      const urdf::LinkConstSharedPtr child = urdf_.getLink(joint->child_link_name);
+      if (joint->type == urdf::Joint::FIXED) {
+        pending = pending * origin;
+        if (moving >= 0) add_inertial(*child, pending, model.joints[static_cast<std::size_t>(moving)]);
+        continue;
+      }
+      if (joint->type != urdf::Joint::REVOLUTE) {
+        fail("joint '" + joint->name + "' is " + type_name(joint->type) +
+             "; only revolute and fixed joints are supported");
+      }
+      if (moving + 1 >= kMaxJoints) {
+        fail("the chain has more than " + std::to_string(kMaxJoints) + " revolute joints");
+      }
+      ++moving;
+      JointModel& out = model.joints[static_cast<std::size_t>(moving)];
+      const Transform X = pending * origin;
+      out.name = joint->name;
+      out.R_PJ = X.R;
+      out.p_PJ = X.p;
+      out.axis = Vector3(joint->axis.x, joint->axis.y, joint->axis.z);
+      if (!(out.axis.norm() > 1e-12)) fail("joint '" + joint->name + "' has a zero axis");
+      out.axis.normalize();
+      out.limits = limits_of(*joint);
+      pending = Transform{};
+      add_inertial(*child, pending, out);
+    }
+    model.dof = moving + 1;
+    if (model.dof == 0) fail("no revolute joint between '" + base + "' and '" + tip + "'");
+    for (int i = 0; i < model.dof; ++i) {
+      if (!(model.joint(i).body.mass > 0.0)) {
+        fail("the body moved by joint '" + model.joint(i).name +
+             "' has no mass (give its link an <inertial> with mass > 0)");
+      }
+    }
+    const Transform tool{options.R_TE, options.p_TE};
+    const Transform E = pending * tool;
+    model.R_JE = E.R;
+    model.p_JE = E.p;
+    return model;
+  }
+
+ private:
+  [[noreturn]] void fail(const std::string& what) const {
+    throw ModelError(source_ + ": " + what);
+  }
+
+  std::string root_name() const {
+    const urdf::LinkConstSharedPtr root = urdf_.getRoot();
+    if (!root) fail("the URDF has no root link");
+    return root->name;
+  }
+
+  void require_link(const std::string& name, const char* role) const {
+    if (!urdf_.getLink(name)) fail(std::string("unknown ") + role + " link '" + name + "'");
+  }
+
+  // The only leaf below `base`; several leaves need an explicit tip.
+  std::string single_leaf(const std::string& base) const {
+    require_link(base, "base");
+    std::vector<std::string> leaves;
+    std::vector<urdf::LinkConstSharedPtr> stack{urdf_.getLink(base)};
+    while (!stack.empty()) {
+      const urdf::LinkConstSharedPtr link = stack.back();
+      stack.pop_back();
+      if (link->child_links.empty()) leaves.push_back(link->name);
+      for (const auto& child : link->child_links) stack.push_back(child);
+    }
+    if (leaves.size() != 1) {
+      std::string names;
+      for (const auto& leaf : leaves) names += (names.empty() ? "" : ", ") + leaf;
+      fail("the tree below '" + base + "' is not a chain (leaves: " + names +
+           "); name the tip link");
+    }
+    return leaves.front();
+  }
+
+  // Joints from base to tip, walking up from the tip.
+  std::vector<const urdf::Joint*> chain(const std::string& base, const std::string& tip) const {
+    std::vector<const urdf::Joint*> joints;
+    for (urdf::LinkConstSharedPtr link = urdf_.getLink(tip); link->name != base;) {
+      const urdf::JointSharedPtr parent_joint = link->parent_joint;
+      if (!parent_joint) fail("link '" + tip + "' is not below link '" + base + "'");
+      joints.push_back(parent_joint.get());
+      link = urdf_.getLink(parent_joint->parent_link_name);
+    }
+    return {joints.rbegin(), joints.rend()};
+  }
+
+  JointLimits limits_of(const urdf::Joint& joint) const {
+    if (!joint.limits) fail("joint '" + joint.name + "' has no <limit>");
+    const urdf::JointLimits& l = *joint.limits;
+    if (!(l.lower < l.upper)) {
+      fail("joint '" + joint.name + "' has no position range (lower " + std::to_string(l.lower) +
+           " must be below upper " + std::to_string(l.upper) + ")");
+    }
+    if (!(l.velocity > 0.0)) fail("joint '" + joint.name + "' needs a velocity limit > 0");
+    if (!(l.effort > 0.0)) fail("joint '" + joint.name + "' needs an effort limit > 0");
+    return {l.lower, l.upper, l.velocity, l.effort};
+  }
+
+  // Adds a link's inertial, given the link frame in the body's joint frame, to that body.
+  void add_inertial(const urdf::Link& link, const Transform& X_JL, JointModel& joint) const {
+    if (!link.inertial) return;
+    const urdf::Inertial& in = *link.inertial;
+    if (!(in.mass > 0.0)) {
+      fail("link '" + link.name + "' has non-positive mass " + std::to_string(in.mass));
+    }
+    Matrix3 I;
+    I << in.ixx, in.ixy, in.ixz, in.ixy, in.iyy, in.iyz, in.ixz, in.iyz, in.izz;
+    check_inertia(link.name, I);
+    const Transform X_JC = X_JL * to_transform(in.origin);
+    BodyInertia& body = joint.body;
+    const double m = body.mass + in.mass;
+    const Vector3 c = (body.mass * body.p_JC + in.mass * X_JC.p) / m;
+    const auto shifted = [](double mass, const Vector3& d) {
+      return (mass * (d.squaredNorm() * Matrix3::Identity() - d * d.transpose())).eval();
+    };
+    body.I_C = body.I_C + shifted(body.mass, body.p_JC - c) +
+               X_JC.R * I * X_JC.R.transpose() + shifted(in.mass, X_JC.p - c);
+    body.mass = m;
+    body.p_JC = c;
+  }
+
+  // A rotational inertia is physical iff its principal moments are non-negative and each is
+  // at most the sum of the other two.
+  void check_inertia(const std::string& link, const Matrix3& I) const {
+    const Eigen::SelfAdjointEigenSolver<Matrix3> eig(I, Eigen::EigenvaluesOnly);
+    const Vector3 d = eig.eigenvalues();
+    const double tol = 1e-12 + 1e-9 * d.cwiseAbs().maxCoeff();
+    const bool ok = d.minCoeff() >= -tol && d[0] + d[1] >= d[2] - tol;
+    if (!I.allFinite() || !ok) {
+      std::ostringstream msg;
+      msg << "link '" << link << "' has a physically invalid inertia (principal moments "
+          << d.transpose() << "; each must be >= 0 and at most the sum of the other two)";
+      fail(msg.str());
+    }
+  }
+
+  static std::string type_name(int type) {
+    switch (type) {
+      case urdf::Joint::CONTINUOUS: return "continuous";
+      case urdf::Joint::PRISMATIC: return "prismatic";
+      case urdf::Joint::FLOATING: return "floating";
+      case urdf::Joint::PLANAR: return "planar";
+      default: return "of unknown type";
+    }
+  }
+
+  const urdf::ModelInterface& urdf_;
+  std::string source_;
+};
+
+}  // namespace
+
+RobotModel parse_urdf(const std::string& xml, const std::string& source,
+                      const UrdfChainOptions& options) {
+  urdf::ModelInterfaceSharedPtr urdf;
+  {
+    const CapturedLog log;
+    urdf = urdf::parseURDF(xml);
+    if (!urdf) {
+      throw ModelError(source + ": not a valid URDF" +
+                       (log.errors().empty() ? std::string() : " (" + log.errors() + ")"));
+    }
+  }
+  return ChainBuilder(*urdf, source).build(options);
+}
+
+RobotModel load_urdf(const std::string& path, const UrdfChainOptions& options) {
+  std::ifstream file(path);
+  if (!file) throw ModelError(path + ": cannot open the URDF file");
+  std::ostringstream text;
+  text << file.rdbuf();
+  return parse_urdf(text.str(), path, options);
+}
+
+}  // namespace subtask
