@@ -1,0 +1,9 @@
+find_package(benchmark REQUIRED)
+find_package(orocos_kdl REQUIRED)
+
+# Timings gate nothing; CI only builds this. Run: build/bench/model_bench --benchmark_repetitions=9
+add_executable(model_bench model_bench.cpp)
+target_include_directories(model_bench SYSTEM PRIVATE ${orocos_kdl_INCLUDE_DIRS})
+target_link_libraries(model_bench PRIVATE subtask::urdf subtask::plant benchmark::benchmark
+  ${orocos_kdl_LIBRARIES} nlohmann_json::nlohmann_json subtask_warnings)
+target_compile_definitions(model_bench PRIVATE SUBTASK_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

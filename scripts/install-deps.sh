@@ -1,0 +1,27 @@
+#!/usr/bin/env bash
+# Installs the Debian 12 packages the project builds, tests and runs with (as root, or via sudo).
+set -euo pipefail
+
+packages=(
+  cmake g++ make
+  libeigen3-dev liburdfdom-dev nlohmann-json3-dev
+  libsimbody-dev
+  libfastrtps-dev libfastcdr-dev fastddsgen fastdds-tools
+  libgtest-dev libbenchmark-dev liborocos-kdl-dev
+  pybind11-dev python3-dev python3-numpy python3-matplotlib
+)
+
+missing=()
+for p in "${packages[@]}"; do
+  dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
+done
+if [ ${#missing[@]} -eq 0 ]; then
+  echo "install-deps: all ${#packages[@]} packages present"
+  exit 0
+fi
+
+sudo=""
+[ "$(id -u)" -eq 0 ] || sudo="sudo"
+echo "install-deps: installing ${missing[*]}"
+$sudo apt-get update -qq
+DEBIAN_FRONTEND=noninteractive $sudo apt-get install -y -qq --no-install-recommends "${missing[@]}"
