@@ -29,6 +29,7 @@ find_package(nlohmann_json 3 REQUIRED)
 
 add_subdirectory(core)
 add_subdirectory(plant_node)
+add_subdirectory(runtime)
 add_subdirectory(cli)
 
 if(SUBTASK_BUILD_TESTS)

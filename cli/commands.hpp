@@ -10,5 +10,6 @@ namespace subtask::cli {
 using Args = std::vector<std::string>;
 
 int model_command(const Args& args);
+int sim_command(const Args& args);
 
 }  // namespace subtask::cli

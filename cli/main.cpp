@@ -16,6 +16,7 @@ struct Command {
 const std::map<std::string, Command>& commands() {
   static const std::map<std::string, Command> table{
       {"model", {subtask::cli::model_command, "print a URDF chain's limits and kinematics as JSON"}},
+      {"sim", {subtask::cli::sim_command, "run plant, controller and trajectory in one process"}},
   };
   return table;
 }

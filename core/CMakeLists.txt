@@ -2,7 +2,11 @@
 add_library(subtask_core
   src/kinematics.cpp
   src/manipulability.cpp
-  src/dynamics.cpp)
+  src/dynamics.cpp
+  src/pseudo_inverse.cpp
+  src/subtask.cpp
+  src/subtask_controller.cpp
+  src/trajectory.cpp)
 add_library(subtask::core ALIAS subtask_core)
 target_include_directories(subtask_core PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include> $<INSTALL_INTERFACE:include>)

@@ -1,5 +1,5 @@
 # subtask::plant — the Simbody arm (reference dynamics and, later, the simulated plant).
-add_library(subtask_plant src/simbody_arm.cpp)
+add_library(subtask_plant src/simbody_system.cpp src/simbody_arm.cpp src/simbody_plant.cpp)
 add_library(subtask::plant ALIAS subtask_plant)
 target_include_directories(subtask_plant PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include> $<INSTALL_INTERFACE:include>)

@@ -1,0 +1,78 @@
+// The general subtask controller (Maarroof, Gezgin, Dede), Eq. 9 with Eq. 14:
+//
+//   tau = M { J# (xdd_d + kv ed + kp e - Jdot qd) + thetaN_dd } + N
+//   thetaN_dd = P gdot - (J+ Jdot J+ + Jdot+) J g + P K_N eN_dot,   eN_dot = P (g - qd)
+//
+// with e = x_d - x, P = I - J# J, and (J+ Jdot J+ + Jdot+) = P Jdot^T (J J^T)^-1 for J of full
+// row rank. N is gravity (as in the paper), optionally plus Coriolis/centrifugal torques. J# is
+// the pseudo-inverse, damped below a smallest singular value so the output stays finite.
+// For K_N = k I (the paper's choice) P K_N eN_dot = K_N eN_dot exactly; projecting keeps the
+// null-space property for any diagonal K_N.
+//
+// The task is the end-effector position in B (m = 3); the law itself is written for any m.
+// update() never allocates and never throws.
+#pragma once
+
+#include <memory>
+
+#include "subtask/dynamics.hpp"
+#include "subtask/pseudo_inverse.hpp"
+#include "subtask/subtask.hpp"
+
+namespace subtask {
+
+struct ControllerParams {
+  double kp = 100.0;  // task stiffness [1/s^2] (Kp = kp I)
+  double kv = 100.0;  // task damping [1/s] (Kv = kv I)
+  VectorN K_N;        // null-space gain diagonal [1/s]; empty: 100 for every joint (the paper)
+  bool coriolis_compensation = false;  // N = G + C qd instead of G
+  DampingParams damping;
+};
+
+// Desired end-effector motion, in B.
+struct TaskSetpoint {
+  VectorM x;    // x_d [m]
+  VectorM xd;   // xd_d [m/s]
+  VectorM xdd;  // xdd_d [m/s^2]
+};
+
+struct ControllerStatus {
+  VectorM e;            // x_d - x [m]
+  VectorM ed;           // xd_d - J qd [m/s]
+  VectorN eN_dot;       // P (g - qd) [rad/s]
+  VectorN thetaN_dd;    // null-space acceleration [rad/s^2]
+  double manipulability = 0.0;  // sqrt(det(J J^T)) of the task Jacobian
+  double sigma_min = 0.0;       // smallest singular value of J
+  bool damped = false;          // J# was damped this step
+};
+
+class SubtaskController {
+ public:
+  SubtaskController(const RobotModel& model, ControllerParams params,
+                    std::unique_ptr<Subtask> subtask, TaskRows rows = TaskRows{0, 3});
+
+  // tau [N m] for state (q [rad], qd [rad/s]) and setpoint; returns false (and zero torque)
+  // if an input is not finite.
+  bool update(const VectorN& q, const VectorN& qd, const TaskSetpoint& setpoint, VectorN& tau,
+              ControllerStatus& status);
+
+  // Takes effect at the next update(); the caller owns the allocation (not the hot path).
+  void set_subtask(std::unique_ptr<Subtask> subtask) { subtask_ = std::move(subtask); }
+  const Subtask& subtask() const { return *subtask_; }
+  ControllerParams& params() { return params_; }
+  const Kinematics& kinematics() const { return kin_; }
+
+ private:
+  const RobotModel& model_;
+  ControllerParams params_;
+  std::unique_ptr<Subtask> subtask_;
+  TaskRows rows_;
+  // Workspace, reused every step.
+  Kinematics kin_;
+  Dynamics dyn_;
+  PseudoInverse pinv_;
+  MatrixN M_, P_;
+  VectorN G_, Cqd_, g_, gdot_, qdd_;
+};
+
+}  // namespace subtask

@@ -1,0 +1,63 @@
+#include "subtask/subtask_controller.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+namespace subtask {
+
+SubtaskController::SubtaskController(const RobotModel& model, ControllerParams params,
+                                     std::unique_ptr<Subtask> subtask, TaskRows rows)
+    : model_(model), params_(std::move(params)), subtask_(std::move(subtask)), rows_(rows) {
+  if (params_.K_N.size() == 0) params_.K_N = VectorN::Constant(model.dof, 100.0);
+}
+
+bool SubtaskController::update(const VectorN& q, const VectorN& qd, const TaskSetpoint& sp,
+                               VectorN& tau, ControllerStatus& status) {
+  const int n = model_.dof;
+  const int m = rows_.count;
+  if (!q.allFinite() || !qd.allFinite() || !sp.x.allFinite() || !sp.xd.allFinite() ||
+      !sp.xdd.allFinite()) {
+    tau.setZero(n);
+    return false;
+  }
+  update_kinematics(model_, q, kin_);
+  update_velocity_kinematics(qd, kin_);
+  dyn_.update(model_, kin_);
+  dyn_.mass_matrix(kin_, M_);
+  dyn_.gravity_torques(kin_, model_.gravity_B, G_);
+
+  const auto J = kin_.J_BE.middleRows(rows_.first, m);
+  const auto Jdot = kin_.Jdot_BE.middleRows(rows_.first, m);
+  compute_pseudo_inverse(J, params_.damping, pinv_);
+  status.sigma_min = pinv_.sigma_min;
+  status.damped = pinv_.damped;
+  status.manipulability = std::sqrt(pinv_.det_JJt);
+
+  // Main task (Eq. 9): x is the position of E in B.
+  status.e = sp.x - kin_.p_BE.segment(rows_.first, m);
+  status.ed = sp.xd - J * qd;
+  qdd_ = pinv_.J_pinv *
+         (sp.xdd + params_.kv * status.ed + params_.kp * status.e - kin_.Jdot_qd.segment(rows_.first, m));
+
+  // Subtask (Eq. 13-14).
+  P_ = MatrixN::Identity(n, n) - pinv_.J_pinv * J;
+  if (subtask_->active()) {
+    subtask_->evaluate(SubtaskInput{model_, kin_, q, qd, rows_}, g_, gdot_);
+    status.eN_dot = P_ * (g_ - qd);
+    status.thetaN_dd = P_ * (gdot_ - Jdot.transpose() * (pinv_.A_inv * (J * g_)) +
+                             params_.K_N.cwiseProduct(status.eN_dot));
+  } else {
+    status.eN_dot = -(P_ * qd);
+    status.thetaN_dd.setZero(n);
+  }
+  qdd_ += status.thetaN_dd;
+
+  tau = M_ * qdd_ + G_;
+  if (params_.coriolis_compensation) {
+    dyn_.coriolis_torques(kin_, Cqd_);
+    tau += Cqd_;
+  }
+  return true;
+}
+
+}  // namespace subtask

@@ -1,0 +1,72 @@
+// The three components of a run, as the DDS nodes and the in-process run both use them. They
+// exchange plain samples that mirror the IDL topics; each sample carries the step index k and
+// the simulated time t = k dt.
+#pragma once
+
+#include <cstdint>
+#include <memory>
+
+#include "subtask/plant/simbody_plant.hpp"
+#include "subtask/runtime/run_config.hpp"
+
+namespace subtask::runtime {
+
+struct JointState {
+  std::int64_t k = 0;
+  double t = 0.0;  // [s]
+  VectorN q;       // [rad]
+  VectorN qd;      // [rad/s]
+};
+
+struct JointTorque {
+  std::int64_t k = 0;
+  double t = 0.0;
+  VectorN tau;  // [N m]
+};
+
+struct Setpoint {
+  std::int64_t k = 0;
+  double t = 0.0;
+  TaskSetpoint value;  // in B
+};
+
+// Streams the desired end-effector motion.
+class TrajectoryComponent {
+ public:
+  explicit TrajectoryComponent(const RunConfig& config);
+  Setpoint at(std::int64_t k) const;  // for step k, at t = k dt
+
+ private:
+  double dt_;
+  ClosedCurveTrajectory curve_;
+};
+
+// Runs the subtask controller on each state.
+class ControllerComponent {
+ public:
+  explicit ControllerComponent(const RunConfig& config);
+  // False if the inputs were not finite (tau is then zero).
+  bool compute(const JointState& state, const Setpoint& setpoint, JointTorque& out,
+               ControllerStatus& status);
+  // Switches the subtask; throws ConfigError for an unknown name.
+  void set_subtask(const std::string& name);
+  const SubtaskController& controller() const { return controller_; }
+
+ private:
+  const RunConfig& config_;
+  SubtaskController controller_;
+};
+
+// Owns the simulated arm and its clock.
+class PlantComponent {
+ public:
+  explicit PlantComponent(const RunConfig& config);
+  JointState state() const;
+  plant::PlantStepStatus apply(const JointTorque& torque);
+  const plant::SimbodyPlant& plant() const { return plant_; }
+
+ private:
+  plant::SimbodyPlant plant_;
+};
+
+}  // namespace subtask::runtime

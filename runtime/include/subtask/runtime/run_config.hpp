@@ -1,0 +1,52 @@
+// A run's configuration: one JSON schema for the whole system, of which each node reads its
+// own section ("robot" and "initial_q_deg" are shared):
+//
+//   { "robot":      { "urdf", "base_link", "tip_link", "tool_offset" },
+//     "initial_q_deg": [7 numbers],         "duration": s,
+//     "plant":      { "dt", "integrator", "viscous", "coulomb", "coulomb_velocity",
+//                     "disturbance", "seed" },
+//     "controller": { "subtask", "kp", "kv", "K_N", "k", "joint_limit_gain",
+//                     "coriolis_compensation", "sigma_threshold", "lambda_max" },
+//     "trajectory": { "duration", "radius", "height" } }
+//
+// Every key is optional (defaults are the paper's values); unknown keys, wrong types and
+// out-of-range values are refused with the key's path. configs/README.md lists every field.
+#pragma once
+
+#include <nlohmann/json.hpp>
+#include <string>
+#include <vector>
+
+#include "subtask/plant/simbody_plant.hpp"
+#include "subtask/runtime/config_reader.hpp"
+#include "subtask/subtask_controller.hpp"
+#include "subtask/trajectory.hpp"
+
+namespace subtask::runtime {
+
+struct ControllerConfig {
+  std::string subtask = "none";
+  ControllerParams params;
+  SubtaskGains gains;
+};
+
+struct RunConfig {
+  std::string source;      // the file it came from
+  std::string urdf_path;   // resolved against the config file's folder
+  RobotModel model;
+  VectorN q0;              // initial joint positions [rad], at rest
+  double duration = 12.0;  // simulated time [s]
+  plant::PlantParams plant;
+  ControllerConfig controller;
+  ClosedCurveParams trajectory;
+
+  long steps() const;  // duration / dt, rounded
+};
+
+// Reads and validates a config file (and the URDF it names); throws ConfigError or ModelError.
+RunConfig load_run_config(const std::string& path, const std::vector<std::string>& overrides = {});
+// The same from parsed JSON; relative paths resolve against `base_dir`.
+RunConfig parse_run_config(const nlohmann::json& root, const std::string& source,
+                           const std::string& base_dir);
+
+}  // namespace subtask::runtime

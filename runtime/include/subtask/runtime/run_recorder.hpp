@@ -1,0 +1,44 @@
+// Records a run: the time series a plot needs (CSV), the summary statistics and the SHA-256 of
+// the exact bytes of the (k, q, qd) state stream.
+#pragma once
+
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <string>
+
+#include "subtask/runtime/components.hpp"
+#include "subtask/runtime/sha256.hpp"
+
+namespace subtask::runtime {
+
+class RunRecorder {
+ public:
+  // Writes `dir`/timeseries.csv as it goes (dir is created); an empty dir records no files.
+  RunRecorder(const RunConfig& config, const std::string& dir);
+
+  // Every state the plant reports, in order (including the final one).
+  void add_state(const JointState& state);
+  // One control step: the state it acted on, its inputs and outputs.
+  void add_step(const JointState& state, const Setpoint& setpoint, const JointTorque& torque,
+                const ControllerStatus& status, const plant::PlantStepStatus& plant_status);
+
+  // The summary (and dir/summary.json); `wall_s` is the run's wall-clock time.
+  nlohmann::json finish(double wall_s);
+
+ private:
+  const RunConfig& config_;
+  std::string dir_;
+  std::ofstream csv_;
+  Sha256 hash_;
+  long steps_ = 0;
+  Vector3 max_abs_error_ = Vector3::Zero();
+  double sum_sq_error_ = 0.0;
+  double sum_qd_norm_ = 0.0, max_qd_norm_ = 0.0;
+  double sum_manip_ = 0.0, min_manip_ = 0.0;
+  double final_eN_ = 0.0, max_eN_ = 0.0;
+  double max_speed_ratio_ = 0.0;  // max over steps and joints of |qd_i| / velocity limit
+  VectorN max_abs_torque_;
+  long clamped_steps_ = 0, outside_limit_steps_ = 0, damped_steps_ = 0;
+};
+
+}  // namespace subtask::runtime

@@ -1,0 +1,63 @@
+#include "subtask/runtime/components.hpp"
+
+#include "subtask/kinematics.hpp"
+
+namespace subtask::runtime {
+namespace {
+
+Vector3 start_position(const RunConfig& config) {
+  Kinematics kin;
+  update_kinematics(config.model, config.q0, kin);
+  return kin.p_BE;
+}
+
+std::unique_ptr<Subtask> subtask_named(const RunConfig& config, const std::string& name) {
+  std::unique_ptr<Subtask> subtask = make_subtask(name, config.controller.gains);
+  if (!subtask) {
+    throw ConfigError("unknown subtask '" + name + "' (known: " + subtask_names() + ")");
+  }
+  return subtask;
+}
+
+}  // namespace
+
+TrajectoryComponent::TrajectoryComponent(const RunConfig& config)
+    : dt_(config.plant.dt), curve_(start_position(config), config.trajectory) {}
+
+Setpoint TrajectoryComponent::at(std::int64_t k) const {
+  Setpoint sp;
+  sp.k = k;
+  sp.t = static_cast<double>(k) * dt_;
+  curve_.sample(sp.t, sp.value);
+  return sp;
+}
+
+ControllerComponent::ControllerComponent(const RunConfig& config)
+    : config_(config),
+      controller_(config.model, config.controller.params,
+                  subtask_named(config, config.controller.subtask)) {}
+
+bool ControllerComponent::compute(const JointState& state, const Setpoint& setpoint,
+                                  JointTorque& out, ControllerStatus& status) {
+  out.k = state.k;
+  out.t = state.t;
+  return controller_.update(state.q, state.qd, setpoint.value, out.tau, status);
+}
+
+void ControllerComponent::set_subtask(const std::string& name) {
+  controller_.set_subtask(subtask_named(config_, name));
+}
+
+PlantComponent::PlantComponent(const RunConfig& config) : plant_(config.model, config.plant) {
+  plant_.reset(config.q0, VectorN::Zero(config.model.dof));
+}
+
+JointState PlantComponent::state() const {
+  return JointState{plant_.step_index(), plant_.time(), plant_.q(), plant_.qd()};
+}
+
+plant::PlantStepStatus PlantComponent::apply(const JointTorque& torque) {
+  return plant_.step(torque.tau);
+}
+
+}  // namespace subtask::runtime

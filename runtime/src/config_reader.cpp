@@ -1,0 +1,156 @@
+#include "subtask/runtime/config_reader.hpp"
+
+#include <cmath>
+#include <sstream>
+
+namespace subtask::runtime {
+namespace {
+
+std::string describe(const nlohmann::json& value) {
+  std::string text = value.dump();
+  return text.size() > 40 ? text.substr(0, 37) + "..." : text;
+}
+
+std::string range(double lo, double hi) {
+  std::ostringstream out;
+  out << "[" << lo << ", " << hi << "]";
+  return out.str();
+}
+
+}  // namespace
+
+ObjectReader::ObjectReader(const nlohmann::json& object, std::string source, std::string path)
+    : object_(object), source_(std::move(source)), path_(std::move(path)) {
+  if (!object_.is_object()) {
+    throw ConfigError(source_ + ": " + (path_.empty() ? "the config" : path_) +
+                      " must be a JSON object, got " + describe(object_));
+  }
+}
+
+std::string ObjectReader::key_path(const std::string& key) const {
+  return path_.empty() ? key : path_ + "." + key;
+}
+
+void ObjectReader::fail(const std::string& key, const std::string& problem) const {
+  throw ConfigError(source_ + ": " + key_path(key) + ": " + problem);
+}
+
+const nlohmann::json* ObjectReader::find(const std::string& key) {
+  read_.insert(key);
+  const auto it = object_.find(key);
+  return it == object_.end() ? nullptr : &*it;
+}
+
+double ObjectReader::checked_number(const nlohmann::json& value, const std::string& where,
+                                    double lo, double hi) const {
+  if (!value.is_number()) fail(where, "must be a number in " + range(lo, hi) + ", got " + describe(value));
+  const double v = value.get<double>();
+  if (!(v >= lo && v <= hi)) fail(where, describe(value) + " is outside the allowed range " + range(lo, hi));
+  return v;
+}
+
+double ObjectReader::number(const std::string& key, double fallback, double lo, double hi) {
+  const nlohmann::json* v = find(key);
+  return v ? checked_number(*v, key, lo, hi) : fallback;
+}
+
+long ObjectReader::integer(const std::string& key, long fallback, long lo, long hi) {
+  const nlohmann::json* v = find(key);
+  if (!v) return fallback;
+  if (!v->is_number_integer()) {
+    fail(key, "must be an integer in " + range(double(lo), double(hi)) + ", got " + describe(*v));
+  }
+  return static_cast<long>(checked_number(*v, key, double(lo), double(hi)));
+}
+
+bool ObjectReader::boolean(const std::string& key, bool fallback) {
+  const nlohmann::json* v = find(key);
+  if (!v) return fallback;
+  if (!v->is_boolean()) fail(key, "must be true or false, got " + describe(*v));
+  return v->get<bool>();
+}
+
+std::string ObjectReader::string(const std::string& key, const std::string& fallback) {
+  const nlohmann::json* v = find(key);
+  if (!v) return fallback;
+  if (!v->is_string()) fail(key, "must be a string, got " + describe(*v));
+  return v->get<std::string>();
+}
+
+std::string ObjectReader::choice(const std::string& key, const std::string& fallback,
+                                 std::initializer_list<const char*> allowed) {
+  const std::string value = string(key, fallback);
+  std::string names;
+  for (const char* a : allowed) {
+    if (value == a) return value;
+    names += (names.empty() ? "" : ", ") + std::string(a);
+  }
+  fail(key, "'" + value + "' is not one of " + names);
+}
+
+VectorN ObjectReader::per_joint(const std::string& key, int n, double fallback, double lo,
+                                double hi) {
+  const nlohmann::json* v = find(key);
+  if (!v) return std::isnan(fallback) ? VectorN() : VectorN::Constant(n, fallback);
+  if (v->is_number()) return VectorN::Constant(n, checked_number(*v, key, lo, hi));
+  return numbers(key, n, VectorN(), lo, hi);
+}
+
+VectorN ObjectReader::numbers(const std::string& key, int n, const VectorN& fallback, double lo,
+                              double hi) {
+  const nlohmann::json* v = find(key);
+  if (!v) return fallback;
+  if (!v->is_array() || static_cast<int>(v->size()) != n) {
+    fail(key, "must be an array of " + std::to_string(n) + " numbers in " + range(lo, hi) +
+                  ", got " + describe(*v));
+  }
+  VectorN out(n);
+  for (int i = 0; i < n; ++i) {
+    out[i] = checked_number((*v)[static_cast<std::size_t>(i)], key + "[" + std::to_string(i) + "]", lo, hi);
+  }
+  return out;
+}
+
+ObjectReader ObjectReader::object(const std::string& key) {
+  static const nlohmann::json empty = nlohmann::json::object();
+  const nlohmann::json* v = find(key);
+  return ObjectReader(v ? *v : empty, source_, key_path(key));
+}
+
+void ObjectReader::finish() const {
+  for (const auto& [key, value] : object_.items()) {
+    if (!read_.count(key)) {
+      std::string known;
+      for (const auto& k : read_) known += (known.empty() ? "" : ", ") + k;
+      fail(key, "unknown key (known here: " + known + ")");
+    }
+  }
+}
+
+nlohmann::json parse_json(const std::string& text, const std::string& source) {
+  try {
+    return nlohmann::json::parse(text);
+  } catch (const nlohmann::json::parse_error& e) {
+    throw ConfigError(source + ": not valid JSON (" + e.what() + ")");
+  }
+}
+
+void apply_override(nlohmann::json& root, const std::string& assignment) {
+  const auto eq = assignment.find('=');
+  if (eq == std::string::npos || eq == 0) {
+    throw ConfigError("--set '" + assignment + "': expected key.path=value");
+  }
+  const std::string path = assignment.substr(0, eq);
+  const std::string text = assignment.substr(eq + 1);
+  nlohmann::json value = nlohmann::json::parse(text, nullptr, false);
+  if (value.is_discarded()) value = text;
+  nlohmann::json* node = &root;
+  std::stringstream keys(path);
+  for (std::string key; std::getline(keys, key, '.');) {
+    if (!node->is_object()) throw ConfigError("--set " + path + ": '" + key + "' is inside a non-object");
+    node = &(*node)[key];
+  }
+  *node = value;
+}
+
+}  // namespace subtask::runtime

@@ -1,0 +1,42 @@
+#include "subtask/runtime/in_process_run.hpp"
+
+#include <chrono>
+
+#include "subtask/runtime/components.hpp"
+#include "subtask/runtime/run_recorder.hpp"
+
+namespace subtask::runtime {
+
+nlohmann::json run_in_process(const RunConfig& config, const std::string& out_dir,
+                              const Progress& progress) {
+  TrajectoryComponent trajectory(config);
+  ControllerComponent controller(config);
+  PlantComponent plant(config);
+  RunRecorder recorder(config, out_dir);
+
+  const long steps = config.steps();
+  const long report_every = std::max(1L, steps / 100);
+  JointTorque torque;
+  ControllerStatus status;
+  const auto start = std::chrono::steady_clock::now();
+  for (long k = 0; k < steps; ++k) {
+    const JointState state = plant.state();
+    recorder.add_state(state);
+    const Setpoint setpoint = trajectory.at(state.k);
+    if (!controller.compute(state, setpoint, torque, status)) {
+      throw RunError("step " + std::to_string(k) + ": the controller got a non-finite input");
+    }
+    const plant::PlantStepStatus ps = plant.apply(torque);
+    if (ps.fault) throw RunError("step " + std::to_string(k) + ": the plant refused a non-finite torque");
+    recorder.add_step(state, setpoint, torque, status, ps);
+    if (progress && (k % report_every == 0)) {
+      progress(static_cast<double>(k) / static_cast<double>(steps), status.e.norm());
+    }
+  }
+  recorder.add_state(plant.state());
+  const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  if (progress) progress(1.0, status.e.norm());
+  return recorder.finish(wall);
+}
+
+}  // namespace subtask::runtime

@@ -1,0 +1,107 @@
+#include "subtask/runtime/run_config.hpp"
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <limits>
+#include <sstream>
+
+#include "subtask/urdf_loader.hpp"
+
+namespace subtask::runtime {
+namespace {
+
+constexpr double kNone = std::numeric_limits<double>::quiet_NaN();
+constexpr double kBig = 1e9;
+
+RobotModel read_robot(ObjectReader robot, const std::string& base_dir, std::string& urdf_path) {
+  urdf_path = robot.string("urdf", "../robots/lwa4d.urdf");
+  if (std::filesystem::path(urdf_path).is_relative()) {
+    urdf_path = (std::filesystem::path(base_dir) / urdf_path).lexically_normal().string();
+  }
+  UrdfChainOptions options;
+  options.base_link = robot.string("base_link", "");
+  options.tip_link = robot.string("tip_link", "");
+  options.p_TE = robot.numbers("tool_offset", 3, Vector3::Zero(), -10.0, 10.0);
+  robot.finish();
+  return load_urdf(urdf_path, options);
+}
+
+void read_plant(ObjectReader plant, int n, plant::PlantParams& p) {
+  p.dt = plant.number("dt", 1e-3, 1e-6, 0.1);
+  p.integrator = plant.choice("integrator", "rk4", {"rk4", "euler"});
+  p.viscous = plant.per_joint("viscous", n, kNone, 0.0, 1e4);
+  p.coulomb = plant.per_joint("coulomb", n, kNone, 0.0, 1e4);
+  p.coulomb_velocity = plant.number("coulomb_velocity", 1e-3, 1e-9, 10.0);
+  p.disturbance = plant.per_joint("disturbance", n, kNone, 0.0, 1e4);
+  p.seed = static_cast<unsigned>(plant.integer("seed", 1, 0, 4294967295L));
+  plant.finish();
+}
+
+void read_controller(ObjectReader ctrl, int n, ControllerConfig& c) {
+  c.subtask = ctrl.choice("subtask", "none", {"none", "min_motion", "manipulability", "joint_limits"});
+  c.params.kp = ctrl.number("kp", 100.0, 0.0, 1e6);
+  c.params.kv = ctrl.number("kv", 100.0, 0.0, 1e6);
+  c.params.K_N = ctrl.per_joint("K_N", n, 100.0, 0.0, 1e6);
+  c.gains.manipulability = ctrl.number("k", 50.0, 0.0, kBig);
+  c.gains.joint_limits = ctrl.number("joint_limit_gain", 1.0, 0.0, kBig);
+  c.params.coriolis_compensation = ctrl.boolean("coriolis_compensation", false);
+  c.params.damping.sigma_threshold = ctrl.number("sigma_threshold", 1e-3, 0.0, 1.0);
+  c.params.damping.lambda_max = ctrl.number("lambda_max", 1e-2, 0.0, 1.0);
+  ctrl.finish();
+}
+
+void read_trajectory(ObjectReader traj, ClosedCurveParams& t) {
+  t.duration = traj.number("duration", 10.0, 0.1, 3600.0);
+  t.radius = traj.number("radius", 0.05, 0.0, 0.5);
+  t.height = traj.number("height", 0.02, 0.0, 0.5);
+  traj.finish();
+}
+
+}  // namespace
+
+long RunConfig::steps() const { return std::lround(duration / plant.dt); }
+
+RunConfig parse_run_config(const nlohmann::json& root_json, const std::string& source,
+                           const std::string& base_dir) {
+  RunConfig c;
+  c.source = source;
+  ObjectReader root(root_json, source, "");
+  try {
+    c.model = read_robot(root.object("robot"), base_dir, c.urdf_path);
+  } catch (const ModelError& e) {
+    throw ConfigError(source + ": robot: " + e.what());
+  }
+  const int n = c.model.dof;
+
+  const VectorN q0_deg = root.numbers("initial_q_deg", n, VectorN::Zero(n), -360.0, 360.0);
+  c.q0 = q0_deg * (M_PI / 180.0);
+  for (int i = 0; i < n; ++i) {
+    const JointLimits& l = c.model.joint(i).limits;
+    if (c.q0[i] < l.lower || c.q0[i] > l.upper) {
+      std::ostringstream range;
+      range << "[" << l.lower * 180.0 / M_PI << ", " << l.upper * 180.0 / M_PI << "] deg";
+      root.fail("initial_q_deg[" + std::to_string(i) + "]",
+                std::to_string(q0_deg[i]) + " is outside joint '" + c.model.joint(i).name +
+                    "' range " + range.str());
+    }
+  }
+  c.duration = root.number("duration", 12.0, 1e-3, 3600.0);
+  read_plant(root.object("plant"), n, c.plant);
+  read_controller(root.object("controller"), n, c.controller);
+  read_trajectory(root.object("trajectory"), c.trajectory);
+  root.finish();
+  return c;
+}
+
+RunConfig load_run_config(const std::string& path, const std::vector<std::string>& overrides) {
+  std::ifstream file(path);
+  if (!file) throw ConfigError(path + ": cannot open the config file");
+  std::ostringstream text;
+  text << file.rdbuf();
+  nlohmann::json root = parse_json(text.str(), path);
+  for (const std::string& o : overrides) apply_override(root, o);
+  return parse_run_config(root, path, std::filesystem::path(path).parent_path().string());
+}
+
+}  // namespace subtask::runtime

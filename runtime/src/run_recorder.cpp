@@ -1,0 +1,115 @@
+#include "subtask/runtime/run_recorder.hpp"
+
+#include <cmath>
+#include <filesystem>
+
+namespace subtask::runtime {
+namespace {
+
+void columns(std::ofstream& out, const char* name, int n) {
+  for (int i = 0; i < n; ++i) out << ',' << name << i;
+}
+
+template <typename V>
+void values(std::ofstream& out, const V& v) {
+  for (int i = 0; i < v.size(); ++i) out << ',' << v[i];
+}
+
+nlohmann::json to_json(const VectorN& v) { return std::vector<double>(v.data(), v.data() + v.size()); }
+
+}  // namespace
+
+RunRecorder::RunRecorder(const RunConfig& config, const std::string& dir)
+    : config_(config), dir_(dir), max_abs_torque_(VectorN::Zero(config.model.dof)) {
+  if (dir_.empty()) return;
+  std::filesystem::create_directories(dir_);
+  csv_.open(dir_ + "/timeseries.csv");
+  if (!csv_) throw std::runtime_error(dir_ + "/timeseries.csv: cannot write");
+  csv_.precision(17);
+  const int n = config.model.dof;
+  csv_ << "k,t";
+  columns(csv_, "q", n);
+  columns(csv_, "qd", n);
+  columns(csv_, "tau", n);
+  csv_ << ",x,y,z,x_d,y_d,z_d,xd_d,yd_d,zd_d,e_x,e_y,e_z";
+  columns(csv_, "eN_dot", n);
+  csv_ << ",eN_dot_norm,manipulability,sigma_min,damped,qd_norm,clamped\n";
+}
+
+void RunRecorder::add_state(const JointState& state) {
+  hash_.update(&state.k, sizeof state.k);
+  hash_.update(state.q.data(), sizeof(double) * static_cast<std::size_t>(state.q.size()));
+  hash_.update(state.qd.data(), sizeof(double) * static_cast<std::size_t>(state.qd.size()));
+}
+
+void RunRecorder::add_step(const JointState& state, const Setpoint& sp, const JointTorque& torque,
+                           const ControllerStatus& status, const plant::PlantStepStatus& ps) {
+  const int n = config_.model.dof;
+  ++steps_;
+  const Vector3 e = status.e.head<3>();
+  max_abs_error_ = max_abs_error_.cwiseMax(e.cwiseAbs());
+  sum_sq_error_ += e.squaredNorm();
+  const double qd_norm = state.qd.norm();
+  sum_qd_norm_ += qd_norm;
+  max_qd_norm_ = std::max(max_qd_norm_, qd_norm);
+  sum_manip_ += status.manipulability;
+  min_manip_ = steps_ == 1 ? status.manipulability : std::min(min_manip_, status.manipulability);
+  final_eN_ = status.eN_dot.norm();
+  max_eN_ = std::max(max_eN_, final_eN_);
+  for (int i = 0; i < n; ++i) {
+    max_speed_ratio_ =
+        std::max(max_speed_ratio_, std::abs(state.qd[i]) / config_.model.joint(i).limits.velocity);
+  }
+  max_abs_torque_ = max_abs_torque_.cwiseMax(torque.tau.cwiseAbs());
+  clamped_steps_ += ps.clamped;
+  outside_limit_steps_ += ps.outside_limits;
+  damped_steps_ += status.damped;
+
+  if (!csv_.is_open()) return;
+  csv_ << state.k << ',' << state.t;
+  values(csv_, state.q);
+  values(csv_, state.qd);
+  values(csv_, torque.tau);
+  values(csv_, (sp.value.x - e).eval());
+  values(csv_, sp.value.x);
+  values(csv_, sp.value.xd);
+  values(csv_, e);
+  values(csv_, status.eN_dot);
+  csv_ << ',' << final_eN_ << ',' << status.manipulability << ',' << status.sigma_min << ','
+       << status.damped << ',' << qd_norm << ',' << ps.clamped << '\n';
+}
+
+nlohmann::json RunRecorder::finish(double wall_s) {
+  const double steps = static_cast<double>(std::max(steps_, 1L));
+  const double simulated = static_cast<double>(steps_) * config_.plant.dt;
+  nlohmann::json s;
+  s["config"] = config_.source;
+  s["subtask"] = config_.controller.subtask;
+  s["dt"] = config_.plant.dt;
+  s["steps"] = steps_;
+  s["max_abs_error_mm"] = {1e3 * max_abs_error_.x(), 1e3 * max_abs_error_.y(), 1e3 * max_abs_error_.z()};
+  s["rms_error_mm"] = 1e3 * std::sqrt(sum_sq_error_ / steps);
+  s["mean_qd_norm"] = sum_qd_norm_ / steps;
+  s["max_qd_norm"] = max_qd_norm_;
+  s["max_joint_speed_ratio"] = max_speed_ratio_;
+  s["min_manipulability"] = min_manip_;
+  s["mean_manipulability"] = sum_manip_ / steps;
+  s["final_eN_norm"] = final_eN_;
+  s["max_eN_norm"] = max_eN_;
+  s["max_abs_torque"] = to_json(max_abs_torque_);
+  s["clamped_steps"] = clamped_steps_;
+  s["outside_limit_steps"] = outside_limit_steps_;
+  s["damped_steps"] = damped_steps_;
+  s["wall_s"] = wall_s;
+  s["real_time_factor"] = wall_s > 0.0 ? simulated / wall_s : 0.0;
+  s["state_sha256"] = hash_.hex_digest();
+  if (!dir_.empty()) {
+    csv_.close();
+    std::ofstream out(dir_ + "/summary.json");
+    out << s.dump(2) << "\n";
+    if (!out) throw std::runtime_error(dir_ + "/summary.json: cannot write");
+  }
+  return s;
+}
+
+}  // namespace subtask::runtime
