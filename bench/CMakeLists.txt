@@ -7,3 +7,8 @@ target_include_directories(model_bench SYSTEM PRIVATE ${orocos_kdl_INCLUDE_DIRS}
 target_link_libraries(model_bench PRIVATE subtask::urdf subtask::plant benchmark::benchmark
   ${orocos_kdl_LIBRARIES} nlohmann_json::nlohmann_json subtask_warnings)
 target_compile_definitions(model_bench PRIVATE SUBTASK_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+
+add_executable(controller_bench controller_bench.cpp)
+target_link_libraries(controller_bench PRIVATE subtask::runtime benchmark::benchmark
+  nlohmann_json::nlohmann_json subtask_warnings)
+target_compile_definitions(controller_bench PRIVATE SUBTASK_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

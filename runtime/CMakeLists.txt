@@ -12,3 +12,6 @@ target_include_directories(subtask_runtime PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include> $<INSTALL_INTERFACE:include>)
 target_link_libraries(subtask_runtime PUBLIC subtask::core subtask::plant nlohmann_json::nlohmann_json
   PRIVATE subtask::urdf subtask_warnings)
+# A config that names no robot gets the project's LWA 4D.
+target_compile_definitions(subtask_runtime PRIVATE
+  SUBTASK_DEFAULT_URDF="${PROJECT_SOURCE_DIR}/robots/lwa4d.urdf")

@@ -21,3 +21,16 @@ target_link_libraries(dynamics_test PRIVATE subtask::urdf subtask::plant)
 # Replaces malloc for the whole process, so it gets an executable of its own.
 subtask_test(no_allocation_test no_allocation_test.cpp)
 target_link_libraries(no_allocation_test PRIVATE subtask::urdf)
+
+subtask_test(controller_test controller_test.cpp)
+target_link_libraries(controller_test PRIVATE subtask::urdf)
+
+subtask_test(simulation_test simulation_test.cpp)
+target_link_libraries(simulation_test PRIVATE subtask::runtime)
+
+subtask_test(config_test config_test.cpp)
+target_link_libraries(config_test PRIVATE subtask::runtime)
+
+add_test(NAME cli_test COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_test.sh $<TARGET_FILE:subtask>
+  ${PROJECT_SOURCE_DIR})
+set_tests_properties(cli_test PROPERTIES TIMEOUT 120)

@@ -130,7 +130,20 @@ PlantStepStatus SimbodyPlant::step(const VectorN& tau) {
     }
     p.held[i] = clamped + disturbance;
   }
-  p.integrate();
+  const SimTK::Vector q_before = p.q, u_before = p.u;
+  bool finite = true;
+  try {
+    p.integrate();
+  } catch (const std::exception&) {  // Simbody refuses non-finite states (e.g. a NaN inertia)
+    finite = false;
+  }
+  for (int i = 0; i < p.model.dof; ++i) finite = finite && std::isfinite(p.q[i]) && std::isfinite(p.u[i]);
+  if (!finite) {
+    p.q = q_before;
+    p.u = u_before;
+    status.diverged = true;
+    return status;
+  }
   ++p.k;
   for (int i = 0; i < p.model.dof; ++i) {
     p.q_out[i] = p.q[i];

@@ -28,6 +28,10 @@ nlohmann::json run_in_process(const RunConfig& config, const std::string& out_di
     }
     const plant::PlantStepStatus ps = plant.apply(torque);
     if (ps.fault) throw RunError("step " + std::to_string(k) + ": the plant refused a non-finite torque");
+    if (ps.diverged) {
+      throw RunError("step " + std::to_string(k) +
+                     ": the plant's integration diverged (friction too stiff for dt?)");
+    }
     recorder.add_step(state, setpoint, torque, status, ps);
     if (progress && (k % report_every == 0)) {
       progress(static_cast<double>(k) / static_cast<double>(steps), status.e.norm());

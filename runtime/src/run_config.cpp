@@ -15,7 +15,7 @@ constexpr double kNone = std::numeric_limits<double>::quiet_NaN();
 constexpr double kBig = 1e9;
 
 RobotModel read_robot(ObjectReader robot, const std::string& base_dir, std::string& urdf_path) {
-  urdf_path = robot.string("urdf", "../robots/lwa4d.urdf");
+  urdf_path = robot.string("urdf", SUBTASK_DEFAULT_URDF);
   if (std::filesystem::path(urdf_path).is_relative()) {
     urdf_path = (std::filesystem::path(base_dir) / urdf_path).lexically_normal().string();
   }
@@ -32,7 +32,7 @@ void read_plant(ObjectReader plant, int n, plant::PlantParams& p) {
   p.integrator = plant.choice("integrator", "rk4", {"rk4", "euler"});
   p.viscous = plant.per_joint("viscous", n, kNone, 0.0, 1e4);
   p.coulomb = plant.per_joint("coulomb", n, kNone, 0.0, 1e4);
-  p.coulomb_velocity = plant.number("coulomb_velocity", 1e-3, 1e-9, 10.0);
+  p.coulomb_velocity = plant.number("coulomb_velocity", 0.05, 1e-6, 10.0);
   p.disturbance = plant.per_joint("disturbance", n, kNone, 0.0, 1e4);
   p.seed = static_cast<unsigned>(plant.integer("seed", 1, 0, 4294967295L));
   plant.finish();

@@ -20,9 +20,12 @@ namespace subtask::plant {
 struct PlantParams {
   double dt = 1e-3;                // step [s]
   std::string integrator = "rk4";  // "rk4" (classic Runge-Kutta) or "euler" (semi-implicit)
-  VectorN viscous;         // viscous friction [N m s/rad] per joint; empty: none
-  VectorN coulomb;         // Coulomb friction [N m] per joint; empty: none
-  double coulomb_velocity = 1e-3;  // tanh smoothing of Coulomb friction [rad/s]
+  // Friction is integrated explicitly: keep b_i dt / I_i below about 2.5 (I_i the inertia seen
+  // by joint i; the LWA 4D's wrist joint 7 sees only 2e-5 kg m^2), and likewise c_i / v for
+  // Coulomb friction, or the step diverges (reported, never integrated into the state).
+  VectorN viscous;         // viscous friction b [N m s/rad] per joint; empty: none
+  VectorN coulomb;         // Coulomb friction c [N m] per joint; empty: none
+  double coulomb_velocity = 0.05;  // v, the tanh smoothing of Coulomb friction [rad/s]
   VectorN disturbance;     // bound of the additive disturbance xi_d [N m]; empty: none
   unsigned seed = 1;       // of the disturbance sequence
 };
@@ -30,6 +33,7 @@ struct PlantParams {
 // What happened in one step.
 struct PlantStepStatus {
   bool fault = false;           // the torque was not finite: nothing was integrated
+  bool diverged = false;        // the step produced a non-finite state: it was undone
   bool clamped = false;         // some joint torque exceeded its effort limit and was clamped
   bool outside_limits = false;  // after the step some joint is outside its position range
 };

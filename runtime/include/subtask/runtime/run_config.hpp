@@ -9,8 +9,10 @@
 //                     "coriolis_compensation", "sigma_threshold", "lambda_max" },
 //     "trajectory": { "duration", "radius", "height" } }
 //
-// Every key is optional (defaults are the paper's values); unknown keys, wrong types and
-// out-of-range values are refused with the key's path. configs/README.md lists every field.
+// Every key is optional (defaults are the paper's values; robot.urdf defaults to the project's
+// robots/lwa4d.urdf, and a relative path is taken from the config file's folder). Unknown keys,
+// wrong types and out-of-range values are refused with the key's path. configs/README.md lists
+// every field.
 #pragma once
 
 #include <nlohmann/json.hpp>

@@ -1,0 +1,85 @@
+// The controller update per subtask, and the in-process run's real-time factor at 1 kHz.
+// Prints Google Benchmark's table, then one JSON line with the medians.
+#include <benchmark/benchmark.h>
+
+#include <cstdio>
+#include <map>
+#include <nlohmann/json.hpp>
+
+#include "subtask/runtime/components.hpp"
+#include "subtask/runtime/in_process_run.hpp"
+
+namespace subtask::bench {
+namespace {
+
+runtime::RunConfig config(const std::string& subtask) {
+  return runtime::load_run_config(SUBTASK_SOURCE_DIR "/configs/paper_sim1.json",
+                                  {"controller.subtask=\"" + subtask + "\""});
+}
+
+void controller_update(benchmark::State& st, const std::string& subtask) {
+  const runtime::RunConfig c = config(subtask);
+  runtime::ControllerComponent controller(c);
+  const runtime::TrajectoryComponent trajectory(c);
+  runtime::JointState state{0, 0.0, c.q0, VectorN::Constant(c.model.dof, 0.1)};
+  const runtime::Setpoint sp = trajectory.at(3000);
+  runtime::JointTorque out;
+  ControllerStatus status;
+  for (auto _ : st) {
+    controller.compute(state, sp, out, status);
+    benchmark::DoNotOptimize(out.tau.data());
+  }
+}
+
+void plant_step(benchmark::State& st) {
+  const runtime::RunConfig c = config("none");
+  plant::SimbodyPlant plant(c.model, c.plant);
+  plant.reset(c.q0, VectorN::Zero(c.model.dof));
+  const VectorN tau = VectorN::Constant(c.model.dof, 0.5);
+  for (auto _ : st) benchmark::DoNotOptimize(plant.step(tau));
+}
+
+// A whole paper run (12 s simulated at 1 kHz); reports the real-time factor.
+void in_process_run(benchmark::State& st, const std::string& subtask) {
+  const runtime::RunConfig c = config(subtask);
+  double rtf = 0.0;
+  for (auto _ : st) rtf = runtime::run_in_process(c, "")["real_time_factor"].get<double>();
+  st.counters["real_time_factor"] = rtf;
+}
+
+class Collector : public benchmark::ConsoleReporter {
+ public:
+  void ReportRuns(const std::vector<Run>& runs) override {
+    ConsoleReporter::ReportRuns(runs);
+    for (const Run& run : runs) {
+      const bool median = run.run_type == Run::RT_Aggregate && run.aggregate_name == "median";
+      if (median || (run.run_type == Run::RT_Iteration && run.repetitions <= 1)) {
+        auto& entry = line[run.run_name.function_name + (run.run_name.args.empty() ? "" : "/" + run.run_name.args)];
+        entry["ns"] = run.GetAdjustedRealTime();
+        for (const auto& [name, counter] : run.counters) entry[name] = counter.value;
+      }
+    }
+  }
+  nlohmann::json line;
+};
+
+}  // namespace
+}  // namespace subtask::bench
+
+using subtask::bench::controller_update;
+using subtask::bench::in_process_run;
+BENCHMARK_CAPTURE(controller_update, none, "none")->Unit(benchmark::kNanosecond);
+BENCHMARK_CAPTURE(controller_update, min_motion, "min_motion")->Unit(benchmark::kNanosecond);
+BENCHMARK_CAPTURE(controller_update, manipulability, "manipulability")->Unit(benchmark::kNanosecond);
+BENCHMARK_CAPTURE(controller_update, joint_limits, "joint_limits")->Unit(benchmark::kNanosecond);
+BENCHMARK(subtask::bench::plant_step)->Unit(benchmark::kMicrosecond);
+BENCHMARK_CAPTURE(in_process_run, none, "none")->Unit(benchmark::kMillisecond)->Iterations(1);
+BENCHMARK_CAPTURE(in_process_run, manipulability, "manipulability")->Unit(benchmark::kMillisecond)->Iterations(1);
+
+int main(int argc, char** argv) {
+  benchmark::Initialize(&argc, argv);
+  subtask::bench::Collector collector;
+  benchmark::RunSpecifiedBenchmarks(&collector);
+  std::printf("%s\n", collector.line.dump().c_str());
+  benchmark::Shutdown();
+}

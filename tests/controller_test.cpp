@@ -1,0 +1,258 @@
+#include <Eigen/LU>
+#include <algorithm>
+
+#include "subtask/pseudo_inverse.hpp"
+#include "subtask/subtask_controller.hpp"
+#include "test_support.hpp"
+
+namespace subtask {
+namespace {
+
+using test::close;
+using test::lwa4d;
+
+constexpr int kStates = 100;
+constexpr double kStep = 1e-6;
+constexpr double kFdAbs = 1e-9;
+
+struct TaskJacobians {
+  MatrixMN J, Jdot;
+};
+
+TaskJacobians task_jacobians(const VectorN& q, const VectorN& qd) {
+  Kinematics kin;
+  update_kinematics(lwa4d(), q, kin);
+  update_velocity_kinematics(qd, kin);
+  return {kin.J_BE.topRows(3), kin.Jdot_BE.topRows(3)};
+}
+
+MatrixNM pinv(const MatrixMN& J) {
+  PseudoInverse p;
+  compute_pseudo_inverse(J, DampingParams{}, p);
+  return p.J_pinv;
+}
+
+// |A B| ~ 0 to roundoff: relative to the size of the factors, which grows like 1/sigma_min.
+template <typename A, typename B>
+::testing::AssertionResult product_vanishes(const A& a, const B& b, double rel = 1e-12) {
+  const auto product = (a * b).eval();
+  const double scale = a.cwiseAbs().maxCoeff() * b.cwiseAbs().maxCoeff();
+  return close(product, decltype(product)::Zero(product.rows(), product.cols()).eval(), 0,
+               rel * std::max(scale, 1.0));
+}
+
+TEST(PseudoInverse, SatisfiesThePenroseConditionsAndTheProjectorIdentities) {
+  test::RandomStates states(lwa4d());
+  for (int s = 0; s < kStates; ++s) {
+    const TaskJacobians t = task_jacobians(states.q(), states.qd());
+    const MatrixMN& J = t.J;
+    const MatrixNM Jp = pinv(J);
+    const MatrixN P = MatrixN::Identity(7, 7) - Jp * J;
+    ASSERT_TRUE(close((J * Jp * J).eval(), J, 1e-10, 1e-12));               // Eq. 6
+    ASSERT_TRUE(close((Jp * J * Jp).eval(), Jp, 1e-10, 1e-12));
+    ASSERT_TRUE(close((Jp * J).transpose().eval(), (Jp * J).eval(), 0, 1e-12));
+    ASSERT_TRUE(close((J * Jp).eval(), MatrixM::Identity(3, 3).eval(), 0, 1e-12));  // Eq. 7
+    ASSERT_TRUE(product_vanishes(J, P));                                            // Eq. 15
+    ASSERT_TRUE(close(P.transpose().eval(), P, 0, 1e-12));                          // Eq. 23
+    ASSERT_TRUE(close((P * P).eval(), P, 0, 1e-12));                                // Eq. 24
+    ASSERT_TRUE(product_vanishes(P, Jp));                                           // Eq. 25
+  }
+}
+
+TEST(PseudoInverse, DerivativeMatchesFiniteDifferencesAndTheControllersIdentity) {
+  test::RandomStates states(lwa4d());
+  for (int s = 0; s < kStates; ++s) {
+    const VectorN q = states.q();
+    const VectorN qd = states.qd();
+    const TaskJacobians t = task_jacobians(q, qd);
+    MatrixNM Jdot_pinv;
+    pseudo_inverse_derivative(t.J, t.Jdot, Jdot_pinv);
+    const MatrixNM numeric =
+        (pinv(task_jacobians(q + kStep * qd, qd).J) - pinv(task_jacobians(q - kStep * qd, qd).J)) /
+        (2 * kStep);
+    ASSERT_TRUE(close(Jdot_pinv, numeric, 1e-6, kFdAbs)) << "state " << s;
+
+    const MatrixNM Jp = pinv(t.J);
+    const MatrixNM paper = Jp * t.Jdot * Jp + Jdot_pinv;
+    // Eq. 16: the term is in the null space.
+    ASSERT_TRUE(product_vanishes(t.J, paper, 1e-10));
+    // The identity the controller uses: J+ Jdot J+ + Jdot+ = (I - J+ J) Jdot^T (J J^T)^-1.
+    const MatrixNM identity = (MatrixN::Identity(7, 7) - Jp * t.J) * t.Jdot.transpose() *
+                              (t.J * t.J.transpose()).inverse();
+    ASSERT_TRUE(close(identity, paper, 1e-10, 1e-12)) << "state " << s;
+  }
+}
+
+TEST(PseudoInverse, IsDampedAndFiniteAtASingularity) {
+  // q = 0: the stretched arm cannot move its flange vertically.
+  const TaskJacobians t = task_jacobians(VectorN::Zero(7), VectorN::Zero(7));
+  PseudoInverse p;
+  compute_pseudo_inverse(t.J, DampingParams{}, p);
+  EXPECT_TRUE(p.damped);
+  EXPECT_LT(p.sigma_min, 1e-12);
+  EXPECT_NEAR(p.lambda, DampingParams{}.lambda_max, 1e-12);
+  EXPECT_TRUE(p.J_pinv.allFinite());
+}
+
+TEST(PseudoInverse, DampingIsContinuousAtTheThreshold) {
+  const TaskJacobians t = task_jacobians(test::RandomStates(lwa4d()).q(), VectorN::Zero(7));
+  PseudoInverse undamped;
+  compute_pseudo_inverse(t.J, DampingParams{}, undamped);
+  DampingParams just_below{undamped.sigma_min * (1 + 1e-9), 1e-2};
+  PseudoInverse damped;
+  compute_pseudo_inverse(t.J, just_below, damped);
+  EXPECT_TRUE(damped.damped);
+  EXPECT_TRUE(close(damped.J_pinv, undamped.J_pinv, 1e-6));
+}
+
+// f for each subtask, to difference: g = grad f.
+double objective(const std::string& name, const VectorN& q, const SubtaskGains& gains) {
+  if (name == "manipulability") {
+    const MatrixMN J = task_jacobians(q, VectorN::Zero(7)).J;
+    return gains.manipulability * (J * J.transpose()).determinant();
+  }
+  double f = 0.0;  // joint_limits
+  for (int i = 0; i < 7; ++i) {
+    const JointLimits& l = lwa4d().joint(i).limits;
+    const double d = (q[i] - 0.5 * (l.lower + l.upper)) / (l.upper - l.lower);
+    f -= gains.joint_limits / 14.0 * d * d;
+  }
+  return f;
+}
+
+void evaluate(Subtask& subtask, const VectorN& q, const VectorN& qd, VectorN& g, VectorN& gdot) {
+  Kinematics kin;
+  update_kinematics(lwa4d(), q, kin);
+  update_velocity_kinematics(qd, kin);
+  subtask.evaluate(SubtaskInput{lwa4d(), kin, q, qd, TaskRows{0, 3}}, g, gdot);
+}
+
+class GradientSubtasks : public ::testing::TestWithParam<std::string> {};
+
+TEST_P(GradientSubtasks, GradientAndRateMatchFiniteDifferencesOfTheObjective) {
+  const SubtaskGains gains;
+  const std::unique_ptr<Subtask> subtask = make_subtask(GetParam(), gains);
+  test::RandomStates states(lwa4d());
+  for (int s = 0; s < kStates; ++s) {
+    const VectorN q = states.q();
+    const VectorN qd = states.qd();
+    VectorN g, gdot, g_plus, g_minus, unused;
+    evaluate(*subtask, q, qd, g, gdot);
+    VectorN numeric(7);
+    for (int k = 0; k < 7; ++k) {
+      VectorN dq = VectorN::Zero(7);
+      dq[k] = kStep;
+      numeric[k] = (objective(GetParam(), q + dq, gains) - objective(GetParam(), q - dq, gains)) /
+                   (2 * kStep);
+    }
+    ASSERT_TRUE(close(g, numeric, 1e-6, kFdAbs)) << "state " << s;
+    evaluate(*subtask, q + kStep * qd, qd, g_plus, unused);
+    evaluate(*subtask, q - kStep * qd, qd, g_minus, unused);
+    ASSERT_TRUE(close(gdot, ((g_plus - g_minus) / (2 * kStep)).eval(), 1e-6, kFdAbs))
+        << "state " << s;
+  }
+}
+
+INSTANTIATE_TEST_SUITE_P(Subtasks, GradientSubtasks,
+                         ::testing::Values("manipulability", "joint_limits"));
+
+class EverySubtask : public ::testing::TestWithParam<std::string> {};
+
+TEST_P(EverySubtask, NullSpaceAccelerationLiesInTheNullSpace) {
+  SubtaskController controller(lwa4d(), ControllerParams{}, make_subtask(GetParam(), {}));
+  test::RandomStates states(lwa4d());
+  int checked = 0;
+  for (int s = 0; s < kStates; ++s) {
+    const VectorN q = states.q();
+    const VectorN qd = states.qd();
+    TaskSetpoint sp{Vector3(-0.4, 0.1, 0.6), Vector3(0.01, 0, 0), Vector3(0, 0.1, 0)};
+    VectorN tau;
+    ControllerStatus status;
+    ASSERT_TRUE(controller.update(q, qd, sp, tau, status));
+    if (status.damped) continue;
+    ++checked;
+    const MatrixMN J = task_jacobians(q, qd).J;
+    ASSERT_TRUE(close((J * status.thetaN_dd).eval(), VectorM::Zero(3).eval(), 0, 1e-10))
+        << "state " << s;                                                          // Eq. 15-17
+    ASSERT_TRUE(close((J * status.eN_dot).eval(), VectorM::Zero(3).eval(), 0, 1e-10));
+  }
+  EXPECT_GT(checked, 90);
+}
+
+TEST_P(EverySubtask, MainTaskAccelerationIsExactWithTheModelsDynamics) {
+  // Eq. 10-12: with N = G + C qd and plant = model, J qdd + Jdot qd = xdd_d + kv ed + kp e.
+  ControllerParams params;
+  params.coriolis_compensation = true;
+  SubtaskController controller(lwa4d(), params, make_subtask(GetParam(), {}));
+  test::RandomStates states(lwa4d(), 3);
+  for (int s = 0; s < kStates; ++s) {
+    const VectorN q = states.q();
+    const VectorN qd = states.qd();
+    TaskSetpoint sp{Vector3(-0.4, 0.1, 0.6), Vector3(0.01, 0, 0), Vector3(0, 0.1, 0)};
+    VectorN tau;
+    ControllerStatus status;
+    ASSERT_TRUE(controller.update(q, qd, sp, tau, status));
+    if (status.damped) continue;
+    Kinematics kin;
+    update_kinematics(lwa4d(), q, kin);
+    update_velocity_kinematics(qd, kin);
+    Dynamics dyn;
+    dyn.update(lwa4d(), kin);
+    MatrixN M;
+    VectorN G, Cqd;
+    dyn.mass_matrix(kin, M);
+    dyn.gravity_torques(kin, lwa4d().gravity_B, G);
+    dyn.coriolis_torques(kin, Cqd);
+    const VectorN qdd = M.lu().solve(tau - G - Cqd);
+    const Vector3 xdd = kin.J_BE.topRows<3>() * qdd + kin.Jdot_qd.head<3>();
+    const Vector3 commanded = sp.xdd + params.kv * status.ed + params.kp * status.e;
+    ASSERT_TRUE(close(xdd, commanded, 1e-9, 1e-10)) << "state " << s;
+  }
+}
+
+INSTANTIATE_TEST_SUITE_P(Subtasks, EverySubtask,
+                         ::testing::Values("none", "min_motion", "manipulability", "joint_limits"));
+
+TEST(SubtaskController, NoneLeavesSelfMotionAlone) {
+  SubtaskController controller(lwa4d(), ControllerParams{}, make_subtask("none", {}));
+  const VectorN q = test::RandomStates(lwa4d()).q();
+  VectorN tau;
+  ControllerStatus status;
+  ASSERT_TRUE(controller.update(q, VectorN::Constant(7, 0.1), TaskSetpoint{Vector3(-0.4, 0, 0.6),
+                                Vector3::Zero(), Vector3::Zero()}, tau, status));
+  EXPECT_EQ(status.thetaN_dd.norm(), 0.0);
+}
+
+TEST(SubtaskController, StaysFiniteAtASingularityAndSaysItDamped) {
+  SubtaskController controller(lwa4d(), ControllerParams{}, make_subtask("manipulability", {}));
+  VectorN tau;
+  ControllerStatus status;
+  ASSERT_TRUE(controller.update(VectorN::Zero(7), VectorN::Zero(7),
+                                TaskSetpoint{Vector3(0.01, 0, 0.96), Vector3::Zero(), Vector3::Zero()},
+                                tau, status));
+  EXPECT_TRUE(status.damped);
+  EXPECT_LT(status.sigma_min, 1e-9);
+  EXPECT_TRUE(tau.allFinite());
+}
+
+TEST(SubtaskController, RefusesNonFiniteInputWithZeroTorque) {
+  SubtaskController controller(lwa4d(), ControllerParams{}, make_subtask("none", {}));
+  VectorN q = VectorN::Zero(7);
+  q[3] = std::numeric_limits<double>::quiet_NaN();
+  VectorN tau;
+  ControllerStatus status;
+  EXPECT_FALSE(controller.update(q, VectorN::Zero(7),
+                                 TaskSetpoint{Vector3::Zero(), Vector3::Zero(), Vector3::Zero()}, tau,
+                                 status));
+  EXPECT_EQ(tau, VectorN::Zero(7));
+}
+
+TEST(SubtaskFactory, KnowsItsNamesAndRefusesOthers) {
+  for (const char* name : {"none", "min_motion", "manipulability", "joint_limits"}) {
+    EXPECT_EQ(make_subtask(name, {})->name(), name);
+  }
+  EXPECT_EQ(make_subtask("obstacles", {}), nullptr);
+}
+
+}  // namespace
+}  // namespace subtask
