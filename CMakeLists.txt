@@ -26,10 +26,19 @@ find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(urdfdom REQUIRED)
 find_package(Simbody REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
+find_package(fastrtps 2.9 REQUIRED)
+find_package(fastcdr REQUIRED)
+
+# Every executable lands in build/bin, so the launcher finds the nodes beside itself.
+set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
 
 add_subdirectory(core)
 add_subdirectory(plant_node)
 add_subdirectory(runtime)
+add_subdirectory(idl)
+add_subdirectory(dds)
+add_subdirectory(controller_node)
+add_subdirectory(trajectory_node)
 add_subdirectory(cli)
 
 if(SUBTASK_BUILD_TESTS)

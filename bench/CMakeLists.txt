@@ -1,7 +1,7 @@
 find_package(benchmark REQUIRED)
 find_package(orocos_kdl REQUIRED)
 
-# Timings gate nothing; CI only builds this. Run: build/bench/model_bench --benchmark_repetitions=9
+# Timings gate nothing; CI only builds this. Run: build/bin/model_bench --benchmark_repetitions=9
 add_executable(model_bench model_bench.cpp)
 target_include_directories(model_bench SYSTEM PRIVATE ${orocos_kdl_INCLUDE_DIRS})
 target_link_libraries(model_bench PRIVATE subtask::urdf subtask::plant benchmark::benchmark

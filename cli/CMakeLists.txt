@@ -1,4 +1,6 @@
 # `subtask`: the command-line program.
-add_executable(subtask main.cpp model_command.cpp sim_command.cpp)
-target_link_libraries(subtask PRIVATE subtask::urdf subtask::runtime nlohmann_json::nlohmann_json
+add_executable(subtask main.cpp model_command.cpp sim_command.cpp run_command.cpp child_processes.cpp)
+target_link_libraries(subtask PRIVATE subtask::urdf subtask::runtime subtask::dds nlohmann_json::nlohmann_json
   subtask_warnings)
+# `subtask run` starts the nodes from beside itself.
+add_dependencies(subtask plant_node controller_node trajectory_node)

@@ -17,6 +17,7 @@ const std::map<std::string, Command>& commands() {
   static const std::map<std::string, Command> table{
       {"model", {subtask::cli::model_command, "print a URDF chain's limits and kinematics as JSON"}},
       {"sim", {subtask::cli::sim_command, "run plant, controller and trajectory in one process"}},
+      {"run", {subtask::cli::run_command, "run the three DDS nodes as processes and record the run"}},
   };
   return table;
 }

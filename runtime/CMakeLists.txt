@@ -14,4 +14,5 @@ target_link_libraries(subtask_runtime PUBLIC subtask::core subtask::plant nlohma
   PRIVATE subtask::urdf subtask_warnings)
 # A config that names no robot gets the project's LWA 4D.
 target_compile_definitions(subtask_runtime PRIVATE
-  SUBTASK_DEFAULT_URDF="${PROJECT_SOURCE_DIR}/robots/lwa4d.urdf")
+  SUBTASK_DEFAULT_URDF="${PROJECT_SOURCE_DIR}/robots/lwa4d.urdf"
+  SUBTASK_DEFAULT_DDS_PROFILES="${PROJECT_SOURCE_DIR}/configs/dds_profiles.xml")

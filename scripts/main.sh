@@ -9,7 +9,7 @@ bash scripts/build.sh
 mkdir -p "$out"
 for n in 1 2 3; do
   echo "== paper simulation $n"
-  build/cli/subtask sim "configs/paper_sim$n.json" --out "$out/sim$n" >/dev/null
+  build/bin/subtask sim "configs/paper_sim$n.json" --out "$out/sim$n" >/dev/null
 done
 /usr/bin/python3 - "$out" <<'PY'
 import json, sys

@@ -147,6 +147,7 @@ void apply_override(nlohmann::json& root, const std::string& assignment) {
   nlohmann::json* node = &root;
   std::stringstream keys(path);
   for (std::string key; std::getline(keys, key, '.');) {
+    if (node->is_null()) *node = nlohmann::json::object();  // a section the file leaves out
     if (!node->is_object()) throw ConfigError("--set " + path + ": '" + key + "' is inside a non-object");
     node = &(*node)[key];
   }

@@ -58,6 +58,19 @@ void read_trajectory(ObjectReader traj, ClosedCurveParams& t) {
   traj.finish();
 }
 
+void read_dds(ObjectReader dds, const std::string& base_dir, DdsConfig& d) {
+  d.profiles_file = dds.string("profiles_file", SUBTASK_DEFAULT_DDS_PROFILES);
+  if (std::filesystem::path(d.profiles_file).is_relative()) {
+    d.profiles_file = (std::filesystem::path(base_dir) / d.profiles_file).lexically_normal().string();
+  }
+  d.profile = dds.string("profile", "loopback");
+  d.domain = static_cast<int>(dds.integer("domain", 0, 0, 232));
+  d.prefix = dds.string("prefix", "subtask/");
+  d.peer_timeout = dds.number("peer_timeout", 10.0, 0.1, 3600.0);
+  d.recorders = static_cast<int>(dds.integer("recorders", 0, 0, 16));
+  dds.finish();
+}
+
 }  // namespace
 
 long RunConfig::steps() const { return std::lround(duration / plant.dt); }
@@ -90,6 +103,8 @@ RunConfig parse_run_config(const nlohmann::json& root_json, const std::string& s
   read_plant(root.object("plant"), n, c.plant);
   read_controller(root.object("controller"), n, c.controller);
   read_trajectory(root.object("trajectory"), c.trajectory);
+  c.mode = root.choice("mode", "lockstep", {"lockstep", "realtime"});
+  read_dds(root.object("dds"), base_dir, c.dds);
   root.finish();
   return c;
 }

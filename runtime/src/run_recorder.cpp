@@ -79,7 +79,7 @@ void RunRecorder::add_step(const JointState& state, const Setpoint& sp, const Jo
        << status.damped << ',' << qd_norm << ',' << ps.clamped << '\n';
 }
 
-nlohmann::json RunRecorder::finish(double wall_s) {
+nlohmann::json RunRecorder::finish(double wall_s, const nlohmann::json& extra) {
   const double steps = static_cast<double>(std::max(steps_, 1L));
   const double simulated = static_cast<double>(steps_) * config_.plant.dt;
   nlohmann::json s;
@@ -103,6 +103,7 @@ nlohmann::json RunRecorder::finish(double wall_s) {
   s["wall_s"] = wall_s;
   s["real_time_factor"] = wall_s > 0.0 ? simulated / wall_s : 0.0;
   s["state_sha256"] = hash_.hex_digest();
+  s.update(extra);
   if (!dir_.empty()) {
     csv_.close();
     std::ofstream out(dir_ + "/summary.json");

@@ -51,6 +51,7 @@ class ControllerComponent {
   // Switches the subtask; throws ConfigError for an unknown name.
   void set_subtask(const std::string& name);
   const SubtaskController& controller() const { return controller_; }
+  ControllerParams& params() { return controller_.params(); }  // gains, changeable between steps
 
  private:
   const RunConfig& config_;

@@ -7,7 +7,10 @@
 //                     "disturbance", "seed" },
 //     "controller": { "subtask", "kp", "kv", "K_N", "k", "joint_limit_gain",
 //                     "coriolis_compensation", "sigma_threshold", "lambda_max" },
-//     "trajectory": { "duration", "radius", "height" } }
+//     "trajectory": { "duration", "radius", "height" },
+//     "mode": "lockstep" | "realtime",
+//     "dds":        { "profiles_file", "profile", "domain", "prefix", "peer_timeout",
+//                     "recorders" } }
 //
 // Every key is optional (defaults are the paper's values; robot.urdf defaults to the project's
 // robots/lwa4d.urdf, and a relative path is taken from the config file's folder). Unknown keys,
@@ -32,6 +35,16 @@ struct ControllerConfig {
   SubtaskGains gains;
 };
 
+// How the DDS nodes talk (see configs/dds_profiles.xml for the transports).
+struct DdsConfig {
+  std::string profiles_file;     // Fast DDS XML profiles; default: the project's configs/
+  std::string profile = "loopback";  // participant profile: UDP on 127.0.0.1 plus shared memory
+  int domain = 0;
+  std::string prefix = "subtask/";   // topic names start with it (several runs per domain)
+  double peer_timeout = 10.0;        // [s] a peer silent this long ends the run
+  int recorders = 0;                 // extra subscribers the plant waits for before step 0
+};
+
 struct RunConfig {
   std::string source;      // the file it came from
   std::string urdf_path;   // resolved against the config file's folder
@@ -41,6 +54,9 @@ struct RunConfig {
   plant::PlantParams plant;
   ControllerConfig controller;
   ClosedCurveParams trajectory;
+  std::string mode = "lockstep";  // "lockstep": the plant waits for each torque;
+                                  // "realtime": it steps on the wall clock
+  DdsConfig dds;
 
   long steps() const;  // duration / dt, rounded
 };

@@ -22,8 +22,9 @@ class RunRecorder {
   void add_step(const JointState& state, const Setpoint& setpoint, const JointTorque& torque,
                 const ControllerStatus& status, const plant::PlantStepStatus& plant_status);
 
-  // The summary (and dir/summary.json); `wall_s` is the run's wall-clock time.
-  nlohmann::json finish(double wall_s);
+  // The summary (and dir/summary.json); `wall_s` is the run's wall-clock time, `extra` fields
+  // are added to it.
+  nlohmann::json finish(double wall_s, const nlohmann::json& extra = nlohmann::json::object());
 
  private:
   const RunConfig& config_;

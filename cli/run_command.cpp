@@ -1,0 +1,127 @@
+// `subtask run CONFIG [--out DIR] [--set key=value]...`: the three nodes as separate processes.
+#include <cstdio>
+#include <cstdlib>
+#include <iostream>
+#include <unistd.h>
+
+#include "child_processes.hpp"
+#include "commands.hpp"
+#include "subtask/dds/node.hpp"
+#include "subtask/dds/step_collector.hpp"
+#include "subtask/dds/stop.hpp"
+
+namespace subtask::cli {
+namespace {
+
+constexpr const char* kUsage =
+    "usage: subtask run CONFIG [--out DIR] [--set key.path=value]...\n"
+    "Starts plant_node, controller_node and trajectory_node as separate processes, records every\n"
+    "step over DDS, prints the summary as JSON and, with --out, writes DIR/summary.json and\n"
+    "DIR/timeseries.csv (the same files as `subtask sim`). A node that fails, a run that makes no\n"
+    "progress for dds.peer_timeout, or Ctrl-C stops every node; the exit code is then non-zero\n"
+    "and the message names the node.\n";
+
+constexpr double kStartupGrace = 5.0;  // [s] process start and discovery, on top of peer_timeout
+constexpr double kStopGrace = 2.0;     // [s] between SIGTERM and SIGKILL
+
+// Removes the shared-memory segments of killed participants (fastdds-tools).
+void clean_shared_memory() {
+  if (std::system("fastdds shm clean >/dev/null 2>&1") != 0) {
+    std::fprintf(stderr, "subtask run: 'fastdds shm clean' failed; /dev/shm may hold stale files\n");
+  }
+}
+
+}  // namespace
+
+int run_command(const Args& args) {
+  std::string config_path, out_dir;
+  std::vector<std::string> overrides;
+  for (std::size_t i = 0; i < args.size(); ++i) {
+    const std::string& a = args[i];
+    const bool has_value = i + 1 < args.size();
+    if (a == "--help" || a == "-h") {
+      std::fputs(kUsage, stdout);
+      return 0;
+    } else if (a == "--out" && has_value) {
+      out_dir = args[++i];
+    } else if (a == "--set" && has_value) {
+      overrides.push_back(args[++i]);
+    } else if (config_path.empty() && a.rfind("--", 0) != 0) {
+      config_path = a;
+    } else {
+      std::fprintf(stderr, "subtask run: unexpected argument '%s'\n%s", a.c_str(), kUsage);
+      return 2;
+    }
+  }
+  if (config_path.empty()) {
+    std::fputs(kUsage, stderr);
+    return 2;
+  }
+  overrides.push_back("dds.recorders=1");  // this launcher records
+  runtime::RunConfig config;
+  try {
+    config = runtime::load_run_config(config_path, overrides);
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "subtask run: %s\n", e.what());
+    return 2;
+  }
+  dds::install_stop_handlers();
+
+  dds::Participant participant(config.dds, "subtask_run");
+  runtime::RunRecorder recorder(config, out_dir);
+  dds::StepCollector collector(participant, config, recorder);
+
+  ChildProcesses nodes;
+  std::vector<std::string> node_args{"--config", config_path};
+  for (const std::string& o : overrides) node_args.insert(node_args.end(), {"--set", o});
+  for (const char* node : {"plant_node", "controller_node", "trajectory_node"}) {
+    nodes.start(node, executable_dir() + "/" + node, node_args);
+  }
+
+  const auto fail = [&](const std::string& why) {
+    std::fprintf(stderr, "subtask run: %s\n", why.c_str());
+    if (nodes.stop_all(kStopGrace)) clean_shared_memory();
+    return 1;
+  };
+  const auto now = [] { return dds::Clock::now(); };
+  auto last_progress = now();
+  double stall_limit = config.dds.peer_timeout + kStartupGrace;
+  std::chrono::steady_clock::time_point first_step;
+  long recorded = 0;
+  try {
+    for (bool done = false; !done;) {
+      done = collector.collect(now() + std::chrono::milliseconds(100));
+      if (collector.steps_recorded() != recorded) {
+        if (recorded == 0) first_step = now();
+        recorded = collector.steps_recorded();
+        last_progress = now();
+        stall_limit = config.dds.peer_timeout;
+      }
+      if (const auto failed = nodes.reap()) return fail(failed->describe());
+      if (done) break;
+      if (dds::stop_requested()) {
+        fail("interrupted");
+        return dds::kExitInterrupted;
+      }
+      if (std::chrono::duration<double>(now() - last_progress).count() > stall_limit) {
+        return fail("no step recorded for " + std::to_string(stall_limit) + " s (at step " +
+                    std::to_string(recorded) + ")");
+      }
+      if (nodes.all_exited()) return fail("the nodes ended before the run's final state");
+    }
+  } catch (const std::exception& e) {
+    return fail(e.what());
+  }
+  const double wall = std::chrono::duration<double>(now() - first_step).count();
+  if (!nodes.wait_all(config.dds.peer_timeout)) return fail("the nodes did not exit after the run");
+  if (const auto failed = nodes.reap()) return fail(failed->describe());
+  for (const auto& c : nodes.children()) {
+    if (c.failed()) return fail(c.describe());
+  }
+  nlohmann::json extra{{"mode", config.mode}, {"dds_profile", config.dds.profile}};
+  if (config.mode == "realtime") extra["realtime"] = collector.realtime_summary();
+  std::cout << recorder.finish(wall, extra).dump(2) << "\n";
+  return 0;
+}
+
+}  // namespace subtask::cli

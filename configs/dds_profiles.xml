@@ -1,0 +1,89 @@
+<?xml version="1.0" encoding="UTF-8"?>
+<!--
+  Fast DDS participant profiles of subtask (a run config's dds.profile picks one).
+  Built-in transports are always off: Fast DDS's defaults would send discovery multicast out of
+  every network interface. Spreading a run over a network is an explicit opt-in.
+-->
+<dds>
+  <profiles xmlns="http://www.eprosima.com/XMLSchemas/fastRTPS_Profiles">
+    <transport_descriptors>
+      <transport_descriptor>
+        <transport_id>udp_loopback</transport_id>
+        <type>UDPv4</type>
+        <interfaceWhiteList><address>127.0.0.1</address></interfaceWhiteList>
+      </transport_descriptor>
+      <transport_descriptor>
+        <transport_id>shm</transport_id>
+        <type>SHM</type>
+      </transport_descriptor>
+      <transport_descriptor>
+        <transport_id>udp_any</transport_id>
+        <type>UDPv4</type>
+      </transport_descriptor>
+    </transport_descriptors>
+
+    <!-- Default: one host, UDP on 127.0.0.1 for discovery plus shared memory for data. -->
+    <participant profile_name="loopback">
+      <rtps>
+        <useBuiltinTransports>false</useBuiltinTransports>
+        <userTransports>
+          <transport_id>shm</transport_id>
+          <transport_id>udp_loopback</transport_id>
+        </userTransports>
+      </rtps>
+    </participant>
+
+    <!-- One host, UDP on 127.0.0.1 only (no shared memory). -->
+    <participant profile_name="udp_loopback">
+      <rtps>
+        <useBuiltinTransports>false</useBuiltinTransports>
+        <userTransports><transport_id>udp_loopback</transport_id></userTransports>
+      </rtps>
+    </participant>
+
+    <!-- One host, shared memory only (discovery too). -->
+    <participant profile_name="shm">
+      <rtps>
+        <useBuiltinTransports>false</useBuiltinTransports>
+        <userTransports><transport_id>shm</transport_id></userTransports>
+      </rtps>
+    </participant>
+
+    <!-- Several hosts on a private subnet, found by unicast initial peers. The addresses are
+         those of the project's two-namespace test (tests/netns_test.sh); edit them for your
+         network. Use it only where every interface of the host is on that network. -->
+    <participant profile_name="subnet">
+      <rtps>
+        <useBuiltinTransports>false</useBuiltinTransports>
+        <userTransports><transport_id>udp_any</transport_id></userTransports>
+        <builtin>
+          <initialPeersList>
+            <locator><udpv4><address>10.77.0.1</address></udpv4></locator>
+            <locator><udpv4><address>10.77.0.2</address></udpv4></locator>
+          </initialPeersList>
+        </builtin>
+      </rtps>
+    </participant>
+
+    <!-- A Fast DDS discovery server on this host (start it with
+         `fastdds discovery -i 0 -l 127.0.0.1 -p 11811`); data over UDP on 127.0.0.1. -->
+    <participant profile_name="discovery_server">
+      <rtps>
+        <useBuiltinTransports>false</useBuiltinTransports>
+        <userTransports><transport_id>udp_loopback</transport_id></userTransports>
+        <builtin>
+          <discovery_config>
+            <discoveryProtocol>CLIENT</discoveryProtocol>
+            <discoveryServersList>
+              <RemoteServer prefix="44.53.00.5f.45.50.52.4f.53.49.4d.41">
+                <metatrafficUnicastLocatorList>
+                  <locator><udpv4><address>127.0.0.1</address><port>11811</port></udpv4></locator>
+                </metatrafficUnicastLocatorList>
+              </RemoteServer>
+            </discoveryServersList>
+          </discovery_config>
+        </builtin>
+      </rtps>
+    </participant>
+  </profiles>
+</dds>

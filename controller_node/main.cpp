@@ -1,0 +1,140 @@
+// controller_node: the general subtask controller on DDS. For every joint_state it takes the
+// task_setpoint of the same step, applies due controller_commands, and answers with the
+// joint_torque and controller_status of that step.
+#include <vector>
+
+#include "subtask/dds/convert.hpp"
+#include "subtask/dds/node.hpp"
+#include "subtask/dds/topics.hpp"
+
+namespace subtask::dds {
+namespace {
+
+class ControllerNode {
+ public:
+  explicit ControllerNode(const runtime::RunConfig& c)
+      : config_(c), participant_(c.dds, "controller_node"),
+        states_(participant_, topic::kJointState, step_reader_qos()),
+        setpoints_(participant_, topic::kTaskSetpoint, step_reader_qos()),
+        commands_(participant_, topic::kControllerCommand, command_reader_qos()),
+        torque_(participant_, topic::kJointTorque, step_writer_qos(c.dds.peer_timeout)),
+        status_(participant_, topic::kControllerStatus, step_writer_qos(c.dds.peer_timeout)),
+        controller_(c), subtask_(c.controller.subtask) {}
+
+  int run() {
+    const int recorders = config_.dds.recorders;
+    if (!wait_for_peers(states_, 1, config_.dds, "a plant_node (publisher of joint_state)") ||
+        !wait_for_peers(setpoints_, 1, config_.dds, "a trajectory_node (publisher of task_setpoint)") ||
+        !wait_for_peers(torque_, 1 + recorders, config_.dds, "the subscribers of joint_torque") ||
+        !wait_for_peers(status_, recorders, config_.dds, "the recorders of controller_status")) {
+      return kExitInterrupted;
+    }
+    msg::JointState state;
+    for (;;) {
+      const Wait w = states_.take(state, peer_deadline(config_.dds));
+      if (w == Wait::stopped) return kExitInterrupted;
+      if (w == Wait::timeout) {
+        throw NodeError("plant_node sent no joint_state for " + std::to_string(config_.dds.peer_timeout) + " s");
+      }
+      if (state.last()) break;
+      if (config_.mode == "realtime") {  // answer the newest state only
+        std::size_t skipped = 0;
+        msg::JointState newer;
+        if (states_.take_latest(newer, skipped)) state = newer;
+        if (state.last()) break;
+      }
+      if (!step(state)) return kExitInterrupted;
+    }
+    torque_.wait_acknowledged(config_.dds.peer_timeout);
+    status_.wait_acknowledged(config_.dds.peer_timeout);
+    return kExitOk;
+  }
+
+ private:
+  // The setpoint of step k: older ones are skipped, a missing one is waited for.
+  bool setpoint_for(std::int64_t k, runtime::Setpoint& out) {
+    while (setpoint_.k < k) {
+      msg::TaskSetpoint m;
+      const Wait w = setpoints_.take(m, peer_deadline(config_.dds));
+      if (w == Wait::stopped) return false;
+      if (w == Wait::timeout) {
+        throw NodeError("trajectory_node sent no task_setpoint for step " + std::to_string(k) +
+                        " within " + std::to_string(config_.dds.peer_timeout) + " s");
+      }
+      setpoint_ = from_msg(m);
+    }
+    if (setpoint_.k != k) {
+      throw NodeError("task_setpoint " + std::to_string(setpoint_.k) + " arrived while step " +
+                      std::to_string(k) + " was expected: samples were lost");
+    }
+    out = setpoint_;
+    return true;
+  }
+
+  // Commands take effect at the step they name (or at once), between two updates.
+  void apply_commands(std::int64_t k) {
+    msg::ControllerCommand cmd;
+    std::size_t unused = 0;
+    while (commands_.take_latest(cmd, unused)) pending_.push_back(cmd);
+    for (auto it = pending_.begin(); it != pending_.end();) {
+      if (it->apply_at_k() >= 0 && it->apply_at_k() > k) {
+        ++it;
+        continue;
+      }
+      const std::string name = it->subtask().to_string();
+      try {
+        if (!name.empty()) {
+          controller_.set_subtask(name);
+          subtask_ = name;
+        }
+      } catch (const std::exception& e) {
+        std::fprintf(stderr, "controller_node: ignored a command: %s\n", e.what());
+      }
+      if (it->kp() >= 0) controller_.params().kp = it->kp();
+      if (it->kv() >= 0) controller_.params().kv = it->kv();
+      std::fprintf(stderr, "controller_node: step %lld: subtask %s, kp %g, kv %g\n",
+                   static_cast<long long>(k), subtask_.c_str(), controller_.params().kp,
+                   controller_.params().kv);
+      it = pending_.erase(it);
+    }
+  }
+
+  bool step(const msg::JointState& m) {
+    const runtime::JointState state = from_msg(m);
+    runtime::Setpoint sp;
+    if (!setpoint_for(state.k, sp)) return false;
+    apply_commands(state.k);
+    const auto start = Clock::now();
+    runtime::JointTorque torque;
+    const bool ok = controller_.compute(state, sp, torque, status_value_);
+    const double us = std::chrono::duration<double, std::micro>(Clock::now() - start).count();
+    msg::JointTorque out = to_msg(torque);
+    msg::ControllerStatus status = to_msg(state.k, state.t, subtask_, status_value_, !ok, us);
+    if (!torque_.write(out)) throw NodeError("could not publish joint_torque " + std::to_string(state.k));
+    if (!status_.write(status)) throw NodeError("could not publish controller_status " + std::to_string(state.k));
+    if (!ok) throw NodeError("step " + std::to_string(state.k) + ": the joint_state was not finite");
+    return true;
+  }
+
+  const runtime::RunConfig& config_;
+  Participant participant_;
+  Reader<msg::JointState, msg::JointStatePubSubType> states_;
+  Reader<msg::TaskSetpoint, msg::TaskSetpointPubSubType> setpoints_;
+  Reader<msg::ControllerCommand, msg::ControllerCommandPubSubType> commands_;
+  Writer<msg::JointTorque, msg::JointTorquePubSubType> torque_;
+  Writer<msg::ControllerStatus, msg::ControllerStatusPubSubType> status_;
+  runtime::ControllerComponent controller_;
+  std::string subtask_;
+  runtime::Setpoint setpoint_{-1, 0.0, {}};
+  ControllerStatus status_value_;
+  std::vector<msg::ControllerCommand> pending_;
+};
+
+}  // namespace
+}  // namespace subtask::dds
+
+int main(int argc, char** argv) {
+  return subtask::dds::run_node(argc, argv, "controller_node",
+                                "The general subtask controller on DDS.",
+                                [](const subtask::runtime::RunConfig& c) { return subtask::dds::ControllerNode(c).run(); });
+}

@@ -1,0 +1,161 @@
+// Typed writers and readers. Readers queue what arrives from the middleware's listener thread
+// and wake waiters through a condition variable: no polling. Every wait has a deadline and
+// also returns when the process is asked to stop.
+#pragma once
+
+#include <chrono>
+#include <condition_variable>
+#include <deque>
+#include <fastdds/dds/publisher/DataWriter.hpp>
+#include <fastdds/dds/publisher/DataWriterListener.hpp>
+#include <fastdds/dds/subscriber/DataReader.hpp>
+#include <fastdds/dds/subscriber/DataReaderListener.hpp>
+#include <fastdds/dds/subscriber/SampleInfo.hpp>
+#include <mutex>
+
+#include "subtask/dds/participant.hpp"
+#include "subtask/dds/stop.hpp"
+
+namespace subtask::dds {
+
+using Clock = std::chrono::steady_clock;
+
+enum class Wait { ok, timeout, stopped };
+
+// Waits on `cv` until `ready()` or the deadline or a stop request; the slices let a signal
+// handler's stop flag be seen without a notify (a handler may not touch a mutex).
+template <typename Ready>
+Wait wait_until(std::condition_variable& cv, std::unique_lock<std::mutex>& lock,
+                Clock::time_point deadline, Ready ready) {
+  constexpr auto kSlice = std::chrono::milliseconds(50);
+  while (!ready()) {
+    if (stop_requested()) return Wait::stopped;
+    const auto now = Clock::now();
+    if (now >= deadline) return Wait::timeout;
+    cv.wait_until(lock, std::min(deadline, now + kSlice));
+  }
+  return Wait::ok;
+}
+
+template <typename Msg, typename PubSub>
+class Writer : public eprosima::fastdds::dds::DataWriterListener {
+ public:
+  Writer(Participant& p, const std::string& topic, const eprosima::fastdds::dds::DataWriterQos& qos)
+      : publisher_(p.publisher()) {
+    writer_ = publisher_->create_datawriter(p.topic<PubSub>(topic), qos, this);
+    if (!writer_) throw DdsError("could not create a writer on '" + p.config().prefix + topic + "'");
+  }
+  ~Writer() override { publisher_->delete_datawriter(writer_); }
+  Writer(const Writer&) = delete;
+  Writer& operator=(const Writer&) = delete;
+
+  // False if the sample could not be written (e.g. blocked past max_blocking_time).
+  bool write(Msg& sample) { return writer_->write(&sample); }
+
+  // Waits (up to timeout_s) until every matched reader has acknowledged every sample.
+  bool wait_acknowledged(double timeout_s) {
+    const auto whole = static_cast<int32_t>(timeout_s);
+    return writer_->wait_for_acknowledgments(eprosima::fastrtps::Duration_t(
+               whole, static_cast<uint32_t>((timeout_s - whole) * 1e9))) ==
+           eprosima::fastrtps::types::ReturnCode_t::RETCODE_OK;
+  }
+
+  // Waits until at least `count` readers have matched.
+  Wait wait_matched(int count, Clock::time_point deadline) {
+    std::unique_lock<std::mutex> lock(mutex_);
+    return wait_until(cv_, lock, deadline, [&] { return matched_ >= count; });
+  }
+  int matched() {
+    std::lock_guard<std::mutex> lock(mutex_);
+    return matched_;
+  }
+
+  void on_publication_matched(eprosima::fastdds::dds::DataWriter*,
+                              const eprosima::fastdds::dds::PublicationMatchedStatus& info) override {
+    {
+      std::lock_guard<std::mutex> lock(mutex_);
+      matched_ = info.current_count;
+    }
+    cv_.notify_all();
+  }
+
+ private:
+  eprosima::fastdds::dds::Publisher* publisher_;
+  eprosima::fastdds::dds::DataWriter* writer_ = nullptr;
+  std::mutex mutex_;
+  std::condition_variable cv_;
+  int matched_ = 0;
+};
+
+template <typename Msg, typename PubSub>
+class Reader : public eprosima::fastdds::dds::DataReaderListener {
+ public:
+  Reader(Participant& p, const std::string& topic, const eprosima::fastdds::dds::DataReaderQos& qos)
+      : subscriber_(p.subscriber()) {
+    reader_ = subscriber_->create_datareader(p.topic<PubSub>(topic), qos, this);
+    if (!reader_) throw DdsError("could not create a reader on '" + p.config().prefix + topic + "'");
+  }
+  ~Reader() override { subscriber_->delete_datareader(reader_); }
+  Reader(const Reader&) = delete;
+  Reader& operator=(const Reader&) = delete;
+
+  // The oldest queued sample, waiting for one until the deadline.
+  Wait take(Msg& out, Clock::time_point deadline) {
+    std::unique_lock<std::mutex> lock(mutex_);
+    const Wait w = wait_until(cv_, lock, deadline, [&] { return !queue_.empty(); });
+    if (w == Wait::ok) {
+      out = std::move(queue_.front());
+      queue_.pop_front();
+    }
+    return w;
+  }
+  // The newest queued sample, dropping older ones (for real-time consumers); false if none.
+  bool take_latest(Msg& out, std::size_t& dropped) {
+    std::lock_guard<std::mutex> lock(mutex_);
+    if (queue_.empty()) return false;
+    dropped = queue_.size() - 1;
+    out = std::move(queue_.back());
+    queue_.clear();
+    return true;
+  }
+  Wait wait_matched(int count, Clock::time_point deadline) {
+    std::unique_lock<std::mutex> lock(mutex_);
+    return wait_until(cv_, lock, deadline, [&] { return matched_ >= count; });
+  }
+  int matched() {
+    std::lock_guard<std::mutex> lock(mutex_);
+    return matched_;
+  }
+
+  void on_data_available(eprosima::fastdds::dds::DataReader* reader) override {
+    Msg sample;
+    eprosima::fastdds::dds::SampleInfo info;
+    bool any = false;
+    std::lock_guard<std::mutex> lock(mutex_);
+    while (reader->take_next_sample(&sample, &info) == eprosima::fastrtps::types::ReturnCode_t::RETCODE_OK) {
+      if (info.valid_data) {
+        queue_.push_back(sample);
+        any = true;
+      }
+    }
+    if (any) cv_.notify_all();
+  }
+  void on_subscription_matched(eprosima::fastdds::dds::DataReader*,
+                               const eprosima::fastdds::dds::SubscriptionMatchedStatus& info) override {
+    {
+      std::lock_guard<std::mutex> lock(mutex_);
+      matched_ = info.current_count;
+    }
+    cv_.notify_all();
+  }
+
+ private:
+  eprosima::fastdds::dds::Subscriber* subscriber_;
+  eprosima::fastdds::dds::DataReader* reader_ = nullptr;
+  std::mutex mutex_;
+  std::condition_variable cv_;
+  std::deque<Msg> queue_;
+  int matched_ = 0;
+};
+
+}  // namespace subtask::dds

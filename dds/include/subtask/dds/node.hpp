@@ -1,0 +1,50 @@
+// What every node executable shares: its command line (--config FILE, --set key=value, --help),
+// SIGINT/SIGTERM handling, exit codes and messages, and waiting for its peers.
+#pragma once
+
+#include <functional>
+#include <stdexcept>
+#include <string>
+
+#include "subtask/dds/endpoint.hpp"
+#include "subtask/runtime/run_config.hpp"
+
+namespace subtask::dds {
+
+// A run that cannot go on (a peer vanished, a sample was lost); exit code 1.
+class NodeError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+// Exit codes of the nodes (and of `subtask run`).
+inline constexpr int kExitOk = 0;
+inline constexpr int kExitFailure = 1;
+inline constexpr int kExitUsage = 2;
+inline constexpr int kExitInterrupted = 130;
+
+// Parses the node's arguments, loads the config, installs the stop handlers and runs `body`,
+// turning exceptions into a message "NAME: ..." on stderr and an exit code.
+int run_node(int argc, char** argv, const std::string& name, const std::string& description,
+             const std::function<int(const runtime::RunConfig&)>& body);
+
+// Waits until `endpoint` has matched `count` peers; throws NodeError naming `what` on timeout.
+// Returns false if a stop was requested.
+template <typename Endpoint>
+bool wait_for_peers(Endpoint& endpoint, int count, const runtime::DdsConfig& dds,
+                    const std::string& what) {
+  const Wait w = endpoint.wait_matched(
+      count, Clock::now() + std::chrono::duration_cast<Clock::duration>(
+                                std::chrono::duration<double>(dds.peer_timeout)));
+  if (w == Wait::timeout) {
+    throw NodeError("timed out after " + std::to_string(dds.peer_timeout) + " s waiting for " + what +
+                    " (matched " + std::to_string(endpoint.matched()) + " of " +
+                    std::to_string(count) + ")");
+  }
+  return w == Wait::ok;
+}
+
+// The deadline peer_timeout from now.
+Clock::time_point peer_deadline(const runtime::DdsConfig& dds);
+
+}  // namespace subtask::dds

@@ -1,0 +1,55 @@
+// One DDS participant of a subtask process, made from a named profile of the project's XML
+// profiles file (never Fast DDS's built-in transports), with one publisher, one subscriber and
+// the run's topics.
+#pragma once
+
+#include <fastdds/dds/domain/DomainParticipant.hpp>
+#include <fastdds/dds/publisher/Publisher.hpp>
+#include <fastdds/dds/subscriber/Subscriber.hpp>
+#include <fastdds/dds/topic/Topic.hpp>
+#include <fastdds/dds/topic/TypeSupport.hpp>
+#include <map>
+#include <stdexcept>
+#include <string>
+
+#include "subtask/runtime/run_config.hpp"
+
+namespace subtask::dds {
+
+// Could not set up DDS (bad profile file or name, a refused entity); the message says which.
+class DdsError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+class Participant {
+ public:
+  // `name` names the participant in discovery (e.g. "plant_node").
+  Participant(const runtime::DdsConfig& config, const std::string& name);
+  ~Participant();
+  Participant(const Participant&) = delete;
+  Participant& operator=(const Participant&) = delete;
+
+  // The topic `prefix + name` of type PubSub (registered on first use).
+  template <typename PubSub>
+  eprosima::fastdds::dds::Topic* topic(const std::string& name) {
+    eprosima::fastdds::dds::TypeSupport type(new PubSub());
+    return topic(name, type);
+  }
+
+  eprosima::fastdds::dds::Publisher* publisher() { return publisher_; }
+  eprosima::fastdds::dds::Subscriber* subscriber() { return subscriber_; }
+  const runtime::DdsConfig& config() const { return config_; }
+
+ private:
+  eprosima::fastdds::dds::Topic* topic(const std::string& name,
+                                       eprosima::fastdds::dds::TypeSupport& type);
+
+  runtime::DdsConfig config_;
+  eprosima::fastdds::dds::DomainParticipant* participant_ = nullptr;
+  eprosima::fastdds::dds::Publisher* publisher_ = nullptr;
+  eprosima::fastdds::dds::Subscriber* subscriber_ = nullptr;
+  std::map<std::string, eprosima::fastdds::dds::Topic*> topics_;
+};
+
+}  // namespace subtask::dds

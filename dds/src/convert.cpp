@@ -1,0 +1,89 @@
+#include "subtask/dds/convert.hpp"
+
+namespace subtask::dds {
+namespace {
+
+template <typename V>
+std::vector<double> seq(const V& v) {
+  return std::vector<double>(v.data(), v.data() + v.size());
+}
+
+template <typename V>
+V vec(const std::vector<double>& s) {
+  V v(static_cast<Eigen::Index>(s.size()));
+  for (std::size_t i = 0; i < s.size(); ++i) v[static_cast<Eigen::Index>(i)] = s[i];
+  return v;
+}
+
+}  // namespace
+
+msg::JointState to_msg(const runtime::JointState& s, bool last) {
+  msg::JointState m;
+  m.k(s.k);
+  m.t(s.t);
+  m.last(last);
+  m.q(seq(s.q));
+  m.qd(seq(s.qd));
+  return m;
+}
+
+msg::JointTorque to_msg(const runtime::JointTorque& t) {
+  msg::JointTorque m;
+  m.k(t.k);
+  m.t(t.t);
+  m.tau(seq(t.tau));
+  return m;
+}
+
+msg::TaskSetpoint to_msg(const runtime::Setpoint& s) {
+  msg::TaskSetpoint m;
+  m.k(s.k);
+  m.t(s.t);
+  m.x(seq(s.value.x));
+  m.xd(seq(s.value.xd));
+  m.xdd(seq(s.value.xdd));
+  return m;
+}
+
+msg::ControllerStatus to_msg(std::int64_t k, double t, const std::string& subtask,
+                             const ControllerStatus& s, bool fault, double compute_us) {
+  msg::ControllerStatus m;
+  m.k(k);
+  m.t(t);
+  m.subtask(subtask);
+  m.e(seq(s.e));
+  m.ed(seq(s.ed));
+  m.eN_dot(seq(s.eN_dot));
+  m.manipulability(s.manipulability);
+  m.sigma_min(s.sigma_min);
+  m.damped(s.damped);
+  m.fault(fault);
+  m.compute_us(compute_us);
+  return m;
+}
+
+runtime::JointState from_msg(const msg::JointState& m) {
+  return runtime::JointState{m.k(), m.t(), vec<VectorN>(m.q()), vec<VectorN>(m.qd())};
+}
+
+runtime::JointTorque from_msg(const msg::JointTorque& m) {
+  return runtime::JointTorque{m.k(), m.t(), vec<VectorN>(m.tau())};
+}
+
+runtime::Setpoint from_msg(const msg::TaskSetpoint& m) {
+  return runtime::Setpoint{m.k(), m.t(),
+                           TaskSetpoint{vec<VectorM>(m.x()), vec<VectorM>(m.xd()), vec<VectorM>(m.xdd())}};
+}
+
+ControllerStatus from_msg(const msg::ControllerStatus& m) {
+  ControllerStatus s;
+  s.e = vec<VectorM>(m.e());
+  s.ed = vec<VectorM>(m.ed());
+  s.eN_dot = vec<VectorN>(m.eN_dot());
+  s.manipulability = m.manipulability();
+  s.sigma_min = m.sigma_min();
+  s.damped = m.damped();
+  return s;
+}
+
+}  // namespace subtask::dds

@@ -1,0 +1,96 @@
+#include "subtask/dds/step_collector.hpp"
+
+#include <algorithm>
+
+#include "subtask/dds/convert.hpp"
+#include "subtask/dds/node.hpp"
+#include "subtask/dds/topics.hpp"
+
+namespace subtask::dds {
+namespace {
+
+// Whether the front of `queue` is step k; any other step there means samples were lost.
+template <typename Q>
+bool front_is(const Q& queue, long k, const char* topic) {
+  if (queue.empty()) return false;
+  if (queue.front().k() != k) {
+    throw NodeError(std::string(topic) + " " + std::to_string(queue.front().k()) + " arrived while step " +
+                    std::to_string(k) + " was expected: samples were lost");
+  }
+  return true;
+}
+
+}  // namespace
+
+StepCollector::StepCollector(Participant& p, const runtime::RunConfig& config,
+                             runtime::RunRecorder& recorder)
+    : config_(config), recorder_(recorder),
+      states_(p, topic::kJointState, step_reader_qos()),
+      setpoints_(p, topic::kTaskSetpoint, step_reader_qos()),
+      torques_(p, topic::kJointTorque, step_reader_qos()),
+      controller_status_(p, topic::kControllerStatus, step_reader_qos()),
+      plant_status_(p, topic::kPlantStatus, step_reader_qos()) {}
+
+template <typename R, typename Q>
+void StepCollector::drain(R& reader, Q& queue) {
+  typename Q::value_type sample;
+  while (reader.take(sample, Clock::time_point::min()) == Wait::ok) queue.push_back(std::move(sample));
+}
+
+bool StepCollector::collect(Clock::time_point until) {
+  msg::JointState state;
+  if (states_.take(state, until) == Wait::ok) state_q_.push_back(std::move(state));
+  drain(states_, state_q_);
+  drain(setpoints_, setpoint_q_);
+  drain(torques_, torque_q_);
+  drain(controller_status_, cstatus_q_);
+  drain(plant_status_, pstatus_q_);
+  record_ready();
+  return done_;
+}
+
+void StepCollector::record_ready() {
+  while (!done_ && front_is(state_q_, next_k_, "joint_state")) {
+    const msg::JointState& s = state_q_.front();
+    if (s.last()) {
+      recorder_.add_state(from_msg(s));
+      state_q_.pop_front();
+      done_ = true;
+      return;
+    }
+    if (!front_is(setpoint_q_, next_k_, "task_setpoint") || !front_is(torque_q_, next_k_, "joint_torque") ||
+        !front_is(cstatus_q_, next_k_, "controller_status") || !front_is(pstatus_q_, next_k_, "plant_status")) {
+      return;  // the rest of step k is on its way
+    }
+    const runtime::JointState state = from_msg(s);
+    const msg::PlantStatus& ps = pstatus_q_.front();
+    plant::PlantStepStatus plant_status;
+    plant_status.clamped = ps.clamped();
+    plant_status.outside_limits = ps.outside_limits();
+    plant_status.fault = ps.fault();
+    if (config_.mode == "realtime") {
+      periods_us_.push_back(ps.period_us());
+      stale_ = ps.stale_commands();
+    }
+    recorder_.add_state(state);
+    recorder_.add_step(state, from_msg(setpoint_q_.front()), from_msg(torque_q_.front()),
+                       from_msg(cstatus_q_.front()), plant_status);
+    state_q_.pop_front();
+    setpoint_q_.pop_front();
+    torque_q_.pop_front();
+    cstatus_q_.pop_front();
+    pstatus_q_.pop_front();
+    ++next_k_;
+  }
+}
+
+nlohmann::json StepCollector::realtime_summary() const {
+  if (periods_us_.empty()) return nullptr;
+  std::vector<double> sorted = periods_us_;
+  std::sort(sorted.begin(), sorted.end());
+  const auto pct = [&](double p) { return sorted[static_cast<std::size_t>(p * static_cast<double>(sorted.size() - 1))]; };
+  return {{"period_p50_us", pct(0.5)}, {"period_p99_us", pct(0.99)}, {"period_max_us", sorted.back()},
+          {"stale_commands", stale_}, {"ticks", sorted.size()}};
+}
+
+}  // namespace subtask::dds

@@ -1,0 +1,24 @@
+#include "subtask/dds/stop.hpp"
+
+#include <atomic>
+#include <csignal>
+
+namespace subtask::dds {
+namespace {
+
+std::atomic<bool> g_stop{false};
+static_assert(std::atomic<bool>::is_always_lock_free, "the signal handler needs a lock-free flag");
+
+extern "C" void on_signal(int) { g_stop.store(true); }
+
+}  // namespace
+
+void install_stop_handlers() {
+  std::signal(SIGINT, on_signal);
+  std::signal(SIGTERM, on_signal);
+}
+
+void request_stop() { g_stop.store(true); }
+bool stop_requested() { return g_stop.load(); }
+
+}  // namespace subtask::dds

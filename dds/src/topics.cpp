@@ -1,0 +1,62 @@
+#include "subtask/dds/topics.hpp"
+
+#include <cmath>
+
+namespace subtask::dds {
+
+using namespace eprosima::fastdds::dds;
+
+namespace {
+
+constexpr int kMaxSamples = 4096;  // how far a reliable reader may lag before the writer blocks
+
+template <typename Qos>
+void step_qos(Qos& qos) {
+  qos.reliability().kind = RELIABLE_RELIABILITY_QOS;
+  qos.durability().kind = VOLATILE_DURABILITY_QOS;
+  qos.history().kind = KEEP_ALL_HISTORY_QOS;
+  qos.resource_limits().max_samples = kMaxSamples;
+  qos.resource_limits().max_instances = 1;
+  qos.resource_limits().max_samples_per_instance = kMaxSamples;
+  qos.resource_limits().allocated_samples = 256;
+}
+
+template <typename Qos>
+void command_qos(Qos& qos) {
+  qos.reliability().kind = RELIABLE_RELIABILITY_QOS;
+  qos.durability().kind = VOLATILE_DURABILITY_QOS;
+  qos.history().kind = KEEP_LAST_HISTORY_QOS;
+  qos.history().depth = 16;
+}
+
+}  // namespace
+
+DataWriterQos step_writer_qos(double peer_timeout_s) {
+  DataWriterQos qos = DATAWRITER_QOS_DEFAULT;
+  step_qos(qos);
+  const double whole = std::floor(peer_timeout_s);
+  qos.reliability().max_blocking_time =
+      eprosima::fastrtps::Duration_t(static_cast<int32_t>(whole),
+                                     static_cast<uint32_t>((peer_timeout_s - whole) * 1e9));
+  return qos;
+}
+
+DataReaderQos step_reader_qos() {
+  DataReaderQos qos = DATAREADER_QOS_DEFAULT;
+  step_qos(qos);
+  return qos;
+}
+
+DataWriterQos command_writer_qos() {
+  DataWriterQos qos = DATAWRITER_QOS_DEFAULT;
+  command_qos(qos);
+  return qos;
+}
+
+DataReaderQos command_reader_qos() {
+  DataReaderQos qos = DATAREADER_QOS_DEFAULT;
+  command_qos(qos);
+  return qos;
+}
+
+}  // namespace subtask::dds

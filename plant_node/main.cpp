@@ -1,0 +1,149 @@
+// plant_node: the simulated LWA 4D on DDS. It owns the clock: it publishes joint_state k and
+// applies the joint_torque of step k (lockstep), or steps on the wall clock and holds the last
+// torque (realtime), publishing plant_status for every step.
+#include <algorithm>
+#include <thread>
+#include <vector>
+
+#include "subtask/dds/convert.hpp"
+#include "subtask/dds/node.hpp"
+#include "subtask/dds/topics.hpp"
+
+namespace subtask::dds {
+namespace {
+
+using StateWriter = Writer<msg::JointState, msg::JointStatePubSubType>;
+using StatusWriter = Writer<msg::PlantStatus, msg::PlantStatusPubSubType>;
+using TorqueReader = Reader<msg::JointTorque, msg::JointTorquePubSubType>;
+using SetpointReader = Reader<msg::TaskSetpoint, msg::TaskSetpointPubSubType>;
+
+class PlantNode {
+ public:
+  explicit PlantNode(const runtime::RunConfig& c)
+      : config_(c), participant_(c.dds, "plant_node"),
+        state_(participant_, topic::kJointState, step_writer_qos(c.dds.peer_timeout)),
+        status_(participant_, topic::kPlantStatus, step_writer_qos(c.dds.peer_timeout)),
+        torque_(participant_, topic::kJointTorque, step_reader_qos()),
+        // Read only to know that a trajectory_node is up before step 0.
+        setpoints_(participant_, topic::kTaskSetpoint, step_reader_qos()),
+        plant_(c) {}
+
+  int run() {
+    const int recorders = config_.dds.recorders;
+    if (!wait_for_peers(torque_, 1, config_.dds, "a controller_node (publisher of joint_torque)") ||
+        !wait_for_peers(setpoints_, 1, config_.dds, "a trajectory_node (publisher of task_setpoint)") ||
+        !wait_for_peers(state_, 2 + recorders, config_.dds,
+                        "the subscribers of joint_state (controller_node, trajectory_node and " +
+                            std::to_string(recorders) + " recorder(s))") ||
+        !wait_for_peers(status_, recorders, config_.dds, "the recorders of plant_status")) {
+      return kExitInterrupted;
+    }
+    const int code = config_.mode == "lockstep" ? lockstep() : realtime();
+    if (code != kExitOk) return code;
+    publish_state(true);
+    state_.wait_acknowledged(config_.dds.peer_timeout);
+    status_.wait_acknowledged(config_.dds.peer_timeout);
+    return kExitOk;
+  }
+
+ private:
+  void publish_state(bool last) {
+    msg::JointState m = to_msg(plant_.state(), last);
+    if (!state_.write(m)) throw NodeError("could not publish joint_state " + std::to_string(m.k()));
+  }
+
+  // Applies one torque and reports what happened; throws on a plant fault.
+  void apply(const runtime::JointTorque& torque, msg::PlantStatus& status) {
+    const std::int64_t k = plant_.state().k;
+    const plant::PlantStepStatus ps = plant_.apply(torque);
+    clamped_steps_ += ps.clamped;
+    status.k(k);
+    status.t(static_cast<double>(k) * config_.plant.dt);
+    status.clamped(ps.clamped);
+    status.outside_limits(ps.outside_limits);
+    status.fault(ps.fault || ps.diverged);
+    status.clamped_steps(clamped_steps_);
+    if (ps.fault) status.message("refused a non-finite torque");
+    if (ps.diverged) status.message("the integration diverged (friction too stiff for dt?)");
+    status_.write(status);
+    if (status.fault()) throw NodeError("step " + std::to_string(k) + ": " + status.message().to_string());
+  }
+
+  int lockstep() {
+    msg::JointTorque m;
+    msg::PlantStatus status;
+    for (long k = 0; k < config_.steps(); ++k) {
+      publish_state(false);
+      for (;;) {  // the torque of step k; older ones are duplicates
+        const Wait w = torque_.take(m, peer_deadline(config_.dds));
+        if (w == Wait::stopped) return kExitInterrupted;
+        if (w == Wait::timeout) {
+          throw NodeError("controller_node sent no joint_torque for step " + std::to_string(k) +
+                          " within " + std::to_string(config_.dds.peer_timeout) + " s");
+        }
+        if (m.k() == k) break;
+        if (m.k() > k) {
+          throw NodeError("joint_torque " + std::to_string(m.k()) + " arrived while step " +
+                          std::to_string(k) + " was expected: samples were lost");
+        }
+      }
+      apply(from_msg(m), status);
+    }
+    return kExitOk;
+  }
+
+  // Steps every dt of wall time with the newest torque; a torque not computed from the latest
+  // state is stale (counted) and the previous one is held, as a drive would.
+  int realtime() {
+    const auto dt = std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(config_.plant.dt));
+    runtime::JointTorque held{0, 0.0, VectorN::Zero(config_.model.dof)};
+    msg::JointTorque m;
+    msg::PlantStatus status;
+    std::uint64_t stale = 0;
+    std::vector<double> periods;
+    periods.reserve(static_cast<std::size_t>(config_.steps()));
+    auto next = Clock::now();
+    auto last_tick = next;
+    for (long k = 0; k < config_.steps(); ++k) {
+      if (stop_requested()) return kExitInterrupted;
+      publish_state(false);
+      next += dt;
+      std::this_thread::sleep_until(next);
+      const auto now = Clock::now();
+      const double period_us = std::chrono::duration<double, std::micro>(now - last_tick).count();
+      last_tick = now;
+      std::size_t dropped = 0;
+      const bool fresh = torque_.take_latest(m, dropped) && m.k() == k;
+      if (fresh) held = from_msg(m);
+      stale += !fresh;
+      periods.push_back(period_us);
+      status.stale_commands(stale);
+      status.period_us(period_us);
+      status.jitter_us(std::abs(period_us - 1e6 * config_.plant.dt));
+      apply(held, status);
+    }
+    std::sort(periods.begin(), periods.end());
+    const auto pct = [&](double p) { return periods[static_cast<std::size_t>(p * static_cast<double>(periods.size() - 1))]; };
+    std::fprintf(stderr, "plant_node: realtime period p50 %.1f us, p99 %.1f us, max %.1f us; %llu stale commands of %ld\n",
+                 pct(0.5), pct(0.99), periods.back(), static_cast<unsigned long long>(stale), config_.steps());
+    return kExitOk;
+  }
+
+  const runtime::RunConfig& config_;
+  Participant participant_;
+  StateWriter state_;
+  StatusWriter status_;
+  TorqueReader torque_;
+  SetpointReader setpoints_;
+  runtime::PlantComponent plant_;
+  std::uint64_t clamped_steps_ = 0;
+};
+
+}  // namespace
+}  // namespace subtask::dds
+
+int main(int argc, char** argv) {
+  return subtask::dds::run_node(argc, argv, "plant_node",
+                                "The simulated arm (Simbody) on DDS; it owns the run's clock.",
+                                [](const subtask::runtime::RunConfig& c) { return subtask::dds::PlantNode(c).run(); });
+}

@@ -1,0 +1,51 @@
+// trajectory_node: streams the desired end-effector motion. It keeps task_setpoint up to
+// kWindow steps ahead of the newest joint_state, so the controller never waits for it.
+#include "subtask/dds/convert.hpp"
+#include "subtask/dds/node.hpp"
+#include "subtask/dds/topics.hpp"
+
+namespace subtask::dds {
+namespace {
+
+constexpr std::int64_t kWindow = 64;  // < the step QoS's max_samples
+
+int run(const runtime::RunConfig& c) {
+  Participant participant(c.dds, "trajectory_node");
+  Reader<msg::JointState, msg::JointStatePubSubType> states(participant, topic::kJointState, step_reader_qos());
+  Writer<msg::TaskSetpoint, msg::TaskSetpointPubSubType> setpoints(participant, topic::kTaskSetpoint,
+                                                                   step_writer_qos(c.dds.peer_timeout));
+  const runtime::TrajectoryComponent trajectory(c);
+  if (!wait_for_peers(states, 1, c.dds, "a plant_node (publisher of joint_state)") ||
+      !wait_for_peers(setpoints, 1 + c.dds.recorders, c.dds,
+                      "the subscribers of task_setpoint (controller_node and recorders)")) {
+    return kExitInterrupted;
+  }
+  std::int64_t next = 0;
+  const auto publish_until = [&](std::int64_t end) {
+    for (; next < std::min<std::int64_t>(end, c.steps()); ++next) {
+      msg::TaskSetpoint m = to_msg(trajectory.at(next));
+      if (!setpoints.write(m)) throw NodeError("could not publish task_setpoint " + std::to_string(next));
+    }
+  };
+  publish_until(kWindow);
+  msg::JointState state;
+  for (;;) {
+    const Wait w = states.take(state, peer_deadline(c.dds));
+    if (w == Wait::stopped) return kExitInterrupted;
+    if (w == Wait::timeout) {
+      throw NodeError("plant_node sent no joint_state for " + std::to_string(c.dds.peer_timeout) + " s");
+    }
+    if (state.last()) break;
+    publish_until(state.k() + kWindow);
+  }
+  setpoints.wait_acknowledged(c.dds.peer_timeout);
+  return kExitOk;
+}
+
+}  // namespace
+}  // namespace subtask::dds
+
+int main(int argc, char** argv) {
+  return subtask::dds::run_node(argc, argv, "trajectory_node",
+                                "Streams the desired end-effector trajectory on DDS.", subtask::dds::run);
+}
