@@ -1,5 +1,5 @@
 # `subtask`: the command-line program.
-add_executable(subtask main.cpp model_command.cpp sim_command.cpp run_command.cpp child_processes.cpp)
+add_executable(subtask main.cpp model_command.cpp sim_command.cpp run_command.cpp set_subtask_command.cpp child_processes.cpp)
 target_link_libraries(subtask PRIVATE subtask::urdf subtask::runtime subtask::dds nlohmann_json::nlohmann_json
   subtask_warnings)
 # `subtask run` starts the nodes from beside itself.

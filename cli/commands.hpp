@@ -12,5 +12,6 @@ using Args = std::vector<std::string>;
 int model_command(const Args& args);
 int sim_command(const Args& args);
 int run_command(const Args& args);
+int set_subtask_command(const Args& args);
 
 }  // namespace subtask::cli

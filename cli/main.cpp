@@ -18,6 +18,7 @@ const std::map<std::string, Command>& commands() {
       {"model", {subtask::cli::model_command, "print a URDF chain's limits and kinematics as JSON"}},
       {"sim", {subtask::cli::sim_command, "run plant, controller and trajectory in one process"}},
       {"run", {subtask::cli::run_command, "run the three DDS nodes as processes and record the run"}},
+      {"set-subtask", {subtask::cli::set_subtask_command, "switch the running controller's subtask (and gains)"}},
   };
   return table;
 }
@@ -25,7 +26,7 @@ const std::map<std::string, Command>& commands() {
 void usage(std::FILE* out) {
   std::fprintf(out, "usage: subtask COMMAND [ARGS...]\n\ncommands:\n");
   for (const auto& [name, command] : commands()) {
-    std::fprintf(out, "  %-10s %s\n", name.c_str(), command.summary);
+    std::fprintf(out, "  %-12s %s\n", name.c_str(), command.summary);
   }
   std::fprintf(out, "\n'subtask COMMAND --help' describes one command.\n");
 }

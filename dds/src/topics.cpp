@@ -13,12 +13,13 @@ constexpr int kMaxSamples = 4096;  // how far a reliable reader may lag before t
 template <typename Qos>
 void step_qos(Qos& qos) {
   qos.reliability().kind = RELIABLE_RELIABILITY_QOS;
-  qos.durability().kind = VOLATILE_DURABILITY_QOS;
+  qos.durability().kind = TRANSIENT_LOCAL_DURABILITY_QOS;
   qos.history().kind = KEEP_ALL_HISTORY_QOS;
   qos.resource_limits().max_samples = kMaxSamples;
   qos.resource_limits().max_instances = 1;
   qos.resource_limits().max_samples_per_instance = kMaxSamples;
   qos.resource_limits().allocated_samples = 256;
+  qos.data_sharing().off();
 }
 
 template <typename Qos>

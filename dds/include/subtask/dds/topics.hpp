@@ -2,12 +2,15 @@
 //
 // QoS, chosen per topic:
 // - Step data (joint_state, joint_torque, task_setpoint, controller_status, plant_status):
-//   RELIABLE, KEEP_ALL, VOLATILE. Lockstep must lose nothing and a recorder must see every
-//   step: a reliable KEEP_ALL writer keeps each sample until every matched reader has
-//   acknowledged it and blocks (up to peer_timeout) when one lags by max_samples, so a slow
-//   reader slows the run instead of losing samples. VOLATILE, not Fast DDS's default
-//   TRANSIENT_LOCAL: nothing is replayed to a late joiner, because the plant waits until every
-//   expected reader has matched before step 0.
+//   RELIABLE, KEEP_ALL, TRANSIENT_LOCAL, data sharing off. Lockstep must lose nothing and a
+//   recorder must see every step: a reliable KEEP_ALL writer keeps each sample until every
+//   matched reader has acknowledged it and blocks (up to peer_timeout) when one lags by
+//   max_samples, so a slow reader slows the run instead of losing samples. Writers wait for
+//   their expected readers before the first sample, but a reader may match the writer a moment
+//   later than the writer matched it; TRANSIENT_LOCAL hands it what it missed (acknowledged
+//   samples are still freed: a 12,000-step run stays far below max_samples). Data sharing,
+//   which Fast DDS 2.9 turns on by itself for bounded types on one host, intermittently lost a
+//   node's first samples (1 run in 3 hung at step 0 with it, none in 30 without).
 // - controller_command: RELIABLE, KEEP_LAST 16, VOLATILE: a command means "from now on".
 #pragma once
 
