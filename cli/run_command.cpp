@@ -1,10 +1,12 @@
 // `subtask run CONFIG [--out DIR] [--set key=value]...`: the three nodes as separate processes.
 #include <cstdio>
-#include <cstdlib>
+#include <algorithm>
 #include <iostream>
+#include <sstream>
 #include <unistd.h>
 
 #include "child_processes.hpp"
+#include "shm_cleanup.hpp"
 #include "commands.hpp"
 #include "subtask/dds/node.hpp"
 #include "subtask/dds/step_collector.hpp"
@@ -14,8 +16,9 @@ namespace subtask::cli {
 namespace {
 
 constexpr const char* kUsage =
-    "usage: subtask run CONFIG [--out DIR] [--set key.path=value]...\n"
-    "Starts plant_node, controller_node and trajectory_node as separate processes, records every\n"
+    "usage: subtask run CONFIG [--out DIR] [--set key.path=value]... [--local NODE,...]\n"
+    "Starts plant_node, controller_node and trajectory_node as separate processes (with --local,\n"
+    "only those named: the others run elsewhere, e.g. on another host), records every\n"
     "step over DDS, prints the summary as JSON and, with --out, writes DIR/summary.json and\n"
     "DIR/timeseries.csv (the same files as `subtask sim`). A node that fails, a run that makes no\n"
     "progress for dds.peer_timeout, or Ctrl-C stops every node; the exit code is then non-zero\n"
@@ -24,18 +27,18 @@ constexpr const char* kUsage =
 constexpr double kStartupGrace = 5.0;  // [s] process start and discovery, on top of peer_timeout
 constexpr double kStopGrace = 2.0;     // [s] between SIGTERM and SIGKILL
 
-// Removes the shared-memory segments of killed participants (fastdds-tools).
-void clean_shared_memory() {
-  if (std::system("fastdds shm clean >/dev/null 2>&1") != 0) {
-    std::fprintf(stderr, "subtask run: 'fastdds shm clean' failed; /dev/shm may hold stale files\n");
-  }
-}
+// Starts the local nodes, records the run and watches it; sets `killed` if a node died of a
+// signal (its shared memory is then left behind).
+int supervise(const runtime::RunConfig& config, const std::string& config_path,
+              const std::vector<std::string>& overrides, const std::vector<std::string>& local,
+              const std::string& out_dir, bool& killed);
 
 }  // namespace
 
 int run_command(const Args& args) {
   std::string config_path, out_dir;
   std::vector<std::string> overrides;
+  std::vector<std::string> local{"plant_node", "controller_node", "trajectory_node"};
   for (std::size_t i = 0; i < args.size(); ++i) {
     const std::string& a = args[i];
     const bool has_value = i + 1 < args.size();
@@ -46,6 +49,17 @@ int run_command(const Args& args) {
       out_dir = args[++i];
     } else if (a == "--set" && has_value) {
       overrides.push_back(args[++i]);
+    } else if (a == "--local" && has_value) {
+      std::vector<std::string> names;
+      std::stringstream list(args[++i]);
+      for (std::string n; std::getline(list, n, ',');) {
+        if (std::find(local.begin(), local.end(), n) == local.end()) {
+          std::fprintf(stderr, "subtask run: --local: '%s' is not one of plant_node, controller_node, trajectory_node\n", n.c_str());
+          return 2;
+        }
+        names.push_back(n);
+      }
+      local = names;
     } else if (config_path.empty() && a.rfind("--", 0) != 0) {
       config_path = a;
     } else {
@@ -66,7 +80,17 @@ int run_command(const Args& args) {
     return 2;
   }
   dds::install_stop_handlers();
+  bool killed = false;
+  const int code = supervise(config, config_path, overrides, local, out_dir, killed);
+  if (killed) clean_shared_memory(config.dds.domain);
+  return code;
+}
 
+namespace {
+
+int supervise(const runtime::RunConfig& config, const std::string& config_path,
+              const std::vector<std::string>& overrides, const std::vector<std::string>& local,
+              const std::string& out_dir, bool& killed) {
   dds::Participant participant(config.dds, "subtask_run");
   runtime::RunRecorder recorder(config, out_dir);
   dds::StepCollector collector(participant, config, recorder);
@@ -74,13 +98,12 @@ int run_command(const Args& args) {
   ChildProcesses nodes;
   std::vector<std::string> node_args{"--config", config_path};
   for (const std::string& o : overrides) node_args.insert(node_args.end(), {"--set", o});
-  for (const char* node : {"plant_node", "controller_node", "trajectory_node"}) {
-    nodes.start(node, executable_dir() + "/" + node, node_args);
-  }
+  for (const std::string& node : local) nodes.start(node, executable_dir() + "/" + node, node_args);
 
   const auto fail = [&](const std::string& why) {
     std::fprintf(stderr, "subtask run: %s\n", why.c_str());
-    if (nodes.stop_all(kStopGrace)) clean_shared_memory();
+    killed |= nodes.stop_all(kStopGrace);
+    for (const auto& c : nodes.children()) killed |= c.signal != 0;
     return 1;
   };
   const auto now = [] { return dds::Clock::now(); };
@@ -107,7 +130,7 @@ int run_command(const Args& args) {
         return fail("no step recorded for " + std::to_string(stall_limit) + " s (at step " +
                     std::to_string(recorded) + ")");
       }
-      if (nodes.all_exited()) return fail("the nodes ended before the run's final state");
+      if (!local.empty() && nodes.all_exited()) return fail("the nodes ended before the run's final state");
     }
   } catch (const std::exception& e) {
     return fail(e.what());
@@ -124,4 +147,5 @@ int run_command(const Args& args) {
   return 0;
 }
 
+}  // namespace
 }  // namespace subtask::cli

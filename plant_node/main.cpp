@@ -69,52 +69,65 @@ class PlantNode {
     if (status.fault()) throw NodeError("step " + std::to_string(k) + ": " + status.message().to_string());
   }
 
+  // The torque of step k; older ones are duplicates. False if a stop was requested.
+  bool wait_torque(long k, msg::JointTorque& m) {
+    for (;;) {
+      const Wait w = torque_.take(m, peer_deadline(config_.dds));
+      if (w == Wait::stopped) return false;
+      if (w == Wait::timeout) {
+        throw NodeError("controller_node sent no joint_torque for step " + std::to_string(k) +
+                        " within " + std::to_string(config_.dds.peer_timeout) + " s");
+      }
+      if (m.k() == k) return true;
+      if (m.k() > k) {
+        throw NodeError("joint_torque " + std::to_string(m.k()) + " arrived while step " +
+                        std::to_string(k) + " was expected: samples were lost");
+      }
+    }
+  }
+
   int lockstep() {
     msg::JointTorque m;
     msg::PlantStatus status;
     for (long k = 0; k < config_.steps(); ++k) {
       publish_state(false);
-      for (;;) {  // the torque of step k; older ones are duplicates
-        const Wait w = torque_.take(m, peer_deadline(config_.dds));
-        if (w == Wait::stopped) return kExitInterrupted;
-        if (w == Wait::timeout) {
-          throw NodeError("controller_node sent no joint_torque for step " + std::to_string(k) +
-                          " within " + std::to_string(config_.dds.peer_timeout) + " s");
-        }
-        if (m.k() == k) break;
-        if (m.k() > k) {
-          throw NodeError("joint_torque " + std::to_string(m.k()) + " arrived while step " +
-                          std::to_string(k) + " was expected: samples were lost");
-        }
-      }
+      if (!wait_torque(k, m)) return kExitInterrupted;
       apply(from_msg(m), status);
     }
     return kExitOk;
   }
 
   // Steps every dt of wall time with the newest torque; a torque not computed from the latest
-  // state is stale (counted) and the previous one is held, as a drive would.
+  // state is stale (counted) and the previous one is held, as a drive would. Like a drive, it
+  // starts its clock only once the controller has answered the first state.
   int realtime() {
     const auto dt = std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(config_.plant.dt));
-    runtime::JointTorque held{0, 0.0, VectorN::Zero(config_.model.dof)};
+    runtime::JointTorque held;
     msg::JointTorque m;
     msg::PlantStatus status;
     std::uint64_t stale = 0;
     std::vector<double> periods;
     periods.reserve(static_cast<std::size_t>(config_.steps()));
-    auto next = Clock::now();
-    auto last_tick = next;
+    Clock::time_point next, last_tick;
     for (long k = 0; k < config_.steps(); ++k) {
       if (stop_requested()) return kExitInterrupted;
       publish_state(false);
+      bool fresh = true;
+      if (k == 0) {
+        if (!wait_torque(0, m)) return kExitInterrupted;
+        held = from_msg(m);
+        next = last_tick = Clock::now();
+      }
       next += dt;
       std::this_thread::sleep_until(next);
       const auto now = Clock::now();
       const double period_us = std::chrono::duration<double, std::micro>(now - last_tick).count();
       last_tick = now;
-      std::size_t dropped = 0;
-      const bool fresh = torque_.take_latest(m, dropped) && m.k() == k;
-      if (fresh) held = from_msg(m);
+      if (k > 0) {
+        std::size_t dropped = 0;
+        fresh = torque_.take_latest(m, dropped) && m.k() == k;
+        if (fresh) held = from_msg(m);
+      }
       stale += !fresh;
       periods.push_back(period_us);
       status.stale_commands(stale);

@@ -58,8 +58,10 @@ void StepCollector::record_ready() {
       done_ = true;
       return;
     }
-    if (!front_is(setpoint_q_, next_k_, "task_setpoint") || !front_is(torque_q_, next_k_, "joint_torque") ||
-        !front_is(cstatus_q_, next_k_, "controller_status") || !front_is(pstatus_q_, next_k_, "plant_status")) {
+    msg::JointTorque torque;
+    msg::ControllerStatus cstatus;
+    if (!front_is(setpoint_q_, next_k_, "task_setpoint") || !front_is(pstatus_q_, next_k_, "plant_status") ||
+        !take_step_data(next_k_, torque, cstatus)) {
       return;  // the rest of step k is on its way
     }
     const runtime::JointState state = from_msg(s);
@@ -73,15 +75,48 @@ void StepCollector::record_ready() {
       stale_ = ps.stale_commands();
     }
     recorder_.add_state(state);
-    recorder_.add_step(state, from_msg(setpoint_q_.front()), from_msg(torque_q_.front()),
-                       from_msg(cstatus_q_.front()), plant_status);
+    recorder_.add_step(state, from_msg(setpoint_q_.front()), from_msg(torque), from_msg(cstatus),
+                       plant_status);
     state_q_.pop_front();
     setpoint_q_.pop_front();
-    torque_q_.pop_front();
-    cstatus_q_.pop_front();
     pstatus_q_.pop_front();
     ++next_k_;
   }
+}
+
+bool StepCollector::take_step_data(long k, msg::JointTorque& torque, msg::ControllerStatus& status) {
+  if (config_.mode == "lockstep") {
+    if (!front_is(torque_q_, k, "joint_torque") || !front_is(cstatus_q_, k, "controller_status")) return false;
+    torque = std::move(torque_q_.front());
+    status = std::move(cstatus_q_.front());
+    torque_q_.pop_front();
+    cstatus_q_.pop_front();
+    return true;
+  }
+  while (!torque_q_.empty() && torque_q_.front().k() <= k) {
+    last_torque_ = std::move(torque_q_.front());
+    torque_q_.pop_front();
+  }
+  while (!cstatus_q_.empty() && cstatus_q_.front().k() <= k) {
+    last_status_ = std::move(cstatus_q_.front());
+    cstatus_q_.pop_front();
+  }
+  if (!last_status_ && cstatus_q_.empty()) return false;  // the controller has not answered yet
+  // Before the controller's first answer the plant holds zero torque and nothing is measured.
+  const auto n = static_cast<std::size_t>(config_.model.dof);
+  if (last_torque_) {
+    torque = *last_torque_;
+  } else {
+    torque.tau(std::vector<double>(n, 0.0));
+  }
+  if (last_status_) {
+    status = *last_status_;
+  } else {
+    status.e(std::vector<double>(3, 0.0));
+    status.ed(std::vector<double>(3, 0.0));
+    status.eN_dot(std::vector<double>(n, 0.0));
+  }
+  return true;
 }
 
 nlohmann::json StepCollector::realtime_summary() const {

@@ -28,6 +28,7 @@ void command_qos(Qos& qos) {
   qos.durability().kind = VOLATILE_DURABILITY_QOS;
   qos.history().kind = KEEP_LAST_HISTORY_QOS;
   qos.history().depth = 16;
+  qos.data_sharing().off();
 }
 
 }  // namespace

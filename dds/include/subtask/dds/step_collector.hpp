@@ -1,9 +1,12 @@
 // Subscribes to every step topic of a run and hands each complete step (state, setpoint,
 // torque, controller status, plant status of the same k) to a RunRecorder, checking the step
-// counters: a gap is a lost sample and ends the run.
+// counters: in lockstep a gap is a lost sample and ends the run. In realtime mode the
+// controller answers only the newest state, so a step is recorded with the newest torque and
+// controller status computed at or before it.
 #pragma once
 
 #include <deque>
+#include <optional>
 #include <vector>
 
 #include "subtask/dds/endpoint.hpp"
@@ -42,7 +45,11 @@ class StepCollector {
   std::deque<msg::JointTorque> torque_q_;
   std::deque<msg::ControllerStatus> cstatus_q_;
   std::deque<msg::PlantStatus> pstatus_q_;
+  bool take_step_data(long k, msg::JointTorque& torque, msg::ControllerStatus& status);
+
   long next_k_ = 0;
+  std::optional<msg::JointTorque> last_torque_;
+  std::optional<msg::ControllerStatus> last_status_;
   bool done_ = false;
   std::vector<double> periods_us_;
   std::uint64_t stale_ = 0;

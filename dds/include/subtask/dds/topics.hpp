@@ -11,7 +11,8 @@
 //   samples are still freed: a 12,000-step run stays far below max_samples). Data sharing,
 //   which Fast DDS 2.9 turns on by itself for bounded types on one host, intermittently lost a
 //   node's first samples (1 run in 3 hung at step 0 with it, none in 30 without).
-// - controller_command: RELIABLE, KEEP_LAST 16, VOLATILE: a command means "from now on".
+// - controller_command: RELIABLE, KEEP_LAST 16, VOLATILE, data sharing off: a command means
+//   "from now on".
 #pragma once
 
 #include <fastdds/dds/publisher/qos/DataWriterQos.hpp>

@@ -1,0 +1,151 @@
+#!/usr/bin/env bash
+# The DDS system end to end: three processes, the launcher, failures, run-time commands and a
+# run across two network namespaces.  usage: dds_test.sh CASE BIN_DIR SOURCE_DIR DOMAIN
+# Each case runs in its own DDS domain so that cases may run in parallel.
+set -uo pipefail
+case_name=$1
+bin=$2
+src=$3
+domain=$4
+tmp=$(mktemp -d)
+children=()
+cleanup() {
+  for p in "${children[@]}"; do kill -9 "$p" 2>/dev/null; done
+  rm -rf "$tmp"
+}
+trap cleanup EXIT
+dds=(--set "dds.domain=$domain" --set "dds.prefix=test_${case_name}/")
+
+fail() { echo "FAIL: $*"; echo "0 passed, 1 failed"; exit 1; }
+pass() { echo "1 passed, 0 failed"; exit 0; }
+field() { /usr/bin/python3 -c "import json,sys; print(json.load(open(sys.argv[1]))$2)" "$1"; }
+
+# sim_hash CONFIG [--set ...]: the in-process run's state_sha256.
+sim_hash() { "$bin/subtask" sim "$@" --quiet >"$tmp/sim.json" && field "$tmp/sim.json" "['state_sha256']"; }
+run_hash() {  # the same over DDS
+  timeout 300 "$bin/subtask" run "$@" "${dds[@]}" >"$tmp/run.json" 2>"$tmp/run.err" \
+    || fail "subtask run $*: $(cat "$tmp/run.err")"
+  field "$tmp/run.json" "['state_sha256']"
+}
+
+case $case_name in
+lockstep_matches_in_process)
+  # Bit-identical state streams: three processes over DDS versus one process, every paper run.
+  for n in 1 2 3; do
+    cfg=$src/configs/paper_sim$n.json
+    a=$(sim_hash "$cfg") || fail "sim $n"
+    b=$(run_hash "$cfg")
+    [ "$a" = "$b" ] || fail "simulation $n: in-process $a, DDS $b"
+    [ "$(field "$tmp/run.json" "['steps']")" = 12000 ] || fail "simulation $n: steps"
+  done
+  pass ;;
+
+transports_agree)
+  # The same lockstep run over shared memory and over UDP on loopback.
+  cfg=$src/configs/paper_sim3.json
+  ref=$(sim_hash "$cfg" --set duration=3)
+  shm=$(run_hash "$cfg" --set duration=3 --set dds.profile=shm)
+  udp=$(run_hash "$cfg" --set duration=3 --set dds.profile=udp_loopback)
+  [ "$ref" = "$shm" ] && [ "$ref" = "$udp" ] || fail "in-process $ref, shm $shm, udp $udp"
+  pass ;;
+
+realtime)
+  # 1 kHz on the wall clock: tracks within 1 mm and reports jitter and stale commands.
+  timeout 120 "$bin/subtask" run "$src/configs/paper_sim2.json" --set mode=realtime --set duration=5 \
+    "${dds[@]}" >"$tmp/rt.json" 2>"$tmp/rt.err" || fail "realtime run: $(cat "$tmp/rt.err")"
+  /usr/bin/python3 - "$tmp/rt.json" <<'PY' || fail "realtime figures"
+import json, sys
+s = json.load(open(sys.argv[1]))
+rt = s["realtime"]
+print("realtime:", json.dumps(rt), "max error mm:", s["max_abs_error_mm"])
+assert s["mode"] == "realtime" and s["steps"] == 5000
+assert max(s["max_abs_error_mm"]) < 1.0, s["max_abs_error_mm"]
+assert rt["ticks"] == 5000 and 0 <= rt["stale_commands"] < 5000
+assert 900 < rt["period_p50_us"] < 1100, rt
+PY
+  pass ;;
+
+node_killed)
+  # SIGKILL one node mid-run: the launcher names it, exits non-zero within seconds, and no
+  # process is left behind.
+  for victim in controller_node plant_node trajectory_node; do
+    "$bin/subtask" run "$src/configs/paper_sim1.json" --set duration=600 "${dds[@]}" \
+      >"$tmp/out" 2>"$tmp/err" &
+    launcher=$!
+    children+=("$launcher")
+    for _ in $(seq 100); do
+      pids=$(pgrep -P "$launcher" | tr '\n' ' ')
+      [ "$(echo $pids | wc -w)" -eq 3 ] && break
+      sleep 0.1
+    done
+    sleep 1.5  # mid-run
+    target=$(pgrep -P "$launcher" -f "$victim") || fail "$victim is not running"
+    kill -9 "$target"
+    start=$(date +%s.%N)
+    wait "$launcher"
+    code=$?
+    took=$(echo "$(date +%s.%N) - $start" | bc)
+    [ "$code" -ne 0 ] || fail "launcher exited 0 after $victim was killed"
+    grep -q "$victim was killed by signal 9" "$tmp/err" || fail "message: $(cat "$tmp/err")"
+    [ "$(echo "$took < 5" | bc)" -eq 1 ] || fail "the launcher took $took s"
+    for p in $pids; do kill -0 "$p" 2>/dev/null && fail "process $p is left behind"; done
+  done
+  # This case runs alone (RUN_SERIAL), so any Fast DDS file left now is the killed nodes'.
+  left=$(ls /dev/shm | grep -c fastrtps)
+  [ "$left" -eq 0 ] || fail "$left Fast DDS files left in /dev/shm: $(ls /dev/shm | head -5)"
+  pass ;;
+
+subtask_switch)
+  # Switch none -> min_motion at step 4000 of a running simulation 1: the controller's status
+  # shows it, and the self-motion that simulation 1 leaves running dies out.
+  "$bin/subtask" run "$src/configs/paper_sim1.json" --set duration=8 "${dds[@]}" >"$tmp/run.json" 2>"$tmp/run.err" &
+  launcher=$!
+  children+=("$launcher")
+  timeout 60 "$bin/subtask" set-subtask min_motion --at-step 4000 --config "$src/configs/paper_sim1.json" \
+    "${dds[@]}" >"$tmp/set.out" 2>&1 || fail "set-subtask: $(cat "$tmp/set.out")"
+  grep -q "controller_node runs subtask min_motion since step 4000" "$tmp/set.out" || fail "$(cat "$tmp/set.out")"
+  wait "$launcher" || fail "run: $(cat "$tmp/run.err")"
+  switched=$(field "$tmp/run.json" "['final_eN_norm']")
+  "$bin/subtask" sim "$src/configs/paper_sim1.json" --set duration=8 --quiet >"$tmp/plain.json"
+  plain=$(field "$tmp/plain.json" "['final_eN_norm']")
+  echo "final |eN_dot|: switched $switched, unswitched $plain"
+  /usr/bin/python3 -c "import sys; a, b = map(float, sys.argv[1:]); sys.exit(not (a < 1e-3 and b > 0.1))" \
+    "$switched" "$plain" || fail "behaviour did not change"
+  pass ;;
+
+two_hosts)
+  # Plant in one network namespace, controller, trajectory and the recorder in another, over a
+  # veth pair with private addresses and the subnet profile; same state_sha256 as in-process.
+  if ! ip netns add "st_probe_$$" 2>/dev/null; then
+    echo "SKIP: this machine does not allow network namespaces (ip netns add failed)"
+    echo "0 passed, 0 failed, 1 skipped"
+    exit 0
+  fi
+  ip netns del "st_probe_$$"
+  a="st_a_$$" b="st_b_$$"
+  trap 'ip netns del "$a" 2>/dev/null; ip netns del "$b" 2>/dev/null; cleanup' EXIT
+  ip netns add "$a" && ip netns add "$b" || fail "netns"
+  ip link add "veth_a$$" netns "$a" type veth peer name "veth_b$$" netns "$b" || fail "veth"
+  ip -n "$a" addr add 10.77.0.1/24 dev "veth_a$$"
+  ip -n "$b" addr add 10.77.0.2/24 dev "veth_b$$"
+  for ns in "$a" "$b"; do
+    ip -n "$ns" link set lo up
+  done
+  ip -n "$a" link set "veth_a$$" up
+  ip -n "$b" link set "veth_b$$" up
+  ip -n "$a" route add 224.0.0.0/4 dev "veth_a$$"
+  ip -n "$b" route add 224.0.0.0/4 dev "veth_b$$"
+  cfg=$src/configs/paper_sim2.json
+  net=(--set dds.profile=subnet --set duration=2)
+  ref=$(sim_hash "$cfg" --set duration=2)
+  ip netns exec "$a" "$bin/plant_node" --config "$cfg" "${net[@]}" "${dds[@]}" --set dds.recorders=1 \
+    >"$tmp/plant.out" 2>&1 &
+  children+=($!)
+  ip netns exec "$b" timeout 120 "$bin/subtask" run "$cfg" --local controller_node,trajectory_node \
+    "${net[@]}" "${dds[@]}" >"$tmp/run.json" 2>"$tmp/run.err" || fail "run: $(cat "$tmp/run.err" "$tmp/plant.out")"
+  got=$(field "$tmp/run.json" "['state_sha256']")
+  [ "$got" = "$ref" ] || fail "two hosts $got, in-process $ref"
+  pass ;;
+
+*) fail "unknown case $case_name" ;;
+esac
