@@ -89,11 +89,15 @@ class PlantNode {
   int lockstep() {
     msg::JointTorque m;
     msg::PlantStatus status;
+    const auto start = Clock::now();
     for (long k = 0; k < config_.steps(); ++k) {
       publish_state(false);
       if (!wait_torque(k, m)) return kExitInterrupted;
       apply(from_msg(m), status);
     }
+    const double wall = std::chrono::duration<double>(Clock::now() - start).count();
+    std::fprintf(stderr, "plant_node: lockstep %ld steps in %.3f s (%.0f steps/s)\n", config_.steps(), wall,
+                 static_cast<double>(config_.steps()) / wall);
     return kExitOk;
   }
 

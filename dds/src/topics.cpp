@@ -8,16 +8,17 @@ using namespace eprosima::fastdds::dds;
 
 namespace {
 
-constexpr int kMaxSamples = 4096;  // how far a reliable reader may lag before the writer blocks
+constexpr int kDepth = 1024;  // samples a reliable reader may lag behind before it loses one
 
 template <typename Qos>
 void step_qos(Qos& qos) {
   qos.reliability().kind = RELIABLE_RELIABILITY_QOS;
   qos.durability().kind = TRANSIENT_LOCAL_DURABILITY_QOS;
-  qos.history().kind = KEEP_ALL_HISTORY_QOS;
-  qos.resource_limits().max_samples = kMaxSamples;
+  qos.history().kind = KEEP_LAST_HISTORY_QOS;
+  qos.history().depth = kDepth;
+  qos.resource_limits().max_samples = kDepth;
   qos.resource_limits().max_instances = 1;
-  qos.resource_limits().max_samples_per_instance = kMaxSamples;
+  qos.resource_limits().max_samples_per_instance = kDepth;
   qos.resource_limits().allocated_samples = 256;
   qos.data_sharing().off();
 }

@@ -2,15 +2,18 @@
 //
 // QoS, chosen per topic:
 // - Step data (joint_state, joint_torque, task_setpoint, controller_status, plant_status):
-//   RELIABLE, KEEP_ALL, TRANSIENT_LOCAL, data sharing off. Lockstep must lose nothing and a
-//   recorder must see every step: a reliable KEEP_ALL writer keeps each sample until every
-//   matched reader has acknowledged it and blocks (up to peer_timeout) when one lags by
-//   max_samples, so a slow reader slows the run instead of losing samples. Writers wait for
-//   their expected readers before the first sample, but a reader may match the writer a moment
-//   later than the writer matched it; TRANSIENT_LOCAL hands it what it missed (acknowledged
-//   samples are still freed: a 12,000-step run stays far below max_samples). Data sharing,
-//   which Fast DDS 2.9 turns on by itself for bounded types on one host, intermittently lost a
-//   node's first samples (1 run in 3 hung at step 0 with it, none in 30 without).
+//   RELIABLE, KEEP_LAST 1024, TRANSIENT_LOCAL, data sharing off.
+//   Reliable and deep: the lockstep peers are never more than a step or two behind, and a
+//   recorder may fall up to 1024 samples (a third of a second at full speed) behind before it
+//   would lose one. Every consumer checks the step counters, so a loss ends the run with a
+//   message instead of passing silently. KEEP_ALL (the writer blocks instead) was measured:
+//   the loop ran 25 to 35 % slower (2500 against 3500 steps/s).
+//   TRANSIENT_LOCAL: writers wait for their expected readers before the first sample, but a
+//   reader may match the writer a moment later than the writer matched it, and a VOLATILE
+//   reader then ignores what was written before (runs hung at step 0); TRANSIENT_LOCAL hands
+//   it the history. Data sharing, which Fast DDS 2.9 turns on by itself for bounded types on
+//   one host, intermittently lost a node's first samples (1 run in 3 hung at step 0 with it,
+//   none in 30 without).
 // - controller_command: RELIABLE, KEEP_LAST 16, VOLATILE, data sharing off: a command means
 //   "from now on".
 #pragma once

@@ -1,0 +1,164 @@
+// The DDS loop against its parts, measured in one run:
+//   - lockstep steps per second across the three node processes (default profile),
+//   - the bare round trip between two processes (joint_state out, joint_torque back, the
+//     nodes' QoS and reader/writer code),
+//   - one plant step and one controller update, in process.
+// The loop's per-step cost should be within 1.3x of round trip + plant step + controller update.
+// Prints a table and one JSON line.  usage: dds_bench [--steps N]   (internal: dds_bench pong)
+#include <algorithm>
+#include <cstdio>
+#include <nlohmann/json.hpp>
+#include <regex>
+#include <sys/wait.h>
+#include <unistd.h>
+#include <vector>
+
+#include "subtask/dds/node.hpp"
+#include "subtask/dds/topics.hpp"
+#include "subtask/runtime/components.hpp"
+
+namespace subtask::bench {
+namespace {
+
+using namespace subtask::dds;
+using StateWriter = Writer<msg::JointState, msg::JointStatePubSubType>;
+using StateReader = Reader<msg::JointState, msg::JointStatePubSubType>;
+using TorqueWriter = Writer<msg::JointTorque, msg::JointTorquePubSubType>;
+using TorqueReader = Reader<msg::JointTorque, msg::JointTorquePubSubType>;
+
+runtime::RunConfig config(int domain) {
+  return runtime::load_run_config(SUBTASK_SOURCE_DIR "/configs/paper_sim1.json",
+                                  {"dds.domain=" + std::to_string(domain), "dds.prefix=bench/"});
+}
+
+// Answers every joint_state with a joint_torque of the same k, until state.last.
+int pong(int domain) {
+  const runtime::RunConfig c = config(domain);
+  Participant p(c.dds, "pong");
+  StateReader states(p, topic::kJointState, step_reader_qos());
+  TorqueWriter torques(p, topic::kJointTorque, step_writer_qos(c.dds.peer_timeout));
+  if (!wait_for_peers(torques, 1, c.dds, "ping")) return 1;
+  msg::JointState s;
+  msg::JointTorque t;
+  t.tau(std::vector<double>(7, 0.0));
+  while (states.take(s, peer_deadline(c.dds)) == Wait::ok && !s.last()) {
+    t.k(s.k());
+    torques.write(t);
+  }
+  torques.wait_acknowledged(c.dds.peer_timeout);
+  return 0;
+}
+
+double median(std::vector<double> v) {
+  std::sort(v.begin(), v.end());
+  return v[v.size() / 2];
+}
+
+double percentile(std::vector<double> v, double p) {
+  std::sort(v.begin(), v.end());
+  return v[static_cast<std::size_t>(p * static_cast<double>(v.size() - 1))];
+}
+
+// Round trips [us] to a pong process.
+std::vector<double> round_trips(const char* self, int domain, int count) {
+  const pid_t child = fork();
+  if (child == 0) {
+    execl(self, self, "pong", std::to_string(domain).c_str(), nullptr);
+    _exit(127);
+  }
+  const runtime::RunConfig c = config(domain);
+  std::vector<double> us;
+  {
+    Participant p(c.dds, "ping");
+    StateWriter states(p, topic::kJointState, step_writer_qos(c.dds.peer_timeout));
+    TorqueReader torques(p, topic::kJointTorque, step_reader_qos());
+    wait_for_peers(states, 1, c.dds, "pong");
+    wait_for_peers(torques, 1, c.dds, "pong");
+    msg::JointState s;
+    s.q(std::vector<double>(7, 0.1));
+    s.qd(std::vector<double>(7, 0.0));
+    msg::JointTorque t;
+    for (int k = 0; k < count + 100; ++k) {  // the first 100 warm up
+      s.k(k);
+      const auto start = Clock::now();
+      states.write(s);
+      if (torques.take(t, peer_deadline(c.dds)) != Wait::ok) throw NodeError("pong did not answer");
+      if (k >= 100) us.push_back(std::chrono::duration<double, std::micro>(Clock::now() - start).count());
+    }
+    s.last(true);
+    states.write(s);
+    states.wait_acknowledged(c.dds.peer_timeout);
+  }
+  waitpid(child, nullptr, 0);
+  return us;
+}
+
+double plant_step_us(int steps) {
+  const runtime::RunConfig c = config(0);
+  runtime::PlantComponent plant(c);
+  runtime::JointTorque t{0, 0.0, VectorN::Constant(7, 0.5)};
+  const auto start = Clock::now();
+  for (int k = 0; k < steps; ++k) plant.apply(t);
+  return std::chrono::duration<double, std::micro>(Clock::now() - start).count() / steps;
+}
+
+double controller_us(int steps) {
+  const runtime::RunConfig c = config(0);
+  runtime::ControllerComponent controller(c);
+  const runtime::TrajectoryComponent trajectory(c);
+  const runtime::JointState s{0, 0.0, c.q0, VectorN::Constant(7, 0.1)};
+  runtime::JointTorque out;
+  ControllerStatus status;
+  const auto start = Clock::now();
+  for (int k = 0; k < steps; ++k) controller.compute(s, trajectory.at(k), out, status);
+  return std::chrono::duration<double, std::micro>(Clock::now() - start).count() / steps;
+}
+
+// Lockstep steps per second of the three node processes (plant_node reports it).
+double lockstep_steps_per_s(long steps, int domain) {
+  const std::string bin = SUBTASK_BIN_DIR;
+  const std::string sets = " --set duration=" + std::to_string(steps / 1000.0) +
+                           " --set dds.domain=" + std::to_string(domain);
+  const std::string cfg = " --config " SUBTASK_SOURCE_DIR "/configs/paper_sim1.json";
+  const std::string cmd = "(" + bin + "/plant_node" + cfg + sets + " & " + bin + "/controller_node" + cfg +
+                          sets + " >/dev/null & " + bin + "/trajectory_node" + cfg + sets + " & wait) 2>&1";
+  FILE* out = popen(cmd.c_str(), "r");
+  std::string text;
+  char buf[512];
+  while (fgets(buf, sizeof buf, out)) text += buf;
+  pclose(out);
+  std::smatch m;
+  if (!std::regex_search(text, m, std::regex(R"(\(([0-9.]+) steps/s\))"))) {
+    throw std::runtime_error("the lockstep run failed:\n" + text);
+  }
+  return std::stod(m[1]);
+}
+
+}  // namespace
+}  // namespace subtask::bench
+
+int main(int argc, char** argv) {
+  using namespace subtask::bench;
+  if (argc == 3 && std::string(argv[1]) == "pong") return pong(std::stoi(argv[2]));
+  long steps = 12000;
+  if (argc == 3 && std::string(argv[1]) == "--steps") steps = std::stol(argv[2]);
+  try {
+    const std::vector<double> rtt = round_trips(argv[0], 71, 5000);
+    const double plant = plant_step_us(2000);
+    const double ctrl = controller_us(20000);
+    const double rate = lockstep_steps_per_s(steps, 72);
+    const double per_step = 1e6 / rate;
+    const double parts = median(rtt) + plant + ctrl;
+    nlohmann::json line{{"lockstep_steps_per_s", rate}, {"lockstep_step_us", per_step},
+                        {"round_trip_median_us", median(rtt)}, {"round_trip_p99_us", percentile(rtt, 0.99)},
+                        {"plant_step_us", plant}, {"controller_update_us", ctrl},
+                        {"parts_sum_us", parts}, {"step_over_parts", per_step / parts}};
+    std::printf("lockstep: %.0f steps/s (%.1f us a step)\n", rate, per_step);
+    std::printf("round trip: median %.1f us, p99 %.1f us; plant step %.1f us; controller %.2f us\n",
+                median(rtt), percentile(rtt, 0.99), plant, ctrl);
+    std::printf("step / (round trip + plant + controller) = %.2f\n%s\n", per_step / parts, line.dump().c_str());
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "dds_bench: %s\n", e.what());
+    return 1;
+  }
+}
