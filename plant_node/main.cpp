@@ -52,7 +52,8 @@ class PlantNode {
     if (!state_.write(m)) throw NodeError("could not publish joint_state " + std::to_string(m.k()));
   }
 
-  // Applies one torque and reports what happened; throws on a plant fault.
+  // Applies one torque and fills in what happened (publish_status() sends it); throws on a
+  // plant fault.
   void apply(const runtime::JointTorque& torque, msg::PlantStatus& status) {
     const std::int64_t k = plant_.state().k;
     const plant::PlantStepStatus ps = plant_.apply(torque);
@@ -65,8 +66,14 @@ class PlantNode {
     status.clamped_steps(clamped_steps_);
     if (ps.fault) status.message("refused a non-finite torque");
     if (ps.diverged) status.message("the integration diverged (friction too stiff for dt?)");
-    status_.write(status);
-    if (status.fault()) throw NodeError("step " + std::to_string(k) + ": " + status.message().to_string());
+    if (status.fault()) {
+      publish_status(status);
+      throw NodeError("step " + std::to_string(k) + ": " + status.message().to_string());
+    }
+  }
+
+  void publish_status(msg::PlantStatus& status) {
+    if (!status_.write(status)) throw NodeError("could not publish plant_status " + std::to_string(status.k()));
   }
 
   // The torque of step k; older ones are duplicates. False if a stop was requested.
@@ -92,9 +99,11 @@ class PlantNode {
     const auto start = Clock::now();
     for (long k = 0; k < config_.steps(); ++k) {
       publish_state(false);
+      if (k > 0) publish_status(status);  // step k-1's, once step k is under way
       if (!wait_torque(k, m)) return kExitInterrupted;
       apply(from_msg(m), status);
     }
+    if (config_.steps() > 0) publish_status(status);
     const double wall = std::chrono::duration<double>(Clock::now() - start).count();
     std::fprintf(stderr, "plant_node: lockstep %ld steps in %.3f s (%.0f steps/s)\n", config_.steps(), wall,
                  static_cast<double>(config_.steps()) / wall);
@@ -138,6 +147,7 @@ class PlantNode {
       status.period_us(period_us);
       status.jitter_us(std::abs(period_us - 1e6 * config_.plant.dt));
       apply(held, status);
+      publish_status(status);
     }
     std::sort(periods.begin(), periods.end());
     const auto pct = [&](double p) { return periods[static_cast<std::size_t>(p * static_cast<double>(periods.size() - 1))]; };

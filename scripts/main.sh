@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
-# The main job: installs what is missing, builds, runs the paper's three simulations and prints
-# the comparison. Results go to the folder given as $1 (default: out/paper).
+# The main job: installs what is missing, builds, runs the paper's three simulations (each as
+# three DDS processes in lockstep) and prints the comparison. Results go to the folder given
+# as $1 (default: out/paper).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 out=${1:-out/paper}
@@ -8,8 +9,8 @@ bash scripts/install-deps.sh
 bash scripts/build.sh
 mkdir -p "$out"
 for n in 1 2 3; do
-  echo "== paper simulation $n"
-  build/bin/subtask sim "configs/paper_sim$n.json" --out "$out/sim$n" >/dev/null
+  echo "== paper simulation $n: plant_node, controller_node, trajectory_node over DDS (lockstep)"
+  build/bin/subtask run "configs/paper_sim$n.json" --out "$out/sim$n" >/dev/null
 done
 /usr/bin/python3 - "$out" <<'PY'
 import json, sys

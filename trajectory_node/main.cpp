@@ -1,5 +1,7 @@
 // trajectory_node: streams the desired end-effector motion. It keeps task_setpoint up to
-// kWindow steps ahead of the newest joint_state, so the controller never waits for it.
+// kWindow steps ahead of the newest joint_state, so the controller never waits for it, and
+// refills half the window at a time, so the controller takes setpoints in bursts rather than
+// one wake-up per step.
 #include "subtask/dds/convert.hpp"
 #include "subtask/dds/node.hpp"
 #include "subtask/dds/topics.hpp"
@@ -36,7 +38,7 @@ int run(const runtime::RunConfig& c) {
       throw NodeError("plant_node sent no joint_state for " + std::to_string(c.dds.peer_timeout) + " s");
     }
     if (state.last()) break;
-    publish_until(state.k() + kWindow);
+    if (next <= state.k() + kWindow / 2) publish_until(state.k() + kWindow);
   }
   setpoints.wait_acknowledged(c.dds.peer_timeout);
   return kExitOk;
