@@ -13,5 +13,9 @@ int model_command(const Args& args);
 int sim_command(const Args& args);
 int run_command(const Args& args);
 int set_subtask_command(const Args& args);
+int record_command(const Args& args);
+int info_command(const Args& args);
+int export_command(const Args& args);
+int recover_command(const Args& args);
 
 }  // namespace subtask::cli

@@ -19,6 +19,10 @@ const std::map<std::string, Command>& commands() {
       {"sim", {subtask::cli::sim_command, "run plant, controller and trajectory in one process"}},
       {"run", {subtask::cli::run_command, "run the three DDS nodes as processes and record the run"}},
       {"set-subtask", {subtask::cli::set_subtask_command, "switch the running controller's subtask (and gains)"}},
+      {"record", {subtask::cli::record_command, "record the run's topics to an MCAP file"}},
+      {"info", {subtask::cli::info_command, "topics, counts, time span and step gaps of a recording"}},
+      {"export", {subtask::cli::export_command, "a recording as one CSV per topic"}},
+      {"recover", {subtask::cli::recover_command, "rescue the complete chunks of a recording cut short"}},
   };
   return table;
 }

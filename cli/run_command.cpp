@@ -16,11 +16,12 @@ namespace subtask::cli {
 namespace {
 
 constexpr const char* kUsage =
-    "usage: subtask run CONFIG [--out DIR] [--set key.path=value]... [--local NODE,...]\n"
+    "usage: subtask run CONFIG [--out DIR] [--set key.path=value]... [--local NODE,...] [--no-record]\n"
     "Starts plant_node, controller_node and trajectory_node as separate processes (with --local,\n"
     "only those named: the others run elsewhere, e.g. on another host), records every\n"
     "step over DDS, prints the summary as JSON and, with --out, writes DIR/summary.json and\n"
-    "DIR/timeseries.csv (the same files as `subtask sim`). A node that fails, a run that makes no\n"
+    "DIR/timeseries.csv (the same files as `subtask sim`) and DIR/run.mcap (every topic, by a\n"
+    "`subtask record` process; --no-record leaves it out). A node that fails, a run that makes no\n"
     "progress for dds.peer_timeout, or Ctrl-C stops every node; the exit code is then non-zero\n"
     "and the message names the node.\n";
 
@@ -31,7 +32,7 @@ constexpr double kStopGrace = 2.0;     // [s] between SIGTERM and SIGKILL
 // signal (its shared memory is then left behind).
 int supervise(const runtime::RunConfig& config, const std::string& config_path,
               const std::vector<std::string>& overrides, const std::vector<std::string>& local,
-              const std::string& out_dir, bool& killed);
+              const std::string& out_dir, bool record, bool& killed);
 
 }  // namespace
 
@@ -39,6 +40,7 @@ int run_command(const Args& args) {
   std::string config_path, out_dir;
   std::vector<std::string> overrides;
   std::vector<std::string> local{"plant_node", "controller_node", "trajectory_node"};
+  bool record = true;
   for (std::size_t i = 0; i < args.size(); ++i) {
     const std::string& a = args[i];
     const bool has_value = i + 1 < args.size();
@@ -49,6 +51,8 @@ int run_command(const Args& args) {
       out_dir = args[++i];
     } else if (a == "--set" && has_value) {
       overrides.push_back(args[++i]);
+    } else if (a == "--no-record") {
+      record = false;
     } else if (a == "--local" && has_value) {
       std::vector<std::string> names;
       std::stringstream list(args[++i]);
@@ -71,7 +75,10 @@ int run_command(const Args& args) {
     std::fputs(kUsage, stderr);
     return 2;
   }
-  overrides.push_back("dds.recorders=1");  // this launcher records
+  record = record && !out_dir.empty();
+  // The launcher's own step collector, and the MCAP recorder; first, so that a user's
+  // --set dds.recorders=N (counting recorders of their own) wins.
+  overrides.insert(overrides.begin(), record ? "dds.recorders=2" : "dds.recorders=1");
   runtime::RunConfig config;
   try {
     config = runtime::load_run_config(config_path, overrides);
@@ -81,7 +88,7 @@ int run_command(const Args& args) {
   }
   dds::install_stop_handlers();
   bool killed = false;
-  const int code = supervise(config, config_path, overrides, local, out_dir, killed);
+  const int code = supervise(config, config_path, overrides, local, out_dir, record, killed);
   if (killed) clean_shared_memory(config.dds.domain);
   return code;
 }
@@ -90,7 +97,7 @@ namespace {
 
 int supervise(const runtime::RunConfig& config, const std::string& config_path,
               const std::vector<std::string>& overrides, const std::vector<std::string>& local,
-              const std::string& out_dir, bool& killed) {
+              const std::string& out_dir, bool record, bool& killed) {
   dds::Participant participant(config.dds, "subtask_run");
   runtime::RunRecorder recorder(config, out_dir);
   dds::StepCollector collector(participant, config, recorder);
@@ -98,6 +105,11 @@ int supervise(const runtime::RunConfig& config, const std::string& config_path,
   ChildProcesses nodes;
   std::vector<std::string> node_args{"--config", config_path};
   for (const std::string& o : overrides) node_args.insert(node_args.end(), {"--set", o});
+  if (record) {
+    std::vector<std::string> record_args{"record", "--out", out_dir + "/run.mcap", "--until-end"};
+    record_args.insert(record_args.end(), node_args.begin(), node_args.end());
+    nodes.start("recorder", executable_dir() + "/subtask", record_args);
+  }
   for (const std::string& node : local) nodes.start(node, executable_dir() + "/" + node, node_args);
 
   const auto fail = [&](const std::string& why) {
@@ -130,13 +142,13 @@ int supervise(const runtime::RunConfig& config, const std::string& config_path,
         return fail("no step recorded for " + std::to_string(stall_limit) + " s (at step " +
                     std::to_string(recorded) + ")");
       }
-      if (!local.empty() && nodes.all_exited()) return fail("the nodes ended before the run's final state");
+      if (!nodes.children().empty() && nodes.all_exited()) return fail("the nodes ended before the run's final state");
     }
   } catch (const std::exception& e) {
     return fail(e.what());
   }
   const double wall = std::chrono::duration<double>(now() - first_step).count();
-  if (!nodes.wait_all(config.dds.peer_timeout)) return fail("the nodes did not exit after the run");
+  if (!nodes.wait_all(config.dds.peer_timeout + kStartupGrace)) return fail("the nodes did not exit after the run");
   if (const auto failed = nodes.reap()) return fail(failed->describe());
   for (const auto& c : nodes.children()) {
     if (c.failed()) return fail(c.describe());

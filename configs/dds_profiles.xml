@@ -3,6 +3,7 @@
   Fast DDS participant profiles of subtask (a run config's dds.profile picks one).
   Built-in transports are always off: Fast DDS's defaults would send discovery multicast out of
   every network interface. Spreading a run over a network is an explicit opt-in.
+  Leases are 3 s (Fast DDS's default is 20 s), so a participant that died is dropped quickly.
 -->
 <dds>
   <profiles xmlns="http://www.eprosima.com/XMLSchemas/fastRTPS_Profiles">
@@ -30,6 +31,12 @@
           <transport_id>shm</transport_id>
           <transport_id>udp_loopback</transport_id>
         </userTransports>
+        <builtin>
+          <discovery_config>
+            <leaseDuration><sec>3</sec></leaseDuration>
+            <leaseAnnouncement><sec>1</sec></leaseAnnouncement>
+          </discovery_config>
+        </builtin>
       </rtps>
     </participant>
 
@@ -38,6 +45,12 @@
       <rtps>
         <useBuiltinTransports>false</useBuiltinTransports>
         <userTransports><transport_id>udp_loopback</transport_id></userTransports>
+        <builtin>
+          <discovery_config>
+            <leaseDuration><sec>3</sec></leaseDuration>
+            <leaseAnnouncement><sec>1</sec></leaseAnnouncement>
+          </discovery_config>
+        </builtin>
       </rtps>
     </participant>
 
@@ -46,6 +59,12 @@
       <rtps>
         <useBuiltinTransports>false</useBuiltinTransports>
         <userTransports><transport_id>shm</transport_id></userTransports>
+        <builtin>
+          <discovery_config>
+            <leaseDuration><sec>3</sec></leaseDuration>
+            <leaseAnnouncement><sec>1</sec></leaseAnnouncement>
+          </discovery_config>
+        </builtin>
       </rtps>
     </participant>
 
@@ -57,6 +76,10 @@
         <useBuiltinTransports>false</useBuiltinTransports>
         <userTransports><transport_id>udp_any</transport_id></userTransports>
         <builtin>
+          <discovery_config>
+            <leaseDuration><sec>3</sec></leaseDuration>
+            <leaseAnnouncement><sec>1</sec></leaseAnnouncement>
+          </discovery_config>
           <initialPeersList>
             <locator><udpv4><address>10.77.0.1</address></udpv4></locator>
             <locator><udpv4><address>10.77.0.2</address></udpv4></locator>

@@ -45,8 +45,8 @@ class ControllerNode {
       }
       if (!step(state)) return kExitInterrupted;
     }
-    torque_.wait_acknowledged(config_.dds.peer_timeout);
-    status_.wait_acknowledged(config_.dds.peer_timeout);
+    torque_.wait_acknowledged(kFinalAckTimeout);
+    status_.wait_acknowledged(kFinalAckTimeout);
     return kExitOk;
   }
 

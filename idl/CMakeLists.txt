@@ -16,3 +16,7 @@ add_library(subtask::idl ALIAS subtask_idl)
 target_include_directories(subtask_idl SYSTEM PUBLIC ${generated})
 target_link_libraries(subtask_idl PUBLIC fastrtps fastcdr)
 set_target_properties(subtask_idl PROPERTIES POSITION_INDEPENDENT_CODE ON)
+# The IDL text itself, for recorders (regenerated when the IDL changes).
+file(READ ${CMAKE_CURRENT_SOURCE_DIR}/subtask.idl SUBTASK_IDL_TEXT)
+configure_file(subtask_idl_text.hpp.in ${generated}/subtask_idl_text.hpp @ONLY)
+set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/subtask.idl)

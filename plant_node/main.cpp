@@ -41,8 +41,8 @@ class PlantNode {
     const int code = config_.mode == "lockstep" ? lockstep() : realtime();
     if (code != kExitOk) return code;
     publish_state(true);
-    state_.wait_acknowledged(config_.dds.peer_timeout);
-    status_.wait_acknowledged(config_.dds.peer_timeout);
+    state_.wait_acknowledged(kFinalAckTimeout);
+    status_.wait_acknowledged(kFinalAckTimeout);
     return kExitOk;
   }
 

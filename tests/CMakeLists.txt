@@ -45,3 +45,12 @@ foreach(case lockstep_matches_in_process transports_agree realtime node_killed s
 endforeach()
 # Wall-clock timing, and a /dev/shm check: not beside other runs.
 set_tests_properties(dds_realtime dds_node_killed PROPERTIES RUN_SERIAL TRUE)
+
+# Recordings (tests/recording_test.sh); each case in its own DDS domain.
+set(recording_domain 50)
+foreach(case counts_match_steps killed_recorder bad_input foxglove_reader)
+  add_test(NAME recording_${case} COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/recording_test.sh ${case}
+    ${CMAKE_BINARY_DIR}/bin ${PROJECT_SOURCE_DIR} ${recording_domain} ${CMAKE_BINARY_DIR})
+  set_tests_properties(recording_${case} PROPERTIES TIMEOUT 600)
+  math(EXPR recording_domain "${recording_domain} + 1")
+endforeach()

@@ -47,4 +47,8 @@ bool wait_for_peers(Endpoint& endpoint, int count, const runtime::DdsConfig& dds
 // The deadline peer_timeout from now.
 Clock::time_point peer_deadline(const runtime::DdsConfig& dds);
 
+// How long a node that has finished waits for its last samples to be acknowledged [s]. A
+// subscriber that died holds this up until its lease expires; the run is over by then.
+inline constexpr double kFinalAckTimeout = 2.0;
+
 }  // namespace subtask::dds

@@ -37,14 +37,14 @@ class Participant {
     return topic(name, type);
   }
 
+  // The topic `prefix + name` of an already made type support (e.g. a raw type).
+  eprosima::fastdds::dds::Topic* topic(const std::string& name, eprosima::fastdds::dds::TypeSupport& type);
+
   eprosima::fastdds::dds::Publisher* publisher() { return publisher_; }
   eprosima::fastdds::dds::Subscriber* subscriber() { return subscriber_; }
   const runtime::DdsConfig& config() const { return config_; }
 
  private:
-  eprosima::fastdds::dds::Topic* topic(const std::string& name,
-                                       eprosima::fastdds::dds::TypeSupport& type);
-
   runtime::DdsConfig config_;
   eprosima::fastdds::dds::DomainParticipant* participant_ = nullptr;
   eprosima::fastdds::dds::Publisher* publisher_ = nullptr;

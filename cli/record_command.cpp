@@ -1,0 +1,99 @@
+// `subtask record [--config CONFIG] [--set key=value]... --out FILE.mcap [--topics a,b] [--until-end]`
+#include <chrono>
+#include <optional>
+#include <cstdio>
+#include <sstream>
+#include <thread>
+
+#include "commands.hpp"
+#include "subtask/dds/node.hpp"
+#include "subtask/dds/recorder.hpp"
+#include "subtask/dds/stop.hpp"
+
+namespace subtask::cli {
+namespace {
+
+constexpr const char* kUsage =
+    "usage: subtask record [--config CONFIG] [--set key.path=value]... --out FILE.mcap\n"
+    "                      [--topics joint_state,joint_torque,...] [--until-end]\n"
+    "Records the run's topics (all by default) to an MCAP file: CDR payloads as received, the\n"
+    "project's IDL as each schema. Stops on SIGINT/SIGTERM or, with --until-end, once the run's\n"
+    "final joint_state is in and the topics are quiet. CONFIG supplies the DDS settings.\n";
+
+constexpr auto kFlushPeriod = std::chrono::milliseconds(250);  // at most this much is lost to a kill
+constexpr auto kQuiet = std::chrono::milliseconds(500);        // after the final state
+constexpr auto kMaxDrain = std::chrono::seconds(5);
+
+}  // namespace
+
+int record_command(const Args& args) {
+  std::string config_path, out;
+  std::vector<std::string> overrides, topics;
+  bool until_end = false;
+  for (std::size_t i = 0; i < args.size(); ++i) {
+    const std::string& a = args[i];
+    const bool has_value = i + 1 < args.size();
+    if (a == "--help" || a == "-h") {
+      std::fputs(kUsage, stdout);
+      return 0;
+    } else if (a == "--config" && has_value) {
+      config_path = args[++i];
+    } else if (a == "--set" && has_value) {
+      overrides.push_back(args[++i]);
+    } else if (a == "--out" && has_value) {
+      out = args[++i];
+    } else if (a == "--topics" && has_value) {
+      std::stringstream list(args[++i]);
+      for (std::string t; std::getline(list, t, ',');) topics.push_back(t);
+    } else if (a == "--until-end") {
+      until_end = true;
+    } else {
+      std::fprintf(stderr, "subtask record: unexpected argument '%s'\n%s", a.c_str(), kUsage);
+      return 2;
+    }
+  }
+  if (out.empty()) {
+    std::fprintf(stderr, "subtask record: --out is required\n%s", kUsage);
+    return 2;
+  }
+  runtime::RunConfig config;
+  try {
+    config = config_path.empty() ? runtime::parse_run_config(nlohmann::json::object(), "(defaults)", ".")
+                                 : runtime::load_run_config(config_path, overrides);
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "subtask record: %s\n", e.what());
+    return 2;
+  }
+  dds::install_stop_handlers();
+  try {
+    dds::Participant participant(config.dds, "subtask_record");
+    dds::Recorder recorder(participant, topics, out);
+    auto last_change = std::chrono::steady_clock::now();
+    std::optional<std::chrono::steady_clock::time_point> ended;
+    std::uint64_t seen = 0;
+    while (!dds::stop_requested()) {
+      std::this_thread::sleep_for(kFlushPeriod);
+      recorder.flush();
+      const auto now = std::chrono::steady_clock::now();
+      if (recorder.total() != seen) {
+        seen = recorder.total();
+        last_change = now;
+      }
+      if (until_end && recorder.saw_last_state()) {
+        if (!ended) ended = now;
+        if (now - last_change >= kQuiet || now - *ended >= kMaxDrain) break;
+      }
+    }
+    recorder.close();
+    std::string counts;
+    for (const auto& [topic, n] : recorder.counts()) counts += (counts.empty() ? "" : ", ") + topic + " " + std::to_string(n);
+    std::fprintf(stderr, "subtask record: %s: %llu messages (%s)\n", out.c_str(),
+                 static_cast<unsigned long long>(recorder.total()), counts.c_str());
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "subtask record: %s\n", e.what());
+    return 1;
+  }
+  return 0;
+}
+
+}  // namespace subtask::cli

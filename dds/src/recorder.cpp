@@ -1,0 +1,179 @@
+#include "subtask/dds/recorder.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <fastdds/dds/subscriber/DataReader.hpp>
+#include <fastdds/dds/subscriber/DataReaderListener.hpp>
+#include <fastdds/dds/subscriber/SampleInfo.hpp>
+#include <fastdds/dds/topic/TopicDataType.hpp>
+
+#include "subtask/dds/topics.hpp"
+#include "subtask/recording/cdr_decoder.hpp"
+#include "subtask_idl_text.hpp"
+#include "subtaskPubSubTypes.h"
+
+namespace subtask::dds {
+namespace {
+
+using eprosima::fastrtps::rtps::SerializedPayload_t;
+
+struct RawSample {
+  std::vector<std::uint8_t> bytes;
+};
+
+// Carries serialized samples of the named type as opaque bytes.
+class RawType : public eprosima::fastdds::dds::TopicDataType {
+ public:
+  RawType(const std::string& name, std::uint32_t max_size) {
+    setName(name.c_str());
+    m_typeSize = max_size;
+    m_isGetKeyDefined = false;
+  }
+  bool serialize(void* data, SerializedPayload_t* payload) override {
+    const auto& bytes = static_cast<RawSample*>(data)->bytes;
+    if (bytes.size() > payload->max_size) return false;
+    std::copy(bytes.begin(), bytes.end(), payload->data);
+    payload->length = static_cast<std::uint32_t>(bytes.size());
+    return true;
+  }
+  bool deserialize(SerializedPayload_t* payload, void* data) override {
+    static_cast<RawSample*>(data)->bytes.assign(payload->data, payload->data + payload->length);
+    return true;
+  }
+  std::function<std::uint32_t()> getSerializedSizeProvider(void* data) override {
+    return [data] { return static_cast<std::uint32_t>(static_cast<RawSample*>(data)->bytes.size()); };
+  }
+  void* createData() override { return new RawSample(); }
+  void deleteData(void* data) override { delete static_cast<RawSample*>(data); }
+  bool getKey(void*, eprosima::fastrtps::rtps::InstanceHandle_t*, bool) override { return false; }
+};
+
+template <typename PubSub>
+TopicInfo info(const char* topic) {
+  return {topic, PubSub().getName()};
+}
+
+template <typename PubSub>
+std::uint32_t max_size() {
+  return PubSub().m_typeSize;
+}
+
+std::uint32_t max_size_of(const std::string& type) {
+  if (type == msg::JointStatePubSubType().getName()) return max_size<msg::JointStatePubSubType>();
+  if (type == msg::JointTorquePubSubType().getName()) return max_size<msg::JointTorquePubSubType>();
+  if (type == msg::TaskSetpointPubSubType().getName()) return max_size<msg::TaskSetpointPubSubType>();
+  if (type == msg::ControllerStatusPubSubType().getName()) return max_size<msg::ControllerStatusPubSubType>();
+  if (type == msg::PlantStatusPubSubType().getName()) return max_size<msg::PlantStatusPubSubType>();
+  return max_size<msg::ControllerCommandPubSubType>();
+}
+
+std::uint64_t now_ns() {
+  return static_cast<std::uint64_t>(std::chrono::duration_cast<std::chrono::nanoseconds>(
+                                        std::chrono::system_clock::now().time_since_epoch())
+                                        .count());
+}
+
+}  // namespace
+
+const std::vector<TopicInfo>& project_topics() {
+  static const std::vector<TopicInfo> topics{
+      info<msg::JointStatePubSubType>(topic::kJointState),
+      info<msg::JointTorquePubSubType>(topic::kJointTorque),
+      info<msg::TaskSetpointPubSubType>(topic::kTaskSetpoint),
+      info<msg::ControllerStatusPubSubType>(topic::kControllerStatus),
+      info<msg::PlantStatusPubSubType>(topic::kPlantStatus),
+      info<msg::ControllerCommandPubSubType>(topic::kControllerCommand)};
+  return topics;
+}
+
+class Recorder::Channel : public eprosima::fastdds::dds::DataReaderListener {
+ public:
+  Channel(Recorder& owner, const TopicInfo& t, std::uint16_t channel_id)
+      : owner_(owner), name(t.topic), id(channel_id), is_state(t.topic == topic::kJointState) {
+    eprosima::fastdds::dds::TypeSupport type(new RawType(t.type, max_size_of(t.type)));
+    auto* topic = owner.participant_.topic(t.topic, type);
+    const bool command = t.topic == topic::kControllerCommand;
+    reader_ = owner.participant_.subscriber()->create_datareader(
+        topic, command ? command_reader_qos() : step_reader_qos(), this);
+    if (!reader_) throw DdsError("could not create a recorder reader on '" + t.topic + "'");
+  }
+  ~Channel() override { owner_.participant_.subscriber()->delete_datareader(reader_); }
+
+  void on_data_available(eprosima::fastdds::dds::DataReader* reader) override {
+    RawSample sample;
+    eprosima::fastdds::dds::SampleInfo info;
+    while (reader->take_next_sample(&sample, &info) == eprosima::fastrtps::types::ReturnCode_t::RETCODE_OK) {
+      if (info.valid_data) owner_.write(*this, sample.bytes, info.source_timestamp.to_ns());
+    }
+  }
+
+  Recorder& owner_;
+  const std::string name;
+  const std::uint16_t id;
+  const bool is_state;
+  std::uint64_t count = 0;
+
+ private:
+  eprosima::fastdds::dds::DataReader* reader_ = nullptr;
+};
+
+Recorder::Recorder(Participant& participant, const std::vector<std::string>& topics, const std::string& path)
+    : participant_(participant), writer_(path),
+      state_type_(recording::parse_idl(msg::kIdlText).at(msg::JointStatePubSubType().getName())) {
+  const auto& fields = state_type_.fields;
+  state_last_field_ = static_cast<std::size_t>(
+      std::find_if(fields.begin(), fields.end(), [](const auto& f) { return f.name == "last"; }) - fields.begin());
+  std::map<std::string, std::uint16_t> schemas;
+  for (const TopicInfo& t : project_topics()) {
+    if (!topics.empty() && std::find(topics.begin(), topics.end(), t.topic) == topics.end()) continue;
+    if (!schemas.count(t.type)) schemas[t.type] = writer_.add_schema(t.type, "omgidl", msg::kIdlText);
+    const std::uint16_t id = writer_.add_channel(schemas[t.type], participant.config().prefix + t.topic, "cdr",
+                                                 {{"dds_type", t.type}});
+    channels_.push_back(std::make_unique<Channel>(*this, t, id));
+  }
+  for (const std::string& t : topics) {
+    if (std::none_of(project_topics().begin(), project_topics().end(), [&](const TopicInfo& i) { return i.topic == t; })) {
+      throw DdsError("unknown topic '" + t + "'");
+    }
+  }
+}
+
+Recorder::~Recorder() {
+  channels_.clear();  // no more callbacks
+  close();
+}
+
+void Recorder::write(Channel& channel, const std::vector<std::uint8_t>& bytes, std::int64_t source_ns) {
+  std::lock_guard<std::mutex> lock(mutex_);
+  writer_.write(channel.id, now_ns(), static_cast<std::uint64_t>(std::max<std::int64_t>(source_ns, 0)),
+                bytes.data(), bytes.size());
+  ++channel.count;
+  if (channel.is_state) {
+    const auto values = recording::decode_cdr(state_type_, bytes);
+    if (std::get<bool>(values[state_last_field_])) saw_last_ = true;
+  }
+}
+
+void Recorder::flush() {
+  std::lock_guard<std::mutex> lock(mutex_);
+  writer_.flush_chunk();
+}
+
+void Recorder::close() {
+  std::lock_guard<std::mutex> lock(mutex_);
+  writer_.close();
+}
+
+std::vector<std::pair<std::string, std::uint64_t>> Recorder::counts() const {
+  std::lock_guard<std::mutex> lock(mutex_);
+  std::vector<std::pair<std::string, std::uint64_t>> out;
+  for (const auto& c : channels_) out.emplace_back(c->name, c->count);
+  return out;
+}
+
+std::uint64_t Recorder::total() const {
+  std::lock_guard<std::mutex> lock(mutex_);
+  return writer_.message_count();
+}
+
+}  // namespace subtask::dds

@@ -1,0 +1,41 @@
+// Decodes CDR payloads with the OMG IDL schema embedded in a recording, for the IDL the project
+// uses: structs in modules, of (unsigned) long, long long, float, double, boolean, (bounded)
+// strings and (bounded) sequences of double. Little-endian plain CDR (XCDR1), as Fast DDS
+// writes it.
+#pragma once
+
+#include <cstdint>
+#include <map>
+#include <stdexcept>
+#include <string>
+#include <variant>
+#include <vector>
+
+namespace subtask::recording {
+
+class DecodeError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+struct IdlField {
+  enum class Kind { int32, uint32, int64, uint64, float32, float64, boolean, string, double_sequence };
+  std::string name;
+  Kind kind;
+};
+
+struct IdlStruct {
+  std::string name;  // fully qualified, "subtask::msg::JointState"
+  std::vector<IdlField> fields;
+};
+
+using IdlValue = std::variant<std::int64_t, std::uint64_t, double, bool, std::string, std::vector<double>>;
+
+// Every struct of the IDL text, by fully qualified name; throws DecodeError on what it cannot
+// read.
+std::map<std::string, IdlStruct> parse_idl(const std::string& text);
+
+// One value per field of `type`.
+std::vector<IdlValue> decode_cdr(const IdlStruct& type, const std::vector<std::uint8_t>& payload);
+
+}  // namespace subtask::recording

@@ -1,0 +1,77 @@
+// Writes MCAP files (https://mcap.dev/spec): uncompressed chunks, each followed by its message
+// indexes, then a summary section (schemas, channels, statistics, chunk indexes, summary
+// offsets) and the footer. Every finished chunk is on disk as soon as it is written, so a file
+// cut short by a crash keeps all its completed chunks (see McapReader's recover mode).
+#pragma once
+
+#include <cstdint>
+#include <cstdio>
+#include <map>
+#include <string>
+#include <vector>
+
+namespace subtask::recording {
+
+struct McapSchema {
+  std::uint16_t id = 0;
+  std::string name;      // e.g. "subtask::msg::JointState"
+  std::string encoding;  // e.g. "omgidl"
+  std::string data;      // e.g. the IDL text
+};
+
+struct McapChannel {
+  std::uint16_t id = 0;
+  std::uint16_t schema_id = 0;
+  std::string topic;
+  std::string message_encoding;  // e.g. "cdr"
+  std::map<std::string, std::string> metadata;
+};
+
+class McapWriter {
+ public:
+  // Creates `path` and writes the magic and header; throws std::runtime_error on I/O errors.
+  McapWriter(const std::string& path, std::size_t chunk_bytes = 1 << 20);
+  ~McapWriter();  // close()s if still open
+  McapWriter(const McapWriter&) = delete;
+  McapWriter& operator=(const McapWriter&) = delete;
+
+  std::uint16_t add_schema(const std::string& name, const std::string& encoding, const std::string& data);
+  std::uint16_t add_channel(std::uint16_t schema_id, const std::string& topic, const std::string& encoding,
+                            const std::map<std::string, std::string>& metadata = {});
+  // Times in ns. The message joins the open chunk, which is written once it holds chunk_bytes.
+  void write(std::uint16_t channel_id, std::uint64_t log_time, std::uint64_t publish_time,
+             const std::uint8_t* data, std::size_t size);
+  // Writes the open chunk and its message indexes, and flushes them to the OS.
+  void flush_chunk();
+  // Finishes the file: last chunk, data end, summary, footer, magic.
+  void close();
+
+  std::uint64_t message_count() const { return message_count_; }
+
+ private:
+  struct ChunkIndex {
+    std::uint64_t start_time, end_time, offset, length;
+    std::map<std::uint16_t, std::uint64_t> index_offsets;
+    std::uint64_t index_length, size;
+  };
+
+  void emit(const std::vector<std::uint8_t>& bytes);  // to the file, counted in the data CRC
+
+  std::FILE* file_ = nullptr;
+  std::string path_;
+  std::size_t chunk_bytes_;
+  std::uint64_t offset_ = 0;
+  std::uint32_t data_crc_ = 0;
+  std::vector<McapSchema> schemas_;
+  std::vector<McapChannel> channels_;
+  std::map<std::uint16_t, std::uint32_t> sequence_;
+  std::map<std::uint16_t, std::uint64_t> channel_counts_;
+  // The open chunk.
+  std::vector<std::uint8_t> chunk_;
+  std::map<std::uint16_t, std::vector<std::pair<std::uint64_t, std::uint64_t>>> chunk_index_;
+  std::uint64_t chunk_start_ = 0, chunk_end_ = 0;
+  std::vector<ChunkIndex> chunks_;
+  std::uint64_t message_count_ = 0, start_time_ = 0, end_time_ = 0;
+};
+
+}  // namespace subtask::recording

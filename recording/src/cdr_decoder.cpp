@@ -1,0 +1,123 @@
+#include "subtask/recording/cdr_decoder.hpp"
+
+#include <cstring>
+#include <regex>
+#include <sstream>
+
+namespace subtask::recording {
+namespace {
+
+using Kind = IdlField::Kind;
+
+Kind kind_of(const std::string& type, const std::string& field) {
+  static const std::map<std::string, Kind> kinds{
+      {"long", Kind::int32}, {"unsigned long", Kind::uint32}, {"long long", Kind::int64},
+      {"unsigned long long", Kind::uint64}, {"float", Kind::float32}, {"double", Kind::float64},
+      {"boolean", Kind::boolean}, {"string", Kind::string}};
+  if (const auto it = kinds.find(type); it != kinds.end()) return it->second;
+  if (std::regex_match(type, std::regex(R"(string\s*<\s*\d+\s*>)"))) return Kind::string;
+  if (std::regex_match(type, std::regex(R"(sequence\s*<\s*double\s*(,\s*\d+\s*)?>)"))) return Kind::double_sequence;
+  throw DecodeError("IDL field '" + field + "' has type '" + type + "', which the decoder does not support");
+}
+
+std::string strip_comments(const std::string& text) {
+  return std::regex_replace(std::regex_replace(text, std::regex(R"(//[^\n]*)"), ""),
+                            std::regex(R"(/\*[\s\S]*?\*/)"), "");
+}
+
+class Cursor {
+ public:
+  explicit Cursor(const std::vector<std::uint8_t>& payload) : data_(payload) {
+    if (payload.size() < 4) throw DecodeError("a CDR payload of " + std::to_string(payload.size()) + " bytes has no header");
+    if (payload[0] != 0x00 || payload[1] != 0x01) throw DecodeError("not little-endian plain CDR");
+    pos_ = 4;
+  }
+  template <typename T>
+  T get() {
+    align(sizeof(T));
+    need(sizeof(T));
+    T v;
+    std::memcpy(&v, data_.data() + pos_, sizeof(T));
+    pos_ += sizeof(T);
+    return v;
+  }
+  std::string string() {
+    const auto n = get<std::uint32_t>();
+    need(n);
+    std::string s(reinterpret_cast<const char*>(data_.data() + pos_), n == 0 ? 0 : n - 1);  // n counts the NUL
+    pos_ += n;
+    return s;
+  }
+
+ private:
+  void align(std::size_t n) { pos_ = 4 + ((pos_ - 4 + n - 1) / n) * n; }  // relative to the body
+  void need(std::size_t n) const {
+    if (data_.size() - pos_ < n || pos_ > data_.size()) throw DecodeError("the CDR payload is too short");
+  }
+  const std::vector<std::uint8_t>& data_;
+  std::size_t pos_;
+};
+
+}  // namespace
+
+std::map<std::string, IdlStruct> parse_idl(const std::string& text) {
+  std::map<std::string, IdlStruct> out;
+  const std::string idl = strip_comments(text);
+  // Tokens we care about: module NAME {, struct NAME {, }, and field declarations.
+  const std::regex token(R"(module\s+(\w+)\s*\{|struct\s+(\w+)\s*\{|\}\s*;|([^;{}]+);)");
+  std::vector<std::string> modules;
+  IdlStruct* current = nullptr;
+  for (auto it = std::sregex_iterator(idl.begin(), idl.end(), token); it != std::sregex_iterator(); ++it) {
+    const std::smatch& m = *it;
+    if (m[1].matched) {
+      modules.push_back(m[1]);
+    } else if (m[2].matched) {
+      std::string name;
+      for (const auto& mod : modules) name += mod + "::";
+      name += m[2].str();
+      current = &out[name];
+      current->name = name;
+    } else if (m[3].matched) {
+      std::string decl = std::regex_replace(m[3].str(), std::regex(R"(\s+)"), " ");
+      decl = std::regex_replace(decl, std::regex(R"(^ | $)"), "");
+      if (decl.empty() || decl.rfind("const ", 0) == 0) continue;
+      if (!current) throw DecodeError("IDL declaration outside a struct: '" + decl + "'");
+      const auto space = decl.find_last_of(' ');
+      if (space == std::string::npos) throw DecodeError("IDL field without a type: '" + decl + "'");
+      const std::string name = decl.substr(space + 1);
+      current->fields.push_back({name, kind_of(decl.substr(0, space), name)});
+    } else if (current) {
+      current = nullptr;  // a struct's closing brace
+    } else if (!modules.empty()) {
+      modules.pop_back();
+    }
+  }
+  return out;
+}
+
+std::vector<IdlValue> decode_cdr(const IdlStruct& type, const std::vector<std::uint8_t>& payload) {
+  Cursor in(payload);
+  std::vector<IdlValue> values;
+  for (const IdlField& f : type.fields) {
+    switch (f.kind) {
+      case Kind::int32: values.emplace_back(static_cast<std::int64_t>(in.get<std::int32_t>())); break;
+      case Kind::uint32: values.emplace_back(static_cast<std::uint64_t>(in.get<std::uint32_t>())); break;
+      case Kind::int64: values.emplace_back(in.get<std::int64_t>()); break;
+      case Kind::uint64: values.emplace_back(in.get<std::uint64_t>()); break;
+      case Kind::float32: values.emplace_back(static_cast<double>(in.get<float>())); break;
+      case Kind::float64: values.emplace_back(in.get<double>()); break;
+      case Kind::boolean: values.emplace_back(in.get<std::uint8_t>() != 0); break;
+      case Kind::string: values.emplace_back(in.string()); break;
+      case Kind::double_sequence: {
+        const auto n = in.get<std::uint32_t>();
+        std::vector<double> seq;
+        for (std::uint32_t i = 0; i < n; ++i) seq.push_back(in.get<double>());
+        values.emplace_back(std::move(seq));
+        break;
+      }
+    }
+  }
+  return values;
+}
+
+}  // namespace subtask::recording

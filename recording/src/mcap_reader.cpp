@@ -1,0 +1,221 @@
+#include "subtask/recording/mcap_reader.hpp"
+
+#include <fstream>
+#include <iterator>
+
+#include "mcap_format.hpp"
+
+namespace subtask::recording {
+namespace {
+
+// Bounds-checked little-endian reads; a short read throws Short.
+struct Short {};
+
+class In {
+ public:
+  In(const std::uint8_t* data, std::size_t size) : p_(data), end_(data + size) {}
+  template <typename T>
+  T get() {
+    need(sizeof(T));
+    std::uint64_t v = 0;
+    for (std::size_t i = 0; i < sizeof(T); ++i) v |= static_cast<std::uint64_t>(p_[i]) << (8 * i);
+    p_ += sizeof(T);
+    return static_cast<T>(v);
+  }
+  std::string string() {
+    const auto n = get<std::uint32_t>();
+    need(n);
+    std::string s(reinterpret_cast<const char*>(p_), n);
+    p_ += n;
+    return s;
+  }
+  In sub(std::size_t n) {
+    need(n);
+    In s(p_, n);
+    p_ += n;
+    return s;
+  }
+  std::vector<std::uint8_t> rest() {
+    std::vector<std::uint8_t> v(p_, end_);
+    p_ = end_;
+    return v;
+  }
+  bool empty() const { return p_ == end_; }
+  const std::uint8_t* pos() const { return p_; }
+
+ private:
+  void need(std::size_t n) const {
+    if (static_cast<std::size_t>(end_ - p_) < n) throw Short{};
+  }
+  const std::uint8_t* p_;
+  const std::uint8_t* end_;
+};
+
+McapSchema parse_schema(In in) {
+  McapSchema s;
+  s.id = in.get<std::uint16_t>();
+  s.name = in.string();
+  s.encoding = in.string();
+  s.data = in.string();
+  return s;
+}
+
+McapChannel parse_channel(In in) {
+  McapChannel c;
+  c.id = in.get<std::uint16_t>();
+  c.schema_id = in.get<std::uint16_t>();
+  c.topic = in.string();
+  c.message_encoding = in.string();
+  In map = in.sub(in.get<std::uint32_t>());
+  while (!map.empty()) {
+    std::string k = map.string();
+    c.metadata[k] = map.string();
+  }
+  return c;
+}
+
+McapMessage parse_message(In in) {
+  McapMessage m;
+  m.channel_id = in.get<std::uint16_t>();
+  m.sequence = in.get<std::uint32_t>();
+  m.log_time = in.get<std::uint64_t>();
+  m.publish_time = in.get<std::uint64_t>();
+  m.data = in.rest();
+  return m;
+}
+
+class Parser {
+ public:
+  Parser(const std::string& path, ReadMode mode) : path_(path), mode_(mode) {}
+
+  McapContents parse(const std::vector<std::uint8_t>& file) {
+    if (file.size() < 8 || !std::equal(mcap::kMagic, mcap::kMagic + 8, file.begin())) {
+      throw McapError(path_ + ": not an MCAP file (no MCAP magic at the start)");
+    }
+    In in(file.data() + 8, file.size() - 8);
+    bool data_end = false, footer = false;
+    std::uint64_t stats_messages = 0;
+    bool have_stats = false;
+    while (!in.empty()) {
+      const std::size_t at = static_cast<std::size_t>(in.pos() - file.data());
+      std::uint8_t op = 0;
+      In body(nullptr, 0);
+      try {
+        op = in.get<std::uint8_t>();
+        body = in.sub(in.get<std::uint64_t>());
+      } catch (const Short&) {
+        if (footer && file.size() - at == 8) break;  // the closing magic, checked below
+        return truncated(at, "a record is cut short");
+      }
+      try {
+        switch (op) {
+          case mcap::kSchema: {
+            McapSchema s = parse_schema(body);
+            out_.schemas[s.id] = s;
+            break;
+          }
+          case mcap::kChannel: {
+            McapChannel c = parse_channel(body);
+            out_.channels[c.id] = c;
+            break;
+          }
+          case mcap::kMessage: add(parse_message(body)); break;
+          case mcap::kChunk: chunk(body, at); break;
+          case mcap::kDataEnd: data_end = true; break;
+          case mcap::kStatistics:
+            stats_messages = body.get<std::uint64_t>();
+            have_stats = true;
+            break;
+          case mcap::kFooter: footer = true; break;
+          default: break;  // indexes and records this reader does not need
+        }
+      } catch (const Short&) {
+        throw McapError(path_ + ": record 0x" + hex(op) + " at byte " + std::to_string(at) + " is malformed");
+      }
+      if (footer) {
+        if (static_cast<std::size_t>(file.data() + file.size() - in.pos()) != 8 ||
+            !std::equal(mcap::kMagic, mcap::kMagic + 8, in.pos())) {
+          throw McapError(path_ + ": no MCAP magic after the footer");
+        }
+        break;
+      }
+    }
+    if (!footer) return truncated(file.size(), "the file ends without a footer");
+    if (!data_end || !have_stats) throw McapError(path_ + ": the summary lacks its data end or statistics");
+    if (stats_messages != out_.messages.size()) {
+      throw McapError(path_ + ": the statistics count " + std::to_string(stats_messages) +
+                      " messages, the file holds " + std::to_string(out_.messages.size()));
+    }
+    out_.complete = true;
+    return std::move(out_);
+  }
+
+ private:
+  static std::string hex(std::uint8_t v) {
+    static const char* digits = "0123456789abcdef";
+    return {digits[v >> 4], digits[v & 15]};
+  }
+
+  McapContents truncated(std::size_t at, const std::string& why) {
+    const std::string where = path_ + ": " + why + " at byte " + std::to_string(at) + " (after " +
+                              std::to_string(out_.chunks) + " complete chunks)";
+    if (mode_ == ReadMode::strict) {
+      throw McapError(where + "; `subtask recover` keeps them");
+    }
+    out_.truncation = where;
+    return std::move(out_);
+  }
+
+  void add(McapMessage m) {
+    if (!out_.channels.count(m.channel_id)) {
+      throw McapError(path_ + ": a message on channel " + std::to_string(m.channel_id) + " that was never declared");
+    }
+    out_.messages.push_back(std::move(m));
+  }
+
+  void chunk(In body, std::size_t at) {
+    body.get<std::uint64_t>();  // start time
+    body.get<std::uint64_t>();  // end time
+    const auto size = body.get<std::uint64_t>();
+    const auto crc = body.get<std::uint32_t>();
+    const std::string compression = body.string();
+    if (!compression.empty()) {
+      throw McapError(path_ + ": chunk at byte " + std::to_string(at) + " uses compression '" + compression +
+                      "', which this reader does not support");
+    }
+    In records = body.sub(body.get<std::uint64_t>());
+    const std::vector<std::uint8_t> bytes(records.pos(), records.pos() + size);
+    if (crc != 0 && mcap::crc32(0, bytes.data(), bytes.size()) != crc) {
+      throw McapError(path_ + ": chunk at byte " + std::to_string(at) + " fails its CRC");
+    }
+    while (!records.empty()) {
+      const auto op = records.get<std::uint8_t>();
+      In rec = records.sub(records.get<std::uint64_t>());
+      if (op == mcap::kMessage) add(parse_message(rec));
+      if (op == mcap::kSchema) {
+        McapSchema s = parse_schema(rec);
+        out_.schemas[s.id] = s;
+      }
+      if (op == mcap::kChannel) {
+        McapChannel c = parse_channel(rec);
+        out_.channels[c.id] = c;
+      }
+    }
+    ++out_.chunks;
+  }
+
+  std::string path_;
+  ReadMode mode_;
+  McapContents out_;
+};
+
+}  // namespace
+
+McapContents read_mcap(const std::string& path, ReadMode mode) {
+  std::ifstream file(path, std::ios::binary);
+  if (!file) throw McapError(path + ": cannot open");
+  const std::vector<std::uint8_t> bytes((std::istreambuf_iterator<char>(file)), std::istreambuf_iterator<char>());
+  return Parser(path, mode).parse(bytes);
+}
+
+}  // namespace subtask::recording

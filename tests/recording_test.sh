@@ -1,0 +1,106 @@
+#!/usr/bin/env bash
+# Recordings end to end.  usage: recording_test.sh CASE BIN_DIR SOURCE_DIR DOMAIN BUILD_DIR
+set -uo pipefail
+case_name=$1
+bin=$2
+src=$3
+domain=$4
+build=$5
+tmp=$(mktemp -d)
+children=()
+trap 'for p in "${children[@]}"; do kill -9 "$p" 2>/dev/null; done; rm -rf "$tmp"' EXIT
+dds=(--set "dds.domain=$domain" --set "dds.prefix=test_${case_name}/")
+cfg=$src/configs/paper_sim3.json
+
+fail() { echo "FAIL: $*"; echo "0 passed, 1 failed"; exit 1; }
+pass() { echo "1 passed, 0 failed"; exit 0; }
+json() { /usr/bin/python3 -c "import json,sys; d=json.load(open(sys.argv[1])); print($2)" "$1"; }
+
+case $case_name in
+counts_match_steps)
+  # Every message published in lockstep is in the file: counts equal the published steps.
+  timeout 300 "$bin/subtask" run "$cfg" --set duration=3 --out "$tmp/run" "${dds[@]}" >/dev/null 2>"$tmp/err" \
+    || fail "run: $(cat "$tmp/err")"
+  "$bin/subtask" info "$tmp/run/run.mcap" >"$tmp/info.json" || fail "info"
+  /usr/bin/python3 - "$tmp/info.json" <<'PY' || fail "counts"
+import json, sys
+info = json.load(open(sys.argv[1]))
+counts = {t["topic"].split("/")[-1]: t for t in info["topics"]}
+assert counts["joint_state"]["count"] == 3001, counts["joint_state"]   # steps + the final state
+for topic in ("joint_torque", "task_setpoint", "controller_status", "plant_status"):
+    t = counts[topic]
+    assert t["count"] == 3000, t
+    assert t["step_counter"] == {"first": 0, "last": 2999, "missing": 0, "repeated": 0}, t
+assert counts["controller_command"]["count"] == 0
+print("recorded", info["messages"], "messages in", info["chunks"], "chunks")
+PY
+  pass ;;
+
+killed_recorder)
+  # A recorder killed with SIGKILL mid-run leaves its completed chunks: info says the file is
+  # cut short, recover rescues them, and the rescued step counters have no gaps.
+  "$bin/subtask" record --config "$cfg" "${dds[@]}" --out "$tmp/cut.mcap" 2>/dev/null &
+  recorder=$!
+  children+=("$recorder")
+  "$bin/subtask" run "$cfg" --set duration=20 --no-record --set dds.recorders=2 "${dds[@]}" >/dev/null 2>"$tmp/err" &
+  run=$!
+  children+=("$run")
+  sleep 3
+  kill -9 "$recorder"
+  wait "$run" || fail "the run did not survive its recorder: $(cat "$tmp/err")"
+  "$bin/subtask" info "$tmp/cut.mcap" >/dev/null 2>"$tmp/info.err"
+  [ $? -eq 2 ] || fail "info on a cut file should exit 2"
+  grep -q "complete chunks); .subtask recover. keeps them" "$tmp/info.err" || fail "message: $(cat "$tmp/info.err")"
+  "$bin/subtask" recover "$tmp/cut.mcap" "$tmp/fixed.mcap" 2>"$tmp/recover.err" || fail "recover: $(cat "$tmp/recover.err")"
+  cat "$tmp/recover.err"
+  "$bin/subtask" info "$tmp/fixed.mcap" >"$tmp/info.json" || fail "info on the recovered file"
+  /usr/bin/python3 - "$tmp/info.json" <<'PY' || fail "recovered contents"
+import json, sys
+info = json.load(open(sys.argv[1]))
+state = [t for t in info["topics"] if t["topic"].endswith("joint_state")][0]
+assert state["count"] > 500, state
+assert state["step_counter"]["first"] == 0 and state["step_counter"]["missing"] == 0, state
+PY
+  pass ;;
+
+bad_input)
+  # Not MCAP, empty, cut short, or damaged: a clear message and exit code 2, never a crash.
+  timeout 300 "$bin/subtask" run "$cfg" --set duration=0.5 --out "$tmp/run" "${dds[@]}" >/dev/null 2>&1 || fail "run"
+  good=$tmp/run/run.mcap
+  echo "not a recording" >"$tmp/text.mcap"
+  : >"$tmp/empty.mcap"
+  head -c $(( $(stat -c %s "$good") / 2 )) "$good" >"$tmp/half.mcap"
+  cp "$good" "$tmp/flipped.mcap"
+  printf '\xff' | dd of="$tmp/flipped.mcap" bs=1 seek=200 conv=notrunc status=none
+  for f in text empty half flipped missing; do
+    for cmd in info "export --csv $tmp/csv_$f" plot; do
+      set -- $cmd
+      if [ "$1" = export ]; then
+        "$bin/subtask" export "$tmp/$f.mcap" --csv "$tmp/csv_$f" >/dev/null 2>"$tmp/err"
+      elif [ "$1" = plot ]; then
+        mkdir -p "$tmp/plot_$f" && cp "$tmp/$f.mcap" "$tmp/plot_$f/run.mcap" 2>/dev/null
+        "$bin/subtask" plot "$tmp/plot_$f" --out "$tmp/fig_$f" >/dev/null 2>"$tmp/err"
+      else
+        "$bin/subtask" info "$tmp/$f.mcap" >/dev/null 2>"$tmp/err"
+      fi
+      code=$?
+      [ "$code" -eq 2 ] || fail "$1 on $f.mcap exited $code: $(cat "$tmp/err")"
+      grep -qE "mcap|MCAP|cannot open|CRC|cut short|malformed" "$tmp/err" || fail "$1 on $f.mcap: unclear message: $(cat "$tmp/err")"
+    done
+  done
+  pass ;;
+
+foxglove_reader)
+  # The reference MCAP library and Foxglove's OMG IDL deserializer (from the npm registry)
+  # read the recording, and every decoded value equals the CSV export.
+  timeout 300 "$bin/subtask" run "$cfg" --set duration=1 --out "$tmp/run" "${dds[@]}" >/dev/null 2>&1 || fail "run"
+  "$bin/subtask" export "$tmp/run/run.mcap" --csv "$tmp/csv" || fail "export"
+  js=$build/foxglove-check
+  mkdir -p "$js"
+  cp "$src/tests/foxglove/package.json" "$src/tests/foxglove/package-lock.json" "$src/tests/foxglove/check_recording.mjs" "$js/"
+  (cd "$js" && timeout 600 npm ci --no-audit --no-fund --loglevel=error >/dev/null) || fail "npm ci (@mcap/core, @foxglove/omgidl-*)"
+  node "$js/check_recording.mjs" "$tmp/run/run.mcap" "$tmp/csv" || fail "the Foxglove reader disagrees"
+  pass ;;
+
+*) fail "unknown case $case_name" ;;
+esac
