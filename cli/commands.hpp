@@ -17,5 +17,6 @@ int record_command(const Args& args);
 int info_command(const Args& args);
 int export_command(const Args& args);
 int recover_command(const Args& args);
+int plot_command(const Args& args);
 
 }  // namespace subtask::cli

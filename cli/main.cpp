@@ -23,6 +23,7 @@ const std::map<std::string, Command>& commands() {
       {"info", {subtask::cli::info_command, "topics, counts, time span and step gaps of a recording"}},
       {"export", {subtask::cli::export_command, "a recording as one CSV per topic"}},
       {"recover", {subtask::cli::recover_command, "rescue the complete chunks of a recording cut short"}},
+      {"plot", {subtask::cli::plot_command, "the paper's figures and a report from recorded runs"}},
   };
   return table;
 }

@@ -4,7 +4,8 @@ add_library(subtask_recording
   src/mcap_format.cpp
   src/mcap_writer.cpp
   src/mcap_reader.cpp
-  src/cdr_decoder.cpp)
+  src/cdr_decoder.cpp
+  src/csv_export.cpp)
 add_library(subtask::recording ALIAS subtask_recording)
 target_include_directories(subtask_recording PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include> $<INSTALL_INTERFACE:include>)

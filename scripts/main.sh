@@ -1,17 +1,21 @@
 #!/usr/bin/env bash
 # The main job: installs what is missing, builds, runs the paper's three simulations (each as
-# three DDS processes in lockstep) and prints the comparison. Results go to the folder given
-# as $1 (default: out/paper).
+# three DDS processes in lockstep, every topic recorded to MCAP), and draws the paper's figures
+# with a report comparing the runs. Results go to the folder given as $1 (default: out/paper).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 out=${1:-out/paper}
+echo "== installing the Debian packages (if missing)"
 bash scripts/install-deps.sh
-bash scripts/build.sh
+echo "== building"
+bash scripts/build.sh >/dev/null
 mkdir -p "$out"
 for n in 1 2 3; do
-  echo "== paper simulation $n: plant_node, controller_node, trajectory_node over DDS (lockstep)"
+  echo "== paper simulation $n ($(/usr/bin/python3 -c "import json; print(json.load(open('configs/paper_sim$n.json'))['controller']['subtask'])")): plant_node, controller_node, trajectory_node over DDS, lockstep, recorded"
   build/bin/subtask run "configs/paper_sim$n.json" --out "$out/sim$n" >/dev/null
 done
+echo "== drawing the figures"
+build/bin/subtask plot "$out/sim1" "$out/sim2" "$out/sim3" --out "$out/figures" >/dev/null
 /usr/bin/python3 - "$out" <<'PY'
 import json, sys
 out = sys.argv[1]
@@ -23,4 +27,5 @@ for n, s in enumerate(rows, 1):
           f"{s['mean_manipulability']:>10.5f}{s['final_eN_norm']:>16.2e}")
 PY
 echo
-echo "results: $out/sim{1,2,3}/summary.json and timeseries.csv"
+echo "recordings: $out/sim{1,2,3}/run.mcap (subtask info / export / plot read them)"
+echo "figures and report: $out/figures/report.md"

@@ -48,7 +48,7 @@ set_tests_properties(dds_realtime dds_node_killed PROPERTIES RUN_SERIAL TRUE)
 
 # Recordings (tests/recording_test.sh); each case in its own DDS domain.
 set(recording_domain 50)
-foreach(case counts_match_steps killed_recorder bad_input foxglove_reader)
+foreach(case counts_match_steps killed_recorder bad_input foxglove_reader plot_report)
   add_test(NAME recording_${case} COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/recording_test.sh ${case}
     ${CMAKE_BINARY_DIR}/bin ${PROJECT_SOURCE_DIR} ${recording_domain} ${CMAKE_BINARY_DIR})
   set_tests_properties(recording_${case} PROPERTIES TIMEOUT 600)

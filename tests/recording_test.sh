@@ -102,5 +102,41 @@ foxglove_reader)
   node "$js/check_recording.mjs" "$tmp/run/run.mcap" "$tmp/csv" || fail "the Foxglove reader disagrees"
   pass ;;
 
+plot_report)
+  # `subtask plot` on three short recorded runs: every figure a valid PNG, and a report whose
+  # table matches each run's summary.json.
+  for n in 1 2 3; do
+    timeout 300 "$bin/subtask" run "$src/configs/paper_sim$n.json" --set duration=1 --out "$tmp/sim$n" "${dds[@]}" \
+      >/dev/null 2>&1 || fail "run $n"
+  done
+  "$bin/subtask" plot "$tmp/sim1" "$tmp/sim2" "$tmp/sim3" --out "$tmp/figures" >/dev/null 2>"$tmp/err" \
+    || fail "plot: $(cat "$tmp/err")"
+  /usr/bin/python3 - "$tmp" <<'PY' || fail "figures or report"
+import json, os, struct, sys, zlib
+tmp = sys.argv[1]
+figures = ["fig2_trajectory", "fig3_errors", "fig4_joint_velocities", "fig5_torques", "fig6_qd_norm",
+           "fig7_manipulability", "fig8_eN_min_motion", "fig9_eN_manipulability"]
+for name in figures:
+    data = open(f"{tmp}/figures/{name}.png", "rb").read()
+    assert data[:8] == b"\x89PNG\r\n\x1a\n", name
+    length, kind = struct.unpack(">I4s", data[8:16])
+    assert kind == b"IHDR" and zlib.crc32(data[12:16 + length]) == struct.unpack(">I", data[16 + length:20 + length])[0], name
+    width, height = struct.unpack(">II", data[16:24])
+    assert width > 300 and height > 200 and len(data) > 10000, (name, width, height, len(data))
+report = open(f"{tmp}/figures/report.md").read()
+for name in figures:
+    assert f"({name}.png)" in report, name
+rows = {line.split("|")[1].strip(): [c.strip() for c in line.split("|")[1:-1]]
+        for line in report.splitlines() if line.startswith("| sim")}
+for n in (1, 2, 3):
+    s = json.load(open(f"{tmp}/sim{n}/summary.json"))
+    row = rows[f"sim{n}"]
+    assert row[1] == s["subtask"] and int(row[3]) == s["steps"], row
+    assert row[4] == " / ".join(f"{v:.4f}" for v in s["max_abs_error_mm"]), (row[4], s["max_abs_error_mm"])
+    assert float(row[6]) == round(s["mean_qd_norm"], 4) and row[11] == f"`{s['state_sha256'][:12]}`", row
+print("8 figures and the report check out")
+PY
+  pass ;;
+
 *) fail "unknown case $case_name" ;;
 esac

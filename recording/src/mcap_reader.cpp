@@ -121,7 +121,15 @@ class Parser {
           }
           case mcap::kMessage: add(parse_message(body)); break;
           case mcap::kChunk: chunk(body, at); break;
-          case mcap::kDataEnd: data_end = true; break;
+          case mcap::kDataEnd: {
+            // The data section's CRC covers every byte before this record, magic included.
+            const auto crc = body.get<std::uint32_t>();
+            if (crc != 0 && mcap::crc32(0, file.data(), at) != crc) {
+              throw McapError(path_ + ": the data section fails its CRC (the file is damaged)");
+            }
+            data_end = true;
+            break;
+          }
           case mcap::kStatistics:
             stats_messages = body.get<std::uint64_t>();
             have_stats = true;

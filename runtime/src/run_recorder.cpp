@@ -97,6 +97,13 @@ nlohmann::json RunRecorder::finish(double wall_s, const nlohmann::json& extra) {
   s["final_eN_norm"] = final_eN_;
   s["max_eN_norm"] = max_eN_;
   s["max_abs_torque"] = to_json(max_abs_torque_);
+  VectorN velocity(config_.model.dof), effort(config_.model.dof);
+  for (int i = 0; i < config_.model.dof; ++i) {
+    velocity[i] = config_.model.joint(i).limits.velocity;
+    effort[i] = config_.model.joint(i).limits.effort;
+  }
+  s["velocity_limits"] = to_json(velocity);
+  s["effort_limits"] = to_json(effort);
   s["clamped_steps"] = clamped_steps_;
   s["outside_limit_steps"] = outside_limit_steps_;
   s["damped_steps"] = damped_steps_;
