@@ -1,11 +1,14 @@
-// The DDS loop against its parts, measured in one run:
-//   - lockstep steps per second across the three node processes (default profile),
+// The DDS loop against its parts, and recording, measured in one run:
+//   - lockstep steps per second across the three node processes (default profile), without
+//     and with a `subtask record` process recording every topic,
+//   - the recorder's throughput: small samples per second it takes in without loss,
 //   - the bare round trip between two processes (joint_state out, joint_torque back, the
 //     nodes' QoS and reader/writer code),
 //   - one plant step and one controller update, in process.
 // The loop's per-step cost should be within 1.3x of round trip + plant step + controller update.
 // Prints a table and one JSON line.  usage: dds_bench [--steps N]   (internal: dds_bench pong)
 #include <algorithm>
+#include <csignal>
 #include <cstdio>
 #include <nlohmann/json.hpp>
 #include <regex>
@@ -15,6 +18,7 @@
 
 #include "subtask/dds/node.hpp"
 #include "subtask/dds/topics.hpp"
+#include "subtask/recording/mcap_reader.hpp"
 #include "subtask/runtime/components.hpp"
 
 namespace subtask::bench {
@@ -114,13 +118,17 @@ double controller_us(int steps) {
   return std::chrono::duration<double, std::micro>(Clock::now() - start).count() / steps;
 }
 
-// Lockstep steps per second of the three node processes (plant_node reports it).
-double lockstep_steps_per_s(long steps, int domain) {
+// Lockstep steps per second of the three node processes (plant_node reports it), optionally
+// with a recorder of every topic.
+double lockstep_steps_per_s(long steps, int domain, bool recorded) {
   const std::string bin = SUBTASK_BIN_DIR;
-  const std::string sets = " --set duration=" + std::to_string(steps / 1000.0) +
-                           " --set dds.domain=" + std::to_string(domain);
+  const std::string sets = " --set duration=" + std::to_string(steps / 1000.0) + " --set dds.domain=" +
+                           std::to_string(domain) + (recorded ? " --set dds.recorders=1" : "");
   const std::string cfg = " --config " SUBTASK_SOURCE_DIR "/configs/paper_sim1.json";
-  const std::string cmd = "(" + bin + "/plant_node" + cfg + sets + " & " + bin + "/controller_node" + cfg +
+  const std::string recorder = recorded ? bin + "/subtask record --until-end --out /tmp/dds_bench_lockstep.mcap" +
+                                              cfg + sets + " 2>/dev/null & "
+                                        : "";
+  const std::string cmd = "(" + recorder + bin + "/plant_node" + cfg + sets + " & " + bin + "/controller_node" + cfg +
                           sets + " >/dev/null & " + bin + "/trajectory_node" + cfg + sets + " & wait) 2>&1";
   FILE* out = popen(cmd.c_str(), "r");
   std::string text;
@@ -132,6 +140,41 @@ double lockstep_steps_per_s(long steps, int domain) {
     throw std::runtime_error("the lockstep run failed:\n" + text);
   }
   return std::stod(m[1]);
+}
+
+// Small samples per second a `subtask record` process takes in, and how many reached the file.
+// The publisher's KEEP_ALL writer blocks while the recorder lags, so the rate is what the
+// recorder sustains without loss.
+std::pair<double, std::uint64_t> recorder_throughput(int domain, int count) {
+  const runtime::RunConfig c = config(domain);
+  const std::string file = "/tmp/dds_bench_throughput.mcap";
+  const pid_t child = fork();
+  if (child == 0) {
+    const std::string d = "dds.domain=" + std::to_string(domain);
+    execl(SUBTASK_BIN_DIR "/subtask", "subtask", "record", "--config", SUBTASK_SOURCE_DIR "/configs/paper_sim1.json",
+          "--set", d.c_str(), "--set", "dds.prefix=bench/", "--topics", "joint_torque", "--out", file.c_str(), nullptr);
+    _exit(127);
+  }
+  double rate = 0.0;
+  {
+    Participant p(c.dds, "throughput");
+    auto qos = step_writer_qos(c.dds.peer_timeout);
+    qos.history().kind = eprosima::fastdds::dds::KEEP_ALL_HISTORY_QOS;
+    TorqueWriter torques(p, topic::kJointTorque, qos);
+    wait_for_peers(torques, 1, c.dds, "the recorder");
+    msg::JointTorque t;
+    t.tau(std::vector<double>(7, 0.5));
+    const auto start = Clock::now();
+    for (int k = 0; k < count; ++k) {
+      t.k(k);
+      if (!torques.write(t)) throw NodeError("the recorder stopped taking samples");
+    }
+    torques.wait_acknowledged(60.0);
+    rate = count / std::chrono::duration<double>(Clock::now() - start).count();
+  }
+  kill(child, SIGINT);
+  waitpid(child, nullptr, 0);
+  return {rate, recording::read_mcap(file).messages.size()};
 }
 
 }  // namespace
@@ -146,17 +189,27 @@ int main(int argc, char** argv) {
     const std::vector<double> rtt = round_trips(argv[0], 71, 5000);
     const double plant = plant_step_us(2000);
     const double ctrl = controller_us(20000);
-    const double rate = lockstep_steps_per_s(steps, 72);
+    const double rate = lockstep_steps_per_s(steps, 72, false);
+    const double recorded_rate = lockstep_steps_per_s(steps, 73, true);
+    constexpr int kSamples = 100000;
+    const auto [throughput, recorded] = recorder_throughput(74, kSamples);
     const double per_step = 1e6 / rate;
     const double parts = median(rtt) + plant + ctrl;
     nlohmann::json line{{"lockstep_steps_per_s", rate}, {"lockstep_step_us", per_step},
+                        {"lockstep_recorded_steps_per_s", recorded_rate},
+                        {"recording_slowdown", 1.0 - recorded_rate / rate},
+                        {"recorder_messages_per_s", throughput}, {"recorder_lost", kSamples - static_cast<long>(recorded)},
                         {"round_trip_median_us", median(rtt)}, {"round_trip_p99_us", percentile(rtt, 0.99)},
                         {"plant_step_us", plant}, {"controller_update_us", ctrl},
                         {"parts_sum_us", parts}, {"step_over_parts", per_step / parts}};
     std::printf("lockstep: %.0f steps/s (%.1f us a step)\n", rate, per_step);
     std::printf("round trip: median %.1f us, p99 %.1f us; plant step %.1f us; controller %.2f us\n",
                 median(rtt), percentile(rtt, 0.99), plant, ctrl);
-    std::printf("step / (round trip + plant + controller) = %.2f\n%s\n", per_step / parts, line.dump().c_str());
+    std::printf("step / (round trip + plant + controller) = %.2f\n", per_step / parts);
+    std::printf("recording every topic: %.0f steps/s (%.1f %% slower); recorder: %.0f messages/s, %ld of %d lost\n",
+                recorded_rate, 100.0 * (1.0 - recorded_rate / rate), throughput, kSamples - static_cast<long>(recorded),
+                kSamples);
+    std::printf("%s\n", line.dump().c_str());
   } catch (const std::exception& e) {
     std::fprintf(stderr, "dds_bench: %s\n", e.what());
     return 1;

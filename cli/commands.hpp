@@ -18,5 +18,6 @@ int info_command(const Args& args);
 int export_command(const Args& args);
 int recover_command(const Args& args);
 int plot_command(const Args& args);
+int clean_shm_command(const Args& args);
 
 }  // namespace subtask::cli

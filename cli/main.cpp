@@ -24,6 +24,7 @@ const std::map<std::string, Command>& commands() {
       {"export", {subtask::cli::export_command, "a recording as one CSV per topic"}},
       {"recover", {subtask::cli::recover_command, "rescue the complete chunks of a recording cut short"}},
       {"plot", {subtask::cli::plot_command, "the paper's figures and a report from recorded runs"}},
+      {"clean-shm", {subtask::cli::clean_shm_command, "remove what killed DDS participants left in /dev/shm"}},
   };
   return table;
 }

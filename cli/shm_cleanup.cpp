@@ -1,5 +1,7 @@
 #include "shm_cleanup.hpp"
 
+#include "commands.hpp"
+
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
@@ -54,6 +56,25 @@ int clean_shared_memory(int domain) {
     removed += fs::remove(entry.path(), ec) ? 1 : 0;
   }
   return removed;
+}
+
+int clean_shm_command(const Args& args) {
+  int domain = 0;
+  if (args.size() == 2 && args[0] == "--domain") {
+    try {
+      domain = std::stoi(args[1]);
+    } catch (const std::exception&) {
+      domain = -1;
+    }
+  }
+  if (!(args.empty() || (args.size() == 2 && domain >= 0 && domain <= 232))) {
+    std::fputs("usage: subtask clean-shm [--domain N]\nRemoves the /dev/shm files Fast DDS participants killed with SIGKILL left\n"
+               "behind (for domain N, default 0); files still in use are kept.\n",
+               args.size() == 1 && args[0] == "--help" ? stdout : stderr);
+    return args.size() == 1 && args[0] == "--help" ? 0 : 2;
+  }
+  std::printf("removed %d files\n", clean_shared_memory(domain));
+  return 0;
 }
 
 }  // namespace subtask::cli

@@ -67,7 +67,8 @@ PY
 
 node_killed)
   # SIGKILL one node mid-run: the launcher names it, exits non-zero within seconds, and no
-  # process is left behind.
+  # process and no /dev/shm file is left behind.
+  segments_before=$(ls /dev/shm | grep -E '^fastrtps_[0-9a-f]+$' | sort)
   for victim in controller_node plant_node trajectory_node; do
     "$bin/subtask" run "$src/configs/paper_sim1.json" --set duration=600 "${dds[@]}" \
       >"$tmp/out" 2>"$tmp/err" &
@@ -90,9 +91,12 @@ node_killed)
     [ "$(echo "$took < 5" | bc)" -eq 1 ] || fail "the launcher took $took s"
     for p in $pids; do kill -0 "$p" 2>/dev/null && fail "process $p is left behind"; done
   done
-  # This case runs alone (RUN_SERIAL), so any Fast DDS file left now is the killed nodes'.
-  left=$(ls /dev/shm | grep -c fastrtps)
-  [ "$left" -eq 0 ] || fail "$left Fast DDS files left in /dev/shm: $(ls /dev/shm | head -5)"
+  # Left: this domain's port files (RTPS ports 7400 + 250 domain + 0..249) or new segments.
+  first=$((7400 + 250 * domain))
+  ports=$(ls /dev/shm | grep -oE 'fastrtps_port[0-9]+' | grep -oE '[0-9]+' |
+          awk -v a="$first" -v b="$((first + 250))" '$1 >= a && $1 < b' | sort -u | tr '\n' ' ')
+  segments=$(comm -13 <(echo "$segments_before") <(ls /dev/shm | grep -E '^fastrtps_[0-9a-f]+$' | sort) | tr '\n' ' ')
+  [ -z "$ports$segments" ] || fail "left in /dev/shm: ports $ports segments $segments"
   pass ;;
 
 subtask_switch)

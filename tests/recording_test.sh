@@ -48,6 +48,7 @@ killed_recorder)
   sleep 3
   kill -9 "$recorder"
   wait "$run" || fail "the run did not survive its recorder: $(cat "$tmp/err")"
+  "$bin/subtask" clean-shm --domain "$domain" >/dev/null  # what the killed recorder left
   "$bin/subtask" info "$tmp/cut.mcap" >/dev/null 2>"$tmp/info.err"
   [ $? -eq 2 ] || fail "info on a cut file should exit 2"
   grep -q "complete chunks); .subtask recover. keeps them" "$tmp/info.err" || fail "message: $(cat "$tmp/info.err")"
