@@ -2,10 +2,9 @@
 #include <chrono>
 #include <optional>
 #include <cstdio>
-#include <sstream>
 #include <thread>
 
-#include "commands.hpp"
+#include "arguments.hpp"
 #include "subtask/dds/node.hpp"
 #include "subtask/dds/recorder.hpp"
 #include "subtask/dds/stop.hpp"
@@ -27,43 +26,30 @@ constexpr auto kMaxDrain = std::chrono::seconds(5);
 }  // namespace
 
 int record_command(const Args& args) {
-  std::string config_path, out;
-  std::vector<std::string> overrides, topics;
+  std::string config_path, out, topic_list;
+  std::vector<std::string> overrides;
   bool until_end = false;
-  for (std::size_t i = 0; i < args.size(); ++i) {
-    const std::string& a = args[i];
-    const bool has_value = i + 1 < args.size();
-    if (a == "--help" || a == "-h") {
-      std::fputs(kUsage, stdout);
-      return 0;
-    } else if (a == "--config" && has_value) {
-      config_path = args[++i];
-    } else if (a == "--set" && has_value) {
-      overrides.push_back(args[++i]);
-    } else if (a == "--out" && has_value) {
-      out = args[++i];
-    } else if (a == "--topics" && has_value) {
-      std::stringstream list(args[++i]);
-      for (std::string t; std::getline(list, t, ',');) topics.push_back(t);
-    } else if (a == "--until-end") {
-      until_end = true;
-    } else {
-      std::fprintf(stderr, "subtask record: unexpected argument '%s'\n%s", a.c_str(), kUsage);
-      return 2;
-    }
-  }
-  if (out.empty()) {
-    std::fprintf(stderr, "subtask record: --out is required\n%s", kUsage);
-    return 2;
-  }
   runtime::RunConfig config;
   try {
-    config = config_path.empty() ? runtime::parse_run_config(nlohmann::json::object(), "(defaults)", ".")
-                                 : runtime::load_run_config(config_path, overrides);
+    for (Arguments a(args); a.next();) {
+      if (a.flag("--help") || a.flag("-h")) {
+        std::fputs(kUsage, stdout);
+        return 0;
+      }
+      if (a.flag("--until-end")) {
+        until_end = true;
+      } else if (!a.option("--config", config_path) && !a.option("--set", overrides) && !a.option("--out", out) &&
+                 !a.option("--topics", topic_list)) {
+        a.unexpected();
+      }
+    }
+    if (out.empty()) throw UsageError("--out is required");
+    config = load_config_or_defaults(config_path, overrides);
   } catch (const std::exception& e) {
-    std::fprintf(stderr, "subtask record: %s\n", e.what());
+    std::fprintf(stderr, "subtask record: %s\n%s", e.what(), kUsage);
     return 2;
   }
+  const std::vector<std::string> topics = topic_list.empty() ? std::vector<std::string>() : split_list(topic_list);
   dds::install_stop_handlers();
   try {
     dds::Participant participant(config.dds, "subtask_record");

@@ -2,12 +2,11 @@
 #include <cstdio>
 #include <algorithm>
 #include <iostream>
-#include <sstream>
 #include <unistd.h>
 
 #include "child_processes.hpp"
 #include "shm_cleanup.hpp"
-#include "commands.hpp"
+#include "arguments.hpp"
 #include "subtask/dds/node.hpp"
 #include "subtask/dds/step_collector.hpp"
 #include "subtask/dds/stop.hpp"
@@ -37,42 +36,35 @@ int supervise(const runtime::RunConfig& config, const std::string& config_path,
 }  // namespace
 
 int run_command(const Args& args) {
-  std::string config_path, out_dir;
+  std::string config_path, out_dir, local_list;
   std::vector<std::string> overrides;
   std::vector<std::string> local{"plant_node", "controller_node", "trajectory_node"};
   bool record = true;
-  for (std::size_t i = 0; i < args.size(); ++i) {
-    const std::string& a = args[i];
-    const bool has_value = i + 1 < args.size();
-    if (a == "--help" || a == "-h") {
-      std::fputs(kUsage, stdout);
-      return 0;
-    } else if (a == "--out" && has_value) {
-      out_dir = args[++i];
-    } else if (a == "--set" && has_value) {
-      overrides.push_back(args[++i]);
-    } else if (a == "--no-record") {
-      record = false;
-    } else if (a == "--local" && has_value) {
-      std::vector<std::string> names;
-      std::stringstream list(args[++i]);
-      for (std::string n; std::getline(list, n, ',');) {
+  try {
+    for (Arguments a(args); a.next();) {
+      if (a.flag("--help") || a.flag("-h")) {
+        std::fputs(kUsage, stdout);
+        return 0;
+      }
+      if (a.flag("--no-record")) {
+        record = false;
+      } else if (!a.option("--out", out_dir) && !a.option("--set", overrides) && !a.option("--local", local_list) &&
+                 !a.positional(config_path)) {
+        a.unexpected();
+      }
+    }
+    if (config_path.empty()) throw UsageError("CONFIG is missing");
+    if (!local_list.empty()) {
+      const std::vector<std::string> names = split_list(local_list);
+      for (const std::string& n : names) {
         if (std::find(local.begin(), local.end(), n) == local.end()) {
-          std::fprintf(stderr, "subtask run: --local: '%s' is not one of plant_node, controller_node, trajectory_node\n", n.c_str());
-          return 2;
+          throw UsageError("--local: '" + n + "' is not one of plant_node, controller_node, trajectory_node");
         }
-        names.push_back(n);
       }
       local = names;
-    } else if (config_path.empty() && a.rfind("--", 0) != 0) {
-      config_path = a;
-    } else {
-      std::fprintf(stderr, "subtask run: unexpected argument '%s'\n%s", a.c_str(), kUsage);
-      return 2;
     }
-  }
-  if (config_path.empty()) {
-    std::fputs(kUsage, stderr);
+  } catch (const UsageError& e) {
+    std::fprintf(stderr, "subtask run: %s\n%s", e.what(), kUsage);
     return 2;
   }
   record = record && !out_dir.empty();

@@ -1,7 +1,7 @@
 // `subtask set-subtask NAME [--config CONFIG] [--set key=value]... [--at-step K] [--kp X] [--kv X]`
 #include <cstdio>
 
-#include "commands.hpp"
+#include "arguments.hpp"
 #include "subtask/dds/node.hpp"
 #include "subtask/dds/stop.hpp"
 #include "subtask/dds/topics.hpp"
@@ -20,54 +20,39 @@ constexpr const char* kUsage =
 double number(const std::string& option, const std::string& text) {
   std::size_t used = 0;
   const double v = std::stod(text, &used);
-  if (used != text.size()) throw std::invalid_argument(option + ": '" + text + "' is not a number");
+  if (used != text.size()) throw UsageError(option + ": '" + text + "' is not a number");
   return v;
 }
 
 }  // namespace
 
 int set_subtask_command(const Args& args) {
-  std::string name, config_path;
+  std::string name, config_path, at_step_text, kp_text, kv_text;
   std::vector<std::string> overrides;
   long long at_step = -1;
   double kp = -1.0, kv = -1.0;
-  try {
-    for (std::size_t i = 0; i < args.size(); ++i) {
-      const std::string& a = args[i];
-      const bool has_value = i + 1 < args.size();
-      if (a == "--help" || a == "-h") {
-        std::fputs(kUsage, stdout);
-        return 0;
-      } else if (a == "--config" && has_value) {
-        config_path = args[++i];
-      } else if (a == "--set" && has_value) {
-        overrides.push_back(args[++i]);
-      } else if (a == "--at-step" && has_value) {
-        at_step = static_cast<long long>(number(a, args[++i]));
-      } else if (a == "--kp" && has_value) {
-        kp = number(a, args[++i]);
-      } else if (a == "--kv" && has_value) {
-        kv = number(a, args[++i]);
-      } else if (name.empty() && a.rfind("--", 0) != 0) {
-        name = a;
-      } else {
-        throw std::invalid_argument("unexpected argument '" + a + "'");
-      }
-    }
-    if (name.empty()) throw std::invalid_argument("the subtask NAME is missing");
-    if (!make_subtask(name, {})) {
-      throw std::invalid_argument("unknown subtask '" + name + "' (known: " + subtask_names() + ")");
-    }
-  } catch (const std::exception& e) {
-    std::fprintf(stderr, "subtask set-subtask: %s\n%s", e.what(), kUsage);
-    return 2;
-  }
   runtime::RunConfig config;
   try {
-    config = config_path.empty() ? runtime::parse_run_config(nlohmann::json::object(), "(defaults)", ".")
-                                 : runtime::load_run_config(config_path, overrides);
+    for (Arguments a(args); a.next();) {
+      if (a.flag("--help") || a.flag("-h")) {
+        std::fputs(kUsage, stdout);
+        return 0;
+      }
+      if (!a.option("--config", config_path) && !a.option("--set", overrides) && !a.option("--at-step", at_step_text) &&
+          !a.option("--kp", kp_text) && !a.option("--kv", kv_text) && !a.positional(name)) {
+        a.unexpected();
+      }
+    }
+    if (name.empty()) throw UsageError("the subtask NAME is missing");
+    if (!make_subtask(name, {})) {
+      throw UsageError("unknown subtask '" + name + "' (known: " + subtask_names() + ")");
+    }
+    if (!at_step_text.empty()) at_step = static_cast<long long>(number("--at-step", at_step_text));
+    if (!kp_text.empty()) kp = number("--kp", kp_text);
+    if (!kv_text.empty()) kv = number("--kv", kv_text);
+    config = load_config_or_defaults(config_path, overrides);
   } catch (const std::exception& e) {
-    std::fprintf(stderr, "subtask set-subtask: %s\n", e.what());
+    std::fprintf(stderr, "subtask set-subtask: %s\n%s", e.what(), kUsage);
     return 2;
   }
   dds::install_stop_handlers();

@@ -3,7 +3,7 @@
 #include <iostream>
 #include <unistd.h>
 
-#include "commands.hpp"
+#include "arguments.hpp"
 #include "subtask/runtime/in_process_run.hpp"
 
 namespace subtask::cli {
@@ -20,27 +20,21 @@ int sim_command(const Args& args) {
   std::string config_path, out_dir;
   std::vector<std::string> overrides;
   bool quiet = false;
-  for (std::size_t i = 0; i < args.size(); ++i) {
-    const std::string& a = args[i];
-    const bool has_value = i + 1 < args.size();
-    if (a == "--help" || a == "-h") {
-      std::fputs(kUsage, stdout);
-      return 0;
-    } else if (a == "--out" && has_value) {
-      out_dir = args[++i];
-    } else if (a == "--set" && has_value) {
-      overrides.push_back(args[++i]);
-    } else if (a == "--quiet") {
-      quiet = true;
-    } else if (config_path.empty() && a.rfind("--", 0) != 0) {
-      config_path = a;
-    } else {
-      std::fprintf(stderr, "subtask sim: unexpected argument '%s'\n%s", a.c_str(), kUsage);
-      return 2;
+  try {
+    for (Arguments a(args); a.next();) {
+      if (a.flag("--help") || a.flag("-h")) {
+        std::fputs(kUsage, stdout);
+        return 0;
+      }
+      if (a.flag("--quiet")) {
+        quiet = true;
+      } else if (!a.option("--out", out_dir) && !a.option("--set", overrides) && !a.positional(config_path)) {
+        a.unexpected();
+      }
     }
-  }
-  if (config_path.empty()) {
-    std::fputs(kUsage, stderr);
+    if (config_path.empty()) throw UsageError("CONFIG is missing");
+  } catch (const UsageError& e) {
+    std::fprintf(stderr, "subtask sim: %s\n%s", e.what(), kUsage);
     return 2;
   }
 

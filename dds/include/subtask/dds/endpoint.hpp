@@ -37,6 +37,31 @@ Wait wait_until(std::condition_variable& cv, std::unique_lock<std::mutex>& lock,
   return Wait::ok;
 }
 
+// How many peers an endpoint has matched, updated from the listener, waited on with a deadline.
+class MatchCounter {
+ public:
+  void set(int count) {
+    {
+      std::lock_guard<std::mutex> lock(mutex_);
+      matched_ = count;
+    }
+    cv_.notify_all();
+  }
+  int get() {
+    std::lock_guard<std::mutex> lock(mutex_);
+    return matched_;
+  }
+  Wait wait_for(int count, Clock::time_point deadline) {
+    std::unique_lock<std::mutex> lock(mutex_);
+    return wait_until(cv_, lock, deadline, [&] { return matched_ >= count; });
+  }
+
+ private:
+  std::mutex mutex_;
+  std::condition_variable cv_;
+  int matched_ = 0;
+};
+
 template <typename Msg, typename PubSub>
 class Writer : public eprosima::fastdds::dds::DataWriterListener {
  public:
@@ -61,30 +86,18 @@ class Writer : public eprosima::fastdds::dds::DataWriterListener {
   }
 
   // Waits until at least `count` readers have matched.
-  Wait wait_matched(int count, Clock::time_point deadline) {
-    std::unique_lock<std::mutex> lock(mutex_);
-    return wait_until(cv_, lock, deadline, [&] { return matched_ >= count; });
-  }
-  int matched() {
-    std::lock_guard<std::mutex> lock(mutex_);
-    return matched_;
-  }
+  Wait wait_matched(int count, Clock::time_point deadline) { return matched_.wait_for(count, deadline); }
+  int matched() { return matched_.get(); }
 
   void on_publication_matched(eprosima::fastdds::dds::DataWriter*,
                               const eprosima::fastdds::dds::PublicationMatchedStatus& info) override {
-    {
-      std::lock_guard<std::mutex> lock(mutex_);
-      matched_ = info.current_count;
-    }
-    cv_.notify_all();
+    matched_.set(info.current_count);
   }
 
  private:
   eprosima::fastdds::dds::Publisher* publisher_;
   eprosima::fastdds::dds::DataWriter* writer_ = nullptr;
-  std::mutex mutex_;
-  std::condition_variable cv_;
-  int matched_ = 0;
+  MatchCounter matched_;
 };
 
 template <typename Msg, typename PubSub>
@@ -118,14 +131,8 @@ class Reader : public eprosima::fastdds::dds::DataReaderListener {
     queue_.clear();
     return true;
   }
-  Wait wait_matched(int count, Clock::time_point deadline) {
-    std::unique_lock<std::mutex> lock(mutex_);
-    return wait_until(cv_, lock, deadline, [&] { return matched_ >= count; });
-  }
-  int matched() {
-    std::lock_guard<std::mutex> lock(mutex_);
-    return matched_;
-  }
+  Wait wait_matched(int count, Clock::time_point deadline) { return matched_.wait_for(count, deadline); }
+  int matched() { return matched_.get(); }
 
   void on_data_available(eprosima::fastdds::dds::DataReader* reader) override {
     Msg sample;
@@ -142,11 +149,7 @@ class Reader : public eprosima::fastdds::dds::DataReaderListener {
   }
   void on_subscription_matched(eprosima::fastdds::dds::DataReader*,
                                const eprosima::fastdds::dds::SubscriptionMatchedStatus& info) override {
-    {
-      std::lock_guard<std::mutex> lock(mutex_);
-      matched_ = info.current_count;
-    }
-    cv_.notify_all();
+    matched_.set(info.current_count);
   }
 
  private:
@@ -155,7 +158,7 @@ class Reader : public eprosima::fastdds::dds::DataReaderListener {
   std::mutex mutex_;
   std::condition_variable cv_;
   std::deque<Msg> queue_;
-  int matched_ = 0;
+  MatchCounter matched_;
 };
 
 }  // namespace subtask::dds
