@@ -22,6 +22,17 @@ if(SUBTASK_SANITIZE)
   add_link_options(-fsanitize=address,undefined)
 endif()
 
+# subtask_add_library(NAME source...): the library subtask_NAME, aliased subtask::NAME, with
+# its public headers in include/ beside this call and the project's warnings.
+function(subtask_add_library name)
+  add_library(subtask_${name} ${ARGN})
+  add_library(subtask::${name} ALIAS subtask_${name})
+  target_include_directories(subtask_${name} PUBLIC
+    $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include> $<INSTALL_INTERFACE:include>)
+  target_link_libraries(subtask_${name} PRIVATE subtask_warnings)
+  set_target_properties(subtask_${name} PROPERTIES POSITION_INDEPENDENT_CODE ON)
+endfunction()
+
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(urdfdom REQUIRED)
 find_package(Simbody REQUIRED)

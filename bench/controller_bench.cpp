@@ -6,6 +6,7 @@
 #include <map>
 #include <nlohmann/json.hpp>
 
+#include "median_reporter.hpp"
 #include "subtask/runtime/components.hpp"
 #include "subtask/runtime/in_process_run.hpp"
 
@@ -47,21 +48,6 @@ void in_process_run(benchmark::State& st, const std::string& subtask) {
   st.counters["real_time_factor"] = rtf;
 }
 
-class Collector : public benchmark::ConsoleReporter {
- public:
-  void ReportRuns(const std::vector<Run>& runs) override {
-    ConsoleReporter::ReportRuns(runs);
-    for (const Run& run : runs) {
-      const bool median = run.run_type == Run::RT_Aggregate && run.aggregate_name == "median";
-      if (median || (run.run_type == Run::RT_Iteration && run.repetitions <= 1)) {
-        auto& entry = line[run.run_name.function_name + (run.run_name.args.empty() ? "" : "/" + run.run_name.args)];
-        entry["ns"] = run.GetAdjustedRealTime();
-        for (const auto& [name, counter] : run.counters) entry[name] = counter.value;
-      }
-    }
-  }
-  nlohmann::json line;
-};
 
 }  // namespace
 }  // namespace subtask::bench
@@ -78,8 +64,8 @@ BENCHMARK_CAPTURE(in_process_run, manipulability, "manipulability")->Unit(benchm
 
 int main(int argc, char** argv) {
   benchmark::Initialize(&argc, argv);
-  subtask::bench::Collector collector;
+  subtask::bench::MedianReporter collector;
   benchmark::RunSpecifiedBenchmarks(&collector);
-  std::printf("%s\n", collector.line.dump().c_str());
+  std::printf("%s\n", collector.results.dump().c_str());
   benchmark::Shutdown();
 }

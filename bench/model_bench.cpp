@@ -7,12 +7,12 @@
 #include <kdl/chainfksolverpos_recursive.hpp>
 #include <kdl/chainjnttojacdotsolver.hpp>
 #include <kdl/chainjnttojacsolver.hpp>
-#include <map>
 #include <nlohmann/json.hpp>
 #include <random>
 #include <string>
 
 #include "kdl_chain.hpp"
+#include "median_reporter.hpp"
 #include "subtask/dynamics.hpp"
 #include "subtask/plant/simbody_arm.hpp"
 #include "subtask/urdf_loader.hpp"
@@ -239,20 +239,6 @@ void check_kdl_agrees() {
   }
 }
 
-// Keeps the median (or single-run) real time of every benchmark, for the summary line.
-class Collector : public benchmark::ConsoleReporter {
- public:
-  void ReportRuns(const std::vector<Run>& runs) override {
-    ConsoleReporter::ReportRuns(runs);
-    for (const Run& run : runs) {
-      const bool median = run.run_type == Run::RT_Aggregate && run.aggregate_name == "median";
-      if (median || (run.run_type == Run::RT_Iteration && run.repetitions <= 1)) {
-        ns[run.run_name.function_name] = run.GetAdjustedRealTime();
-      }
-    }
-  }
-  std::map<std::string, double> ns;
-};
 
 }  // namespace
 }  // namespace subtask::bench
@@ -282,17 +268,18 @@ SUBTASK_BENCH(simbody_mgj);
 int main(int argc, char** argv) {
   check_kdl_agrees();
   benchmark::Initialize(&argc, argv);
-  Collector collector;
+  MedianReporter collector;
   benchmark::RunSpecifiedBenchmarks(&collector);
   nlohmann::json line;
-  for (const auto& [name, ns] : collector.ns) line["median_ns"][name] = ns;
+  const nlohmann::json& r = collector.results;
+  for (const auto& [name, entry] : r.items()) line["median_ns"][name] = entry["ns"];
   for (const char* q : {"fk_jacobian", "jdot", "mass", "gravity", "coriolis", "mgj"}) {
     const std::string core = std::string("core_") + q;
-    if (!collector.ns.count(core)) continue;
+    if (!r.contains(core)) continue;
     for (const char* other : {"kdl", "simbody"}) {
       const std::string name = std::string(other) + "_" + q;
-      if (collector.ns.count(name)) {
-        line["speedup"][std::string(q) + "_vs_" + other] = collector.ns[name] / collector.ns[core];
+      if (r.contains(name)) {
+        line["speedup"][std::string(q) + "_vs_" + other] = r[name]["ns"].get<double>() / r[core]["ns"].get<double>();
       }
     }
   }

@@ -1,10 +1,7 @@
-# subtask::plant — the Simbody arm (reference dynamics and, later, the simulated plant).
-add_library(subtask_plant src/simbody_system.cpp src/simbody_arm.cpp src/simbody_plant.cpp)
-add_library(subtask::plant ALIAS subtask_plant)
-target_include_directories(subtask_plant PUBLIC
-  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include> $<INSTALL_INTERFACE:include>)
+# subtask::plant — the Simbody arm: the reference dynamics and the simulated plant.
+subtask_add_library(plant src/simbody_system.cpp src/simbody_arm.cpp src/simbody_plant.cpp)
 target_include_directories(subtask_plant SYSTEM PRIVATE ${Simbody_INCLUDE_DIR})
-target_link_libraries(subtask_plant PUBLIC subtask::core PRIVATE ${Simbody_LIBRARIES} subtask_warnings)
+target_link_libraries(subtask_plant PUBLIC subtask::core PRIVATE ${Simbody_LIBRARIES})
 # Debian's Simbody was built without NDEBUG; its headers crash realizeTopology() with it.
 target_compile_options(subtask_plant PRIVATE -UNDEBUG)
 
