@@ -9,7 +9,11 @@ packages=(
   libfastrtps-dev libfastcdr-dev fastddsgen fastdds-tools
   libgtest-dev libbenchmark-dev liborocos-kdl-dev
   pybind11-dev python3-dev python3-numpy python3-matplotlib
+  iproute2 procps    # the tests: network namespaces, pgrep
 )
+# The recording test reads MCAP files with npm packages; take Debian's Node.js only where no
+# node/npm is installed (another distribution's nodejs would conflict with Debian's npm).
+command -v npm >/dev/null 2>&1 || packages+=(nodejs npm)
 
 missing=()
 for p in "${packages[@]}"; do

@@ -82,13 +82,13 @@ node_killed)
     sleep 1.5  # mid-run
     target=$(pgrep -P "$launcher" -f "$victim") || fail "$victim is not running"
     kill -9 "$target"
-    start=$(date +%s.%N)
+    start=$(date +%s%N)
     wait "$launcher"
     code=$?
-    took=$(echo "$(date +%s.%N) - $start" | bc)
+    took_ms=$(( ($(date +%s%N) - start) / 1000000 ))
     [ "$code" -ne 0 ] || fail "launcher exited 0 after $victim was killed"
     grep -q "$victim was killed by signal 9" "$tmp/err" || fail "message: $(cat "$tmp/err")"
-    [ "$(echo "$took < 5" | bc)" -eq 1 ] || fail "the launcher took $took s"
+    [ "$took_ms" -lt 5000 ] || fail "the launcher took $took_ms ms"
     for p in $pids; do kill -0 "$p" 2>/dev/null && fail "process $p is left behind"; done
   done
   # Left: this domain's port files (RTPS ports 7400 + 250 domain + 0..249) or new segments.
