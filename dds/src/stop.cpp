@@ -18,7 +18,6 @@ void install_stop_handlers() {
   std::signal(SIGTERM, on_signal);
 }
 
-void request_stop() { g_stop.store(true); }
 bool stop_requested() { return g_stop.load(); }
 
 }  // namespace subtask::dds

@@ -159,6 +159,5 @@ double SimbodyPlant::time() const { return static_cast<double>(impl_->k) * impl_
 const VectorN& SimbodyPlant::q() const { return impl_->q_out; }
 const VectorN& SimbodyPlant::qd() const { return impl_->qd_out; }
 const VectorN& SimbodyPlant::applied_torque() const { return impl_->tau_applied; }
-const PlantParams& SimbodyPlant::params() const { return impl_->params; }
 
 }  // namespace subtask::plant

@@ -56,7 +56,6 @@ class SimbodyPlant {
   const VectorN& q() const;   // [rad]
   const VectorN& qd() const;  // [rad/s]
   const VectorN& applied_torque() const;  // the last step's clamped torque [N m]
-  const PlantParams& params() const;
 
  private:
   struct Impl;

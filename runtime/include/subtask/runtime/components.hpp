@@ -50,7 +50,6 @@ class ControllerComponent {
                ControllerStatus& status);
   // Switches the subtask; throws ConfigError for an unknown name.
   void set_subtask(const std::string& name);
-  const SubtaskController& controller() const { return controller_; }
   ControllerParams& params() { return controller_.params(); }  // gains, changeable between steps
 
  private:
@@ -64,7 +63,6 @@ class PlantComponent {
   explicit PlantComponent(const RunConfig& config);
   JointState state() const;
   plant::PlantStepStatus apply(const JointTorque& torque);
-  const plant::SimbodyPlant& plant() const { return plant_; }
 
  private:
   plant::SimbodyPlant plant_;

@@ -37,7 +37,6 @@ class ObjectReader {
   VectorN numbers(const std::string& key, int n, const VectorN& fallback, double lo, double hi);
   // A nested object (absent: empty).
   ObjectReader object(const std::string& key);
-  bool has(const std::string& key) const { return object_.contains(key); }
 
   // Refuses the keys that nothing read.
   void finish() const;
