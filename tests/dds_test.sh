@@ -14,7 +14,9 @@ cleanup() {
   rm -rf "$tmp"
 }
 trap cleanup EXIT
-dds=(--set "dds.domain=$domain" --set "dds.prefix=test_${case_name}/")
+# Topics named after this build and case: suites of two checkouts on one host never match.
+suite=$(echo "$bin" | md5sum | cut -c1-8)
+dds=(--set "dds.domain=$domain" --set "dds.prefix=test_${suite}_${case_name}/")
 
 fail() { echo "FAIL: $*"; echo "0 passed, 1 failed"; exit 1; }
 pass() { echo "1 passed, 0 failed"; exit 0; }

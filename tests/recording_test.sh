@@ -9,7 +9,9 @@ build=$5
 tmp=$(mktemp -d)
 children=()
 trap 'for p in "${children[@]}"; do kill -9 "$p" 2>/dev/null; done; rm -rf "$tmp"' EXIT
-dds=(--set "dds.domain=$domain" --set "dds.prefix=test_${case_name}/")
+# Topics named after this build and case: suites of two checkouts on one host never match.
+suite=$(echo "$bin" | md5sum | cut -c1-8)
+dds=(--set "dds.domain=$domain" --set "dds.prefix=test_${suite}_${case_name}/")
 cfg=$src/configs/paper_sim3.json
 
 fail() { echo "FAIL: $*"; echo "0 passed, 1 failed"; exit 1; }
