@@ -158,6 +158,15 @@ INSTANTIATE_TEST_SUITE_P(Subtasks, GradientSubtasks,
 
 class EverySubtask : public ::testing::TestWithParam<std::string> {};
 
+// One update towards a fixed moving setpoint; the status, or a failure if the update refused.
+const TaskSetpoint kSetpoint{Vector3(-0.4, 0.1, 0.6), Vector3(0.01, 0, 0), Vector3(0, 0.1, 0)};
+
+ControllerStatus update(SubtaskController& controller, const VectorN& q, const VectorN& qd, VectorN& tau) {
+  ControllerStatus status;
+  EXPECT_TRUE(controller.update(q, qd, kSetpoint, tau, status));
+  return status;
+}
+
 TEST_P(EverySubtask, NullSpaceAccelerationLiesInTheNullSpace) {
   SubtaskController controller(lwa4d(), ControllerParams{}, make_subtask(GetParam(), {}));
   test::RandomStates states(lwa4d());
@@ -165,10 +174,8 @@ TEST_P(EverySubtask, NullSpaceAccelerationLiesInTheNullSpace) {
   for (int s = 0; s < kStates; ++s) {
     const VectorN q = states.q();
     const VectorN qd = states.qd();
-    TaskSetpoint sp{Vector3(-0.4, 0.1, 0.6), Vector3(0.01, 0, 0), Vector3(0, 0.1, 0)};
     VectorN tau;
-    ControllerStatus status;
-    ASSERT_TRUE(controller.update(q, qd, sp, tau, status));
+    const ControllerStatus status = update(controller, q, qd, tau);
     if (status.damped) continue;
     ++checked;
     const MatrixMN J = task_jacobians(q, qd).J;
@@ -188,10 +195,8 @@ TEST_P(EverySubtask, MainTaskAccelerationIsExactWithTheModelsDynamics) {
   for (int s = 0; s < kStates; ++s) {
     const VectorN q = states.q();
     const VectorN qd = states.qd();
-    TaskSetpoint sp{Vector3(-0.4, 0.1, 0.6), Vector3(0.01, 0, 0), Vector3(0, 0.1, 0)};
     VectorN tau;
-    ControllerStatus status;
-    ASSERT_TRUE(controller.update(q, qd, sp, tau, status));
+    const ControllerStatus status = update(controller, q, qd, tau);
     if (status.damped) continue;
     Kinematics kin;
     update_kinematics(lwa4d(), q, kin);
@@ -205,7 +210,7 @@ TEST_P(EverySubtask, MainTaskAccelerationIsExactWithTheModelsDynamics) {
     dyn.coriolis_torques(kin, Cqd);
     const VectorN qdd = M.lu().solve(tau - G - Cqd);
     const Vector3 xdd = kin.J_BE.topRows<3>() * qdd + kin.Jdot_qd.head<3>();
-    const Vector3 commanded = sp.xdd + params.kv * status.ed + params.kp * status.e;
+    const Vector3 commanded = kSetpoint.xdd + params.kv * status.ed + params.kp * status.e;
     ASSERT_TRUE(close(xdd, commanded, 1e-9, 1e-10)) << "state " << s;
   }
 }

@@ -29,6 +29,12 @@ Kinematics at(const VectorN& q) {
   return kin;
 }
 
+Kinematics at(const VectorN& q, const VectorN& qd) {
+  Kinematics kin = at(q);
+  update_velocity_kinematics(qd, kin);
+  return kin;
+}
+
 TEST(ForwardKinematics, FlangeAtZeroIsStraightUp) {
   EXPECT_TRUE(close(at(VectorN::Zero(7)).p_BE, Vector3(0, 0, 0.9734), 0, 1e-4));
 }
@@ -69,8 +75,7 @@ TEST(JacobianDerivative, MatchesFiniteDifferencesOfJacobianAlongQd) {
   for (int s = 0; s < kStates; ++s) {
     const VectorN q = states.q();
     const VectorN qd = states.qd();
-    Kinematics kin = at(q);
-    update_velocity_kinematics(qd, kin);
+    const Kinematics kin = at(q, qd);
     const Matrix6N numeric = (at(q + kStep * qd).J_BE - at(q - kStep * qd).J_BE) / (2 * kStep);
     ASSERT_TRUE(close(kin.Jdot_BE, numeric, 1e-6, kFdAbs)) << "state " << s;
     ASSERT_TRUE(close(kin.Jdot_qd, (numeric * qd).eval(), 1e-6, kFdAbs)) << "state " << s;
@@ -82,8 +87,7 @@ TEST(JacobianHessian, MatchesFiniteDifferencesOfJacobian) {
   for (int s = 0; s < kStates; ++s) {
     const VectorN q = states.q();
     const VectorN qd = states.qd();
-    Kinematics kin = at(q);
-    update_velocity_kinematics(qd, kin);
+    const Kinematics kin = at(q, qd);
     JacobianHessian hessian;
     update_jacobian_hessian(kin, true, hessian);
     for (int k = 0; k < 7; ++k) {
@@ -113,8 +117,7 @@ double manipulability_det(const VectorN& q, TaskRows rows) {
 }
 
 Manipulability manipulability(const VectorN& q, const VectorN& qd, TaskRows rows) {
-  Kinematics kin = at(q);
-  update_velocity_kinematics(qd, kin);
+  const Kinematics kin = at(q, qd);
   JacobianHessian hessian;
   update_jacobian_hessian(kin, true, hessian);
   Manipulability out;
