@@ -37,14 +37,15 @@ set_tests_properties(cli_test PROPERTIES TIMEOUT 120)
 
 # The DDS system, process by process (tests/dds_test.sh); each case in its own DDS domain.
 set(dds_domain 40)
-foreach(case lockstep_matches_in_process transports_agree realtime node_killed subtask_switch two_hosts)
+foreach(case lockstep_matches_in_process transports_agree realtime node_killed subtask_switch two_hosts
+    nodes_by_hand)
   add_test(NAME dds_${case} COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/dds_test.sh ${case}
     ${CMAKE_BINARY_DIR}/bin ${PROJECT_SOURCE_DIR} ${dds_domain})
   set_tests_properties(dds_${case} PROPERTIES TIMEOUT 400 SKIP_REGULAR_EXPRESSION "SKIP:")
   math(EXPR dds_domain "${dds_domain} + 1")
 endforeach()
 # Wall-clock timing, and a /dev/shm check: not beside other runs.
-set_tests_properties(dds_realtime dds_node_killed PROPERTIES RUN_SERIAL TRUE)
+set_tests_properties(dds_realtime dds_node_killed dds_nodes_by_hand PROPERTIES RUN_SERIAL TRUE)
 
 # Recordings (tests/recording_test.sh); each case in its own DDS domain.
 set(recording_domain 50)

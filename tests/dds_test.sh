@@ -101,6 +101,37 @@ node_killed)
   [ -z "$ports$segments" ] || fail "left in /dev/shm: ports $ports segments $segments"
   pass ;;
 
+nodes_by_hand)
+  # Nodes started by hand in any order wait for their peers and finish the run; SIGINT stops
+  # each cleanly (exit 130) with nothing of its own left in /dev/shm.
+  cfg=$src/configs/paper_sim1.json
+  segments_before=$(ls /dev/shm | grep -E '^fastrtps_[0-9a-f]+$' | sort)
+  "$bin/trajectory_node" --config "$cfg" --set duration=1 "${dds[@]}" 2>"$tmp/t.err" & t=$!
+  sleep 1
+  "$bin/controller_node" --config "$cfg" --set duration=1 "${dds[@]}" 2>"$tmp/c.err" & c=$!
+  sleep 1
+  "$bin/plant_node" --config "$cfg" --set duration=1 "${dds[@]}" 2>"$tmp/p.err" & p=$!
+  children+=("$t" "$c" "$p")
+  for pid in "$p" "$c" "$t"; do wait "$pid" || fail "a node failed: $(cat "$tmp"/*.err)"; done
+  grep -q "lockstep 1000 steps" "$tmp/p.err" || fail "plant: $(cat "$tmp/p.err")"
+  for node in plant_node controller_node trajectory_node; do
+    "$bin/$node" --config "$cfg" --set duration=600 "${dds[@]}" 2>"$tmp/$node.err" &
+    children+=($!)
+  done
+  sleep 2
+  for pid in "${children[@]: -3}"; do kill -INT "$pid"; done
+  for pid in "${children[@]: -3}"; do
+    wait "$pid"
+    code=$?
+    [ "$code" -eq 130 ] || fail "a node exited $code after SIGINT: $(cat "$tmp"/*_node.err)"
+  done
+  first=$((7400 + 250 * domain))
+  ports=$(ls /dev/shm | grep -oE 'fastrtps_port[0-9]+' | grep -oE '[0-9]+' |
+          awk -v a="$first" -v b="$((first + 250))" '$1 >= a && $1 < b' | sort -u | tr '\n' ' ')
+  segments=$(comm -13 <(echo "$segments_before") <(ls /dev/shm | grep -E '^fastrtps_[0-9a-f]+$' | sort) | tr '\n' ' ')
+  [ -z "$ports$segments" ] || fail "left in /dev/shm after SIGINT: ports $ports segments $segments"
+  pass ;;
+
 subtask_switch)
   # Switch none -> min_motion at step 4000 of a running simulation 1: the controller's status
   # shows it, and the self-motion that simulation 1 leaves running dies out.
