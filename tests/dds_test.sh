@@ -19,6 +19,20 @@ suite=$(echo "$bin" | md5sum | cut -c1-8)
 dds=(--set "dds.domain=$domain" --set "dds.prefix=test_${suite}_${case_name}/")
 
 fail() { echo "FAIL: $*"; echo "0 passed, 1 failed"; exit 1; }
+
+# Fast DDS shared-memory segments now in /dev/shm.
+shm_segments() { ls /dev/shm | grep -E '^fastrtps_[0-9a-f]+$' | sort; }
+# What this case's participants left: port files of its domain (RTPS ports 7400 + 250 domain
+# + 0..249) and segments not there in $segments_before.
+shm_left() {
+  local first=$((7400 + 250 * domain))
+  local ports segments
+  ports=$(ls /dev/shm | grep -oE 'fastrtps_port[0-9]+' | grep -oE '[0-9]+' |
+          awk -v a="$first" -v b="$((first + 250))" '$1 >= a && $1 < b' | sort -u | tr '\n' ' ')
+  segments=$(comm -13 <(echo "$segments_before") <(shm_segments) | tr '\n' ' ')
+  [ -n "$ports$segments" ] && echo "ports $ports segments $segments"
+  return 0
+}
 pass() { echo "1 passed, 0 failed"; exit 0; }
 field() { /usr/bin/python3 -c "import json,sys; print(json.load(open(sys.argv[1]))$2)" "$1"; }
 
@@ -70,7 +84,7 @@ PY
 node_killed)
   # SIGKILL one node mid-run: the launcher names it, exits non-zero within seconds, and no
   # process and no /dev/shm file is left behind.
-  segments_before=$(ls /dev/shm | grep -E '^fastrtps_[0-9a-f]+$' | sort)
+  segments_before=$(shm_segments)
   for victim in controller_node plant_node trajectory_node; do
     "$bin/subtask" run "$src/configs/paper_sim1.json" --set duration=600 "${dds[@]}" \
       >"$tmp/out" 2>"$tmp/err" &
@@ -93,19 +107,14 @@ node_killed)
     [ "$took_ms" -lt 5000 ] || fail "the launcher took $took_ms ms"
     for p in $pids; do kill -0 "$p" 2>/dev/null && fail "process $p is left behind"; done
   done
-  # Left: this domain's port files (RTPS ports 7400 + 250 domain + 0..249) or new segments.
-  first=$((7400 + 250 * domain))
-  ports=$(ls /dev/shm | grep -oE 'fastrtps_port[0-9]+' | grep -oE '[0-9]+' |
-          awk -v a="$first" -v b="$((first + 250))" '$1 >= a && $1 < b' | sort -u | tr '\n' ' ')
-  segments=$(comm -13 <(echo "$segments_before") <(ls /dev/shm | grep -E '^fastrtps_[0-9a-f]+$' | sort) | tr '\n' ' ')
-  [ -z "$ports$segments" ] || fail "left in /dev/shm: ports $ports segments $segments"
+  left=$(shm_left) && [ -z "$left" ] || fail "left in /dev/shm: $left"
   pass ;;
 
 nodes_by_hand)
   # Nodes started by hand in any order wait for their peers and finish the run; SIGINT stops
   # each cleanly (exit 130) with nothing of its own left in /dev/shm.
   cfg=$src/configs/paper_sim1.json
-  segments_before=$(ls /dev/shm | grep -E '^fastrtps_[0-9a-f]+$' | sort)
+  segments_before=$(shm_segments)
   "$bin/trajectory_node" --config "$cfg" --set duration=1 "${dds[@]}" 2>"$tmp/t.err" & t=$!
   sleep 1
   "$bin/controller_node" --config "$cfg" --set duration=1 "${dds[@]}" 2>"$tmp/c.err" & c=$!
@@ -125,11 +134,7 @@ nodes_by_hand)
     code=$?
     [ "$code" -eq 130 ] || fail "a node exited $code after SIGINT: $(cat "$tmp"/*_node.err)"
   done
-  first=$((7400 + 250 * domain))
-  ports=$(ls /dev/shm | grep -oE 'fastrtps_port[0-9]+' | grep -oE '[0-9]+' |
-          awk -v a="$first" -v b="$((first + 250))" '$1 >= a && $1 < b' | sort -u | tr '\n' ' ')
-  segments=$(comm -13 <(echo "$segments_before") <(ls /dev/shm | grep -E '^fastrtps_[0-9a-f]+$' | sort) | tr '\n' ' ')
-  [ -z "$ports$segments" ] || fail "left in /dev/shm after SIGINT: ports $ports segments $segments"
+  left=$(shm_left) && [ -z "$left" ] || fail "left in /dev/shm after SIGINT: $left"
   pass ;;
 
 subtask_switch)
