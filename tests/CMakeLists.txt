@@ -25,6 +25,10 @@ target_link_libraries(no_allocation_test PRIVATE subtask::urdf)
 subtask_test(controller_test controller_test.cpp)
 target_link_libraries(controller_test PRIVATE subtask::urdf)
 
+# The controller against a second, textbook implementation of Eq. 9 and 14.
+subtask_test(reference_controller_test reference_controller_test.cpp reference_controller.cpp)
+target_link_libraries(reference_controller_test PRIVATE subtask::urdf subtask::plant)
+
 subtask_test(simulation_test simulation_test.cpp)
 target_link_libraries(simulation_test PRIVATE subtask::runtime)
 

@@ -1,4 +1,5 @@
 #include <Eigen/LU>
+#include <Eigen/SVD>
 #include <algorithm>
 
 #include "subtask/pseudo_inverse.hpp"
@@ -98,11 +99,45 @@ TEST(PseudoInverse, DampingIsContinuousAtTheThreshold) {
   const TaskJacobians t = task_jacobians(test::RandomStates(lwa4d()).q(), VectorN::Zero(7));
   PseudoInverse undamped;
   compute_pseudo_inverse(t.J, DampingParams{}, undamped);
-  DampingParams just_below{undamped.sigma_min * (1 + 1e-9), 1e-2};
+  ASSERT_FALSE(undamped.damped);
+  // At the threshold itself J# is still J+ (damped only strictly below it).
+  PseudoInverse at;
+  compute_pseudo_inverse(t.J, DampingParams{undamped.sigma_min, 1e-2}, at);
+  EXPECT_FALSE(at.damped);
+  EXPECT_EQ(at.lambda, 0.0);
+  EXPECT_EQ(at.J_pinv, undamped.J_pinv);
+  // Just above it, the damped inverse differs from J+ by O(lambda^2) only.
   PseudoInverse damped;
-  compute_pseudo_inverse(t.J, just_below, damped);
+  compute_pseudo_inverse(t.J, DampingParams{undamped.sigma_min * (1 + 1e-9), 1e-2}, damped);
   EXPECT_TRUE(damped.damped);
-  EXPECT_TRUE(close(damped.J_pinv, undamped.J_pinv, 1e-6));
+  EXPECT_LT(damped.lambda, 1e-2 * std::sqrt(2.1e-9));
+  EXPECT_TRUE(close(damped.J_pinv, undamped.J_pinv, 1e-9));
+}
+
+TEST(PseudoInverse, DampedLeastSquaresFollowsItsFormulaBetweenTheEnds) {
+  // lambda^2 = (1 - (sigma_min / threshold)^2) lambda_max^2, and J# = V diag(s / (s^2 + lambda^2)) U^T.
+  test::RandomStates states(lwa4d(), 9);
+  int checked = 0;
+  for (int s = 0; s < 20; ++s) {
+    const TaskJacobians t = task_jacobians(states.q(), VectorN::Zero(7));
+    const Eigen::JacobiSVD<Eigen::MatrixXd> svd(Eigen::MatrixXd(t.J), Eigen::ComputeThinU | Eigen::ComputeThinV);
+    const double sigma_min = svd.singularValues()[2];
+    for (double ratio : {0.05, 0.3, 0.5, 0.7, 0.9, 0.99}) {
+      const DampingParams params{sigma_min / ratio, 0.03};
+      PseudoInverse p;
+      compute_pseudo_inverse(t.J, params, p);
+      const double lambda = 0.03 * std::sqrt(1 - ratio * ratio);
+      ASSERT_TRUE(p.damped) << ratio;
+      ASSERT_NEAR(p.sigma_min, sigma_min, 1e-12);
+      ASSERT_NEAR(p.lambda, lambda, 1e-12) << "sigma_min / threshold = " << ratio;
+      const Eigen::ArrayXd sv = svd.singularValues().array();
+      const Eigen::MatrixXd expected =
+          svd.matrixV() * (sv / (sv.square() + lambda * lambda)).matrix().asDiagonal() * svd.matrixU().transpose();
+      ASSERT_TRUE(close(Eigen::MatrixXd(p.J_pinv), expected, 1e-10)) << "ratio " << ratio;
+      ++checked;
+    }
+  }
+  EXPECT_EQ(checked, 120);
 }
 
 // f for each subtask, to difference: g = grad f.
@@ -189,15 +224,19 @@ TEST_P(EverySubtask, NullSpaceAccelerationLiesInTheNullSpace) {
 TEST_P(EverySubtask, MainTaskAccelerationIsExactWithTheModelsDynamics) {
   // Eq. 10-12: with N = G + C qd and plant = model, J qdd + Jdot qd = xdd_d + kv ed + kp e.
   ControllerParams params;
+  params.kp = 400.0;  // kp != kv, so that a swapped gain shows
+  params.kv = 30.0;
   params.coriolis_compensation = true;
   SubtaskController controller(lwa4d(), params, make_subtask(GetParam(), {}));
   test::RandomStates states(lwa4d(), 3);
+  int checked = 0;
   for (int s = 0; s < kStates; ++s) {
     const VectorN q = states.q();
     const VectorN qd = states.qd();
     VectorN tau;
     const ControllerStatus status = update(controller, q, qd, tau);
     if (status.damped) continue;
+    ++checked;
     Kinematics kin;
     update_kinematics(lwa4d(), q, kin);
     update_velocity_kinematics(qd, kin);
@@ -213,20 +252,11 @@ TEST_P(EverySubtask, MainTaskAccelerationIsExactWithTheModelsDynamics) {
     const Vector3 commanded = kSetpoint.xdd + params.kv * status.ed + params.kp * status.e;
     ASSERT_TRUE(close(xdd, commanded, 1e-9, 1e-10)) << "state " << s;
   }
+  EXPECT_GT(checked, 90);
 }
 
 INSTANTIATE_TEST_SUITE_P(Subtasks, EverySubtask,
                          ::testing::Values("none", "min_motion", "manipulability", "joint_limits"));
-
-TEST(SubtaskController, NoneLeavesSelfMotionAlone) {
-  SubtaskController controller(lwa4d(), ControllerParams{}, make_subtask("none", {}));
-  const VectorN q = test::RandomStates(lwa4d()).q();
-  VectorN tau;
-  ControllerStatus status;
-  ASSERT_TRUE(controller.update(q, VectorN::Constant(7, 0.1), TaskSetpoint{Vector3(-0.4, 0, 0.6),
-                                Vector3::Zero(), Vector3::Zero()}, tau, status));
-  EXPECT_EQ(status.thetaN_dd.norm(), 0.0);
-}
 
 TEST(SubtaskController, StaysFiniteAtASingularityAndSaysItDamped) {
   SubtaskController controller(lwa4d(), ControllerParams{}, make_subtask("manipulability", {}));

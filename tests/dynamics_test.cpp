@@ -37,17 +37,6 @@ TEST(MassMatrix, IsSymmetricPositiveDefinite) {
   }
 }
 
-TEST(InverseDynamics, EqualsMassMatrixTimesQddPlusCoriolisPlusGravity) {
-  test::RandomStates states(lwa4d());
-  for (int s = 0; s < kStates; ++s) {
-    CoreDynamics d(states.q(), states.qd());
-    const VectorN qdd = states.qd(5.0);
-    VectorN tau;
-    d.dyn.inverse_dynamics(d.kin, qdd, lwa4d().gravity_B, tau);
-    ASSERT_TRUE(close(tau, (d.M * qdd + d.Cqd + d.G).eval(), 1e-12)) << "state " << s;
-  }
-}
-
 TEST(CoriolisTorques, AreQuadraticInVelocity) {
   test::RandomStates states(lwa4d());
   const VectorN q = states.q();
@@ -111,6 +100,21 @@ TEST_F(AgainstSimbody, CoriolisTorquesAgree) {
     const VectorN qd = states.qd();
     ASSERT_TRUE(close(CoreDynamics(q, qd).Cqd, simbody.coriolis_torques(q, qd), 1e-9, 1e-12))
         << "state " << s;
+  }
+}
+
+TEST_F(AgainstSimbody, InverseDynamicsEqualsSimbodysMassMatrixCoriolisAndGravity) {
+  // The core's Newton-Euler pass against tau = M qdd + C qd + G, each from Simbody.
+  for (int s = 0; s < kStates; ++s) {
+    const VectorN q = states.q();
+    const VectorN qd = states.qd();
+    const VectorN qdd = states.qd(5.0);
+    CoreDynamics d(q, qd);
+    VectorN tau;
+    d.dyn.inverse_dynamics(d.kin, qdd, lwa4d().gravity_B, tau);
+    const VectorN expected =
+        simbody.mass_matrix(q) * qdd + simbody.coriolis_torques(q, qd) + simbody.gravity_torques(q);
+    ASSERT_TRUE(close(tau, expected, 1e-9)) << "state " << s;
   }
 }
 

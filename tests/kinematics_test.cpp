@@ -164,11 +164,22 @@ TEST_P(ManipulabilityRows, GradientRateMatchesFiniteDifferencesAlongQd) {
 INSTANTIATE_TEST_SUITE_P(PositionAndPose, ManipulabilityRows,
                          ::testing::Values(TaskRows{0, 3}, TaskRows{0, 6}));
 
-TEST(Manipulability, SingularStretchedArmIsReportedInvalid) {
-  // q = 0: the arm points straight up and J_p loses rank (no vertical motion).
+TEST(Manipulability, VanishesWithItsGradientAtTheStretchedArm) {
+  // q = 0: the arm points straight up and J_p loses rank (no vertical motion); roundoff leaves
+  // J J^T barely positive, so the value and gradient are tiny but finite.
   const Manipulability m = manipulability(VectorN::Zero(7), VectorN::Zero(7), TaskRows{0, 3});
-  EXPECT_LT(m.det, 1e-12);
-  EXPECT_TRUE(m.gradient.allFinite());
+  EXPECT_LT(m.det, 1e-20);
+  EXPECT_TRUE(m.gradient.allFinite() && m.gradient_dot.allFinite());
+  EXPECT_LT(m.gradient.norm(), 1e-20);
+}
+
+TEST(Manipulability, ExactlySingularRowsAreReportedInvalidWithZeroGradient) {
+  // The full pose at q = 0: joints 1, 3, 5 and 7 share one axis, J J^T (6 x 6) is singular.
+  const Manipulability m = manipulability(VectorN::Zero(7), VectorN::Constant(7, 0.3), TaskRows{0, 6});
+  EXPECT_FALSE(m.valid);
+  EXPECT_EQ(m.det, 0.0);
+  EXPECT_EQ(m.gradient, VectorN::Zero(7));
+  EXPECT_EQ(m.gradient_dot, VectorN::Zero(7));
 }
 
 }  // namespace

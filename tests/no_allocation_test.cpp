@@ -5,6 +5,7 @@
 
 #include "subtask/dynamics.hpp"
 #include "subtask/manipulability.hpp"
+#include "subtask/subtask_controller.hpp"
 #include "test_support.hpp"
 
 namespace {
@@ -62,6 +63,38 @@ TEST(HotPath, KinematicsAndDynamicsDoNotAllocate) {
   EXPECT_EQ(during, 0);
   EXPECT_TRUE(tau.allFinite() && manip.gradient_dot.allFinite());
 }
+
+class EverySubtask : public ::testing::TestWithParam<std::string> {};
+
+TEST_P(EverySubtask, ControllerUpdateAndPseudoInverseDoNotAllocate) {
+  ControllerParams params;
+  params.coriolis_compensation = true;
+  SubtaskController controller(test::lwa4d(), params, make_subtask(GetParam(), SubtaskGains{}));
+  test::RandomStates states(test::lwa4d());
+  const TaskSetpoint setpoint{Vector3(-0.4, 0.1, 0.6), Vector3(0.01, 0, 0), Vector3(0, 0.1, 0)};
+  VectorN tau;
+  ControllerStatus status;
+  PseudoInverse pinv;
+  Kinematics kin;
+  const DampingParams damped{0.5, 0.05};  // every state damped: the other branch
+  bool ok = true;
+
+  const long before = g_allocations.load();
+  for (int s = 0; s < 20; ++s) {
+    const VectorN q = states.q();
+    const VectorN qd = states.qd();
+    ok = controller.update(q, qd, setpoint, tau, status) && ok;
+    update_kinematics(test::lwa4d(), q, kin);
+    compute_pseudo_inverse(kin.J_BE.topRows(3), damped, pinv);
+  }
+  const long during = g_allocations.load() - before;
+
+  EXPECT_EQ(during, 0);
+  EXPECT_TRUE(ok && tau.allFinite() && pinv.damped);
+}
+
+INSTANTIATE_TEST_SUITE_P(Subtasks, EverySubtask,
+                         ::testing::Values("none", "min_motion", "manipulability", "joint_limits"));
 
 TEST(HotPath, TheCounterSeesAllocations) {
   const long before = g_allocations.load();

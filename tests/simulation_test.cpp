@@ -2,6 +2,7 @@
 #include <cmath>
 #include <fstream>
 #include <map>
+#include <sstream>
 
 #include "subtask/kinematics.hpp"
 #include "subtask/runtime/components.hpp"
@@ -35,6 +36,18 @@ TEST_P(PaperSimulation, TracksWithinHalfAMillimetrePerAxis) {
   for (int axis = 0; axis < 3; ++axis) EXPECT_LT(s["max_abs_error_mm"][axis].get<double>(), 0.5);
 }
 
+// The paper's bar is loose; these are the measured errors [mm] per axis (x, y, z) at 1 kHz with
+// a 1.5x margin, so that a controller bug that still passes 0.5 mm shows.
+TEST_P(PaperSimulation, TracksAsWellAsMeasuredOnEveryAxis) {
+  const std::map<int, Vector3> measured{{1, {0.074, 0.108, 0.103}},
+                                        {2, {0.024, 0.026, 0.106}},
+                                        {3, {0.023, 0.022, 0.103}}};
+  const nlohmann::json& s = paper_summary(GetParam());
+  for (int axis = 0; axis < 3; ++axis) {
+    EXPECT_LT(s["max_abs_error_mm"][axis].get<double>(), 1.5 * measured.at(GetParam())[axis]) << "axis " << axis;
+  }
+}
+
 TEST_P(PaperSimulation, KeepsJointsInsideTheirSpeedAndPositionLimitsWithoutClamping) {
   const nlohmann::json& s = paper_summary(GetParam());
   EXPECT_LT(s["max_joint_speed_ratio"].get<double>(), 1.0);
@@ -45,16 +58,29 @@ TEST_P(PaperSimulation, KeepsJointsInsideTheirSpeedAndPositionLimitsWithoutClamp
 
 INSTANTIATE_TEST_SUITE_P(Paper, PaperSimulation, ::testing::Values(1, 2, 3));
 
+// Measured: mean |qd| 0.238 rad/s without a subtask, 0.125 with min_motion (ratio 0.53).
 TEST(PaperClaims, MinimisingMotionLowersTheMeanJointSpeed) {
   EXPECT_LT(paper_summary(2)["mean_qd_norm"].get<double>(),
-            0.75 * paper_summary(1)["mean_qd_norm"].get<double>());
+            0.6 * paper_summary(1)["mean_qd_norm"].get<double>());
 }
 
-TEST(PaperClaims, TheManipulabilitySubtaskRaisesManipulability) {
-  EXPECT_GT(paper_summary(3)["mean_manipulability"].get<double>(),
-            paper_summary(1)["mean_manipulability"].get<double>());
-  EXPECT_GT(paper_summary(3)["min_manipulability"].get<double>(),
-            paper_summary(1)["min_manipulability"].get<double>());
+// Measured: mean sqrt(det J J^T) 0.04803 (manipulability) against 0.04785 (min_motion) and
+// 0.04479 (none); min 0.03605 against 0.03588. The margin over min_motion is half the measured one.
+TEST(PaperClaims, TheManipulabilitySubtaskRaisesManipulabilityAboveMinimisingMotion) {
+  const auto mean = [](const nlohmann::json& s) { return s["mean_manipulability"].get<double>(); };
+  const auto min = [](const nlohmann::json& s) { return s["min_manipulability"].get<double>(); };
+  EXPECT_GT(mean(paper_summary(3)), mean(paper_summary(2)) + 0.9e-4);
+  EXPECT_GT(min(paper_summary(3)), min(paper_summary(2)) + 0.8e-4);
+  EXPECT_GT(mean(paper_summary(3)), mean(paper_summary(1)) + 1.5e-3);
+}
+
+TEST(PaperClaims, ALargerManipulabilityGainRaisesItFurther) {
+  // Measured with k = 500: 1.5x the paper's margin over min_motion (2.79e-4 against 1.85e-4).
+  const nlohmann::json k500 = run_in_process(paper_config(3, {"controller.k=500"}), "");
+  const double paper = paper_summary(3)["mean_manipulability"].get<double>();
+  const double min_motion = paper_summary(2)["mean_manipulability"].get<double>();
+  EXPECT_GT(k500["mean_manipulability"].get<double>() - min_motion, 1.25 * (paper - min_motion));
+  for (int axis = 0; axis < 3; ++axis) EXPECT_LT(k500["max_abs_error_mm"][axis].get<double>(), 0.5);
 }
 
 TEST(PaperClaims, NullSpaceErrorDecaysInSimulationsTwoAndThree) {
@@ -76,58 +102,136 @@ TEST(InProcessRun, SameConfigTwiceGivesTheSameStateHash) {
   EXPECT_NE(a, other);
 }
 
-TEST(InProcessRun, RunsAtThePapersHundredHertz) {
-  const nlohmann::json s = run_in_process(paper_config(2, {"plant.dt=0.01"}), "");
-  EXPECT_EQ(s["steps"], 1200);
-  EXPECT_LT(s["max_abs_error_mm"][0].get<double>(), 50.0);  // it runs and tracks; no paper bar
+// The paper's own rate. Measured per axis [mm]: sim 1 0.221 / 0.297 / 0.247, sim 2 0.064 / 0.028 /
+// 0.071; bounds 1.5x, and the paper's 0.5 mm.
+TEST(InProcessRun, TracksAtThePapersHundredHertz) {
+  const std::map<int, Vector3> measured{{1, {0.221, 0.297, 0.247}}, {2, {0.064, 0.028, 0.071}}};
+  for (const auto& [sim, bound] : measured) {
+    const nlohmann::json s = run_in_process(paper_config(sim, {"plant.dt=0.01"}), "");
+    EXPECT_EQ(s["steps"], 1200);
+    for (int axis = 0; axis < 3; ++axis) {
+      const double e = s["max_abs_error_mm"][axis].get<double>();
+      EXPECT_LT(e, std::min(0.5, 1.5 * bound[axis])) << "sim " << sim << " axis " << axis;
+    }
+  }
 }
 
 TEST(InProcessRun, WritesTheSummaryAndTimeSeries) {
   const std::string dir = ::testing::TempDir() + "/subtask_run";
-  const nlohmann::json s = run_in_process(paper_config(1, {"duration=0.05"}), dir);
+  const RunConfig config = paper_config(1, {"duration=0.05"});
+  run_in_process(config, dir);
   std::ifstream csv(dir + "/timeseries.csv");
   std::string header;
   std::getline(csv, header);
-  EXPECT_EQ(header.rfind("k,t,q0,", 0), 0u);
-  int rows = 0;
-  for (std::string line; std::getline(csv, line);) ++rows;
-  EXPECT_EQ(rows, 50);
-  std::ifstream summary(dir + "/summary.json");
-  EXPECT_EQ(nlohmann::json::parse(summary)["state_sha256"], s["state_sha256"]);
+  EXPECT_EQ(header.rfind("k,t,q0,q1,q2,q3,q4,q5,q6,qd0,", 0), 0u) << header;
+  long k = 0;
+  for (std::string line; std::getline(csv, line); ++k) {
+    std::istringstream row(line);
+    long k_row;
+    char comma;
+    double t, q0;
+    row >> k_row >> comma >> t >> comma >> q0;
+    ASSERT_EQ(k_row, k);
+    ASSERT_NEAR(t, 1e-3 * static_cast<double>(k), 1e-12);
+    if (k == 0) {
+      EXPECT_NEAR(q0, config.q0[0], 1e-12);
+    }
+  }
+  EXPECT_EQ(k, 50);
+  // The file's summary is the run's, and the state stream is the one a run without files gives.
+  std::ifstream summary_file(dir + "/summary.json");
+  const nlohmann::json summary = nlohmann::json::parse(summary_file);
+  EXPECT_EQ(summary["steps"], 50);
+  EXPECT_EQ(summary["state_sha256"], run_in_process(config, "")["state_sha256"]);
 }
 
-// Eq. 12: with the model's own dynamics as plant (N = G + C qd) the task error obeys
-// e_dd + kv e_d + kp e = 0. Start 1 cm off the path, at rest: e(t) = e0 (s2 e^s1t - s1 e^s2t)/(s2 - s1).
-TEST(ClosedLoop, ErrorFollowsEquationTwelve) {
-  RunConfig config = paper_config(3, {"plant.dt=0.0001", "controller.coriolis_compensation=true"});
+// e(t) of e_dd + kv e_d + kp e = 0 from e(0) = e0, e_d(0) = 0, for either kind of root.
+double second_order_response(double kp, double kv, double t) {
+  const double a = -kv / 2, disc = kv * kv / 4 - kp;
+  if (disc > 0) {
+    const double s1 = a + std::sqrt(disc), s2 = a - std::sqrt(disc);
+    return (s2 * std::exp(s1 * t) - s1 * std::exp(s2 * t)) / (s2 - s1);
+  }
+  const double w = std::sqrt(-disc);
+  return std::exp(a * t) * (std::cos(w * t) - a / w * std::sin(w * t));
+}
+
+// Eq. 12: with the model's dynamics compensated (N = G + C qd; Simbody agrees with the model to
+// 1e-9) the task error obeys e_dd + kv e_d + kp e = 0 while the arm follows the curve. kp != kv,
+// underdamped, started 1 cm off the path at rest. The torque is held over each 0.1 ms step;
+// that zero-order hold is the only deviation (measured: 2.4, 3.6, 0.9 um per axis of a 2 cm e0;
+// bound 8 um, about 2x).
+TEST(ClosedLoop, TaskErrorFollowsEquationTwelve) {
+  const double kp = 225.0, kv = 20.0;
+  RunConfig config = paper_config(3, {"plant.dt=0.0001", "controller.coriolis_compensation=true",
+                                      "controller.kp=225", "controller.kv=20"});
   const TrajectoryComponent trajectory(config);
   ControllerComponent controller(config);
   plant::SimbodyPlant plant(config.model, config.plant);
   VectorN q_start = config.q0;
+  q_start[0] += 0.02;
   q_start[1] += 0.02;
   q_start[3] -= 0.02;
   plant.reset(q_start, VectorN::Zero(7));
 
-  const double kp = config.controller.params.kp, kv = config.controller.params.kv;
-  const double root = std::sqrt(kv * kv / 4 - kp);
-  const double s1 = -kv / 2 + root, s2 = -kv / 2 - root;
   JointTorque torque;
   ControllerStatus status;
-  Vector3 e0 = Vector3::Zero();
-  double worst = 0.0;
+  Vector3 e0 = Vector3::Zero(), worst = Vector3::Zero();
   for (long k = 0; k <= 10000; ++k) {  // 1 s
     const JointState state{plant.step_index(), plant.time(), plant.q(), plant.qd()};
     ASSERT_TRUE(controller.compute(state, trajectory.at(k), torque, status));
     if (k == 0) e0 = status.e;
-    const double t = state.t;
-    const Vector3 expected = e0 * (s2 * std::exp(s1 * t) - s1 * std::exp(s2 * t)) / (s2 - s1);
-    worst = std::max(worst, (status.e - expected).norm());
+    const Vector3 expected = e0 * second_order_response(kp, kv, state.t);
+    worst = worst.cwiseMax((status.e - expected).cwiseAbs());
     ASSERT_FALSE(plant.step(torque.tau).fault);
   }
   EXPECT_GT(e0.norm(), 5e-3);
-  // The torque is held over each 0.1 ms step; that zero-order hold is the only deviation.
-  EXPECT_LT(worst, 5e-3 * e0.norm()) << "worst deviation " << worst << " m of " << e0.norm();
+  for (int axis = 0; axis < 3; ++axis) {
+    EXPECT_GT(std::abs(e0[axis]), 1e-4) << "axis " << axis << " starts on the path";
+    EXPECT_LT(worst[axis], 8e-6) << "axis " << axis << ": worst deviation " << worst[axis];
+  }
 }
+
+// Eq. 14 with the task at rest (end-effector on a fixed target, J qd = 0): the null-space error
+// obeys d/dt eN_dot = -K_N eN_dot in the null space, so |eN_dot(t)| = |eN_dot(0)| e^(-K_N t).
+// The arm starts with a pure self-motion velocity; dt = 0.1 ms, full dynamics compensation.
+// (During motion the paper's law leaves a residual eN_dot^T Jdot+ J qd: see the exact-law issue.)
+class NullSpaceDecay : public ::testing::TestWithParam<std::string> {};
+
+TEST_P(NullSpaceDecay, NullSpaceErrorDecaysAtTheRateKNWithTheTaskAtRest) {
+  const double K_N = 8.0;
+  RunConfig config = paper_config(1, {"plant.dt=0.0001", "controller.coriolis_compensation=true",
+                                      "controller.K_N=8", "controller.subtask=" + GetParam()});
+  ControllerComponent controller(config);
+  plant::SimbodyPlant plant(config.model, config.plant);
+  Kinematics kin;
+  update_kinematics(config.model, config.q0, kin);
+  const Setpoint target{0, 0.0, TaskSetpoint{kin.p_BE, Vector3::Zero(), Vector3::Zero()}};
+  // A self-motion velocity: a joint-space vector projected onto the null space of J.
+  const MatrixMN J = kin.J_BE.topRows(3);
+  const MatrixN P = MatrixN::Identity(7, 7) - J.transpose() * (J * J.transpose()).inverse() * J;
+  const VectorN qd0 = P * VectorN::Constant(7, 0.2);
+  plant.reset(config.q0, qd0);
+
+  JointTorque torque;
+  ControllerStatus status;
+  double eN0 = 0.0, worst_relative = 0.0, worst_task = 0.0;
+  for (long k = 0; k <= 5000; ++k) {  // 0.5 s, four time constants
+    const JointState state{plant.step_index(), plant.time(), plant.q(), plant.qd()};
+    ASSERT_TRUE(controller.compute(state, target, torque, status));
+    if (k == 0) eN0 = status.eN_dot.norm();
+    const double expected = eN0 * std::exp(-K_N * state.t);
+    worst_relative = std::max(worst_relative, std::abs(status.eN_dot.norm() - expected) / expected);
+    worst_task = std::max(worst_task, status.e.norm());
+    ASSERT_FALSE(plant.step(torque.tau).fault);
+  }
+  EXPECT_GT(eN0, 0.1);
+  // Measured: 2.5e-8 m and 1.6e-3, both halving with dt (the zero-order hold); bounds 2x.
+  EXPECT_LT(worst_task, 5e-8) << "the task did not stay at rest";
+  EXPECT_LT(worst_relative, 3e-3) << "|eN_dot| left its designed decay by " << worst_relative;
+}
+
+INSTANTIATE_TEST_SUITE_P(Subtasks, NullSpaceDecay, ::testing::Values("min_motion", "manipulability"));
 
 TEST(Plant, RefusesANonFiniteTorqueAndKeepsItsState) {
   const RunConfig config = paper_config(1);
