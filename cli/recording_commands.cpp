@@ -105,8 +105,9 @@ int recover_command(const Args& args) {
       out.write(channel_ids.at(m.channel_id), m.log_time, m.publish_time, m.data.data(), m.data.size());
     }
     out.close();
+    for (const std::string& d : in.damaged) std::fprintf(stderr, "subtask recover: %s\n", d.c_str());
     std::fprintf(stderr, "subtask recover: %zu messages from %zu complete chunks%s%s\n", in.messages.size(), in.chunks,
-                 in.truncation.empty() ? " (the file was complete)" : "; ", in.truncation.c_str());
+                 in.truncation.empty() && in.damaged.empty() ? " (the file was complete)" : "; ", in.truncation.c_str());
   } catch (const std::exception& e) {
     return usage_error("recover", e.what());
   }

@@ -39,7 +39,9 @@ check "model refuses malformed XML" 2 'bad.urdf: not a valid URDF' -- "$subtask"
 check "model refuses a wrong joint count" 2 '--q has 2 values; the chain has 7 joints' -- \
   "$subtask" model "$src/robots/lwa4d.urdf" --q 1,2
 check "unknown command" 2 "unknown command 'fly'" -- "$subtask" fly
-check "help lists sim" 0 'sim ' -- "$subtask" --help
+for command in clean-shm export info model plot record recover run set-subtask sim; do
+  check "help lists $command" 0 "^  $command  " -- "$subtask" --help
+done
 
 echo '{"controller": {"gain": 3}}' >"$tmp/unknown.json"
 check "sim refuses an unknown key" 2 'controller.gain: unknown key' -- "$subtask" sim "$tmp/unknown.json"

@@ -1,18 +1,23 @@
 // Bad configs are refused with the key's path and what is allowed.
+#include <fstream>
+#include <map>
+#include <sstream>
+
 #include "subtask/runtime/run_config.hpp"
 #include "test_support.hpp"
 
 namespace subtask::runtime {
 namespace {
 
+std::string error_of(const nlohmann::json& root);
 std::string error_of(const std::string& json_text) {
   try {
-    parse_run_config(parse_json(json_text, "run.json"), "run.json", test::source_path("configs"));
+    return error_of(parse_json(json_text, "run.json"));
   } catch (const ConfigError& e) {
     return e.what();
   }
-  return "";
 }
+std::string error_of(const char* json_text) { return error_of(std::string(json_text)); }
 
 TEST(RunConfig, ThePaperConfigsHoldThePapersValues) {
   for (int sim = 1; sim <= 3; ++sim) {
@@ -90,6 +95,90 @@ TEST(RunConfig, OverridesSetNestedKeys) {
   EXPECT_EQ(c.controller.subtask, "min_motion");
   EXPECT_THROW(load_run_config(test::source_path("configs/paper_sim1.json"), {"controller.kp"}),
                ConfigError);
+}
+
+// The accepted keys, read off the reader itself (run_config_keys()).
+bool numeric(const KeyInfo& key) {
+  return key.kind == "number" || key.kind == "integer" || key.kind == "per_joint" || key.kind == "numbers";
+}
+
+// {"a": {"b": value}} for the path "a.b"; an array of n copies for array-valued keys.
+nlohmann::json config_with(const KeyInfo& key, double value) {
+  nlohmann::json root = nlohmann::json::object();
+  const nlohmann::json scalar = key.kind == "integer" ? nlohmann::json(std::llround(value)) : nlohmann::json(value);
+  const nlohmann::json v =
+      key.kind == "numbers" ? nlohmann::json(std::vector<nlohmann::json>(key.path == "robot.tool_offset" ? 3 : 7, scalar))
+                            : scalar;
+  apply_override(root, key.path + "=" + v.dump());
+  return root;
+}
+
+std::string error_of(const nlohmann::json& root) {
+  try {
+    parse_run_config(root, "run.json", test::source_path("configs"));
+  } catch (const ConfigError& e) {
+    return e.what();
+  }
+  return "";
+}
+
+TEST(RunConfigKeys, EveryNumericKeyRefusesValuesJustOutsideItsRangeNamingTheKey) {
+  int checked = 0;
+  for (const KeyInfo& key : run_config_keys()) {
+    if (!numeric(key)) continue;
+    ++checked;
+    const double step = key.kind == "integer" ? 1.0 : 1e-6 * std::max(1.0, std::abs(key.hi));
+    for (double outside : {key.hi + step, key.lo - (key.kind == "integer" ? 1.0 : 1e-6 * std::max(1.0, std::abs(key.lo)))}) {
+      const std::string error = error_of(config_with(key, outside));
+      EXPECT_EQ(error.rfind("run.json: " + key.path, 0), 0u) << key.path << " = " << outside << ": '" << error << "'";
+      EXPECT_NE(error.find("outside"), std::string::npos) << key.path << ": " << error;
+    }
+  }
+  EXPECT_GE(checked, 20);
+}
+
+TEST(RunConfigKeys, EveryNumericKeyAcceptsBothEndsOfItsRange) {
+  for (const KeyInfo& key : run_config_keys()) {
+    // initial_q_deg is narrowed further by the joint limits (tested above).
+    if (!numeric(key) || key.path == "initial_q_deg") continue;
+    for (double end : {key.lo, key.hi}) {
+      EXPECT_EQ(error_of(config_with(key, end)), "") << key.path << " = " << end;
+    }
+  }
+}
+
+TEST(RunConfigKeys, SafetyRelevantRangesAreTheDocumentedOnes) {
+  // Widening one of these lets a config command an absurd arm; they are the spec.
+  const std::map<std::string, std::pair<double, double>> spec{
+      {"plant.dt", {1e-6, 0.1}},          {"duration", {1e-3, 3600}},
+      {"controller.kp", {0, 1e6}},        {"controller.kv", {0, 1e6}},
+      {"controller.K_N", {0, 1e6}},       {"controller.sigma_threshold", {0, 1}},
+      {"controller.lambda_max", {0, 1}},  {"trajectory.radius", {0, 0.5}},
+      {"trajectory.height", {0, 0.5}},    {"dds.peer_timeout", {0.1, 3600}},
+      {"initial_q_deg", {-360, 360}}};
+  int found = 0;
+  for (const KeyInfo& key : run_config_keys()) {
+    const auto it = spec.find(key.path);
+    if (it == spec.end()) continue;
+    ++found;
+    EXPECT_EQ(key.lo, it->second.first) << key.path;
+    EXPECT_EQ(key.hi, it->second.second) << key.path;
+  }
+  EXPECT_EQ(found, static_cast<int>(spec.size()));
+}
+
+TEST(RunConfigKeys, EveryAcceptedKeyIsDocumentedInTheConfigsReadme) {
+  std::ifstream file(test::source_path("configs/README.md"));
+  std::ostringstream text;
+  text << file.rdbuf();
+  int checked = 0;
+  for (const KeyInfo& key : run_config_keys()) {
+    if (key.kind == "object") continue;
+    ++checked;
+    EXPECT_TRUE(text.str().find("`" + key.path + "`") != std::string::npos)
+        << key.path << " is missing from configs/README.md";
+  }
+  EXPECT_GE(checked, 30);
 }
 
 }  // namespace

@@ -76,7 +76,9 @@ rt = s["realtime"]
 print("realtime:", json.dumps(rt), "max error mm:", s["max_abs_error_mm"])
 assert s["mode"] == "realtime" and s["steps"] == 5000
 assert max(s["max_abs_error_mm"]) < 1.0, s["max_abs_error_mm"]
-assert rt["ticks"] == 5000 and 0 <= rt["stale_commands"] < 5000
+# Measured 0.6 % stale over 60 s on an idle machine; a quarter still passes on a loaded one and
+# fails a controller that falls behind for good.
+assert rt["ticks"] == 5000 and 0 <= rt["stale_commands"] < 1250, rt
 assert 900 < rt["period_p50_us"] < 1100, rt
 PY
   pass ;;
@@ -159,9 +161,10 @@ two_hosts)
   # Plant in one network namespace, controller, trajectory and the recorder in another, over a
   # veth pair with private addresses and the subnet profile; same state_sha256 as in-process.
   if ! ip netns add "st_probe_$$" 2>/dev/null; then
+    # CI runs as root and must run this case; elsewhere it is a skip ctest reports as one.
+    [ "${CI:-}" = "true" ] && fail "CI needs network namespaces (ip netns add failed)"
     echo "SKIP: this machine does not allow network namespaces (ip netns add failed)"
-    echo "0 passed, 0 failed, 1 skipped"
-    exit 0
+    exit 77
   fi
   ip netns del "st_probe_$$"
   a="st_a_$$" b="st_b_$$"

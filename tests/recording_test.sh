@@ -75,21 +75,62 @@ bad_input)
   head -c $(( $(stat -c %s "$good") / 2 )) "$good" >"$tmp/half.mcap"
   cp "$good" "$tmp/flipped.mcap"
   printf '\xff' | dd of="$tmp/flipped.mcap" bs=1 seek=200 conv=notrunc status=none
+  declare -A expected=([text]="not an MCAP file" [empty]="not an MCAP file" [half]="cut short"
+                        [flipped]="data section fails its CRC" [missing]="cannot open")
   for f in text empty half flipped missing; do
     for cmd in info "export --csv $tmp/csv_$f" plot; do
       set -- $cmd
       if [ "$1" = export ]; then
         "$bin/subtask" export "$tmp/$f.mcap" --csv "$tmp/csv_$f" >/dev/null 2>"$tmp/err"
       elif [ "$1" = plot ]; then
-        mkdir -p "$tmp/plot_$f" && cp "$tmp/$f.mcap" "$tmp/plot_$f/run.mcap" 2>/dev/null
+        # A run folder whose summary is fine, so that plot gets as far as the recording.
+        mkdir -p "$tmp/plot_$f" && cp "$tmp/run/summary.json" "$tmp/plot_$f/"
+        cp "$tmp/$f.mcap" "$tmp/plot_$f/run.mcap" 2>/dev/null
         "$bin/subtask" plot "$tmp/plot_$f" --out "$tmp/fig_$f" >/dev/null 2>"$tmp/err"
       else
         "$bin/subtask" info "$tmp/$f.mcap" >/dev/null 2>"$tmp/err"
       fi
       code=$?
       [ "$code" -eq 2 ] || fail "$1 on $f.mcap exited $code: $(cat "$tmp/err")"
-      grep -qE "mcap|MCAP|cannot open|CRC|cut short|malformed" "$tmp/err" || fail "$1 on $f.mcap: unclear message: $(cat "$tmp/err")"
+      grep -qF "${expected[$f]}" "$tmp/err" || fail "$1 on $f.mcap: expected '${expected[$f]}': $(cat "$tmp/err")"
     done
+  done
+  pass ;;
+
+damaged_files)
+  # One planted defect at a time (tests/mcap_damage.py): info and export refuse the file naming
+  # the defect (exit 2); recover keeps every intact chunk and says what it skipped.
+  timeout 300 "$bin/subtask" run "$cfg" --set duration=3 --out "$tmp/run" "${dds[@]}" >/dev/null 2>&1 || fail "run"
+  good=$tmp/run/run.mcap
+  total=$("$bin/subtask" info "$good" | json /dev/stdin 'd["messages"]') || fail "info on the good file"
+  declare -A expected=([chunk_byte]="fails its CRC" [chunk_length]="cut short" [chunk_size]="is malformed"
+                        [message_length]="malformed record" [summary_byte]="the summary fails its CRC"
+                        [summary_offset]="the footer puts the summary at byte")
+  for kind in chunk_byte chunk_length chunk_size message_length summary_byte summary_offset; do
+    bad=$tmp/$kind.bin
+    /usr/bin/python3 "$src/tests/mcap_damage.py" "$good" "$bad" "$kind" >/dev/null || fail "damage $kind"
+    for cmd in info export; do
+      if [ $cmd = info ]; then "$bin/subtask" info "$bad" >/dev/null 2>"$tmp/err"; else
+        "$bin/subtask" export "$bad" --csv "$tmp/csv_$kind" >/dev/null 2>"$tmp/err"; fi
+      code=$?
+      [ $code -eq 2 ] || fail "$cmd on $kind exited $code"
+      grep -qF "${expected[$kind]}" "$tmp/err" || fail "$cmd on $kind: expected '${expected[$kind]}': $(cat "$tmp/err")"
+    done
+    "$bin/subtask" recover "$bad" "$tmp/fixed_$kind.mcap" 2>"$tmp/err" || fail "recover $kind: $(cat "$tmp/err")"
+    grep -qF "${expected[$kind]}" "$tmp/err" || fail "recover $kind does not say what it skipped: $(cat "$tmp/err")"
+    "$bin/subtask" info "$tmp/fixed_$kind.mcap" >"$tmp/info.json" || fail "info on the file recovered from $kind"
+    /usr/bin/python3 - "$tmp/info.json" "$kind" "$total" <<'PY' || fail "recovered contents of $kind"
+import json, sys
+info, kind, total = json.load(open(sys.argv[1])), sys.argv[2], int(sys.argv[3])
+state = [t for t in info["topics"] if t["topic"].endswith("joint_state")][0]
+if kind.startswith("summary"):
+    assert info["messages"] == total, (info["messages"], total)   # the data is intact: nothing lost
+else:
+    assert 0 < info["messages"] < total, (info["messages"], total)  # the damaged chunk only
+    assert state["step_counter"]["first"] == 0, state
+    if kind != "chunk_length":  # past a skipped chunk the steps go on, with a gap
+        assert state["step_counter"]["missing"] > 0 and state["step_counter"]["last"] == 3000, state
+PY
   done
   pass ;;
 

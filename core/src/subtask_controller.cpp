@@ -8,7 +8,7 @@ namespace subtask {
 SubtaskController::SubtaskController(const RobotModel& model, ControllerParams params,
                                      std::unique_ptr<Subtask> subtask, TaskRows rows)
     : model_(model), params_(std::move(params)), subtask_(std::move(subtask)), rows_(rows) {
-  if (params_.K_N.size() == 0) params_.K_N = VectorN::Constant(model.dof, 100.0);
+  if (params_.K_N.size() == 0) params_.K_N = VectorN::Constant(model.dof, kPaperNullSpaceGain);
 }
 
 bool SubtaskController::update(const VectorN& q, const VectorN& qd, const TaskSetpoint& sp,

@@ -125,16 +125,32 @@ class Parser {
             // The data section's CRC covers every byte before this record, magic included.
             const auto crc = body.get<std::uint32_t>();
             if (crc != 0 && mcap::crc32(0, file.data(), at) != crc) {
-              throw McapError(path_ + ": the data section fails its CRC (the file is damaged)");
+              damage(path_ + ": the data section fails its CRC (the file is damaged)");
             }
             data_end = true;
+            summary_start_ = static_cast<std::size_t>(in.pos() - file.data());
             break;
           }
           case mcap::kStatistics:
             stats_messages = body.get<std::uint64_t>();
             have_stats = true;
             break;
-          case mcap::kFooter: footer = true; break;
+          case mcap::kFooter: {
+            // The summary's CRC covers it from its start through the footer's own offsets.
+            const auto summary_start = body.get<std::uint64_t>();
+            body.get<std::uint64_t>();  // summary offset start
+            const auto crc = body.get<std::uint32_t>();
+            const std::size_t crc_end = at + 1 + 8 + 16;
+            if (summary_start != 0 && summary_start != summary_start_) {
+              damage(path_ + ": the footer puts the summary at byte " + std::to_string(summary_start) +
+                     ", it starts at byte " + std::to_string(summary_start_) + " (the file is damaged)");
+            } else if (summary_start != 0 && crc != 0 &&
+                       mcap::crc32(0, file.data() + summary_start, crc_end - summary_start) != crc) {
+              damage(path_ + ": the summary fails its CRC (the file is damaged)");
+            }
+            footer = true;
+            break;
+          }
           default: break;  // indexes and records this reader does not need
         }
       } catch (const Short&) {
@@ -149,12 +165,13 @@ class Parser {
       }
     }
     if (!footer) return truncated(file.size(), "the file ends without a footer");
-    if (!data_end || !have_stats) throw McapError(path_ + ": the summary lacks its data end or statistics");
-    if (stats_messages != out_.messages.size()) {
-      throw McapError(path_ + ": the statistics count " + std::to_string(stats_messages) +
-                      " messages, the file holds " + std::to_string(out_.messages.size()));
+    if (!data_end || !have_stats) {
+      damage(path_ + ": the summary lacks its data end or statistics");
+    } else if (stats_messages != out_.messages.size() && out_.damaged.empty()) {
+      damage(path_ + ": the statistics count " + std::to_string(stats_messages) + " messages, the file holds " +
+             std::to_string(out_.messages.size()));
     }
-    out_.complete = true;
+    out_.complete = out_.damaged.empty();
     return std::move(out_);
   }
 
@@ -174,6 +191,12 @@ class Parser {
     return std::move(out_);
   }
 
+  // Strict: the file is refused. Recover: noted, and reading goes on.
+  void damage(const std::string& what) {
+    if (mode_ == ReadMode::strict) throw McapError(what);
+    out_.damaged.push_back(what);
+  }
+
   void add(McapMessage m) {
     if (!out_.channels.count(m.channel_id)) {
       throw McapError(path_ + ": a message on channel " + std::to_string(m.channel_id) + " that was never declared");
@@ -191,30 +214,48 @@ class Parser {
       throw McapError(path_ + ": chunk at byte " + std::to_string(at) + " uses compression '" + compression +
                       "', which this reader does not support");
     }
-    In records = body.sub(body.get<std::uint64_t>());
-    const std::vector<std::uint8_t> bytes(records.pos(), records.pos() + size);
-    if (crc != 0 && mcap::crc32(0, bytes.data(), bytes.size()) != crc) {
-      throw McapError(path_ + ": chunk at byte " + std::to_string(at) + " fails its CRC");
+    const auto records_size = body.get<std::uint64_t>();
+    In records = body.sub(records_size);
+    const std::string where = path_ + ": chunk at byte " + std::to_string(at);
+    if (size != records_size) {
+      damage(where + " is malformed: " + std::to_string(records_size) + " bytes of records, " +
+             std::to_string(size) + " declared");
+      return;
     }
-    while (!records.empty()) {
-      const auto op = records.get<std::uint8_t>();
-      In rec = records.sub(records.get<std::uint64_t>());
-      if (op == mcap::kMessage) add(parse_message(rec));
-      if (op == mcap::kSchema) {
-        McapSchema s = parse_schema(rec);
-        out_.schemas[s.id] = s;
-      }
-      if (op == mcap::kChannel) {
-        McapChannel c = parse_channel(rec);
-        out_.channels[c.id] = c;
-      }
+    if (crc != 0 && mcap::crc32(0, records.pos(), records_size) != crc) {
+      damage(where + " fails its CRC (the file is damaged)");  // recover: skip it, keep the rest
+      return;
     }
+    // Parsed whole before anything is kept, so that a malformed chunk adds nothing.
+    McapContents parsed;
+    try {
+      while (!records.empty()) {
+        const auto op = records.get<std::uint8_t>();
+        In rec = records.sub(records.get<std::uint64_t>());
+        if (op == mcap::kMessage) parsed.messages.push_back(parse_message(rec));
+        if (op == mcap::kSchema) {
+          McapSchema s = parse_schema(rec);
+          parsed.schemas[s.id] = s;
+        }
+        if (op == mcap::kChannel) {
+          McapChannel c = parse_channel(rec);
+          parsed.channels[c.id] = c;
+        }
+      }
+    } catch (const Short&) {
+      damage(where + " holds a malformed record (a length past the chunk's end)");
+      return;
+    }
+    out_.schemas.insert(parsed.schemas.begin(), parsed.schemas.end());
+    out_.channels.insert(parsed.channels.begin(), parsed.channels.end());
+    for (McapMessage& m : parsed.messages) add(std::move(m));
     ++out_.chunks;
   }
 
   std::string path_;
   ReadMode mode_;
   McapContents out_;
+  std::size_t summary_start_ = 0;  // the byte after the data end record
 };
 
 }  // namespace

@@ -19,8 +19,9 @@ std::string range(double lo, double hi) {
 
 }  // namespace
 
-ObjectReader::ObjectReader(const nlohmann::json& object, std::string source, std::string path)
-    : object_(object), source_(std::move(source)), path_(std::move(path)) {
+ObjectReader::ObjectReader(const nlohmann::json& object, std::string source, std::string path,
+                           KeyLog* log)
+    : object_(object), source_(std::move(source)), path_(std::move(path)), log_(log) {
   if (!object_.is_object()) {
     throw ConfigError(source_ + ": " + (path_.empty() ? "the config" : path_) +
                       " must be a JSON object, got " + describe(object_));
@@ -49,12 +50,19 @@ double ObjectReader::checked_number(const nlohmann::json& value, const std::stri
   return v;
 }
 
+void ObjectReader::note(const std::string& key, const char* kind, double lo, double hi,
+                        nlohmann::json fallback, std::vector<std::string> allowed) {
+  if (log_) log_->push_back(KeyInfo{key_path(key), kind, lo, hi, std::move(fallback), std::move(allowed)});
+}
+
 double ObjectReader::number(const std::string& key, double fallback, double lo, double hi) {
+  note(key, "number", lo, hi, fallback);
   const nlohmann::json* v = find(key);
   return v ? checked_number(*v, key, lo, hi) : fallback;
 }
 
 long ObjectReader::integer(const std::string& key, long fallback, long lo, long hi) {
+  note(key, "integer", double(lo), double(hi), fallback);
   const nlohmann::json* v = find(key);
   if (!v) return fallback;
   if (!v->is_number_integer()) {
@@ -64,22 +72,29 @@ long ObjectReader::integer(const std::string& key, long fallback, long lo, long 
 }
 
 bool ObjectReader::boolean(const std::string& key, bool fallback) {
+  note(key, "bool", 0, 0, fallback);
   const nlohmann::json* v = find(key);
   if (!v) return fallback;
   if (!v->is_boolean()) fail(key, "must be true or false, got " + describe(*v));
   return v->get<bool>();
 }
 
-std::string ObjectReader::string(const std::string& key, const std::string& fallback) {
+std::string ObjectReader::read_string(const std::string& key, const std::string& fallback) {
   const nlohmann::json* v = find(key);
   if (!v) return fallback;
   if (!v->is_string()) fail(key, "must be a string, got " + describe(*v));
   return v->get<std::string>();
 }
 
+std::string ObjectReader::string(const std::string& key, const std::string& fallback) {
+  note(key, "string", 0, 0, fallback);
+  return read_string(key, fallback);
+}
+
 std::string ObjectReader::choice(const std::string& key, const std::string& fallback,
                                  std::initializer_list<const char*> allowed) {
-  const std::string value = string(key, fallback);
+  note(key, "choice", 0, 0, fallback, std::vector<std::string>(allowed.begin(), allowed.end()));
+  const std::string value = read_string(key, fallback);
   std::string names;
   for (const char* a : allowed) {
     if (value == a) return value;
@@ -90,31 +105,38 @@ std::string ObjectReader::choice(const std::string& key, const std::string& fall
 
 VectorN ObjectReader::per_joint(const std::string& key, int n, double fallback, double lo,
                                 double hi) {
+  note(key, "per_joint", lo, hi, std::isnan(fallback) ? nlohmann::json() : nlohmann::json(fallback));
   const nlohmann::json* v = find(key);
   if (!v) return std::isnan(fallback) ? VectorN() : VectorN::Constant(n, fallback);
   if (v->is_number()) return VectorN::Constant(n, checked_number(*v, key, lo, hi));
-  return numbers(key, n, VectorN(), lo, hi);
+  return array(*v, key, n, lo, hi);
 }
 
 VectorN ObjectReader::numbers(const std::string& key, int n, const VectorN& fallback, double lo,
                               double hi) {
+  note(key, "numbers", lo, hi, std::vector<double>(fallback.data(), fallback.data() + fallback.size()));
   const nlohmann::json* v = find(key);
-  if (!v) return fallback;
-  if (!v->is_array() || static_cast<int>(v->size()) != n) {
+  return v ? array(*v, key, n, lo, hi) : fallback;
+}
+
+VectorN ObjectReader::array(const nlohmann::json& v, const std::string& key, int n, double lo,
+                            double hi) const {
+  if (!v.is_array() || static_cast<int>(v.size()) != n) {
     fail(key, "must be an array of " + std::to_string(n) + " numbers in " + range(lo, hi) +
-                  ", got " + describe(*v));
+                  ", got " + describe(v));
   }
   VectorN out(n);
   for (int i = 0; i < n; ++i) {
-    out[i] = checked_number((*v)[static_cast<std::size_t>(i)], key + "[" + std::to_string(i) + "]", lo, hi);
+    out[i] = checked_number(v[static_cast<std::size_t>(i)], key + "[" + std::to_string(i) + "]", lo, hi);
   }
   return out;
 }
 
 ObjectReader ObjectReader::object(const std::string& key) {
   static const nlohmann::json empty = nlohmann::json::object();
+  note(key, "object", 0, 0, nlohmann::json::object());
   const nlohmann::json* v = find(key);
-  return ObjectReader(v ? *v : empty, source_, key_path(key));
+  return ObjectReader(v ? *v : empty, source_, key_path(key), log_);
 }
 
 void ObjectReader::finish() const {

@@ -28,33 +28,33 @@ RobotModel read_robot(ObjectReader robot, const std::string& base_dir, std::stri
 }
 
 void read_plant(ObjectReader plant, int n, plant::PlantParams& p) {
-  p.dt = plant.number("dt", 1e-3, 1e-6, 0.1);
-  p.integrator = plant.choice("integrator", "rk4", {"rk4", "euler"});
+  p.dt = plant.number("dt", p.dt, 1e-6, 0.1);
+  p.integrator = plant.choice("integrator", p.integrator, {"rk4", "euler"});
   p.viscous = plant.per_joint("viscous", n, kNone, 0.0, 1e4);
   p.coulomb = plant.per_joint("coulomb", n, kNone, 0.0, 1e4);
-  p.coulomb_velocity = plant.number("coulomb_velocity", 0.05, 1e-6, 10.0);
+  p.coulomb_velocity = plant.number("coulomb_velocity", p.coulomb_velocity, 1e-6, 10.0);
   p.disturbance = plant.per_joint("disturbance", n, kNone, 0.0, 1e4);
-  p.seed = static_cast<unsigned>(plant.integer("seed", 1, 0, 4294967295L));
+  p.seed = static_cast<unsigned>(plant.integer("seed", p.seed, 0, 4294967295L));
   plant.finish();
 }
 
 void read_controller(ObjectReader ctrl, int n, ControllerConfig& c) {
-  c.subtask = ctrl.choice("subtask", "none", {"none", "min_motion", "manipulability", "joint_limits"});
-  c.params.kp = ctrl.number("kp", 100.0, 0.0, 1e6);
-  c.params.kv = ctrl.number("kv", 100.0, 0.0, 1e6);
-  c.params.K_N = ctrl.per_joint("K_N", n, 100.0, 0.0, 1e6);
-  c.gains.manipulability = ctrl.number("k", 50.0, 0.0, kBig);
-  c.gains.joint_limits = ctrl.number("joint_limit_gain", 1.0, 0.0, kBig);
-  c.params.coriolis_compensation = ctrl.boolean("coriolis_compensation", false);
-  c.params.damping.sigma_threshold = ctrl.number("sigma_threshold", 1e-3, 0.0, 1.0);
-  c.params.damping.lambda_max = ctrl.number("lambda_max", 1e-2, 0.0, 1.0);
+  c.subtask = ctrl.choice("subtask", c.subtask, {"none", "min_motion", "manipulability", "joint_limits"});
+  c.params.kp = ctrl.number("kp", c.params.kp, 0.0, 1e6);
+  c.params.kv = ctrl.number("kv", c.params.kv, 0.0, 1e6);
+  c.params.K_N = ctrl.per_joint("K_N", n, kPaperNullSpaceGain, 0.0, 1e6);
+  c.gains.manipulability = ctrl.number("k", c.gains.manipulability, 0.0, kBig);
+  c.gains.joint_limits = ctrl.number("joint_limit_gain", c.gains.joint_limits, 0.0, kBig);
+  c.params.coriolis_compensation = ctrl.boolean("coriolis_compensation", c.params.coriolis_compensation);
+  c.params.damping.sigma_threshold = ctrl.number("sigma_threshold", c.params.damping.sigma_threshold, 0.0, 1.0);
+  c.params.damping.lambda_max = ctrl.number("lambda_max", c.params.damping.lambda_max, 0.0, 1.0);
   ctrl.finish();
 }
 
 void read_trajectory(ObjectReader traj, ClosedCurveParams& t) {
-  t.duration = traj.number("duration", 10.0, 0.1, 3600.0);
-  t.radius = traj.number("radius", 0.05, 0.0, 0.5);
-  t.height = traj.number("height", 0.02, 0.0, 0.5);
+  t.duration = traj.number("duration", t.duration, 0.1, 3600.0);
+  t.radius = traj.number("radius", t.radius, 0.0, 0.5);
+  t.height = traj.number("height", t.height, 0.0, 0.5);
   traj.finish();
 }
 
@@ -63,11 +63,11 @@ void read_dds(ObjectReader dds, const std::string& base_dir, DdsConfig& d) {
   if (std::filesystem::path(d.profiles_file).is_relative()) {
     d.profiles_file = (std::filesystem::path(base_dir) / d.profiles_file).lexically_normal().string();
   }
-  d.profile = dds.string("profile", "loopback");
-  d.domain = static_cast<int>(dds.integer("domain", 0, 0, 232));
-  d.prefix = dds.string("prefix", "subtask/");
-  d.peer_timeout = dds.number("peer_timeout", 10.0, 0.1, 3600.0);
-  d.recorders = static_cast<int>(dds.integer("recorders", 0, 0, 16));
+  d.profile = dds.string("profile", d.profile);
+  d.domain = static_cast<int>(dds.integer("domain", d.domain, 0, 232));
+  d.prefix = dds.string("prefix", d.prefix);
+  d.peer_timeout = dds.number("peer_timeout", d.peer_timeout, 0.1, 3600.0);
+  d.recorders = static_cast<int>(dds.integer("recorders", d.recorders, 0, 16));
   dds.finish();
 }
 
@@ -76,10 +76,10 @@ void read_dds(ObjectReader dds, const std::string& base_dir, DdsConfig& d) {
 long RunConfig::steps() const { return std::lround(duration / plant.dt); }
 
 RunConfig parse_run_config(const nlohmann::json& root_json, const std::string& source,
-                           const std::string& base_dir) {
+                           const std::string& base_dir, KeyLog* log) {
   RunConfig c;
   c.source = source;
-  ObjectReader root(root_json, source, "");
+  ObjectReader root(root_json, source, "", log);
   try {
     c.model = read_robot(root.object("robot"), base_dir, c.urdf_path);
   } catch (const ModelError& e) {
@@ -99,14 +99,20 @@ RunConfig parse_run_config(const nlohmann::json& root_json, const std::string& s
                     "' range " + range.str());
     }
   }
-  c.duration = root.number("duration", 12.0, 1e-3, 3600.0);
+  c.duration = root.number("duration", c.duration, 1e-3, 3600.0);
   read_plant(root.object("plant"), n, c.plant);
   read_controller(root.object("controller"), n, c.controller);
   read_trajectory(root.object("trajectory"), c.trajectory);
-  c.mode = root.choice("mode", "lockstep", {"lockstep", "realtime"});
+  c.mode = root.choice("mode", c.mode, {"lockstep", "realtime"});
   read_dds(root.object("dds"), base_dir, c.dds);
   root.finish();
   return c;
+}
+
+KeyLog run_config_keys() {
+  KeyLog log;
+  parse_run_config(nlohmann::json::object(), "(defaults)", ".", &log);
+  return log;
 }
 
 RunConfig load_run_config(const std::string& path, const std::vector<std::string>& overrides) {

@@ -21,10 +21,13 @@
 
 namespace subtask {
 
+// The paper's null-space gain, K_N = 100 I [1/s].
+inline constexpr double kPaperNullSpaceGain = 100.0;
+
 struct ControllerParams {
   double kp = 100.0;  // task stiffness [1/s^2] (Kp = kp I)
   double kv = 100.0;  // task damping [1/s] (Kv = kv I)
-  VectorN K_N;        // null-space gain diagonal [1/s]; empty: 100 for every joint (the paper)
+  VectorN K_N;        // null-space gain diagonal [1/s]; empty: kPaperNullSpaceGain for every joint
   bool coriolis_compensation = false;  // N = G + C qd instead of G
   DampingParams damping;
 };

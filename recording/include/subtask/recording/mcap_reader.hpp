@@ -29,13 +29,14 @@ struct McapContents {
   std::map<std::uint16_t, McapChannel> channels;
   std::vector<McapMessage> messages;
   std::size_t chunks = 0;          // complete chunks read
-  bool complete = false;           // summary and footer present and consistent
+  bool complete = false;           // summary and footer present and consistent, nothing damaged
   std::string truncation;          // recover mode: where the readable part ends, if early
+  std::vector<std::string> damaged;  // recover mode: chunks skipped (failed CRC), summary faults
 };
 
 enum class ReadMode {
   strict,   // anything short of a complete, consistent file throws McapError
-  recover,  // keeps everything up to the last complete chunk of a file cut short
+  recover,  // keeps every intact chunk: up to the end of a file cut short, past a damaged one
 };
 
 McapContents read_mcap(const std::string& path, ReadMode mode = ReadMode::strict);

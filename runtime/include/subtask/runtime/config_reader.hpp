@@ -8,6 +8,7 @@
 #include <set>
 #include <stdexcept>
 #include <string>
+#include <vector>
 
 #include "subtask/types.hpp"
 
@@ -19,10 +20,24 @@ class ConfigError : public std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
+// One key a reader accepts, as it was read: its full path, kind ("number", "integer", "bool",
+// "string", "choice", "per_joint", "numbers", "object"), range and default. Collected when a
+// reader is given a log, so that the accepted keys can be listed and checked without a copy.
+struct KeyInfo {
+  std::string path;
+  std::string kind;
+  double lo = 0.0, hi = 0.0;  // for numeric kinds
+  nlohmann::json fallback;     // the default
+  std::vector<std::string> allowed;  // for "choice"
+};
+using KeyLog = std::vector<KeyInfo>;
+
 class ObjectReader {
  public:
-  // `path` is the object's key path ("" for the root); `source` names the file.
-  ObjectReader(const nlohmann::json& object, std::string source, std::string path);
+  // `path` is the object's key path ("" for the root); `source` names the file. Every key read
+  // is appended to `log` if one is given (nested readers share it).
+  ObjectReader(const nlohmann::json& object, std::string source, std::string path,
+               KeyLog* log = nullptr);
 
   double number(const std::string& key, double fallback, double lo, double hi);
   long integer(const std::string& key, long fallback, long lo, long hi);
@@ -48,11 +63,16 @@ class ObjectReader {
   const nlohmann::json* find(const std::string& key);
   double checked_number(const nlohmann::json& value, const std::string& where, double lo,
                         double hi) const;
+  std::string read_string(const std::string& key, const std::string& fallback);
+  VectorN array(const nlohmann::json& value, const std::string& key, int n, double lo, double hi) const;
+  void note(const std::string& key, const char* kind, double lo, double hi, nlohmann::json fallback,
+            std::vector<std::string> allowed = {});
 
   const nlohmann::json& object_;
   std::string source_;
   std::string path_;
   std::set<std::string> read_;
+  KeyLog* log_;
 };
 
 // Parses `text` (JSON) or throws ConfigError naming `source`.

@@ -64,7 +64,11 @@ struct RunConfig {
 // Reads and validates a config file (and the URDF it names); throws ConfigError or ModelError.
 RunConfig load_run_config(const std::string& path, const std::vector<std::string>& overrides = {});
 // The same from parsed JSON; relative paths resolve against `base_dir`.
+// `log`, if given, receives every key the reader accepts.
 RunConfig parse_run_config(const nlohmann::json& root, const std::string& source,
-                           const std::string& base_dir);
+                           const std::string& base_dir, KeyLog* log = nullptr);
+
+// Every key a config may hold, with its kind, range and default (read off the reader itself).
+KeyLog run_config_keys();
 
 }  // namespace subtask::runtime

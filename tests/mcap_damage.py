@@ -1,0 +1,71 @@
+"""Writes a copy of an MCAP file with one planted defect, for the recording tests.
+
+usage: mcap_damage.py IN OUT KIND
+KIND: chunk_byte      one byte of the second chunk's records flipped (its CRC fails)
+      chunk_length    the second chunk's record length far past the end of the file
+      chunk_size      the second chunk's declared uncompressed size wrong by one
+      message_length  a message's length inside the second chunk past the chunk's end (CRC zeroed)
+      summary_byte    one byte of the summary section flipped (the footer's CRC fails)
+      summary_offset  the footer's summary start moved by one byte
+Prints the byte offset of the damaged record.
+"""
+import struct
+import sys
+
+src, dst, kind = sys.argv[1:4]
+data = bytearray(open(src, "rb").read())
+
+
+def records(buf, start):
+    """(offset, opcode, body offset, body length) of each record from `start` to the footer."""
+    at = start
+    while at + 9 <= len(buf):
+        op = buf[at]
+        (length,) = struct.unpack_from("<Q", buf, at + 1)
+        yield at, op, at + 9, length
+        if op == 0x02:
+            return
+        at += 9 + length
+
+
+top = list(records(data, 8))
+chunks = [r for r in top if r[1] == 0x06]
+assert len(chunks) >= 3, "the recording needs at least three chunks"
+at, _, body, _ = chunks[1]
+# Chunk body: start, end (u64), uncompressed size (u64), CRC (u32), compression (u32 length + ""), records length (u64).
+size_at, crc_at, records_len_at = body + 16, body + 24, body + 32
+records_at = body + 40
+
+if kind == "chunk_byte":
+    data[records_at + 40] ^= 0xFF
+elif kind == "chunk_length":
+    struct.pack_into("<Q", data, at + 1, 1 << 62)
+elif kind == "chunk_size":
+    (size,) = struct.unpack_from("<Q", data, size_at)
+    struct.pack_into("<Q", data, size_at, size + 1)
+elif kind == "message_length":
+    struct.pack_into("<I", data, crc_at, 0)
+    inner = next(r for r in records(data, records_at) if r[1] == 0x05)
+    struct.pack_into("<Q", data, inner[0] + 1, 1 << 40)
+    at = inner[0]
+elif kind in ("summary_byte", "summary_offset"):
+    footer = next(r for r in top if r[1] == 0x02)
+    (summary_start,) = struct.unpack_from("<Q", data, footer[2])
+    if kind == "summary_byte":
+        # Inside the text of the first summary record (a schema: id, name, encoding, data), so
+        # that its structure stays readable and only the CRC can tell.
+        assert data[summary_start] == 0x03, "the summary starts with a schema"
+        p = summary_start + 9 + 2
+        for _ in range(2):
+            (n,) = struct.unpack_from("<I", data, p)
+            p += 4 + n
+        at = p + 4 + 10
+        data[at] ^= 0x01
+    else:
+        at = footer[0]
+        struct.pack_into("<Q", data, footer[2], summary_start + 1)
+else:
+    sys.exit(f"unknown kind {kind}")
+
+open(dst, "wb").write(data)
+print(at)
