@@ -39,6 +39,13 @@ class Arguments {
     values.push_back(v);
     return true;
   }
+  // `--session NAME`: joins that DDS session, as the override dds.session=NAME.
+  bool session(std::vector<std::string>& overrides) {
+    std::string name;
+    if (!option("--session", name)) return false;
+    overrides.push_back("dds.session=" + name);
+    return true;
+  }
   // A positional argument (not starting with --) into `value`, if it is still empty.
   bool positional(std::string& value) {
     if (!value.empty() || current().rfind("--", 0) == 0) return false;

@@ -13,11 +13,12 @@ namespace subtask::cli {
 namespace {
 
 constexpr const char* kUsage =
-    "usage: subtask record [--config CONFIG] [--set key.path=value]... --out FILE.mcap\n"
+    "usage: subtask record [--config CONFIG] [--session NAME] [--set key.path=value]... --out FILE.mcap\n"
     "                      [--topics joint_state,joint_torque,...] [--until-end]\n"
     "Records the run's topics (all by default) to an MCAP file: CDR payloads as received, the\n"
     "project's IDL as each schema. Stops on SIGINT/SIGTERM or, with --until-end, once the run's\n"
-    "final joint_state is in and the topics are quiet. CONFIG supplies the DDS settings.\n";
+    "final joint_state is in and the topics are quiet. CONFIG supplies the DDS settings; --session\n"
+    "joins a run's session (the one `subtask run` prints; none: the hand-started nodes').\n";
 
 constexpr auto kFlushPeriod = std::chrono::milliseconds(250);  // at most this much is lost to a kill
 constexpr auto kQuiet = std::chrono::milliseconds(500);        // after the final state
@@ -38,7 +39,7 @@ int record_command(const Args& args) {
       }
       if (a.flag("--until-end")) {
         until_end = true;
-      } else if (!a.option("--config", config_path) && !a.option("--set", overrides) && !a.option("--out", out) &&
+      } else if (!a.option("--config", config_path) && !a.option("--set", overrides) && !a.session(overrides) && !a.option("--out", out) &&
                  !a.option("--topics", topic_list)) {
         a.unexpected();
       }

@@ -15,14 +15,17 @@ namespace subtask::cli {
 namespace {
 
 constexpr const char* kUsage =
-    "usage: subtask run CONFIG [--out DIR] [--set key.path=value]... [--local NODE,...] [--no-record]\n"
+    "usage: subtask run CONFIG [--out DIR] [--session NAME] [--set key.path=value]... [--local NODE,...]\n"
+    "                   [--no-record]\n"
     "Starts plant_node, controller_node and trajectory_node as separate processes (with --local,\n"
     "only those named: the others run elsewhere, e.g. on another host), records every\n"
     "step over DDS, prints the summary as JSON and, with --out, writes DIR/summary.json and\n"
     "DIR/timeseries.csv (the same files as `subtask sim`) and DIR/run.mcap (every topic, by a\n"
     "`subtask record` process; --no-record leaves it out). A node that fails, a run that makes no\n"
     "progress for dds.peer_timeout, or Ctrl-C stops every node; the exit code is then non-zero\n"
-    "and the message names the node.\n";
+    "and the message names the node. Each run has a DDS session of its own (run-PID, printed on\n"
+    "stderr), so runs side by side never see each other; --session NAME joins nodes started\n"
+    "elsewhere with the same --session.\n";
 
 constexpr double kStartupGrace = 5.0;  // [s] process start and discovery, on top of peer_timeout
 constexpr double kStopGrace = 2.0;     // [s] between SIGTERM and SIGKILL
@@ -48,7 +51,7 @@ int run_command(const Args& args) {
       }
       if (a.flag("--no-record")) {
         record = false;
-      } else if (!a.option("--out", out_dir) && !a.option("--set", overrides) && !a.option("--local", local_list) &&
+      } else if (!a.option("--out", out_dir) && !a.option("--set", overrides) && !a.session(overrides) && !a.option("--local", local_list) &&
                  !a.positional(config_path)) {
         a.unexpected();
       }
@@ -78,6 +81,11 @@ int run_command(const Args& args) {
     std::fprintf(stderr, "subtask run: %s\n", e.what());
     return 2;
   }
+  if (config.dds.session.empty()) {  // a session of its own, unless told to join one
+    config.dds.session = "run-" + std::to_string(getpid());
+    overrides.push_back("dds.session=" + config.dds.session);
+  }
+  std::fprintf(stderr, "subtask run: session %s\n", config.dds.session.c_str());
   dds::install_stop_handlers();
   bool killed = false;
   const int code = supervise(config, config_path, overrides, local, out_dir, record, killed);

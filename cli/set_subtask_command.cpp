@@ -1,4 +1,6 @@
 // `subtask set-subtask NAME [--config CONFIG] [--set key=value]... [--at-step K] [--kp X] [--kv X]`
+#include <algorithm>
+#include <chrono>
 #include <cstdio>
 
 #include "arguments.hpp"
@@ -11,11 +13,17 @@ namespace subtask::cli {
 namespace {
 
 constexpr const char* kUsage =
-    "usage: subtask set-subtask NAME [--config CONFIG] [--set key.path=value]... [--at-step K]\n"
+    "usage: subtask set-subtask NAME [--config CONFIG] [--session NAME] [--set key.path=value]... [--at-step K]\n"
     "                           [--kp X] [--kv X]\n"
     "Tells the running controller_node to switch to subtask NAME (and gains), at step K or at\n"
-    "once, and waits until its controller_status shows the switch. CONFIG supplies the DDS\n"
-    "settings (profile, domain, topic prefix) of the run.\n";
+    "once, and waits until its controller_status shows the command applied (exit 1 if not within\n"
+    "dds.peer_timeout; 2 for gains outside the config's ranges). CONFIG supplies the DDS\n"
+    "settings (profile, domain, topic prefix) of the run; --session joins a run's session (the one\n"
+    "`subtask run` prints; none: the hand-started nodes').\n";
+
+// A command reaches the controller within milliseconds; this many steps past the one it was
+// due at (the status of any step before it was taken may still be queued), it was refused.
+constexpr long long kApplyWithinSteps = 100000;
 
 double number(const std::string& option, const std::string& text) {
   std::size_t used = 0;
@@ -38,7 +46,7 @@ int set_subtask_command(const Args& args) {
         std::fputs(kUsage, stdout);
         return 0;
       }
-      if (!a.option("--config", config_path) && !a.option("--set", overrides) && !a.option("--at-step", at_step_text) &&
+      if (!a.option("--config", config_path) && !a.option("--set", overrides) && !a.session(overrides) && !a.option("--at-step", at_step_text) &&
           !a.option("--kp", kp_text) && !a.option("--kv", kv_text) && !a.positional(name)) {
         a.unexpected();
       }
@@ -48,8 +56,8 @@ int set_subtask_command(const Args& args) {
       throw UsageError("unknown subtask '" + name + "' (known: " + subtask_names() + ")");
     }
     if (!at_step_text.empty()) at_step = static_cast<long long>(number("--at-step", at_step_text));
-    if (!kp_text.empty()) kp = number("--kp", kp_text);
-    if (!kv_text.empty()) kv = number("--kv", kv_text);
+    if (!kp_text.empty()) runtime::check_in_range("controller.kp", kp = number("--kp", kp_text));
+    if (!kv_text.empty()) runtime::check_in_range("controller.kv", kv = number("--kv", kv_text));
     config = load_config_or_defaults(config_path, overrides);
   } catch (const std::exception& e) {
     std::fprintf(stderr, "subtask set-subtask: %s\n%s", e.what(), kUsage);
@@ -62,30 +70,36 @@ int set_subtask_command(const Args& args) {
         participant, dds::topic::kControllerCommand, dds::command_writer_qos());
     dds::Reader<msg::ControllerStatus, msg::ControllerStatusPubSubType> status(
         participant, dds::topic::kControllerStatus, dds::step_reader_qos());
-    if (!dds::wait_for_peers(commands, 1, config.dds, "a controller_node (subscriber of controller_command)")) {
-      return dds::kExitInterrupted;
-    }
+    // The controller role is there once its status arrives (a recorder also matches commands).
+    // A run that is making progress is waited for as long as it goes on; silence ends the wait.
+    msg::ControllerStatus s;
+    const auto next_status = [&](const std::string& waiting_for) {
+      const dds::Wait w = status.take(s, dds::peer_deadline(config.dds));
+      if (w == dds::Wait::timeout) {
+        throw dds::NodeError("no controller_status " + waiting_for + " within " +
+                             std::to_string(config.dds.peer_timeout) + " s");
+      }
+      return w == dds::Wait::ok;
+    };
+    if (!next_status("(is a controller_node running in this session?)")) return dds::kExitInterrupted;
     msg::ControllerCommand cmd;
-    cmd.id(static_cast<long long>(dds::Clock::now().time_since_epoch().count()));
+    cmd.id(static_cast<long long>(std::chrono::system_clock::now().time_since_epoch().count()));
     cmd.apply_at_k(at_step);
     cmd.subtask(name);
     cmd.kp(kp);
     cmd.kv(kv);
-    if (!commands.write(cmd) || !commands.wait_acknowledged(config.dds.peer_timeout)) {
-      throw dds::NodeError("the controller_node did not acknowledge the command");
-    }
-    msg::ControllerStatus s;
-    const auto deadline = dds::peer_deadline(config.dds);
-    for (;;) {
-      const dds::Wait w = status.take(s, deadline);
-      if (w == dds::Wait::stopped) return dds::kExitInterrupted;
-      if (w == dds::Wait::timeout) {
-        throw dds::NodeError("controller_status did not show subtask '" + name + "' within " +
-                             std::to_string(config.dds.peer_timeout) + " s");
+    if (!commands.write(cmd)) throw dds::NodeError("could not publish the command");
+    // Applied once the controller echoes its id; the writer keeps it for late readers till then.
+    while (s.command_id() != cmd.id()) {
+      if (s.k() > std::max<long long>(at_step, 0) + kApplyWithinSteps) {
+        throw dds::NodeError("controller_status passed step " + std::to_string(s.k()) + " without command " +
+                             std::to_string(cmd.id()) + " applied (refused? see the controller_node's messages)");
       }
-      if (s.subtask().to_string() == name && (at_step < 0 || s.k() >= at_step)) break;
+      if (!next_status("showing command " + std::to_string(cmd.id()) + " applied")) return dds::kExitInterrupted;
     }
-    std::printf("controller_node runs subtask %s since step %lld\n", name.c_str(), static_cast<long long>(s.k()));
+    commands.wait_acknowledged(dds::kFinalAckTimeout);  // recorders of controller_command too
+    std::printf("controller_node runs subtask %s since step %lld (command %lld)\n", name.c_str(),
+                static_cast<long long>(s.k()), static_cast<long long>(cmd.id()));
   } catch (const std::exception& e) {
     std::fprintf(stderr, "subtask set-subtask: %s\n", e.what());
     return 1;

@@ -1,6 +1,7 @@
 // controller_node: the general subtask controller on DDS. For every joint_state it takes the
-// task_setpoint of the same step, applies due controller_commands, and answers with the
-// joint_torque and controller_status of that step.
+// task_setpoint of the same step, applies due controller_commands (each also published on
+// applied_command), and answers with the joint_torque and controller_status of that step.
+#include <set>
 #include <vector>
 
 #include "subtask/dds/convert.hpp"
@@ -19,6 +20,7 @@ class ControllerNode {
         commands_(participant_, topic::kControllerCommand, command_reader_qos()),
         torque_(participant_, topic::kJointTorque, step_writer_qos(c.dds.peer_timeout)),
         status_(participant_, topic::kControllerStatus, step_writer_qos(c.dds.peer_timeout)),
+        applied_(participant_, topic::kAppliedCommand, step_writer_qos(c.dds.peer_timeout)),
         controller_(c), subtask_(c.controller.subtask) {}
 
   int run() {
@@ -26,7 +28,8 @@ class ControllerNode {
     if (!wait_for_peers(states_, 1, config_.dds, "a plant_node (publisher of joint_state)") ||
         !wait_for_peers(setpoints_, 1, config_.dds, "a trajectory_node (publisher of task_setpoint)") ||
         !wait_for_peers(torque_, 1 + recorders, config_.dds, "the subscribers of joint_torque") ||
-        !wait_for_peers(status_, recorders, config_.dds, "the recorders of controller_status")) {
+        !wait_for_peers(status_, recorders, config_.dds, "the recorders of controller_status") ||
+        !wait_for_peers(applied_, recorders - 1, config_.dds, "the recorder of applied_command")) {
       return kExitInterrupted;
     }
     msg::JointState state;
@@ -47,6 +50,7 @@ class ControllerNode {
     }
     torque_.wait_acknowledged(kFinalAckTimeout);
     status_.wait_acknowledged(kFinalAckTimeout);
+    applied_.wait_acknowledged(kFinalAckTimeout);
     return kExitOk;
   }
 
@@ -71,32 +75,48 @@ class ControllerNode {
     return true;
   }
 
-  // Commands take effect at the step they name (or at once), between two updates.
+  // Every command received is applied once, in the order received, at the step it names (or
+  // at once), between two updates. Commands are untrusted input: an unknown subtask or a gain
+  // outside the config's range is refused whole, with a message.
   void apply_commands(std::int64_t k) {
     msg::ControllerCommand cmd;
-    std::size_t unused = 0;
-    while (commands_.take_latest(cmd, unused)) pending_.push_back(cmd);
+    while (commands_.try_take(cmd)) {
+      if (cmd.id() <= 0 || !seen_.insert(cmd.id()).second) continue;  // no id, or had it already
+      pending_.push_back(cmd);
+    }
     for (auto it = pending_.begin(); it != pending_.end();) {
-      if (it->apply_at_k() >= 0 && it->apply_at_k() > k) {
+      if (it->apply_at_k() > k) {
         ++it;
         continue;
       }
-      const std::string name = it->subtask().to_string();
-      try {
-        if (!name.empty()) {
-          controller_.set_subtask(name);
-          subtask_ = name;
-        }
-      } catch (const std::exception& e) {
-        std::fprintf(stderr, "controller_node: ignored a command: %s\n", e.what());
-      }
-      if (it->kp() >= 0) controller_.params().kp = it->kp();
-      if (it->kv() >= 0) controller_.params().kv = it->kv();
-      std::fprintf(stderr, "controller_node: step %lld: subtask %s, kp %g, kv %g\n",
-                   static_cast<long long>(k), subtask_.c_str(), controller_.params().kp,
-                   controller_.params().kv);
+      apply(*it, k);
       it = pending_.erase(it);
     }
+  }
+
+  void apply(const msg::ControllerCommand& c, std::int64_t k) {
+    const std::string name = c.subtask().to_string();
+    try {
+      if (c.kp() >= 0) runtime::check_in_range("controller.kp", c.kp());
+      if (c.kv() >= 0) runtime::check_in_range("controller.kv", c.kv());
+      if (!name.empty()) {
+        controller_.set_subtask(name);
+        subtask_ = name;
+      }
+    } catch (const std::exception& e) {
+      std::fprintf(stderr, "controller_node: step %lld: refused command %lld: %s\n", static_cast<long long>(k),
+                   static_cast<long long>(c.id()), e.what());
+      return;
+    }
+    if (c.kp() >= 0) controller_.params().kp = c.kp();
+    if (c.kv() >= 0) controller_.params().kv = c.kv();
+    command_id_ = c.id();
+    msg::ControllerCommand applied = c;
+    applied.apply_at_k(k);
+    if (!applied_.write(applied)) throw NodeError("could not publish applied_command " + std::to_string(c.id()));
+    std::fprintf(stderr, "controller_node: step %lld: command %lld: subtask %s, kp %g, kv %g\n",
+                 static_cast<long long>(k), static_cast<long long>(c.id()), subtask_.c_str(),
+                 controller_.params().kp, controller_.params().kv);
   }
 
   bool step(const msg::JointState& m) {
@@ -109,7 +129,7 @@ class ControllerNode {
     const bool ok = controller_.compute(state, sp, torque, status_value_);
     const double us = std::chrono::duration<double, std::micro>(Clock::now() - start).count();
     msg::JointTorque out = to_msg(torque);
-    msg::ControllerStatus status = to_msg(state.k, state.t, subtask_, status_value_, !ok, us);
+    msg::ControllerStatus status = to_msg(state.k, state.t, subtask_, command_id_, status_value_, !ok, us);
     if (!torque_.write(out)) throw NodeError("could not publish joint_torque " + std::to_string(state.k));
     if (!status_.write(status)) throw NodeError("could not publish controller_status " + std::to_string(state.k));
     if (!ok) throw NodeError("step " + std::to_string(state.k) + ": the joint_state was not finite");
@@ -123,11 +143,14 @@ class ControllerNode {
   Reader<msg::ControllerCommand, msg::ControllerCommandPubSubType> commands_;
   Writer<msg::JointTorque, msg::JointTorquePubSubType> torque_;
   Writer<msg::ControllerStatus, msg::ControllerStatusPubSubType> status_;
+  Writer<msg::ControllerCommand, msg::ControllerCommandPubSubType> applied_;
   runtime::ControllerComponent controller_;
   std::string subtask_;
   runtime::Setpoint setpoint_{-1, 0.0, {}};
   ControllerStatus status_value_;
-  std::vector<msg::ControllerCommand> pending_;
+  std::vector<msg::ControllerCommand> pending_;  // received, not yet due, in arrival order
+  std::set<long long> seen_;                      // ids received
+  long long command_id_ = 0;                      // the last applied
 };
 
 }  // namespace

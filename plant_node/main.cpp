@@ -15,7 +15,6 @@ namespace {
 using StateWriter = Writer<msg::JointState, msg::JointStatePubSubType>;
 using StatusWriter = Writer<msg::PlantStatus, msg::PlantStatusPubSubType>;
 using TorqueReader = Reader<msg::JointTorque, msg::JointTorquePubSubType>;
-using SetpointReader = Reader<msg::TaskSetpoint, msg::TaskSetpointPubSubType>;
 
 class PlantNode {
  public:
@@ -24,14 +23,11 @@ class PlantNode {
         state_(participant_, topic::kJointState, step_writer_qos(c.dds.peer_timeout)),
         status_(participant_, topic::kPlantStatus, step_writer_qos(c.dds.peer_timeout)),
         torque_(participant_, topic::kJointTorque, step_reader_qos()),
-        // Read only to know that a trajectory_node is up before step 0.
-        setpoints_(participant_, topic::kTaskSetpoint, step_reader_qos()),
         plant_(c) {}
 
   int run() {
     const int recorders = config_.dds.recorders;
     if (!wait_for_peers(torque_, 1, config_.dds, "a controller_node (publisher of joint_torque)") ||
-        !wait_for_peers(setpoints_, 1, config_.dds, "a trajectory_node (publisher of task_setpoint)") ||
         !wait_for_peers(state_, 2 + recorders, config_.dds,
                         "the subscribers of joint_state (controller_node, trajectory_node and " +
                             std::to_string(recorders) + " recorder(s))") ||
@@ -161,7 +157,6 @@ class PlantNode {
   StateWriter state_;
   StatusWriter status_;
   TorqueReader torque_;
-  SetpointReader setpoints_;
   runtime::PlantComponent plant_;
   std::uint64_t clamped_steps_ = 0;
 };

@@ -142,11 +142,12 @@ nodes_by_hand)
 subtask_switch)
   # Switch none -> min_motion at step 4000 of a running simulation 1: the controller's status
   # shows it, and the self-motion that simulation 1 leaves running dies out.
-  "$bin/subtask" run "$src/configs/paper_sim1.json" --set duration=8 "${dds[@]}" >"$tmp/run.json" 2>"$tmp/run.err" &
+  "$bin/subtask" run "$src/configs/paper_sim1.json" --set duration=8 --session switch "${dds[@]}" \
+    >"$tmp/run.json" 2>"$tmp/run.err" &
   launcher=$!
   children+=("$launcher")
   timeout 60 "$bin/subtask" set-subtask min_motion --at-step 4000 --config "$src/configs/paper_sim1.json" \
-    "${dds[@]}" >"$tmp/set.out" 2>&1 || fail "set-subtask: $(cat "$tmp/set.out")"
+    --session switch "${dds[@]}" >"$tmp/set.out" 2>&1 || fail "set-subtask: $(cat "$tmp/set.out")"
   grep -q "controller_node runs subtask min_motion since step 4000" "$tmp/set.out" || fail "$(cat "$tmp/set.out")"
   wait "$launcher" || fail "run: $(cat "$tmp/run.err")"
   switched=$(field "$tmp/run.json" "['final_eN_norm']")
@@ -183,13 +184,102 @@ two_hosts)
   cfg=$src/configs/paper_sim2.json
   net=(--set dds.profile=subnet --set duration=2)
   ref=$(sim_hash "$cfg" --set duration=2)
-  ip netns exec "$a" "$bin/plant_node" --config "$cfg" "${net[@]}" "${dds[@]}" --set dds.recorders=1 \
+  ip netns exec "$a" "$bin/plant_node" --config "$cfg" --session hosts "${net[@]}" "${dds[@]}" --set dds.recorders=1 \
     >"$tmp/plant.out" 2>&1 &
   children+=($!)
-  ip netns exec "$b" timeout 120 "$bin/subtask" run "$cfg" --local controller_node,trajectory_node \
+  ip netns exec "$b" timeout 120 "$bin/subtask" run "$cfg" --local controller_node,trajectory_node --session hosts \
     "${net[@]}" "${dds[@]}" >"$tmp/run.json" 2>"$tmp/run.err" || fail "run: $(cat "$tmp/run.err" "$tmp/plant.out")"
   got=$(field "$tmp/run.json" "['state_sha256']")
   [ "$got" = "$ref" ] || fail "two hosts $got, in-process $ref"
+  pass ;;
+
+commands_in_order)
+  # 20 commands back to back (alternating subtasks and gains) during a lockstep run: each is
+  # applied once, in order, and every one is in the recording (applied_command, with its step).
+  "$bin/subtask" run "$src/configs/paper_sim3.json" --set duration=3600 --session cmds --out "$tmp/run" \
+    "${dds[@]}" >/dev/null 2>"$tmp/run.err" &
+  launcher=$!
+  children+=("$launcher")
+  : >"$tmp/ids"
+  for i in $(seq 20); do
+    if [ $((i % 2)) -eq 1 ]; then args=(min_motion); else args=(manipulability --kp $((100 + i)) --kv $((90 + i))); fi
+    timeout 60 "$bin/subtask" set-subtask "${args[@]}" --config "$src/configs/paper_sim3.json" --session cmds \
+      "${dds[@]}" >"$tmp/set.out" 2>&1 || fail "command $i: $(cat "$tmp/set.out" "$tmp/run.err")"
+    grep -oE '\(command [0-9]+\)' "$tmp/set.out" | grep -oE '[0-9]+' >>"$tmp/ids"
+  done
+  timeout 60 "$bin/subtask" set-subtask none --kp 2e6 --config "$src/configs/paper_sim3.json" --session cmds \
+    "${dds[@]}" >"$tmp/set.out" 2>&1
+  [ $? -eq 2 ] && grep -q "controller.kp: 2e+06 is outside the allowed range" "$tmp/set.out" \
+    || fail "a gain out of range: $(cat "$tmp/set.out")"
+  kill -INT "$launcher"
+  wait "$launcher"
+  [ $? -eq 130 ] || fail "the run did not stop on SIGINT: $(cat "$tmp/run.err")"
+  "$bin/subtask" export "$tmp/run/run.mcap" --csv "$tmp/csv" || fail "export"
+  /usr/bin/python3 - "$tmp/ids" "$tmp/csv" <<'PY' || fail "commands"
+import csv, glob, sys
+ids = [int(line) for line in open(sys.argv[1])]
+assert len(ids) == 20, ids
+def rows(topic):
+    return list(csv.DictReader(open(glob.glob(f"{sys.argv[2]}/*{topic}.csv")[0])))
+recorded = [int(r["id"]) for r in rows("applied_command")]
+assert recorded == ids, (recorded, ids)
+steps = [int(r["apply_at_k"]) for r in rows("applied_command")]
+assert steps == sorted(steps), steps
+applied = []
+for r in rows("controller_status"):
+    c = int(r["command_id"])
+    if c and (not applied or applied[-1] != c):
+        applied.append(c)
+assert applied == ids, (applied, ids)
+print("20 commands applied in order and recorded")
+PY
+  pass ;;
+
+plant_memory_flat)
+  # Nothing subscribes to a topic it does not consume: plant_node's resident memory over a
+  # 120 s lockstep run stays within 2 MB of its value a twelfth of the way in (about 10 s).
+  "$bin/subtask" run "$src/configs/paper_sim1.json" --set duration=120 --no-record "${dds[@]}" \
+    >/dev/null 2>"$tmp/run.err" &
+  launcher=$!
+  children+=("$launcher")
+  : >"$tmp/rss"
+  while kill -0 "$launcher" 2>/dev/null; do
+    plant=$(pgrep -P "$launcher" -x plant_node)
+    [ -n "$plant" ] && awk '/^VmRSS/ {print $2}' "/proc/$plant/status" 2>/dev/null >>"$tmp/rss"
+    sleep 0.2
+  done
+  wait "$launcher"
+  code=$?
+  [ $code -eq 0 ] || fail "run exited $code: $(cat "$tmp/run.err")"
+  /usr/bin/python3 - "$tmp/rss" <<'PY' || fail "plant_node's memory grew"
+import sys
+rss = [int(line) for line in open(sys.argv[1]) if line.strip()]
+assert len(rss) > 24, f"only {len(rss)} samples"
+early = rss[len(rss) // 12]
+grown = max(rss[len(rss) // 12:]) - early
+print(f"plant_node RSS {early} kB at 1/12 of the run, at most {grown} kB more later ({len(rss)} samples)")
+assert grown <= 2048, grown
+PY
+  pass ;;
+
+concurrent_runs)
+  # Three different runs started together on one domain and prefix: each has a session of its
+  # own, so each finishes with its own in-process state_sha256.
+  pids=()
+  for n in 1 2 3; do
+    timeout 300 "$bin/subtask" run "$src/configs/paper_sim$n.json" --set duration=2 "${dds[@]}" \
+      >"$tmp/run$n.json" 2>"$tmp/run$n.err" &
+    pids+=($!)
+    children+=($!)
+  done
+  for n in 1 2 3; do
+    wait "${pids[$((n - 1))]}" || fail "run $n: $(cat "$tmp/run$n.err")"
+  done
+  for n in 1 2 3; do
+    want=$(sim_hash "$src/configs/paper_sim$n.json" --set duration=2) || fail "sim $n"
+    got=$(field "$tmp/run$n.json" "['state_sha256']")
+    [ "$got" = "$want" ] || fail "run $n: $got, in-process $want"
+  done
   pass ;;
 
 *) fail "unknown case $case_name" ;;

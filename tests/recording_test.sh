@@ -41,13 +41,20 @@ PY
 killed_recorder)
   # A recorder killed with SIGKILL mid-run leaves its completed chunks: info says the file is
   # cut short, recover rescues them, and the rescued step counters have no gaps.
-  "$bin/subtask" record --config "$cfg" "${dds[@]}" --out "$tmp/cut.mcap" 2>/dev/null &
+  "$bin/subtask" record --config "$cfg" --session cut "${dds[@]}" --out "$tmp/cut.mcap" 2>/dev/null &
   recorder=$!
   children+=("$recorder")
-  "$bin/subtask" run "$cfg" --set duration=20 --no-record --set dds.recorders=2 "${dds[@]}" >/dev/null 2>"$tmp/err" &
+  "$bin/subtask" run "$cfg" --set duration=20 --no-record --set dds.recorders=2 --session cut "${dds[@]}" \
+    >/dev/null 2>"$tmp/err" &
   run=$!
   children+=("$run")
-  sleep 3
+  # Mid-run: once a few chunks (about 1 MB) are on disk; a generous deadline, no fixed sleep.
+  for _ in $(seq 1200); do
+    [ "$(stat -c %s "$tmp/cut.mcap" 2>/dev/null || echo 0)" -gt 1000000 ] && break
+    kill -0 "$run" 2>/dev/null || break
+    sleep 0.05
+  done
+  [ "$(stat -c %s "$tmp/cut.mcap" 2>/dev/null || echo 0)" -gt 1000000 ] || fail "the recorder wrote no chunks"
   kill -9 "$recorder"
   wait "$run" || fail "the run did not survive its recorder: $(cat "$tmp/err")"
   "$bin/subtask" clean-shm --domain "$domain" >/dev/null  # what the killed recorder left

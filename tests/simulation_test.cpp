@@ -264,6 +264,21 @@ TEST(Plant, ReportsADivergedStepAndUndoesIt) {
   EXPECT_TRUE(plant.q().allFinite() && plant.qd().allFinite());
 }
 
+TEST(Plant, RungeKuttaConvergesAtFourthOrder) {
+  // Free motion under gravity for 0.2 s: halving the step must cut the error about 16 times.
+  const auto final_q = [](double dt) {
+    const RunConfig config = paper_config(1, {"plant.dt=" + std::to_string(dt)});
+    plant::SimbodyPlant plant(config.model, config.plant);
+    plant.reset(config.q0, VectorN::Constant(7, 0.3));
+    for (long k = 0; k < std::lround(0.2 / dt); ++k) plant.step(VectorN::Zero(7));
+    return VectorN(plant.q());
+  };
+  const VectorN reference = final_q(1.25e-4);
+  const double coarse = (final_q(4e-3) - reference).norm(), fine = (final_q(2e-3) - reference).norm();
+  EXPECT_GT(coarse / fine, 12.0) << "errors " << coarse << " and " << fine << " rad";
+  EXPECT_LT(fine, 1e-6);
+}
+
 TEST(Plant, ClampsTorquesToTheEffortLimits) {
   const RunConfig config = paper_config(1);
   plant::SimbodyPlant plant(config.model, config.plant);

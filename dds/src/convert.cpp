@@ -45,9 +45,10 @@ msg::TaskSetpoint to_msg(const runtime::Setpoint& s) {
   return m;
 }
 
-msg::ControllerStatus to_msg(std::int64_t k, double t, const std::string& subtask,
+msg::ControllerStatus to_msg(std::int64_t k, double t, const std::string& subtask, std::int64_t command_id,
                              const ControllerStatus& s, bool fault, double compute_us) {
   msg::ControllerStatus m;
+  m.command_id(command_id);
   m.k(k);
   m.t(t);
   m.subtask(subtask);

@@ -16,7 +16,7 @@ Clock::time_point peer_deadline(const runtime::DdsConfig& dds) {
 int run_node(int argc, char** argv, const std::string& name, const std::string& description,
              const std::function<int(const runtime::RunConfig&)>& body) {
   const std::string usage = "usage: " + name +
-                            " --config FILE [--set key.path=value]...\n" + description +
+                            " --config FILE [--session NAME] [--set key.path=value]...\n" + description +
                             "\nRuns until the run ends or SIGINT/SIGTERM. Exit codes: 0 done, 1 "
                             "failed, 2 bad usage or config, 130 interrupted.\n";
   std::string config_path;
@@ -30,6 +30,8 @@ int run_node(int argc, char** argv, const std::string& name, const std::string& 
       config_path = argv[++i];
     } else if (a == "--set" && i + 1 < argc) {
       overrides.emplace_back(argv[++i]);
+    } else if (a == "--session" && i + 1 < argc) {
+      overrides.emplace_back(std::string("dds.session=") + argv[++i]);
     } else {
       std::fprintf(stderr, "%s: unexpected argument '%s'\n%s", name.c_str(), a.c_str(), usage.c_str());
       return kExitUsage;

@@ -38,7 +38,7 @@ Participant::~Participant() {
 
 eprosima::fastdds::dds::Topic* Participant::topic(const std::string& name,
                                                   eprosima::fastdds::dds::TypeSupport& type) {
-  const std::string full = config_.prefix + name;
+  const std::string full = config_.topic_name(name);
   if (const auto it = topics_.find(full); it != topics_.end()) return it->second;
   if (type.register_type(participant_) != ReturnCode_t::RETCODE_OK) {
     throw DdsError("could not register the type " + type.get_type_name());

@@ -82,7 +82,8 @@ const std::vector<TopicInfo>& project_topics() {
       info<msg::TaskSetpointPubSubType>(topic::kTaskSetpoint),
       info<msg::ControllerStatusPubSubType>(topic::kControllerStatus),
       info<msg::PlantStatusPubSubType>(topic::kPlantStatus),
-      info<msg::ControllerCommandPubSubType>(topic::kControllerCommand)};
+      info<msg::ControllerCommandPubSubType>(topic::kControllerCommand),
+      info<msg::ControllerCommandPubSubType>(topic::kAppliedCommand)};
   return topics;
 }
 
@@ -127,7 +128,7 @@ Recorder::Recorder(Participant& participant, const std::vector<std::string>& top
   for (const TopicInfo& t : project_topics()) {
     if (!topics.empty() && std::find(topics.begin(), topics.end(), t.topic) == topics.end()) continue;
     if (!schemas.count(t.type)) schemas[t.type] = writer_.add_schema(t.type, "omgidl", msg::kIdlText);
-    const std::uint16_t id = writer_.add_channel(schemas[t.type], participant.config().prefix + t.topic, "cdr",
+    const std::uint16_t id = writer_.add_channel(schemas[t.type], participant.config().topic_name(t.topic), "cdr",
                                                  {{"dds_type", t.type}});
     channels_.push_back(std::make_unique<Channel>(*this, t, id));
   }

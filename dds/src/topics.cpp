@@ -26,9 +26,9 @@ void step_qos(Qos& qos) {
 template <typename Qos>
 void command_qos(Qos& qos) {
   qos.reliability().kind = RELIABLE_RELIABILITY_QOS;
-  qos.durability().kind = VOLATILE_DURABILITY_QOS;
+  qos.durability().kind = TRANSIENT_LOCAL_DURABILITY_QOS;
   qos.history().kind = KEEP_LAST_HISTORY_QOS;
-  qos.history().depth = 16;
+  qos.history().depth = 64;
   qos.data_sharing().off();
 }
 
@@ -53,6 +53,9 @@ DataReaderQos step_reader_qos() {
 DataWriterQos command_writer_qos() {
   DataWriterQos qos = DATAWRITER_QOS_DEFAULT;
   command_qos(qos);
+  // Fast DDS's default 3 s heartbeat held a late reader's copy, and the acknowledgements a
+  // client waits for before it exits, for up to 3 s; a command is rare, so 50 ms costs nothing.
+  qos.reliable_writer_qos().times.heartbeatPeriod = eprosima::fastrtps::Duration_t(0, 50'000'000);
   return qos;
 }
 

@@ -1,5 +1,7 @@
 #include "subtask/runtime/run_config.hpp"
 
+#include <algorithm>
+#include <cctype>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -66,6 +68,11 @@ void read_dds(ObjectReader dds, const std::string& base_dir, DdsConfig& d) {
   d.profile = dds.string("profile", d.profile);
   d.domain = static_cast<int>(dds.integer("domain", d.domain, 0, 232));
   d.prefix = dds.string("prefix", d.prefix);
+  d.session = dds.string("session", d.session);
+  const bool session_ok = d.session.size() <= 64 && std::all_of(d.session.begin(), d.session.end(), [](char ch) {
+    return std::isalnum(static_cast<unsigned char>(ch)) || ch == '_' || ch == '-';
+  });
+  if (!session_ok) dds.fail("session", "'" + d.session + "' must be at most 64 letters, digits, '_' or '-'");
   d.peer_timeout = dds.number("peer_timeout", d.peer_timeout, 0.1, 3600.0);
   d.recorders = static_cast<int>(dds.integer("recorders", d.recorders, 0, 16));
   dds.finish();
@@ -113,6 +120,20 @@ KeyLog run_config_keys() {
   KeyLog log;
   parse_run_config(nlohmann::json::object(), "(defaults)", ".", &log);
   return log;
+}
+
+void check_in_range(const std::string& key_path, double value) {
+  static const KeyLog keys = run_config_keys();
+  for (const KeyInfo& key : keys) {
+    if (key.path != key_path) continue;
+    if (!(value >= key.lo && value <= key.hi)) {
+      std::ostringstream out;
+      out << key_path << ": " << value << " is outside the allowed range [" << key.lo << ", " << key.hi << "]";
+      throw ConfigError(out.str());
+    }
+    return;
+  }
+  throw ConfigError(key_path + ": not a numeric config key");
 }
 
 RunConfig load_run_config(const std::string& path, const std::vector<std::string>& overrides) {

@@ -9,7 +9,7 @@ namespace subtask::dds {
 msg::JointState to_msg(const runtime::JointState& s, bool last);
 msg::JointTorque to_msg(const runtime::JointTorque& t);
 msg::TaskSetpoint to_msg(const runtime::Setpoint& s);
-msg::ControllerStatus to_msg(std::int64_t k, double t, const std::string& subtask,
+msg::ControllerStatus to_msg(std::int64_t k, double t, const std::string& subtask, std::int64_t command_id,
                              const ControllerStatus& s, bool fault, double compute_us);
 
 runtime::JointState from_msg(const msg::JointState& m);

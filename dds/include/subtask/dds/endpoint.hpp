@@ -68,7 +68,7 @@ class Writer : public eprosima::fastdds::dds::DataWriterListener {
   Writer(Participant& p, const std::string& topic, const eprosima::fastdds::dds::DataWriterQos& qos)
       : publisher_(p.publisher()) {
     writer_ = publisher_->create_datawriter(p.topic<PubSub>(topic), qos, this);
-    if (!writer_) throw DdsError("could not create a writer on '" + p.config().prefix + topic + "'");
+    if (!writer_) throw DdsError("could not create a writer on '" + p.config().topic_name(topic) + "'");
   }
   ~Writer() override { publisher_->delete_datawriter(writer_); }
   Writer(const Writer&) = delete;
@@ -106,7 +106,7 @@ class Reader : public eprosima::fastdds::dds::DataReaderListener {
   Reader(Participant& p, const std::string& topic, const eprosima::fastdds::dds::DataReaderQos& qos)
       : subscriber_(p.subscriber()) {
     reader_ = subscriber_->create_datareader(p.topic<PubSub>(topic), qos, this);
-    if (!reader_) throw DdsError("could not create a reader on '" + p.config().prefix + topic + "'");
+    if (!reader_) throw DdsError("could not create a reader on '" + p.config().topic_name(topic) + "'");
   }
   ~Reader() override { subscriber_->delete_datareader(reader_); }
   Reader(const Reader&) = delete;
@@ -121,6 +121,14 @@ class Reader : public eprosima::fastdds::dds::DataReaderListener {
       queue_.pop_front();
     }
     return w;
+  }
+  // The oldest queued sample without waiting; false if none.
+  bool try_take(Msg& out) {
+    std::lock_guard<std::mutex> lock(mutex_);
+    if (queue_.empty()) return false;
+    out = std::move(queue_.front());
+    queue_.pop_front();
+    return true;
   }
   // The newest queued sample, dropping older ones (for real-time consumers); false if none.
   bool take_latest(Msg& out, std::size_t& dropped) {

@@ -14,8 +14,10 @@
 //   it the history. Data sharing, which Fast DDS 2.9 turns on by itself for bounded types on
 //   one host, intermittently lost a node's first samples (1 run in 3 hung at step 0 with it,
 //   none in 30 without).
-// - controller_command: RELIABLE, KEEP_LAST 16, VOLATILE, data sharing off: a command means
-//   "from now on".
+// - controller_command: RELIABLE, KEEP_LAST 64, TRANSIENT_LOCAL, data sharing off. A client
+//   cannot tell the controller's reader from a recorder's among its matches, so it writes at
+//   once and keeps its history until controller_status echoes the command's id: a reader that
+//   matches late still gets it. Each command is applied once (the controller remembers ids).
 #pragma once
 
 #include <fastdds/dds/publisher/qos/DataWriterQos.hpp>
@@ -32,6 +34,9 @@ inline constexpr const char* kTaskSetpoint = "task_setpoint";
 inline constexpr const char* kControllerStatus = "controller_status";
 inline constexpr const char* kPlantStatus = "plant_status";
 inline constexpr const char* kControllerCommand = "controller_command";
+// Each command the controller applied, with apply_at_k set to the step it took effect at;
+// step-data QoS, so that a recorder (matched before step 0) has every one.
+inline constexpr const char* kAppliedCommand = "applied_command";
 }  // namespace topic
 
 eprosima::fastdds::dds::DataWriterQos step_writer_qos(double peer_timeout_s);

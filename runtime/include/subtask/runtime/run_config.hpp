@@ -9,8 +9,8 @@
 //                     "coriolis_compensation", "sigma_threshold", "lambda_max" },
 //     "trajectory": { "duration", "radius", "height" },
 //     "mode": "lockstep" | "realtime",
-//     "dds":        { "profiles_file", "profile", "domain", "prefix", "peer_timeout",
-//                     "recorders" } }
+//     "dds":        { "profiles_file", "profile", "domain", "prefix", "session",
+//                     "peer_timeout", "recorders" } }
 //
 // Every key is optional (defaults are the paper's values; robot.urdf defaults to the project's
 // robots/lwa4d.urdf, and a relative path is taken from the config file's folder). Unknown keys,
@@ -41,6 +41,12 @@ struct DdsConfig {
   std::string profile = "loopback";  // participant profile: UDP on 127.0.0.1 plus shared memory
   int domain = 0;
   std::string prefix = "subtask/";   // topic names start with it (several runs per domain)
+  std::string session;               // a run's own topics: "" for hand-started nodes (and tools
+                                     // that join them); `subtask run` picks one per run
+  // The DDS topic name of `topic`: prefix, then "session/" unless the session is "".
+  std::string topic_name(const std::string& topic) const {
+    return prefix + (session.empty() ? "" : session + "/") + topic;
+  }
   double peer_timeout = 10.0;        // [s] a peer silent this long ends the run
   int recorders = 0;                 // extra subscribers the plant waits for before step 0
 };
@@ -70,5 +76,9 @@ RunConfig parse_run_config(const nlohmann::json& root, const std::string& source
 
 // Every key a config may hold, with its kind, range and default (read off the reader itself).
 KeyLog run_config_keys();
+
+// Throws ConfigError naming `key_path` and its range unless `value` is inside the range the
+// config accepts for that numeric key (run-time changes obey the config's limits).
+void check_in_range(const std::string& key_path, double value);
 
 }  // namespace subtask::runtime
