@@ -37,14 +37,17 @@ TEST_P(PaperSimulation, TracksWithinHalfAMillimetrePerAxis) {
 }
 
 // The paper's bar is loose; these are the measured errors [mm] per axis (x, y, z) at 1 kHz with
-// a 1.5x margin, so that a controller bug that still passes 0.5 mm shows.
+// a 1.5x margin either way, so that a controller bug that still passes 0.5 mm shows (and a
+// summary that under-reports).
 TEST_P(PaperSimulation, TracksAsWellAsMeasuredOnEveryAxis) {
   const std::map<int, Vector3> measured{{1, {0.074, 0.108, 0.103}},
                                         {2, {0.024, 0.026, 0.106}},
                                         {3, {0.023, 0.022, 0.103}}};
   const nlohmann::json& s = paper_summary(GetParam());
   for (int axis = 0; axis < 3; ++axis) {
-    EXPECT_LT(s["max_abs_error_mm"][axis].get<double>(), 1.5 * measured.at(GetParam())[axis]) << "axis " << axis;
+    const double e = s["max_abs_error_mm"][axis].get<double>(), m = measured.at(GetParam())[axis];
+    EXPECT_LT(e, 1.5 * m) << "axis " << axis;
+    EXPECT_GT(e, m / 1.5) << "axis " << axis << ": better than measured, is the error still reported right?";
   }
 }
 
@@ -277,6 +280,19 @@ TEST(Plant, RungeKuttaConvergesAtFourthOrder) {
   const double coarse = (final_q(4e-3) - reference).norm(), fine = (final_q(2e-3) - reference).norm();
   EXPECT_GT(coarse / fine, 12.0) << "errors " << coarse << " and " << fine << " rad";
   EXPECT_LT(fine, 1e-6);
+}
+
+TEST(Plant, ReportsAJointOutsideEitherLimit) {
+  const RunConfig config = paper_config(1);
+  const JointLimits& l = config.model.joint(6).limits;
+  for (const auto& [q, qd] : {std::pair{l.upper - 1e-4, 1.0}, std::pair{l.lower + 1e-4, -1.0}}) {
+    plant::SimbodyPlant plant(config.model, config.plant);
+    VectorN q0 = config.q0, qd0 = VectorN::Zero(7);
+    q0[6] = q;
+    qd0[6] = qd;
+    plant.reset(q0, qd0);
+    EXPECT_TRUE(plant.step(VectorN::Zero(7)).outside_limits) << "joint 7 moving towards " << q;
+  }
 }
 
 TEST(Plant, ClampsTorquesToTheEffortLimits) {
