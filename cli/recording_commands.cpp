@@ -9,6 +9,7 @@
 #include "subtask/recording/cdr_decoder.hpp"
 #include "subtask/recording/csv_export.hpp"
 #include "subtask/recording/mcap_reader.hpp"
+#include "subtask/recording/step_counter.hpp"
 
 namespace subtask::cli {
 namespace {
@@ -32,9 +33,8 @@ int info_command(const Args& args) {
     const McapContents file = read_mcap(args[0]);
     const ChannelTypes types(file);
     struct Stats {
-      std::uint64_t count = 0, first = 0, last = 0, missing = 0, repeated = 0;
-      std::int64_t k_first = 0, k_last = -1;
-      bool has_k = false;
+      std::uint64_t count = 0, first = 0, last = 0;  // log times [ns]
+      StepCounter steps;
     };
     std::map<std::uint16_t, Stats> stats;
     for (const McapMessage& m : file.messages) {
@@ -44,16 +44,7 @@ int info_command(const Args& args) {
       ++s.count;
       const IdlStruct* type = types.of(m.channel_id);
       if (!type || type->fields.empty() || type->fields[0].name != "k") continue;
-      const auto k = std::get<std::int64_t>(decode_cdr(*type, m.data)[0]);
-      if (!s.has_k) {
-        s.k_first = k;
-      } else if (k <= s.k_last) {
-        ++s.repeated;
-      } else if (k > s.k_last + 1) {
-        s.missing += static_cast<std::uint64_t>(k - s.k_last - 1);
-      }
-      s.has_k = true;
-      s.k_last = std::max(s.k_last, k);
+      s.steps.add(std::get<std::int64_t>(decode_cdr(*type, m.data)[0]));
     }
     nlohmann::json out{{"file", args[0]}, {"messages", file.messages.size()}, {"chunks", file.chunks}};
     for (const auto& [id, channel] : file.channels) {
@@ -62,7 +53,10 @@ int info_command(const Args& args) {
                        {"type", file.schemas.count(channel.schema_id) ? file.schemas.at(channel.schema_id).name : ""},
                        {"count", s.count},
                        {"time_span_s", s.count ? static_cast<double>(s.last - s.first) * 1e-9 : 0.0}};
-      if (s.has_k) t["step_counter"] = {{"first", s.k_first}, {"last", s.k_last}, {"missing", s.missing}, {"repeated", s.repeated}};
+      if (s.steps.any) {
+        t["step_counter"] = {{"first", s.steps.first}, {"last", s.steps.last}, {"missing", s.steps.missing},
+                             {"repeated", s.steps.repeated}};
+      }
       out["topics"].push_back(t);
     }
     std::cout << out.dump(2) << "\n";

@@ -32,6 +32,12 @@ target_link_libraries(reference_controller_test PRIVATE subtask::urdf subtask::p
 subtask_test(simulation_test simulation_test.cpp)
 target_link_libraries(simulation_test PRIVATE subtask::runtime)
 
+subtask_test(step_counter_test step_counter_test.cpp)
+target_link_libraries(step_counter_test PRIVATE subtask::recording)
+
+subtask_test(cdr_decoder_test cdr_decoder_test.cpp)
+target_link_libraries(cdr_decoder_test PRIVATE subtask::recording)
+
 subtask_test(config_test config_test.cpp)
 target_link_libraries(config_test PRIVATE subtask::runtime)
 
