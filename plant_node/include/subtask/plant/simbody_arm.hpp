@@ -2,8 +2,9 @@
 // properties and gravity. It is the independent reference the core's dynamics are checked
 // against, and the engine of the simulated plant.
 //
-// Simbody's headers stay inside the implementation (they must be compiled without NDEBUG, see
-// DESIGN.md), so users of this header need no Simbody flags.
+// Simbody's headers stay inside the implementation (Debian's Simbody was built without NDEBUG,
+// and its headers crash realizeTopology() when NDEBUG is defined), so users of this header need
+// no Simbody flags.
 #pragma once
 
 #include <memory>
