@@ -56,8 +56,8 @@ int set_subtask_command(const Args& args) {
       throw UsageError("unknown subtask '" + name + "' (known: " + subtask_names() + ")");
     }
     if (!at_step_text.empty()) at_step = static_cast<long long>(number("--at-step", at_step_text));
-    if (!kp_text.empty()) runtime::check_in_range("controller.kp", kp = number("--kp", kp_text));
-    if (!kv_text.empty()) runtime::check_in_range("controller.kv", kv = number("--kv", kv_text));
+    if (!kp_text.empty()) runtime::config_key("controller.kp").check(kp = number("--kp", kp_text));
+    if (!kv_text.empty()) runtime::config_key("controller.kv").check(kv = number("--kv", kv_text));
     config = load_config_or_defaults(config_path, overrides);
   } catch (const std::exception& e) {
     std::fprintf(stderr, "subtask set-subtask: %s\n%s", e.what(), kUsage);

@@ -21,15 +21,15 @@ class ControllerNode {
         torque_(participant_, topic::kJointTorque, step_writer_qos(c.dds.peer_timeout)),
         status_(participant_, topic::kControllerStatus, step_writer_qos(c.dds.peer_timeout)),
         applied_(participant_, topic::kAppliedCommand, step_writer_qos(c.dds.peer_timeout)),
-        controller_(c), subtask_(c.controller.subtask) {}
+        controller_(c), subtask_(c.controller.subtask),
+        kp_key_(runtime::config_key("controller.kp")), kv_key_(runtime::config_key("controller.kv")) {}
 
   int run() {
     const int recorders = config_.dds.recorders;
     if (!wait_for_peers(states_, 1, config_.dds, "a plant_node (publisher of joint_state)") ||
         !wait_for_peers(setpoints_, 1, config_.dds, "a trajectory_node (publisher of task_setpoint)") ||
         !wait_for_peers(torque_, 1 + recorders, config_.dds, "the subscribers of joint_torque") ||
-        !wait_for_peers(status_, recorders, config_.dds, "the recorders of controller_status") ||
-        !wait_for_peers(applied_, recorders - 1, config_.dds, "the recorder of applied_command")) {
+        !wait_for_peers(status_, recorders, config_.dds, "the recorders of controller_status")) {
       return kExitInterrupted;
     }
     msg::JointState state;
@@ -97,8 +97,8 @@ class ControllerNode {
   void apply(const msg::ControllerCommand& c, std::int64_t k) {
     const std::string name = c.subtask().to_string();
     try {
-      if (c.kp() >= 0) runtime::check_in_range("controller.kp", c.kp());
-      if (c.kv() >= 0) runtime::check_in_range("controller.kv", c.kv());
+      if (c.kp() >= 0) kp_key_.check(c.kp());
+      if (c.kv() >= 0) kv_key_.check(c.kv());
       if (!name.empty()) {
         controller_.set_subtask(name);
         subtask_ = name;
@@ -146,6 +146,8 @@ class ControllerNode {
   Writer<msg::ControllerCommand, msg::ControllerCommandPubSubType> applied_;
   runtime::ControllerComponent controller_;
   std::string subtask_;
+  const runtime::KeyInfo& kp_key_;  // the ranges a command's gains must obey
+  const runtime::KeyInfo& kv_key_;
   runtime::Setpoint setpoint_{-1, 0.0, {}};
   ControllerStatus status_value_;
   std::vector<msg::ControllerCommand> pending_;  // received, not yet due, in arrival order

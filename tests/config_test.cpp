@@ -107,7 +107,7 @@ nlohmann::json config_with(const KeyInfo& key, double value) {
   nlohmann::json root = nlohmann::json::object();
   const nlohmann::json scalar = key.kind == "integer" ? nlohmann::json(std::llround(value)) : nlohmann::json(value);
   const nlohmann::json v =
-      key.kind == "numbers" ? nlohmann::json(std::vector<nlohmann::json>(key.path == "robot.tool_offset" ? 3 : 7, scalar))
+      key.kind == "numbers" ? nlohmann::json(std::vector<nlohmann::json>(static_cast<std::size_t>(key.size), scalar))
                             : scalar;
   apply_override(root, key.path + "=" + v.dump());
   return root;

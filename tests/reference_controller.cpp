@@ -142,10 +142,10 @@ Terms ReferenceController::update(const std::string& subtask, const Gains& gains
   }
   t.thetaN_dd = t.P_gdot - t.jdot_term + t.kn_term;
 
-  const MatrixXd M = simbody_.mass_matrix(q);
+  t.M = simbody_.mass_matrix(q);
   t.N = simbody_.gravity_torques(q);
   if (gains.coriolis) t.N += simbody_.coriolis_torques(q, qd);
-  t.tau = M * (t.qdd_task + t.thetaN_dd) + t.N;
+  t.tau = t.M * (t.qdd_task + t.thetaN_dd) + t.N;
   return t;
 }
 

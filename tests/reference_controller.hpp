@@ -40,6 +40,7 @@ struct Terms {
   VectorN jdot_term;      // (J+ Jdot J+ + Jdot+) J g, subtracted
   VectorN kn_term;        // P K_N eN_dot
   VectorN thetaN_dd;      // [rad/s^2]
+  Eigen::MatrixXd M;      // Simbody's mass matrix [kg m^2]
   VectorN N;              // G (+ C qd) [N m]
   VectorN tau;            // [N m]
   double manipulability = 0.0;  // sqrt(det(J J^T))

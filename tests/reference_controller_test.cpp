@@ -89,9 +89,8 @@ Counts compare(const std::string& name, const reference::Gains& gains, unsigned 
         << r.jdot_term.transpose() << "\nK_N term " << r.kn_term.transpose();
 
     // Eq. 9 in torque: the main task's share, then the total.
-    const Eigen::MatrixXd M = plant::SimbodyArm(lwa4d()).mass_matrix(q);
-    const VectorN task_torque = tau - r.N - M * c.thetaN_dd;
-    EXPECT_TRUE(close(task_torque, VectorN(M * r.qdd_task), 1e-8, 1e-9)) << where << ": M J+ (...)";
+    const VectorN task_torque = tau - r.N - r.M * c.thetaN_dd;
+    EXPECT_TRUE(close(task_torque, VectorN(r.M * r.qdd_task), 1e-8, 1e-9)) << where << ": M J+ (...)";
     EXPECT_TRUE(close(tau, r.tau, 1e-8, 1e-9)) << where << ": tau";
     if (::testing::Test::HasFailure()) break;
   }

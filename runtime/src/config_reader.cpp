@@ -17,7 +17,18 @@ std::string range(double lo, double hi) {
   return out.str();
 }
 
+std::string outside(const std::string& value, double lo, double hi) {
+  return value + " is outside the allowed range " + range(lo, hi);
+}
+
 }  // namespace
+
+void KeyInfo::check(double value) const {
+  if (value >= lo && value <= hi) return;
+  std::ostringstream text;
+  text << value;
+  throw ConfigError(path + ": " + outside(text.str(), lo, hi));
+}
 
 ObjectReader::ObjectReader(const nlohmann::json& object, std::string source, std::string path,
                            KeyLog* log)
@@ -46,13 +57,13 @@ double ObjectReader::checked_number(const nlohmann::json& value, const std::stri
                                     double lo, double hi) const {
   if (!value.is_number()) fail(where, "must be a number in " + range(lo, hi) + ", got " + describe(value));
   const double v = value.get<double>();
-  if (!(v >= lo && v <= hi)) fail(where, describe(value) + " is outside the allowed range " + range(lo, hi));
+  if (!(v >= lo && v <= hi)) fail(where, outside(describe(value), lo, hi));
   return v;
 }
 
 void ObjectReader::note(const std::string& key, const char* kind, double lo, double hi,
-                        nlohmann::json fallback, std::vector<std::string> allowed) {
-  if (log_) log_->push_back(KeyInfo{key_path(key), kind, lo, hi, std::move(fallback), std::move(allowed)});
+                        nlohmann::json fallback, std::vector<std::string> allowed, int size) {
+  if (log_) log_->push_back(KeyInfo{key_path(key), kind, lo, hi, std::move(fallback), std::move(allowed), size});
 }
 
 double ObjectReader::number(const std::string& key, double fallback, double lo, double hi) {
@@ -105,7 +116,7 @@ std::string ObjectReader::choice(const std::string& key, const std::string& fall
 
 VectorN ObjectReader::per_joint(const std::string& key, int n, double fallback, double lo,
                                 double hi) {
-  note(key, "per_joint", lo, hi, std::isnan(fallback) ? nlohmann::json() : nlohmann::json(fallback));
+  note(key, "per_joint", lo, hi, std::isnan(fallback) ? nlohmann::json() : nlohmann::json(fallback), {}, n);
   const nlohmann::json* v = find(key);
   if (!v) return std::isnan(fallback) ? VectorN() : VectorN::Constant(n, fallback);
   if (v->is_number()) return VectorN::Constant(n, checked_number(*v, key, lo, hi));
@@ -114,7 +125,7 @@ VectorN ObjectReader::per_joint(const std::string& key, int n, double fallback, 
 
 VectorN ObjectReader::numbers(const std::string& key, int n, const VectorN& fallback, double lo,
                               double hi) {
-  note(key, "numbers", lo, hi, std::vector<double>(fallback.data(), fallback.data() + fallback.size()));
+  note(key, "numbers", lo, hi, std::vector<double>(fallback.data(), fallback.data() + fallback.size()), {}, n);
   const nlohmann::json* v = find(key);
   return v ? array(*v, key, n, lo, hi) : fallback;
 }

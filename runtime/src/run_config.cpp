@@ -122,18 +122,12 @@ KeyLog run_config_keys() {
   return log;
 }
 
-void check_in_range(const std::string& key_path, double value) {
+const KeyInfo& config_key(const std::string& key_path) {
   static const KeyLog keys = run_config_keys();
   for (const KeyInfo& key : keys) {
-    if (key.path != key_path) continue;
-    if (!(value >= key.lo && value <= key.hi)) {
-      std::ostringstream out;
-      out << key_path << ": " << value << " is outside the allowed range [" << key.lo << ", " << key.hi << "]";
-      throw ConfigError(out.str());
-    }
-    return;
+    if (key.path == key_path) return key;
   }
-  throw ConfigError(key_path + ": not a numeric config key");
+  throw ConfigError(key_path + ": not a config key");
 }
 
 RunConfig load_run_config(const std::string& path, const std::vector<std::string>& overrides) {

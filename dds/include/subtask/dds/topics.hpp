@@ -35,7 +35,8 @@ inline constexpr const char* kControllerStatus = "controller_status";
 inline constexpr const char* kPlantStatus = "plant_status";
 inline constexpr const char* kControllerCommand = "controller_command";
 // Each command the controller applied, with apply_at_k set to the step it took effect at;
-// step-data QoS, so that a recorder (matched before step 0) has every one.
+// step-data QoS: the controller's writer lives the whole run, so a recorder that matches it
+// late still gets every one from its history.
 inline constexpr const char* kAppliedCommand = "applied_command";
 }  // namespace topic
 

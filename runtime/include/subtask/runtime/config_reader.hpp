@@ -29,6 +29,11 @@ struct KeyInfo {
   double lo = 0.0, hi = 0.0;  // for numeric kinds
   nlohmann::json fallback;     // the default
   std::vector<std::string> allowed;  // for "choice"
+  int size = 0;                // for "per_joint" and "numbers": the array's length
+
+  // Throws ConfigError naming the key and its range unless `value` is inside it (run-time
+  // changes, such as gains sent to a running controller, obey the config's limits).
+  void check(double value) const;
 };
 using KeyLog = std::vector<KeyInfo>;
 
@@ -66,7 +71,7 @@ class ObjectReader {
   std::string read_string(const std::string& key, const std::string& fallback);
   VectorN array(const nlohmann::json& value, const std::string& key, int n, double lo, double hi) const;
   void note(const std::string& key, const char* kind, double lo, double hi, nlohmann::json fallback,
-            std::vector<std::string> allowed = {});
+            std::vector<std::string> allowed = {}, int size = 0);
 
   const nlohmann::json& object_;
   std::string source_;

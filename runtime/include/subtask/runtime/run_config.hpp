@@ -77,8 +77,7 @@ RunConfig parse_run_config(const nlohmann::json& root, const std::string& source
 // Every key a config may hold, with its kind, range and default (read off the reader itself).
 KeyLog run_config_keys();
 
-// Throws ConfigError naming `key_path` and its range unless `value` is inside the range the
-// config accepts for that numeric key (run-time changes obey the config's limits).
-void check_in_range(const std::string& key_path, double value);
+// The key at `key_path` ("controller.kp"); throws ConfigError if the config has none.
+const KeyInfo& config_key(const std::string& key_path);
 
 }  // namespace subtask::runtime
