@@ -25,6 +25,13 @@ constexpr const char* kUsage =
 // due at (the status of any step before it was taken may still be queued), it was refused.
 constexpr long long kApplyWithinSteps = 100000;
 
+// The usage, then every subtask NAME can be, from the registry.
+void print_usage(std::FILE* out) {
+  std::fputs(kUsage, out);
+  std::fputs("subtasks:\n", out);
+  for (const SubtaskEntry& e : subtask_registry()) std::fprintf(out, "  %-15s %s\n", e.name, e.description);
+}
+
 double number(const std::string& option, const std::string& text) {
   std::size_t used = 0;
   const double v = std::stod(text, &used);
@@ -43,7 +50,7 @@ int set_subtask_command(const Args& args) {
   try {
     for (Arguments a(args); a.next();) {
       if (a.flag("--help") || a.flag("-h")) {
-        std::fputs(kUsage, stdout);
+        print_usage(stdout);
         return 0;
       }
       if (!a.option("--config", config_path) && !a.option("--set", overrides) && !a.session(overrides) && !a.option("--at-step", at_step_text) &&
@@ -53,14 +60,15 @@ int set_subtask_command(const Args& args) {
     }
     if (name.empty()) throw UsageError("the subtask NAME is missing");
     if (!make_subtask(name, {})) {
-      throw UsageError("unknown subtask '" + name + "' (known: " + subtask_names() + ")");
+      throw UsageError("unknown subtask '" + name + "' (known: " + subtask_name_list() + ")");
     }
     if (!at_step_text.empty()) at_step = static_cast<long long>(number("--at-step", at_step_text));
     if (!kp_text.empty()) runtime::config_key("controller.kp").check(kp = number("--kp", kp_text));
     if (!kv_text.empty()) runtime::config_key("controller.kv").check(kv = number("--kv", kv_text));
     config = load_config_or_defaults(config_path, overrides);
   } catch (const std::exception& e) {
-    std::fprintf(stderr, "subtask set-subtask: %s\n%s", e.what(), kUsage);
+    std::fprintf(stderr, "subtask set-subtask: %s\n", e.what());
+    print_usage(stderr);
     return 2;
   }
   dds::install_stop_handlers();

@@ -34,11 +34,7 @@ class ControllerNode {
     }
     msg::JointState state;
     for (;;) {
-      const Wait w = states_.take(state, peer_deadline(config_.dds));
-      if (w == Wait::stopped) return kExitInterrupted;
-      if (w == Wait::timeout) {
-        throw NodeError("plant_node sent no joint_state for " + std::to_string(config_.dds.peer_timeout) + " s");
-      }
+      if (!take_next(states_, state, config_.dds, "plant_node", topic::kJointState)) return kExitInterrupted;
       if (state.last()) break;
       if (config_.mode == "realtime") {  // answer the newest state only
         std::size_t skipped = 0;
@@ -55,26 +51,6 @@ class ControllerNode {
   }
 
  private:
-  // The setpoint of step k: older ones are skipped, a missing one is waited for.
-  bool setpoint_for(std::int64_t k, runtime::Setpoint& out) {
-    while (setpoint_.k < k) {
-      msg::TaskSetpoint m;
-      const Wait w = setpoints_.take(m, peer_deadline(config_.dds));
-      if (w == Wait::stopped) return false;
-      if (w == Wait::timeout) {
-        throw NodeError("trajectory_node sent no task_setpoint for step " + std::to_string(k) +
-                        " within " + std::to_string(config_.dds.peer_timeout) + " s");
-      }
-      setpoint_ = from_msg(m);
-    }
-    if (setpoint_.k != k) {
-      throw NodeError("task_setpoint " + std::to_string(setpoint_.k) + " arrived while step " +
-                      std::to_string(k) + " was expected: samples were lost");
-    }
-    out = setpoint_;
-    return true;
-  }
-
   // Every command received is applied once, in the order received, at the step it names (or
   // at once), between two updates. Commands are untrusted input: an unknown subtask or a gain
   // outside the config's range is refused whole, with a message.
@@ -121,8 +97,9 @@ class ControllerNode {
 
   bool step(const msg::JointState& m) {
     const runtime::JointState state = from_msg(m);
-    runtime::Setpoint sp;
-    if (!setpoint_for(state.k, sp)) return false;
+    msg::TaskSetpoint setpoint;
+    if (!take_step(setpoints_, state.k, setpoint, config_.dds, "trajectory_node", topic::kTaskSetpoint)) return false;
+    const runtime::Setpoint sp = from_msg(setpoint);
     apply_commands(state.k);
     const auto start = Clock::now();
     runtime::JointTorque torque;
@@ -148,7 +125,6 @@ class ControllerNode {
   std::string subtask_;
   const runtime::KeyInfo& kp_key_;  // the ranges a command's gains must obey
   const runtime::KeyInfo& kv_key_;
-  runtime::Setpoint setpoint_{-1, 0.0, {}};
   ControllerStatus status_value_;
   std::vector<msg::ControllerCommand> pending_;  // received, not yet due, in arrival order
   std::set<long long> seen_;                      // ids received

@@ -72,21 +72,8 @@ class PlantNode {
     if (!status_.write(status)) throw NodeError("could not publish plant_status " + std::to_string(status.k()));
   }
 
-  // The torque of step k; older ones are duplicates. False if a stop was requested.
   bool wait_torque(long k, msg::JointTorque& m) {
-    for (;;) {
-      const Wait w = torque_.take(m, peer_deadline(config_.dds));
-      if (w == Wait::stopped) return false;
-      if (w == Wait::timeout) {
-        throw NodeError("controller_node sent no joint_torque for step " + std::to_string(k) +
-                        " within " + std::to_string(config_.dds.peer_timeout) + " s");
-      }
-      if (m.k() == k) return true;
-      if (m.k() > k) {
-        throw NodeError("joint_torque " + std::to_string(m.k()) + " arrived while step " +
-                        std::to_string(k) + " was expected: samples were lost");
-      }
-    }
+    return take_step(torque_, k, m, config_.dds, "controller_node", topic::kJointTorque);
   }
 
   int lockstep() {

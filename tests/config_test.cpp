@@ -167,6 +167,10 @@ TEST(RunConfigKeys, SafetyRelevantRangesAreTheDocumentedOnes) {
   EXPECT_EQ(found, static_cast<int>(spec.size()));
 }
 
+TEST(RunConfigKeys, TheSubtaskKeyAllowsExactlyTheRegistrysSubtasks) {
+  EXPECT_EQ(config_key("controller.subtask").allowed, subtask_names());
+}
+
 TEST(RunConfigKeys, EveryAcceptedKeyIsDocumentedInTheConfigsReadme) {
   std::ifstream file(test::source_path("configs/README.md"));
   std::ostringstream text;

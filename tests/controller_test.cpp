@@ -283,9 +283,12 @@ TEST(SubtaskController, RefusesNonFiniteInputWithZeroTorque) {
 }
 
 TEST(SubtaskFactory, KnowsItsNamesAndRefusesOthers) {
-  for (const char* name : {"none", "min_motion", "manipulability", "joint_limits"}) {
-    EXPECT_EQ(make_subtask(name, {})->name(), name);
+  EXPECT_EQ(subtask_names(), std::vector<std::string>({"none", "min_motion", "manipulability", "joint_limits"}));
+  for (const SubtaskEntry& e : subtask_registry()) {
+    EXPECT_EQ(make_subtask(e.name, {})->name(), e.name);
+    EXPECT_GT(std::string(e.description).size(), 10u) << e.name;
   }
+  EXPECT_EQ(subtask_name_list(), "none, min_motion, manipulability, joint_limits");
   EXPECT_EQ(make_subtask("obstacles", {}), nullptr);
 }
 

@@ -32,11 +32,7 @@ int run(const runtime::RunConfig& c) {
   publish_until(kWindow);
   msg::JointState state;
   for (;;) {
-    const Wait w = states.take(state, peer_deadline(c.dds));
-    if (w == Wait::stopped) return kExitInterrupted;
-    if (w == Wait::timeout) {
-      throw NodeError("plant_node sent no joint_state for " + std::to_string(c.dds.peer_timeout) + " s");
-    }
+    if (!take_next(states, state, c.dds, "plant_node", topic::kJointState)) return kExitInterrupted;
     if (state.last()) break;
     if (next <= state.k() + kWindow / 2) publish_until(state.k() + kWindow);
   }

@@ -32,14 +32,41 @@ void JointLimitSubtask::evaluate(const SubtaskInput& in, VectorN& g, VectorN& gd
   }
 }
 
+const std::vector<SubtaskEntry>& subtask_registry() {
+  static const std::vector<SubtaskEntry> registry{
+      {NoSubtask::kName, "no null-space law: self-motion is left alone (the paper's simulation 1)",
+       [](const SubtaskGains&) -> std::unique_ptr<Subtask> { return std::make_unique<NoSubtask>(); }},
+      {MinMotionSubtask::kName, "g = 0: drives the null-space velocity to zero (section 5.1)",
+       [](const SubtaskGains&) -> std::unique_ptr<Subtask> { return std::make_unique<MinMotionSubtask>(); }},
+      {ManipulabilitySubtask::kName, "g = k grad det(J J^T): away from singularities (section 5.2)",
+       [](const SubtaskGains& g) -> std::unique_ptr<Subtask> {
+         return std::make_unique<ManipulabilitySubtask>(g.manipulability);
+       }},
+      {JointLimitSubtask::kName, "keeps joints near the middle of their range (Liegeois)",
+       [](const SubtaskGains& g) -> std::unique_ptr<Subtask> {
+         return std::make_unique<JointLimitSubtask>(g.joint_limits);
+       }},
+  };
+  return registry;
+}
+
 std::unique_ptr<Subtask> make_subtask(const std::string& name, const SubtaskGains& gains) {
-  if (name == "none") return std::make_unique<NoSubtask>();
-  if (name == "min_motion") return std::make_unique<MinMotionSubtask>();
-  if (name == "manipulability") return std::make_unique<ManipulabilitySubtask>(gains.manipulability);
-  if (name == "joint_limits") return std::make_unique<JointLimitSubtask>(gains.joint_limits);
+  for (const SubtaskEntry& e : subtask_registry()) {
+    if (name == e.name) return e.make(gains);
+  }
   return nullptr;
 }
 
-const char* subtask_names() { return "none, min_motion, manipulability, joint_limits"; }
+std::vector<std::string> subtask_names() {
+  std::vector<std::string> names;
+  for (const SubtaskEntry& e : subtask_registry()) names.emplace_back(e.name);
+  return names;
+}
+
+std::string subtask_name_list() {
+  std::string list;
+  for (const std::string& n : subtask_names()) list += (list.empty() ? "" : ", ") + n;
+  return list;
+}
 
 }  // namespace subtask

@@ -14,7 +14,7 @@ Vector3 start_position(const RunConfig& config) {
 std::unique_ptr<Subtask> subtask_named(const RunConfig& config, const std::string& name) {
   std::unique_ptr<Subtask> subtask = make_subtask(name, config.controller.gains);
   if (!subtask) {
-    throw ConfigError("unknown subtask '" + name + "' (known: " + subtask_names() + ")");
+    throw ConfigError("unknown subtask '" + name + "' (known: " + subtask_name_list() + ")");
   }
   return subtask;
 }

@@ -103,13 +103,13 @@ std::string ObjectReader::string(const std::string& key, const std::string& fall
 }
 
 std::string ObjectReader::choice(const std::string& key, const std::string& fallback,
-                                 std::initializer_list<const char*> allowed) {
-  note(key, "choice", 0, 0, fallback, std::vector<std::string>(allowed.begin(), allowed.end()));
+                                 const std::vector<std::string>& allowed) {
+  note(key, "choice", 0, 0, fallback, allowed);
   const std::string value = read_string(key, fallback);
   std::string names;
-  for (const char* a : allowed) {
+  for (const std::string& a : allowed) {
     if (value == a) return value;
-    names += (names.empty() ? "" : ", ") + std::string(a);
+    names += (names.empty() ? "" : ", ") + a;
   }
   fail(key, "'" + value + "' is not one of " + names);
 }

@@ -41,7 +41,7 @@ void read_plant(ObjectReader plant, int n, plant::PlantParams& p) {
 }
 
 void read_controller(ObjectReader ctrl, int n, ControllerConfig& c) {
-  c.subtask = ctrl.choice("subtask", c.subtask, {"none", "min_motion", "manipulability", "joint_limits"});
+  c.subtask = ctrl.choice("subtask", c.subtask, subtask_names());
   c.params.kp = ctrl.number("kp", c.params.kp, 0.0, 1e6);
   c.params.kv = ctrl.number("kv", c.params.kv, 0.0, 1e6);
   c.params.K_N = ctrl.per_joint("K_N", n, kPaperNullSpaceGain, 0.0, 1e6);

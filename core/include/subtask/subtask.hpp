@@ -5,6 +5,7 @@
 
 #include <memory>
 #include <string>
+#include <vector>
 
 #include "subtask/kinematics.hpp"
 #include "subtask/manipulability.hpp"
@@ -32,7 +33,8 @@ class Subtask {
 // thetaN_dd = 0: self-motion is left alone (the paper's simulation 1).
 class NoSubtask final : public Subtask {
  public:
-  std::string name() const override { return "none"; }
+  static constexpr const char* kName = "none";
+  std::string name() const override { return kName; }
   bool active() const override { return false; }
   void evaluate(const SubtaskInput& in, VectorN& g, VectorN& gdot) override;
 };
@@ -40,7 +42,8 @@ class NoSubtask final : public Subtask {
 // f = 0, g = 0: the law drives the null-space velocity to zero, minimising joint motion (5.1).
 class MinMotionSubtask final : public Subtask {
  public:
-  std::string name() const override { return "min_motion"; }
+  static constexpr const char* kName = "min_motion";
+  std::string name() const override { return kName; }
   void evaluate(const SubtaskInput& in, VectorN& g, VectorN& gdot) override;
 };
 
@@ -48,7 +51,8 @@ class MinMotionSubtask final : public Subtask {
 class ManipulabilitySubtask final : public Subtask {
  public:
   explicit ManipulabilitySubtask(double k) : k_(k) {}
-  std::string name() const override { return "manipulability"; }
+  static constexpr const char* kName = "manipulability";
+  std::string name() const override { return kName; }
   void evaluate(const SubtaskInput& in, VectorN& g, VectorN& gdot) override;
 
  private:
@@ -62,7 +66,8 @@ class ManipulabilitySubtask final : public Subtask {
 class JointLimitSubtask final : public Subtask {
  public:
   explicit JointLimitSubtask(double k) : k_(k) {}
-  std::string name() const override { return "joint_limits"; }
+  static constexpr const char* kName = "joint_limits";
+  std::string name() const override { return kName; }
   void evaluate(const SubtaskInput& in, VectorN& g, VectorN& gdot) override;
 
  private:
@@ -74,11 +79,20 @@ struct SubtaskGains {
   double joint_limits = 1.0;     // k of the joint-limit cost
 };
 
-// The subtask called `name` ("none", "min_motion", "manipulability", "joint_limits");
-// nullptr for an unknown name.
+// Every subtask by name: what make_subtask(), the config's allowed values and the CLI's help
+// are made from. A new subtask is one class and one entry here.
+struct SubtaskEntry {
+  const char* name;
+  const char* description;  // one line, for --help
+  std::unique_ptr<Subtask> (*make)(const SubtaskGains& gains);
+};
+const std::vector<SubtaskEntry>& subtask_registry();
+
+// The subtask called `name`; nullptr for a name the registry does not hold.
 std::unique_ptr<Subtask> make_subtask(const std::string& name, const SubtaskGains& gains);
 
-// The names make_subtask() knows, comma-separated, for error messages.
-const char* subtask_names();
+// The registry's names, in order, and as one comma-separated line for messages.
+std::vector<std::string> subtask_names();
+std::string subtask_name_list();
 
 }  // namespace subtask

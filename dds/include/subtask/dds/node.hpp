@@ -47,6 +47,34 @@ bool wait_for_peers(Endpoint& endpoint, int count, const runtime::DdsConfig& dds
 // The deadline peer_timeout from now.
 Clock::time_point peer_deadline(const runtime::DdsConfig& dds);
 
+// The next sample `peer` publishes on `topic` (a topic name, or one and the step awaited);
+// NodeError naming both after dds.peer_timeout of silence. False if a stop was requested.
+template <typename Reader, typename Msg>
+bool take_next(Reader& reader, Msg& out, const runtime::DdsConfig& dds, const std::string& peer,
+               const std::string& topic) {
+  const Wait w = reader.take(out, peer_deadline(dds));
+  if (w == Wait::timeout) {
+    throw NodeError(peer + " sent no " + topic + " within " + std::to_string(dds.peer_timeout) + " s");
+  }
+  return w == Wait::ok;
+}
+
+// The sample of step k, as every step consumer takes it: older samples (duplicates, or steps a
+// realtime consumer skipped) are passed over, a newer one means samples were lost, and silence
+// is NodeError as in take_next(). False if a stop was requested.
+template <typename Reader, typename Msg>
+bool take_step(Reader& reader, std::int64_t k, Msg& out, const runtime::DdsConfig& dds,
+               const std::string& peer, const std::string& topic) {
+  for (;;) {
+    if (!take_next(reader, out, dds, peer, topic + " for step " + std::to_string(k))) return false;
+    if (out.k() == k) return true;
+    if (out.k() > k) {
+      throw NodeError(topic + " " + std::to_string(out.k()) + " arrived while step " + std::to_string(k) +
+                      " was expected: samples were lost");
+    }
+  }
+}
+
 // How long a node that has finished waits for its last samples to be acknowledged [s]. A
 // subscriber that died holds this up until its lease expires; the run is over by then.
 inline constexpr double kFinalAckTimeout = 2.0;

@@ -3,7 +3,6 @@
 // what is allowed.
 #pragma once
 
-#include <initializer_list>
 #include <nlohmann/json.hpp>
 #include <set>
 #include <stdexcept>
@@ -49,7 +48,7 @@ class ObjectReader {
   bool boolean(const std::string& key, bool fallback);
   std::string string(const std::string& key, const std::string& fallback);
   std::string choice(const std::string& key, const std::string& fallback,
-                     std::initializer_list<const char*> allowed);
+                     const std::vector<std::string>& allowed);
   // A number (the same for every joint) or an array of exactly `n` numbers in [lo, hi];
   // absent: `fallback` for every joint, or an empty vector if `fallback` is NaN.
   VectorN per_joint(const std::string& key, int n, double fallback, double lo, double hi);
