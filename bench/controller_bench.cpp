@@ -9,6 +9,7 @@
 #include "median_reporter.hpp"
 #include "subtask/runtime/components.hpp"
 #include "subtask/runtime/in_process_run.hpp"
+#include "subtask/simbody/simbody_plant.hpp"
 
 namespace subtask::bench {
 namespace {
@@ -34,7 +35,7 @@ void controller_update(benchmark::State& st, const std::string& subtask) {
 
 void plant_step(benchmark::State& st) {
   const runtime::RunConfig c = config("none");
-  plant::SimbodyPlant plant(c.model, c.plant);
+  simbody::SimbodyPlant plant(c.model, c.plant);
   plant.reset(c.q0, VectorN::Zero(c.model.dof));
   const VectorN tau = VectorN::Constant(c.model.dof, 0.5);
   for (auto _ : st) benchmark::DoNotOptimize(plant.step(tau));
@@ -44,7 +45,7 @@ void plant_step(benchmark::State& st) {
 void in_process_run(benchmark::State& st, const std::string& subtask) {
   const runtime::RunConfig c = config(subtask);
   double rtf = 0.0;
-  for (auto _ : st) rtf = runtime::run_in_process(c, "")["real_time_factor"].get<double>();
+  for (auto _ : st) rtf = runtime::run_in_process(c, simbody::make_plant, "")["real_time_factor"].get<double>();
   st.counters["real_time_factor"] = rtf;
 }
 

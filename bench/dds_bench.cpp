@@ -20,6 +20,7 @@
 #include "subtask/dds/topics.hpp"
 #include "subtask/recording/mcap_reader.hpp"
 #include "subtask/runtime/components.hpp"
+#include "subtask/simbody/simbody_plant.hpp"
 
 namespace subtask::bench {
 namespace {
@@ -99,7 +100,7 @@ std::vector<double> round_trips(const char* self, int domain, int count) {
 
 double plant_step_us(int steps) {
   const runtime::RunConfig c = config(0);
-  runtime::PlantComponent plant(c);
+  runtime::PlantComponent plant(c, simbody::make_plant);
   runtime::JointTorque t{0, 0.0, VectorN::Constant(7, 0.5)};
   const auto start = Clock::now();
   for (int k = 0; k < steps; ++k) plant.apply(t);

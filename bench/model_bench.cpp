@@ -14,7 +14,7 @@
 #include "kdl_chain.hpp"
 #include "median_reporter.hpp"
 #include "subtask/dynamics.hpp"
-#include "subtask/plant/simbody_arm.hpp"
+#include "subtask/simbody/simbody_arm.hpp"
 #include "subtask/urdf_loader.hpp"
 
 namespace subtask::bench {
@@ -178,7 +178,7 @@ void kdl_mgj(benchmark::State& st) {
 // --- Simbody --------------------------------------------------------------------------------
 
 struct Sim {
-  plant::SimbodyArm arm{model()};
+  simbody::SimbodyArm arm{model()};
   State s = sample_state();
 };
 

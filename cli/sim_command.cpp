@@ -3,6 +3,7 @@
 #include <iostream>
 #include <unistd.h>
 
+#include "subtask/simbody/simbody_plant.hpp"
 #include "arguments.hpp"
 #include "subtask/runtime/in_process_run.hpp"
 
@@ -61,7 +62,7 @@ int sim_command(const Args& args) {
     }
   };
   try {
-    const nlohmann::json summary = runtime::run_in_process(config, out_dir, progress);
+    const nlohmann::json summary = runtime::run_in_process(config, simbody::make_plant, out_dir, progress);
     std::cout << summary.dump(2) << "\n";
   } catch (const runtime::RunError& e) {
     std::fprintf(stderr, "subtask sim: %s: %s\n", config_path.c_str(), e.what());

@@ -3,6 +3,7 @@ subtask_add_library(core
   src/kinematics.cpp
   src/manipulability.cpp
   src/dynamics.cpp
+  src/plant.cpp
   src/pseudo_inverse.cpp
   src/subtask.cpp
   src/subtask_controller.cpp

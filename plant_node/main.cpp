@@ -8,6 +8,7 @@
 #include "subtask/dds/convert.hpp"
 #include "subtask/dds/node.hpp"
 #include "subtask/dds/topics.hpp"
+#include "subtask/simbody/simbody_plant.hpp"
 
 namespace subtask::dds {
 namespace {
@@ -23,7 +24,7 @@ class PlantNode {
         state_(participant_, topic::kJointState, step_writer_qos(c.dds.peer_timeout)),
         status_(participant_, topic::kPlantStatus, step_writer_qos(c.dds.peer_timeout)),
         torque_(participant_, topic::kJointTorque, step_reader_qos()),
-        plant_(c) {}
+        plant_(c, simbody::make_plant) {}
 
   int run() {
     const int recorders = config_.dds.recorders;
@@ -52,7 +53,7 @@ class PlantNode {
   // plant fault.
   void apply(const runtime::JointTorque& torque, msg::PlantStatus& status) {
     const std::int64_t k = plant_.state().k;
-    const plant::PlantStepStatus ps = plant_.apply(torque);
+    const PlantStepStatus ps = plant_.apply(torque);
     clamped_steps_ += ps.clamped;
     status.k(k);
     status.t(static_cast<double>(k) * config_.plant.dt);

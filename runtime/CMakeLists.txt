@@ -1,5 +1,5 @@
 # subtask::runtime — configs, the components of a run, the run recorder, the in-process run.
-# Shared by the CLI and the DDS nodes; no DDS here.
+# Shared by the CLI and the DDS nodes; no DDS and no Simbody here (a plant comes from the caller).
 subtask_add_library(runtime
   src/sha256.cpp
   src/config_reader.cpp
@@ -7,7 +7,7 @@ subtask_add_library(runtime
   src/components.cpp
   src/run_recorder.cpp
   src/in_process_run.cpp)
-target_link_libraries(subtask_runtime PUBLIC subtask::core subtask::plant nlohmann_json::nlohmann_json
+target_link_libraries(subtask_runtime PUBLIC subtask::core nlohmann_json::nlohmann_json
   PRIVATE subtask::urdf)
 # A config that names no robot gets the project's LWA 4D.
 target_compile_definitions(subtask_runtime PRIVATE

@@ -16,7 +16,7 @@ subtask_test(kinematics_test kinematics_test.cpp)
 target_link_libraries(kinematics_test PRIVATE subtask::urdf)
 
 subtask_test(dynamics_test dynamics_test.cpp)
-target_link_libraries(dynamics_test PRIVATE subtask::urdf subtask::plant)
+target_link_libraries(dynamics_test PRIVATE subtask::urdf subtask::simbody)
 
 # Replaces malloc for the whole process, so it gets an executable of its own.
 subtask_test(no_allocation_test no_allocation_test.cpp)
@@ -27,10 +27,10 @@ target_link_libraries(controller_test PRIVATE subtask::urdf)
 
 # The controller against a second, textbook implementation of Eq. 9 and 14.
 subtask_test(reference_controller_test reference_controller_test.cpp reference_controller.cpp)
-target_link_libraries(reference_controller_test PRIVATE subtask::urdf subtask::plant)
+target_link_libraries(reference_controller_test PRIVATE subtask::urdf subtask::simbody)
 
 subtask_test(simulation_test simulation_test.cpp)
-target_link_libraries(simulation_test PRIVATE subtask::runtime)
+target_link_libraries(simulation_test PRIVATE subtask::runtime subtask::simbody)
 
 subtask_test(step_counter_test step_counter_test.cpp)
 target_link_libraries(step_counter_test PRIVATE subtask::recording)
@@ -40,6 +40,10 @@ target_link_libraries(cdr_decoder_test PRIVATE subtask::recording)
 
 subtask_test(config_test config_test.cpp)
 target_link_libraries(config_test PRIVATE subtask::runtime)
+
+# Only the plant links Simbody: the controller and trajectory nodes know a plant by its topics.
+add_test(NAME nodes_link_simbody_only_in_the_plant COMMAND bash -c
+  "ldd $<TARGET_FILE:plant_node> | grep -q libSimTK && ! ldd $<TARGET_FILE:controller_node> $<TARGET_FILE:trajectory_node> | grep libSimTK")
 
 add_test(NAME cli_test COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_test.sh $<TARGET_FILE:subtask>
   ${PROJECT_SOURCE_DIR})

@@ -1,7 +1,7 @@
 #include <Eigen/Cholesky>
 
 #include "subtask/dynamics.hpp"
-#include "subtask/plant/simbody_arm.hpp"
+#include "subtask/simbody/simbody_arm.hpp"
 #include "test_support.hpp"
 
 namespace subtask {
@@ -74,7 +74,7 @@ TEST(GravityTorques, AreTheGradientOfPotentialEnergy) {
 // The core against Simbody's own multibody model of the same arm.
 class AgainstSimbody : public ::testing::Test {
  protected:
-  plant::SimbodyArm simbody{lwa4d()};
+  simbody::SimbodyArm simbody{lwa4d()};
   test::RandomStates states{lwa4d(), 7};
 };
 

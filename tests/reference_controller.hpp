@@ -16,7 +16,7 @@
 
 #include <string>
 
-#include "subtask/plant/simbody_arm.hpp"
+#include "subtask/simbody/simbody_arm.hpp"
 #include "subtask/pseudo_inverse.hpp"
 
 namespace subtask::reference {
@@ -70,7 +70,7 @@ class ReferenceController {
   Eigen::MatrixXd jacobian_derivative(const Frames& f, int k) const;  // dJ / dq_k
 
   const RobotModel& model_;
-  plant::SimbodyArm simbody_;
+  simbody::SimbodyArm simbody_;
 };
 
 }  // namespace subtask::reference

@@ -8,6 +8,7 @@
 #include "subtask/runtime/components.hpp"
 #include "subtask/runtime/in_process_run.hpp"
 #include "subtask/runtime/sha256.hpp"
+#include "subtask/simbody/simbody_plant.hpp"
 #include "test_support.hpp"
 
 namespace subtask::runtime {
@@ -20,11 +21,16 @@ RunConfig paper_config(int simulation, const std::vector<std::string>& overrides
                          overrides);
 }
 
+// An in-process run on the config's plant engine.
+nlohmann::json simulate(const RunConfig& config, const std::string& out_dir = "") {
+  return run_in_process(config, simbody::make_plant, out_dir);
+}
+
 // The three paper runs at 1 kHz, run once for all the claims below.
 const nlohmann::json& paper_summary(int simulation) {
   static std::map<int, nlohmann::json> cache;
   auto it = cache.find(simulation);
-  if (it == cache.end()) it = cache.emplace(simulation, run_in_process(paper_config(simulation), "")).first;
+  if (it == cache.end()) it = cache.emplace(simulation, simulate(paper_config(simulation), "")).first;
   return it->second;
 }
 
@@ -79,7 +85,7 @@ TEST(PaperClaims, TheManipulabilitySubtaskRaisesManipulabilityAboveMinimisingMot
 
 TEST(PaperClaims, ALargerManipulabilityGainRaisesItFurther) {
   // Measured with k = 500: 1.5x the paper's margin over min_motion (2.79e-4 against 1.85e-4).
-  const nlohmann::json k500 = run_in_process(paper_config(3, {"controller.k=500"}), "");
+  const nlohmann::json k500 = simulate(paper_config(3, {"controller.k=500"}), "");
   const double paper = paper_summary(3)["mean_manipulability"].get<double>();
   const double min_motion = paper_summary(2)["mean_manipulability"].get<double>();
   EXPECT_GT(k500["mean_manipulability"].get<double>() - min_motion, 1.25 * (paper - min_motion));
@@ -97,11 +103,11 @@ TEST(PaperClaims, NullSpaceErrorDecaysInSimulationsTwoAndThree) {
 
 TEST(InProcessRun, SameConfigTwiceGivesTheSameStateHash) {
   const RunConfig config = paper_config(3, {"duration=2"});
-  const std::string a = run_in_process(config, "")["state_sha256"];
-  const std::string b = run_in_process(config, "")["state_sha256"];
+  const std::string a = simulate(config, "")["state_sha256"];
+  const std::string b = simulate(config, "")["state_sha256"];
   EXPECT_EQ(a, b);
   EXPECT_EQ(a.size(), 64u);
-  const std::string other = run_in_process(paper_config(2, {"duration=2"}), "")["state_sha256"];
+  const std::string other = simulate(paper_config(2, {"duration=2"}), "")["state_sha256"];
   EXPECT_NE(a, other);
 }
 
@@ -110,7 +116,7 @@ TEST(InProcessRun, SameConfigTwiceGivesTheSameStateHash) {
 TEST(InProcessRun, TracksAtThePapersHundredHertz) {
   const std::map<int, Vector3> measured{{1, {0.221, 0.297, 0.247}}, {2, {0.064, 0.028, 0.071}}};
   for (const auto& [sim, bound] : measured) {
-    const nlohmann::json s = run_in_process(paper_config(sim, {"plant.dt=0.01"}), "");
+    const nlohmann::json s = simulate(paper_config(sim, {"plant.dt=0.01"}), "");
     EXPECT_EQ(s["steps"], 1200);
     for (int axis = 0; axis < 3; ++axis) {
       const double e = s["max_abs_error_mm"][axis].get<double>();
@@ -122,7 +128,7 @@ TEST(InProcessRun, TracksAtThePapersHundredHertz) {
 TEST(InProcessRun, WritesTheSummaryAndTimeSeries) {
   const std::string dir = ::testing::TempDir() + "/subtask_run";
   const RunConfig config = paper_config(1, {"duration=0.05"});
-  run_in_process(config, dir);
+  simulate(config, dir);
   std::ifstream csv(dir + "/timeseries.csv");
   std::string header;
   std::getline(csv, header);
@@ -145,7 +151,7 @@ TEST(InProcessRun, WritesTheSummaryAndTimeSeries) {
   std::ifstream summary_file(dir + "/summary.json");
   const nlohmann::json summary = nlohmann::json::parse(summary_file);
   EXPECT_EQ(summary["steps"], 50);
-  EXPECT_EQ(summary["state_sha256"], run_in_process(config, "")["state_sha256"]);
+  EXPECT_EQ(summary["state_sha256"], simulate(config, "")["state_sha256"]);
 }
 
 // e(t) of e_dd + kv e_d + kp e = 0 from e(0) = e0, e_d(0) = 0, for either kind of root.
@@ -170,7 +176,7 @@ TEST(ClosedLoop, TaskErrorFollowsEquationTwelve) {
                                       "controller.kp=225", "controller.kv=20"});
   const TrajectoryComponent trajectory(config);
   ControllerComponent controller(config);
-  plant::SimbodyPlant plant(config.model, config.plant);
+  simbody::SimbodyPlant plant(config.model, config.plant);
   VectorN q_start = config.q0;
   q_start[0] += 0.02;
   q_start[1] += 0.02;
@@ -206,7 +212,7 @@ TEST_P(NullSpaceDecay, NullSpaceErrorDecaysAtTheRateKNWithTheTaskAtRest) {
   RunConfig config = paper_config(1, {"plant.dt=0.0001", "controller.coriolis_compensation=true",
                                       "controller.K_N=8", "controller.subtask=" + GetParam()});
   ControllerComponent controller(config);
-  plant::SimbodyPlant plant(config.model, config.plant);
+  simbody::SimbodyPlant plant(config.model, config.plant);
   Kinematics kin;
   update_kinematics(config.model, config.q0, kin);
   const Setpoint target{0, 0.0, TaskSetpoint{kin.p_BE, Vector3::Zero(), Vector3::Zero()}};
@@ -236,9 +242,42 @@ TEST_P(NullSpaceDecay, NullSpaceErrorDecaysAtTheRateKNWithTheTaskAtRest) {
 
 INSTANTIATE_TEST_SUITE_P(Subtasks, NullSpaceDecay, ::testing::Values("min_motion", "manipulability"));
 
+// The plant interface's two engines: the core's own forward dynamics and Simbody's, stepped by
+// the same loop, closed around the same controller.
+class PlantEngines : public ::testing::TestWithParam<int> {};
+
+TEST_P(PlantEngines, CoreAndSimbodyAgreeOnThePapersRunsWithin1e8Rad) {
+  const RunConfig simbody_config = paper_config(GetParam());
+  const RunConfig core_config = paper_config(GetParam(), {"plant.engine=core"});
+  EXPECT_EQ(simbody_config.plant.engine, "simbody");  // the default
+  struct Loop {
+    const RunConfig& config;
+    TrajectoryComponent trajectory{config};
+    ControllerComponent controller{config};
+    PlantComponent plant{config, simbody::make_plant};
+    JointState step() {
+      const JointState state = plant.state();
+      JointTorque torque;
+      ControllerStatus status;
+      EXPECT_TRUE(controller.compute(state, trajectory.at(state.k), torque, status));
+      EXPECT_FALSE(plant.apply(torque).fault);
+      return state;
+    }
+  };
+  Loop simbody{simbody_config}, core{core_config};
+  double worst = 0.0;
+  for (long k = 0; k < simbody_config.steps(); ++k) {
+    worst = std::max(worst, (simbody.step().q - core.step().q).cwiseAbs().maxCoeff());
+  }
+  // Measured: 2.0e-12, 2.9e-15 and 1.4e-15 rad (the two dynamics agree to roundoff).
+  EXPECT_LT(worst, 1e-8) << "largest joint difference [rad] over 12 s";
+}
+
+INSTANTIATE_TEST_SUITE_P(Paper, PlantEngines, ::testing::Values(1, 2, 3));
+
 TEST(Plant, RefusesANonFiniteTorqueAndKeepsItsState) {
   const RunConfig config = paper_config(1);
-  PlantComponent plant(config);
+  PlantComponent plant(config, simbody::make_plant);
   const JointState before = plant.state();
   JointTorque bad{0, 0.0, VectorN::Zero(7)};
   bad.tau[2] = std::numeric_limits<double>::infinity();
@@ -251,7 +290,7 @@ TEST(Plant, RefusesANonFiniteTorqueAndKeepsItsState) {
 TEST(Plant, ReportsADivergedStepAndUndoesIt) {
   // Far too stiff for an explicit 1 ms step on the light wrist: b dt / I ~ 100.
   const RunConfig config = paper_config(1, {"plant.viscous=2.0"});
-  plant::SimbodyPlant plant(config.model, config.plant);
+  simbody::SimbodyPlant plant(config.model, config.plant);
   plant.reset(config.q0, VectorN::Constant(7, 0.2));
   bool diverged = false;
   for (int k = 0; k < 100 && !diverged; ++k) {
@@ -271,7 +310,7 @@ TEST(Plant, RungeKuttaConvergesAtFourthOrder) {
   // Free motion under gravity for 0.2 s: halving the step must cut the error about 16 times.
   const auto final_q = [](double dt) {
     const RunConfig config = paper_config(1, {"plant.dt=" + std::to_string(dt)});
-    plant::SimbodyPlant plant(config.model, config.plant);
+    simbody::SimbodyPlant plant(config.model, config.plant);
     plant.reset(config.q0, VectorN::Constant(7, 0.3));
     for (long k = 0; k < std::lround(0.2 / dt); ++k) plant.step(VectorN::Zero(7));
     return VectorN(plant.q());
@@ -286,7 +325,7 @@ TEST(Plant, ReportsAJointOutsideEitherLimit) {
   const RunConfig config = paper_config(1);
   const JointLimits& l = config.model.joint(6).limits;
   for (const auto& [q, qd] : {std::pair{l.upper - 1e-4, 1.0}, std::pair{l.lower + 1e-4, -1.0}}) {
-    plant::SimbodyPlant plant(config.model, config.plant);
+    simbody::SimbodyPlant plant(config.model, config.plant);
     VectorN q0 = config.q0, qd0 = VectorN::Zero(7);
     q0[6] = q;
     qd0[6] = qd;
@@ -297,7 +336,7 @@ TEST(Plant, ReportsAJointOutsideEitherLimit) {
 
 TEST(Plant, ClampsTorquesToTheEffortLimits) {
   const RunConfig config = paper_config(1);
-  plant::SimbodyPlant plant(config.model, config.plant);
+  simbody::SimbodyPlant plant(config.model, config.plant);
   plant.reset(config.q0, VectorN::Zero(7));
   VectorN tau = VectorN::Zero(7);
   tau[4] = 100.0;  // joint 5 is rated 20.7 N m
@@ -307,7 +346,7 @@ TEST(Plant, ClampsTorquesToTheEffortLimits) {
 
 TEST(Plant, HoldsStillUnderItsGravityTorques) {
   const RunConfig config = paper_config(1);
-  plant::SimbodyPlant plant(config.model, config.plant);
+  simbody::SimbodyPlant plant(config.model, config.plant);
   plant.reset(config.q0, VectorN::Zero(7));
   Kinematics kin;
   update_kinematics(config.model, config.q0, kin);
@@ -323,7 +362,7 @@ TEST(Plant, HoldsStillUnderItsGravityTorques) {
 TEST(Plant, FrictionAndDisturbanceAreSeededAndChangeTheMotion) {
   const auto final_q = [](const std::vector<std::string>& overrides) {
     const RunConfig config = paper_config(1, overrides);
-    plant::SimbodyPlant plant(config.model, config.plant);
+    simbody::SimbodyPlant plant(config.model, config.plant);
     plant.reset(config.q0, VectorN::Constant(7, 0.2));
     for (int k = 0; k < 200; ++k) plant.step(VectorN::Zero(7));
     return VectorN(plant.q());

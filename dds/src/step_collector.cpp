@@ -66,7 +66,7 @@ void StepCollector::record_ready() {
     }
     const runtime::JointState state = from_msg(s);
     const msg::PlantStatus& ps = pstatus_q_.front();
-    plant::PlantStepStatus plant_status;
+    PlantStepStatus plant_status;
     plant_status.clamped = ps.clamped();
     plant_status.outside_limits = ps.outside_limits();
     plant_status.fault = ps.fault();

@@ -48,16 +48,15 @@ void ControllerComponent::set_subtask(const std::string& name) {
   controller_.set_subtask(subtask_named(config_, name));
 }
 
-PlantComponent::PlantComponent(const RunConfig& config) : plant_(config.model, config.plant) {
-  plant_.reset(config.q0, VectorN::Zero(config.model.dof));
+PlantComponent::PlantComponent(const RunConfig& config, const PlantFactory& make_plant)
+    : plant_(make_plant(config.model, config.plant)) {
+  plant_->reset(config.q0, VectorN::Zero(config.model.dof));
 }
 
 JointState PlantComponent::state() const {
-  return JointState{plant_.step_index(), plant_.time(), plant_.q(), plant_.qd()};
+  return JointState{plant_->step_index(), plant_->time(), plant_->q(), plant_->qd()};
 }
 
-plant::PlantStepStatus PlantComponent::apply(const JointTorque& torque) {
-  return plant_.step(torque.tau);
-}
+PlantStepStatus PlantComponent::apply(const JointTorque& torque) { return plant_->step(torque.tau); }
 
 }  // namespace subtask::runtime

@@ -7,11 +7,11 @@
 
 namespace subtask::runtime {
 
-nlohmann::json run_in_process(const RunConfig& config, const std::string& out_dir,
-                              const Progress& progress) {
+nlohmann::json run_in_process(const RunConfig& config, const PlantFactory& make_plant,
+                              const std::string& out_dir, const Progress& progress) {
   TrajectoryComponent trajectory(config);
   ControllerComponent controller(config);
-  PlantComponent plant(config);
+  PlantComponent plant(config, make_plant);
   RunRecorder recorder(config, out_dir);
 
   const long steps = config.steps();
@@ -26,7 +26,7 @@ nlohmann::json run_in_process(const RunConfig& config, const std::string& out_di
     if (!controller.compute(state, setpoint, torque, status)) {
       throw RunError("step " + std::to_string(k) + ": the controller got a non-finite input");
     }
-    const plant::PlantStepStatus ps = plant.apply(torque);
+    const PlantStepStatus ps = plant.apply(torque);
     if (ps.fault) throw RunError("step " + std::to_string(k) + ": the plant refused a non-finite torque");
     if (ps.diverged) {
       throw RunError("step " + std::to_string(k) +

@@ -29,7 +29,8 @@ RobotModel read_robot(ObjectReader robot, const std::string& base_dir, std::stri
   return load_urdf(urdf_path, options);
 }
 
-void read_plant(ObjectReader plant, int n, plant::PlantParams& p) {
+void read_plant(ObjectReader plant, int n, PlantParams& p) {
+  p.engine = plant.choice("engine", p.engine, {"simbody", "core"});
   p.dt = plant.number("dt", p.dt, 1e-6, 0.1);
   p.integrator = plant.choice("integrator", p.integrator, {"rk4", "euler"});
   p.viscous = plant.per_joint("viscous", n, kNone, 0.0, 1e4);

@@ -43,7 +43,7 @@ void RunRecorder::add_state(const JointState& state) {
 }
 
 void RunRecorder::add_step(const JointState& state, const Setpoint& sp, const JointTorque& torque,
-                           const ControllerStatus& status, const plant::PlantStepStatus& ps) {
+                           const ControllerStatus& status, const PlantStepStatus& ps) {
   const int n = config_.model.dof;
   ++steps_;
   const Vector3 e = status.e.head<3>();

@@ -6,7 +6,9 @@
 #include <cstdint>
 #include <memory>
 
-#include "subtask/plant/simbody_plant.hpp"
+#include <functional>
+
+#include "subtask/plant.hpp"
 #include "subtask/runtime/run_config.hpp"
 
 namespace subtask::runtime {
@@ -57,15 +59,19 @@ class ControllerComponent {
   SubtaskController controller_;
 };
 
-// Owns the simulated arm and its clock.
+// Makes the plant a config names (plant.engine). The runtime knows a plant only by its
+// interface; subtask::simbody's make_plant() is the factory with every engine.
+using PlantFactory = std::function<std::unique_ptr<Plant>(const RobotModel& model, const PlantParams& params)>;
+
+// Owns the arm and its clock; starts it at the config's q0, at rest.
 class PlantComponent {
  public:
-  explicit PlantComponent(const RunConfig& config);
+  PlantComponent(const RunConfig& config, const PlantFactory& make_plant);
   JointState state() const;
-  plant::PlantStepStatus apply(const JointTorque& torque);
+  PlantStepStatus apply(const JointTorque& torque);
 
  private:
-  plant::SimbodyPlant plant_;
+  std::unique_ptr<Plant> plant_;
 };
 
 }  // namespace subtask::runtime

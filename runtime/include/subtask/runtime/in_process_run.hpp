@@ -7,7 +7,7 @@
 #include <stdexcept>
 #include <string>
 
-#include "subtask/runtime/run_config.hpp"
+#include "subtask/runtime/components.hpp"
 
 namespace subtask::runtime {
 
@@ -20,9 +20,9 @@ class RunError : public std::runtime_error {
 // Called now and then with the fraction done and the latest position error norm [m].
 using Progress = std::function<void(double fraction, double error_norm)>;
 
-// Runs config.steps() steps; writes out_dir/summary.json and timeseries.csv unless out_dir is
-// empty. Returns the summary.
-nlohmann::json run_in_process(const RunConfig& config, const std::string& out_dir,
-                              const Progress& progress = {});
+// Runs config.steps() steps on the plant `make_plant` makes; writes out_dir/summary.json and
+// timeseries.csv unless out_dir is empty. Returns the summary.
+nlohmann::json run_in_process(const RunConfig& config, const PlantFactory& make_plant,
+                              const std::string& out_dir, const Progress& progress = {});
 
 }  // namespace subtask::runtime

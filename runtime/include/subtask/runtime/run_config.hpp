@@ -3,7 +3,7 @@
 //
 //   { "robot":      { "urdf", "base_link", "tip_link", "tool_offset" },
 //     "initial_q_deg": [7 numbers],         "duration": s,
-//     "plant":      { "dt", "integrator", "viscous", "coulomb", "coulomb_velocity",
+//     "plant":      { "engine", "dt", "integrator", "viscous", "coulomb", "coulomb_velocity",
 //                     "disturbance", "seed" },
 //     "controller": { "subtask", "kp", "kv", "K_N", "k", "joint_limit_gain",
 //                     "coriolis_compensation", "sigma_threshold", "lambda_max" },
@@ -22,7 +22,7 @@
 #include <string>
 #include <vector>
 
-#include "subtask/plant/simbody_plant.hpp"
+#include "subtask/plant.hpp"
 #include "subtask/runtime/config_reader.hpp"
 #include "subtask/subtask_controller.hpp"
 #include "subtask/trajectory.hpp"
@@ -57,7 +57,7 @@ struct RunConfig {
   RobotModel model;
   VectorN q0;              // initial joint positions [rad], at rest
   double duration = 12.0;  // simulated time [s]
-  plant::PlantParams plant;
+  PlantParams plant;
   ControllerConfig controller;
   ClosedCurveParams trajectory;
   std::string mode = "lockstep";  // "lockstep": the plant waits for each torque;

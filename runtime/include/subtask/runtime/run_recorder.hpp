@@ -20,7 +20,7 @@ class RunRecorder {
   void add_state(const JointState& state);
   // One control step: the state it acted on, its inputs and outputs.
   void add_step(const JointState& state, const Setpoint& setpoint, const JointTorque& torque,
-                const ControllerStatus& status, const plant::PlantStepStatus& plant_status);
+                const ControllerStatus& status, const PlantStepStatus& plant_status);
 
   // The summary (and dir/summary.json); `wall_s` is the run's wall-clock time, `extra` fields
   // are added to it.

@@ -11,7 +11,7 @@
 
 #include "subtask/robot_model.hpp"
 
-namespace subtask::plant {
+namespace subtask::simbody {
 
 // 3 x n position Jacobian of E in B.
 using Matrix3N = Eigen::Matrix<double, 3, Eigen::Dynamic, Eigen::ColMajor, 3, kMaxJoints>;
@@ -38,4 +38,4 @@ class SimbodyArm {
   std::unique_ptr<Impl> impl_;
 };
 
-}  // namespace subtask::plant
+}  // namespace subtask::simbody

@@ -2,7 +2,7 @@
 
 #include <Eigen/Geometry>
 
-namespace subtask::plant {
+namespace subtask::simbody {
 namespace {
 
 SimTK::Vec3 to_simtk(const Vector3& v) { return {v.x(), v.y(), v.z()}; }
@@ -38,4 +38,4 @@ SimbodySystem::SimbodySystem(const RobotModel& model)
   }
 }
 
-}  // namespace subtask::plant
+}  // namespace subtask::simbody

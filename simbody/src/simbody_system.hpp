@@ -7,7 +7,7 @@
 
 #include "subtask/robot_model.hpp"
 
-namespace subtask::plant {
+namespace subtask::simbody {
 
 struct SimbodySystem {
   explicit SimbodySystem(const RobotModel& model);
@@ -23,4 +23,4 @@ struct SimbodySystem {
   const SimTK::MobilizedBody& last_body() const { return matter.getMobilizedBody(mobods.back()); }
 };
 
-}  // namespace subtask::plant
+}  // namespace subtask::simbody

@@ -1,8 +1,8 @@
-#include "subtask/plant/simbody_arm.hpp"
+#include "subtask/simbody/simbody_arm.hpp"
 
 #include "simbody_system.hpp"
 
-namespace subtask::plant {
+namespace subtask::simbody {
 
 struct SimbodyArm::Impl {
   explicit Impl(const RobotModel& model) : sys(model), state(sys.system.realizeTopology()) {}
@@ -77,4 +77,4 @@ Vector3 SimbodyArm::end_effector_bias(const VectorN& q, const VectorN& qd) {
   return {b[0], b[1], b[2]};
 }
 
-}  // namespace subtask::plant
+}  // namespace subtask::simbody
