@@ -5,6 +5,7 @@
 #include <vector>
 
 #include "subtask/dds/convert.hpp"
+#include "subtask/dds/handshake.hpp"
 #include "subtask/dds/node.hpp"
 #include "subtask/dds/topics.hpp"
 
@@ -21,12 +22,13 @@ class ControllerNode {
         torque_(participant_, topic::kJointTorque, step_writer_qos(c.dds.peer_timeout)),
         status_(participant_, topic::kControllerStatus, step_writer_qos(c.dds.peer_timeout)),
         applied_(participant_, topic::kAppliedCommand, step_writer_qos(c.dds.peer_timeout)),
+        handshake_(participant_, c, Role::controller),
         controller_(c), subtask_(c.controller.subtask),
         kp_key_(runtime::config_key("controller.kp")), kv_key_(runtime::config_key("controller.kv")) {}
 
   int run() {
     const int recorders = config_.dds.recorders;
-    if (!wait_for_peers(states_, 1, config_.dds, "a plant_node (publisher of joint_state)") ||
+    if (!handshake_.start() || !wait_for_peers(states_, 1, config_.dds, "a plant_node (publisher of joint_state)") ||
         !wait_for_peers(setpoints_, 1, config_.dds, "a trajectory_node (publisher of task_setpoint)") ||
         !wait_for_peers(torque_, 1 + recorders, config_.dds, "the subscribers of joint_torque") ||
         !wait_for_peers(status_, recorders, config_.dds, "the recorders of controller_status")) {
@@ -121,6 +123,7 @@ class ControllerNode {
   Writer<msg::JointTorque, msg::JointTorquePubSubType> torque_;
   Writer<msg::ControllerStatus, msg::ControllerStatusPubSubType> status_;
   Writer<msg::ControllerCommand, msg::ControllerCommandPubSubType> applied_;
+  Handshake handshake_;
   runtime::ControllerComponent controller_;
   std::string subtask_;
   const runtime::KeyInfo& kp_key_;  // the ranges a command's gains must obey

@@ -6,6 +6,7 @@ subtask_add_library(dds
   src/topics.cpp
   src/convert.cpp
   src/node.cpp
+  src/handshake.cpp
   src/step_collector.cpp
   src/recorder.cpp)
 target_link_libraries(subtask_dds PUBLIC subtask::idl subtask::runtime subtask::recording)

@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "subtask/dds/convert.hpp"
+#include "subtask/dds/handshake.hpp"
 #include "subtask/dds/node.hpp"
 #include "subtask/dds/topics.hpp"
 #include "subtask/simbody/simbody_plant.hpp"
@@ -24,11 +25,12 @@ class PlantNode {
         state_(participant_, topic::kJointState, step_writer_qos(c.dds.peer_timeout)),
         status_(participant_, topic::kPlantStatus, step_writer_qos(c.dds.peer_timeout)),
         torque_(participant_, topic::kJointTorque, step_reader_qos()),
+        handshake_(participant_, c, Role::plant),
         plant_(c, simbody::make_plant) {}
 
   int run() {
     const int recorders = config_.dds.recorders;
-    if (!wait_for_peers(torque_, 1, config_.dds, "a controller_node (publisher of joint_torque)") ||
+    if (!handshake_.start() || !wait_for_peers(torque_, 1, config_.dds, "a controller_node (publisher of joint_torque)") ||
         !wait_for_peers(state_, 2 + recorders, config_.dds,
                         "the subscribers of joint_state (controller_node, trajectory_node and " +
                             std::to_string(recorders) + " recorder(s))") ||
@@ -145,6 +147,7 @@ class PlantNode {
   StateWriter state_;
   StatusWriter status_;
   TorqueReader torque_;
+  Handshake handshake_;
   runtime::PlantComponent plant_;
   std::uint64_t clamped_steps_ = 0;
 };

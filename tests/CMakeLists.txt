@@ -52,7 +52,7 @@ set_tests_properties(cli_test PROPERTIES TIMEOUT 120)
 # The DDS system, process by process (tests/dds_test.sh); each case in its own DDS domain.
 set(dds_domain 40)
 foreach(case lockstep_matches_in_process transports_agree realtime node_killed subtask_switch two_hosts
-    nodes_by_hand concurrent_runs commands_in_order plant_memory_flat)
+    nodes_by_hand concurrent_runs commands_in_order plant_memory_flat handshake)
   add_test(NAME dds_${case} COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/dds_test.sh ${case}
     ${CMAKE_BINARY_DIR}/bin ${PROJECT_SOURCE_DIR} ${dds_domain})
   set_tests_properties(dds_${case} PROPERTIES TIMEOUT 400 SKIP_RETURN_CODE 77)

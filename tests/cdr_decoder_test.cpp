@@ -36,6 +36,18 @@ TEST(CdrDecoder, RefusesAStringLengthPastThePayload) {
   }
 }
 
+TEST(CdrDecoder, DecodesASequenceOfStrings) {
+  const auto types = parse_idl("module m { struct S { sequence<string<8>, 4> names; }; };");
+  // header; count 2; "ab" (3 bytes with its NUL), padding to 4; "c" (2 bytes).
+  const std::vector<std::uint8_t> p{0, 1, 0, 0, 2, 0, 0, 0, 3, 0, 0, 0, 'a', 'b', 0, 0, 2, 0, 0, 0, 'c', 0};
+  const std::vector<IdlValue> v = decode_cdr(types.at("m::S"), p);
+  EXPECT_EQ(std::get<std::vector<std::string>>(v[0]), std::vector<std::string>({"ab", "c"}));
+  // A count past the payload is refused at the first string that is not there.
+  std::vector<std::uint8_t> lying = p;
+  lying[4] = 0xff;
+  EXPECT_THROW(decode_cdr(types.at("m::S"), lying), DecodeError);
+}
+
 TEST(CdrDecoder, RefusesAPayloadCutShort) {
   std::vector<std::uint8_t> p = payload(4, "abc");
   for (std::size_t size : {std::size_t{0}, std::size_t{3}, std::size_t{8}, p.size() - 1}) {

@@ -262,6 +262,38 @@ assert grown <= 2048, grown
 PY
   pass ;;
 
+handshake)
+  # Nodes that run different experiments never start: a plant at 100 Hz against a controller
+  # and a trajectory at 1 kHz ends all three before step 0, naming both nodes and the field.
+  cfg=$src/configs/paper_sim1.json
+  "$bin/plant_node" --config "$cfg" --session mismatch --set plant.dt=0.01 "${dds[@]}" 2>"$tmp/p.err" & p=$!
+  "$bin/controller_node" --config "$cfg" --session mismatch "${dds[@]}" 2>"$tmp/c.err" & c=$!
+  "$bin/trajectory_node" --config "$cfg" --session mismatch "${dds[@]}" 2>"$tmp/t.err" & t=$!
+  children+=($p $c $t)
+  for pid in $p $c $t; do
+    wait $pid
+    [ $? -eq 1 ] || fail "a node of the mismatched run did not exit 1: $(cat "$tmp"/[pct].err)"
+  done
+  for f in p c t; do
+    grep -qE 'controller_node\[[0-9]+@[^]]*\]: plant.dt 0.001, plant_node\[[0-9]+@[^]]*\]: plant.dt 0.01' "$tmp/$f.err" \
+      || fail "the refusal does not name both nodes and the field: $(cat "$tmp/$f.err")"
+  done
+  # A second trajectory_node (another radius) joining a running run is refused by name, and the
+  # run goes on with its own: the in-process state_sha256.
+  want=$(sim_hash "$cfg" --set duration=4) || fail "sim"
+  timeout 300 "$bin/subtask" run "$cfg" --set duration=4 --session dup "${dds[@]}" >"$tmp/run.json" 2>"$tmp/run.err" &
+  launcher=$!
+  children+=($launcher)
+  # Once a command is applied, the run is under way (none -> none changes nothing).
+  timeout 60 "$bin/subtask" set-subtask none --config "$cfg" --session dup "${dds[@]}" >/dev/null 2>"$tmp/set.err" \
+    || fail "the run did not start: $(cat "$tmp/set.err" "$tmp/run.err")"
+  timeout 60 "$bin/trajectory_node" --config "$cfg" --session dup --set trajectory.radius=0.1 "${dds[@]}" 2>"$tmp/t2.err"
+  [ $? -eq 1 ] && grep -q "refused: this session's run already has its trajectory" "$tmp/t2.err" \
+    || fail "the second trajectory_node was not refused: $(cat "$tmp/t2.err")"
+  wait $launcher || fail "the run: $(cat "$tmp/run.err")"
+  [ "$(field "$tmp/run.json" "['state_sha256']")" = "$want" ] || fail "the run was disturbed"
+  pass ;;
+
 concurrent_runs)
   # Three different runs started together on one domain and prefix: each has a session of its
   # own, so each finishes with its own in-process state_sha256.

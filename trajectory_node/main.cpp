@@ -3,6 +3,7 @@
 // refills half the window at a time, so the controller takes setpoints in bursts rather than
 // one wake-up per step.
 #include "subtask/dds/convert.hpp"
+#include "subtask/dds/handshake.hpp"
 #include "subtask/dds/node.hpp"
 #include "subtask/dds/topics.hpp"
 
@@ -16,8 +17,9 @@ int run(const runtime::RunConfig& c) {
   Reader<msg::JointState, msg::JointStatePubSubType> states(participant, topic::kJointState, step_reader_qos());
   Writer<msg::TaskSetpoint, msg::TaskSetpointPubSubType> setpoints(participant, topic::kTaskSetpoint,
                                                                    step_writer_qos(c.dds.peer_timeout));
+  Handshake handshake(participant, c, Role::trajectory);
   const runtime::TrajectoryComponent trajectory(c);
-  if (!wait_for_peers(states, 1, c.dds, "a plant_node (publisher of joint_state)") ||
+  if (!handshake.start() || !wait_for_peers(states, 1, c.dds, "a plant_node (publisher of joint_state)") ||
       !wait_for_peers(setpoints, 1 + c.dds.recorders, c.dds,
                       "the subscribers of task_setpoint (controller_node and recorders)")) {
     return kExitInterrupted;

@@ -50,21 +50,8 @@ class RawType : public eprosima::fastdds::dds::TopicDataType {
 
 template <typename PubSub>
 TopicInfo info(const char* topic) {
-  return {topic, PubSub().getName()};
-}
-
-template <typename PubSub>
-std::uint32_t max_size() {
-  return PubSub().m_typeSize;
-}
-
-std::uint32_t max_size_of(const std::string& type) {
-  if (type == msg::JointStatePubSubType().getName()) return max_size<msg::JointStatePubSubType>();
-  if (type == msg::JointTorquePubSubType().getName()) return max_size<msg::JointTorquePubSubType>();
-  if (type == msg::TaskSetpointPubSubType().getName()) return max_size<msg::TaskSetpointPubSubType>();
-  if (type == msg::ControllerStatusPubSubType().getName()) return max_size<msg::ControllerStatusPubSubType>();
-  if (type == msg::PlantStatusPubSubType().getName()) return max_size<msg::PlantStatusPubSubType>();
-  return max_size<msg::ControllerCommandPubSubType>();
+  PubSub type;
+  return {topic, type.getName(), type.m_typeSize};
 }
 
 std::uint64_t now_ns() {
@@ -83,7 +70,9 @@ const std::vector<TopicInfo>& project_topics() {
       info<msg::ControllerStatusPubSubType>(topic::kControllerStatus),
       info<msg::PlantStatusPubSubType>(topic::kPlantStatus),
       info<msg::ControllerCommandPubSubType>(topic::kControllerCommand),
-      info<msg::ControllerCommandPubSubType>(topic::kAppliedCommand)};
+      info<msg::ControllerCommandPubSubType>(topic::kAppliedCommand),
+      info<msg::NodeAnnouncePubSubType>(topic::kAnnounce),
+      info<msg::RunStartPubSubType>(topic::kRunStart)};
   return topics;
 }
 
@@ -91,7 +80,7 @@ class Recorder::Channel : public eprosima::fastdds::dds::DataReaderListener {
  public:
   Channel(Recorder& owner, const TopicInfo& t, std::uint16_t channel_id)
       : owner_(owner), name(t.topic), id(channel_id), is_state(t.topic == topic::kJointState) {
-    eprosima::fastdds::dds::TypeSupport type(new RawType(t.type, max_size_of(t.type)));
+    eprosima::fastdds::dds::TypeSupport type(new RawType(t.type, t.max_size));
     auto* topic = owner.participant_.topic(t.topic, type);
     const bool command = t.topic == topic::kControllerCommand;
     reader_ = owner.participant_.subscriber()->create_datareader(

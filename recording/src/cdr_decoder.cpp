@@ -17,6 +17,9 @@ Kind kind_of(const std::string& type, const std::string& field) {
   if (const auto it = kinds.find(type); it != kinds.end()) return it->second;
   if (std::regex_match(type, std::regex(R"(string\s*<\s*\d+\s*>)"))) return Kind::string;
   if (std::regex_match(type, std::regex(R"(sequence\s*<\s*double\s*(,\s*\d+\s*)?>)"))) return Kind::double_sequence;
+  if (std::regex_match(type, std::regex(R"(sequence\s*<\s*string\s*(<\s*\d+\s*>)?\s*(,\s*\d+\s*)?>)"))) {
+    return Kind::string_sequence;
+  }
   throw DecodeError("IDL field '" + field + "' has type '" + type + "', which the decoder does not support");
 }
 
@@ -112,6 +115,13 @@ std::vector<IdlValue> decode_cdr(const IdlStruct& type, const std::vector<std::u
         const auto n = in.get<std::uint32_t>();
         std::vector<double> seq;
         for (std::uint32_t i = 0; i < n; ++i) seq.push_back(in.get<double>());
+        values.emplace_back(std::move(seq));
+        break;
+      }
+      case Kind::string_sequence: {
+        const auto n = in.get<std::uint32_t>();
+        std::vector<std::string> seq;
+        for (std::uint32_t i = 0; i < n; ++i) seq.push_back(in.string());  // each read checks its length
         values.emplace_back(std::move(seq));
         break;
       }

@@ -39,6 +39,9 @@ void export_csv(const McapContents& file, const std::string& dir) {
     for (const auto& row : rows[id]) {
       for (std::size_t f = 0; f < type->fields.size(); ++f) {
         if (const auto* seq = std::get_if<std::vector<double>>(&row.second[f])) widths[f] = std::max(widths[f], seq->size());
+        if (const auto* seq = std::get_if<std::vector<std::string>>(&row.second[f])) {
+          widths[f] = std::max(widths[f], seq->size());
+        }
       }
     }
     std::string name = channel.topic;
@@ -48,7 +51,7 @@ void export_csv(const McapContents& file, const std::string& dir) {
     csv.precision(17);
     csv << "log_time_ns,publish_time_ns";
     for (std::size_t f = 0; f < type->fields.size(); ++f) {
-      if (type->fields[f].kind == IdlField::Kind::double_sequence) {
+      if (type->fields[f].is_sequence()) {
         for (std::size_t i = 0; i < widths[f]; ++i) csv << ',' << type->fields[f].name << '_' << i;
       } else {
         csv << ',' << type->fields[f].name;
@@ -65,6 +68,8 @@ void export_csv(const McapContents& file, const std::string& dir) {
               csv << ',';
               if (i < v.size()) csv << v[i];
             }
+          } else if constexpr (std::is_same_v<T, std::vector<std::string>>) {
+            for (std::size_t i = 0; i < widths[f]; ++i) csv << ",\"" << (i < v.size() ? v[i] : "") << '"';
           } else if constexpr (std::is_same_v<T, std::string>) {
             csv << ",\"" << v << '"';
           } else if constexpr (std::is_same_v<T, bool>) {

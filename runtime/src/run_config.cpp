@@ -5,9 +5,11 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <iomanip>
 #include <limits>
 #include <sstream>
 
+#include "subtask/runtime/sha256.hpp"
 #include "subtask/urdf_loader.hpp"
 
 namespace subtask::runtime {
@@ -16,7 +18,14 @@ namespace {
 constexpr double kNone = std::numeric_limits<double>::quiet_NaN();
 constexpr double kBig = 1e9;
 
-RobotModel read_robot(ObjectReader robot, const std::string& base_dir, std::string& urdf_path) {
+std::string hex_sha256(const std::string& text) {
+  Sha256 h;
+  h.update(text.data(), text.size());
+  return h.hex_digest();
+}
+
+RobotModel read_robot(ObjectReader robot, const std::string& base_dir, std::string& urdf_path,
+                      std::string& digest) {
   urdf_path = robot.string("urdf", SUBTASK_DEFAULT_URDF);
   if (std::filesystem::path(urdf_path).is_relative()) {
     urdf_path = (std::filesystem::path(base_dir) / urdf_path).lexically_normal().string();
@@ -26,7 +35,14 @@ RobotModel read_robot(ObjectReader robot, const std::string& base_dir, std::stri
   options.tip_link = robot.string("tip_link", "");
   options.p_TE = robot.numbers("tool_offset", 3, Vector3::Zero(), -10.0, 10.0);
   robot.finish();
-  return load_urdf(urdf_path, options);
+  RobotModel model = load_urdf(urdf_path, options);
+  std::ifstream file(urdf_path);
+  std::ostringstream text;
+  // The digest the start handshake compares (docs/topics.md says how to compute it).
+  text << file.rdbuf() << '\n' << options.base_link << '\n' << options.tip_link << '\n' << std::setprecision(17)
+       << options.p_TE.x() << ' ' << options.p_TE.y() << ' ' << options.p_TE.z();
+  digest = hex_sha256(text.str());
+  return model;
 }
 
 void read_plant(ObjectReader plant, int n, PlantParams& p) {
@@ -87,9 +103,10 @@ RunConfig parse_run_config(const nlohmann::json& root_json, const std::string& s
                            const std::string& base_dir, KeyLog* log) {
   RunConfig c;
   c.source = source;
+  c.config_digest = hex_sha256(root_json.dump());
   ObjectReader root(root_json, source, "", log);
   try {
-    c.model = read_robot(root.object("robot"), base_dir, c.urdf_path);
+    c.model = read_robot(root.object("robot"), base_dir, c.urdf_path, c.robot_digest);
   } catch (const ModelError& e) {
     throw ConfigError(source + ": robot: " + e.what());
   }

@@ -6,6 +6,7 @@
 #pragma once
 
 #include <atomic>
+#include <cstdint>
 #include <memory>
 #include <mutex>
 #include <string>
@@ -21,6 +22,7 @@ namespace subtask::dds {
 struct TopicInfo {
   std::string topic;
   std::string type;
+  std::uint32_t max_size = 0;  // largest serialized sample [bytes] (every type is bounded)
 };
 const std::vector<TopicInfo>& project_topics();
 

@@ -38,6 +38,9 @@ inline constexpr const char* kControllerCommand = "controller_command";
 // step-data QoS: the controller's writer lives the whole run, so a recorder that matches it
 // late still gets every one from its history.
 inline constexpr const char* kAppliedCommand = "applied_command";
+// The start handshake (handshake.hpp), step-data QoS so that late nodes see it.
+inline constexpr const char* kAnnounce = "announce";
+inline constexpr const char* kRunStart = "run_start";
 }  // namespace topic
 
 eprosima::fastdds::dds::DataWriterQos step_writer_qos(double peer_timeout_s);

@@ -1,6 +1,6 @@
 // Decodes CDR payloads with the OMG IDL schema embedded in a recording, for the IDL the project
 // uses: structs in modules, of (unsigned) long, long long, float, double, boolean, (bounded)
-// strings and (bounded) sequences of double. Little-endian plain CDR (XCDR1), as Fast DDS
+// strings and (bounded) sequences of double or string. Little-endian plain CDR (XCDR1), as Fast DDS
 // writes it.
 #pragma once
 
@@ -19,7 +19,8 @@ class DecodeError : public std::runtime_error {
 };
 
 struct IdlField {
-  enum class Kind { int32, uint32, int64, uint64, float32, float64, boolean, string, double_sequence };
+  enum class Kind { int32, uint32, int64, uint64, float32, float64, boolean, string, double_sequence, string_sequence };
+  bool is_sequence() const { return kind == Kind::double_sequence || kind == Kind::string_sequence; }
   std::string name;
   Kind kind;
 };
@@ -29,7 +30,8 @@ struct IdlStruct {
   std::vector<IdlField> fields;
 };
 
-using IdlValue = std::variant<std::int64_t, std::uint64_t, double, bool, std::string, std::vector<double>>;
+using IdlValue =
+    std::variant<std::int64_t, std::uint64_t, double, bool, std::string, std::vector<double>, std::vector<std::string>>;
 
 // Every struct of the IDL text, by fully qualified name; throws DecodeError on what it cannot
 // read.

@@ -54,6 +54,8 @@ struct DdsConfig {
 struct RunConfig {
   std::string source;      // the file it came from
   std::string urdf_path;   // resolved against the config file's folder
+  std::string robot_digest;   // SHA-256 (hex) of the URDF text and the chain it was read with
+  std::string config_digest;  // SHA-256 (hex) of the config as read, overrides applied
   RobotModel model;
   VectorN q0;              // initial joint positions [rad], at rest
   double duration = 12.0;  // simulated time [s]

@@ -1,0 +1,48 @@
+// The start handshake (docs/topics.md). Before step 0 every node publishes a NodeAnnounce on
+// `announce`: its role and what it runs (robot digest, joint names, dt, duration, mode, config
+// digest). The plant takes the first controller and the first trajectory that announce, checks
+// that they run its experiment, and publishes RunStart on `run_start`: go, or the reason it
+// refuses, with the accepted nodes. The controller and the trajectory wait for a RunStart that
+// accepts them; a node of a role already taken, or a refused run, ends with a message naming
+// both nodes and the field that differs. Replaces nothing: the nodes still wait for their
+// matched peers (recorders included) afterwards.
+#pragma once
+
+#include <optional>
+#include <string>
+
+#include "subtask/dds/endpoint.hpp"
+#include "subtaskPubSubTypes.h"
+#include "subtask/runtime/run_config.hpp"
+
+namespace subtask::dds {
+
+enum class Role { plant, controller, trajectory };
+
+class Handshake {
+ public:
+  // Announces `role` for `config`'s experiment (the node's own name is made here).
+  Handshake(Participant& participant, const runtime::RunConfig& config, Role role);
+
+  // Plant: waits for one controller and one trajectory (each within dds.peer_timeout), checks
+  // them and publishes RunStart. Others: waits for the plant's RunStart. Throws NodeError for a
+  // refused run, a mismatch or a timeout; false if a stop was requested.
+  bool start();
+
+  const std::string& node_name() const { return name_; }
+
+ private:
+  bool start_as_plant();
+  bool start_as_peer();
+
+  const runtime::RunConfig& config_;
+  Role role_;
+  std::string name_;
+  Writer<msg::NodeAnnounce, msg::NodeAnnouncePubSubType> announce_;
+  // The plant reads the announcements and writes RunStart; the others read RunStart.
+  std::optional<Reader<msg::NodeAnnounce, msg::NodeAnnouncePubSubType>> announcements_;
+  std::optional<Writer<msg::RunStart, msg::RunStartPubSubType>> start_out_;
+  std::optional<Reader<msg::RunStart, msg::RunStartPubSubType>> start_in_;
+};
+
+}  // namespace subtask::dds

@@ -1,0 +1,156 @@
+#include "subtask/dds/handshake.hpp"
+
+#include <unistd.h>
+
+#include <algorithm>
+#include <cstdio>
+#include <sstream>
+
+#include "subtask/dds/node.hpp"
+#include "subtask/dds/topics.hpp"
+
+namespace subtask::dds {
+namespace {
+
+const char* role_name(Role r) {
+  switch (r) {
+    case Role::plant: return "plant";
+    case Role::controller: return "controller";
+    case Role::trajectory: return "trajectory";
+  }
+  return "";
+}
+
+std::string host_name() {
+  char host[256] = {};
+  gethostname(host, sizeof(host) - 1);
+  return host;
+}
+
+msg::NodeAnnounce announcement(const runtime::RunConfig& c, Role role, const std::string& name) {
+  msg::NodeAnnounce a;
+  a.role(role_name(role));
+  a.node(name);
+  a.robot_digest(c.robot_digest);
+  for (int i = 0; i < c.model.dof; ++i) a.joint_names().emplace_back(c.model.joint(i).name);
+  a.dt(c.plant.dt);
+  a.duration(c.duration);
+  a.mode(c.mode);
+  a.config_digest(c.config_digest);
+  return a;
+}
+
+std::string text(double v) {
+  std::ostringstream out;
+  out << v;
+  return out.str();
+}
+
+std::string joined(const std::vector<std::string>& names) {
+  std::string out;
+  for (const std::string& n : names) out += (out.empty() ? "" : ",") + n;
+  return out;
+}
+
+// The first field in which `theirs` runs another experiment than `mine`, as
+// "THEM: field value, ME: field value"; "" if they agree.
+std::string difference(const msg::NodeAnnounce& mine, const msg::NodeAnnounce& theirs) {
+  const auto differ = [&](const std::string& field, const std::string& a, const std::string& b) {
+    return theirs.node().to_string() + ": " + field + " " + b + ", " + mine.node().to_string() + ": " + field + " " + a;
+  };
+  if (theirs.robot_digest() != mine.robot_digest()) {
+    return differ("robot (URDF and chain, SHA-256)", mine.robot_digest().to_string().substr(0, 12),
+                  theirs.robot_digest().to_string().substr(0, 12));
+  }
+  std::vector<std::string> a, b;
+  for (const auto& n : mine.joint_names()) a.push_back(n.to_string());
+  for (const auto& n : theirs.joint_names()) b.push_back(n.to_string());
+  if (a != b) return differ("joints", joined(a), joined(b));
+  if (theirs.dt() != mine.dt()) return differ("plant.dt", text(mine.dt()), text(theirs.dt()));
+  if (theirs.duration() != mine.duration()) return differ("duration", text(mine.duration()), text(theirs.duration()));
+  if (theirs.mode() != mine.mode()) return differ("mode", mine.mode().to_string(), theirs.mode().to_string());
+  return "";
+}
+
+}  // namespace
+
+Handshake::Handshake(Participant& participant, const runtime::RunConfig& config, Role role)
+    : config_(config),
+      role_(role),
+      name_(std::string(role_name(role)) + "_node[" + std::to_string(getpid()) + "@" + host_name() + "]"),
+      announce_(participant, topic::kAnnounce, step_writer_qos(config.dds.peer_timeout)) {
+  if (role == Role::plant) {
+    announcements_.emplace(participant, topic::kAnnounce, step_reader_qos());
+    start_out_.emplace(participant, topic::kRunStart, step_writer_qos(config.dds.peer_timeout));
+  } else {
+    start_in_.emplace(participant, topic::kRunStart, step_reader_qos());
+  }
+  msg::NodeAnnounce a = announcement(config, role, name_);
+  if (!announce_.write(a)) throw NodeError("could not publish its announcement");
+}
+
+bool Handshake::start() { return role_ == Role::plant ? start_as_plant() : start_as_peer(); }
+
+bool Handshake::start_as_plant() {
+  const msg::NodeAnnounce mine = announcement(config_, role_, name_);
+  std::optional<msg::NodeAnnounce> controller, trajectory;
+  const auto deadline = peer_deadline(config_.dds);
+  while (!controller || !trajectory) {
+    msg::NodeAnnounce a;
+    const Wait w = announcements_->take(a, deadline);
+    if (w == Wait::stopped) return false;
+    if (w == Wait::timeout) {
+      throw NodeError(std::string("timed out after ") + std::to_string(config_.dds.peer_timeout) +
+                      " s waiting for " + (controller ? "a trajectory_node" : "a controller_node") +
+                      " to announce itself in this session");
+    }
+    if (a.role() != "controller" && a.role() != "trajectory") {
+      if (a.node() != name_) {
+        std::fprintf(stderr, "plant_node: ignored %s (role '%s')\n", a.node().c_str(), a.role().c_str());
+      }
+      continue;
+    }
+    std::optional<msg::NodeAnnounce>& slot = a.role() == "controller" ? controller : trajectory;
+    if (slot) {
+      std::fprintf(stderr, "plant_node: refused %s: %s is the run's %s\n", a.node().c_str(),
+                   slot->node().c_str(), a.role().c_str());
+      continue;
+    }
+    slot = a;
+  }
+  msg::RunStart start;
+  start.accepted({name_, controller->node(), trajectory->node()});
+  std::string reason;
+  for (const msg::NodeAnnounce* peer : {&*controller, &*trajectory}) {
+    if (reason.empty()) reason = difference(mine, *peer);
+  }
+  for (const msg::NodeAnnounce* peer : {&*controller, &*trajectory}) {
+    if (reason.empty() && peer->config_digest() != mine.config_digest()) {
+      std::fprintf(stderr, "plant_node: note: %s was started from another config (same experiment)\n",
+                   peer->node().c_str());
+    }
+  }
+  start.go(reason.empty());
+  start.reason(reason.empty() ? "" : "refused: " + reason.substr(0, 240));
+  if (!start_out_->write(start)) throw NodeError("could not publish run_start");
+  if (!reason.empty()) {
+    start_out_->wait_acknowledged(kFinalAckTimeout);  // the peers learn why before we go
+    throw NodeError("the run is refused: " + reason);
+  }
+  return true;
+}
+
+bool Handshake::start_as_peer() {
+  msg::RunStart start;
+  if (!take_next(*start_in_, start, config_.dds, "plant_node", "run_start")) return false;
+  std::vector<std::string> accepted;
+  for (const auto& n : start.accepted()) accepted.push_back(n.to_string());
+  if (std::find(accepted.begin(), accepted.end(), name_) == accepted.end()) {
+    throw NodeError("refused: this session's run already has its " + std::string(role_name(role_)) +
+                    " (accepted: " + joined(accepted) + ")");
+  }
+  if (!start.go()) throw NodeError("the plant " + start.reason().to_string());
+  return true;
+}
+
+}  // namespace subtask::dds
