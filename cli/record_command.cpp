@@ -5,6 +5,7 @@
 #include <thread>
 
 #include "arguments.hpp"
+#include "subtask/dds/handshake.hpp"
 #include "subtask/dds/node.hpp"
 #include "subtask/dds/recorder.hpp"
 #include "subtask/dds/stop.hpp"
@@ -55,6 +56,10 @@ int record_command(const Args& args) {
   try {
     dds::Participant participant(config.dds, "subtask_record");
     dds::Recorder recorder(participant, topics, out);
+    // Counted by the plant. On a participant of its own: this one holds the `announce` topic
+    // with the recorder's raw type, which cannot write a NodeAnnounce.
+    dds::Participant announcer(config.dds, "subtask_record_announce");
+    const dds::Handshake announce(announcer, config, dds::Role::recorder);
     auto last_change = std::chrono::steady_clock::now();
     std::optional<std::chrono::steady_clock::time_point> ended;
     std::uint64_t seen = 0;

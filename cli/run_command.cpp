@@ -7,6 +7,7 @@
 #include "child_processes.hpp"
 #include "shm_cleanup.hpp"
 #include "arguments.hpp"
+#include "subtask/dds/handshake.hpp"
 #include "subtask/dds/node.hpp"
 #include "subtask/dds/step_collector.hpp"
 #include "subtask/dds/stop.hpp"
@@ -101,6 +102,7 @@ int supervise(const runtime::RunConfig& config, const std::string& config_path,
   dds::Participant participant(config.dds, "subtask_run");
   runtime::RunRecorder recorder(config, out_dir);
   dds::StepCollector collector(participant, config, recorder);
+  const dds::Handshake announce(participant, config, dds::Role::recorder);  // counted by the plant
 
   ChildProcesses nodes;
   std::vector<std::string> node_args{"--config", config_path};

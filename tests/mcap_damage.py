@@ -1,10 +1,10 @@
 """Writes a copy of an MCAP file with one planted defect, for the recording tests.
 
 usage: mcap_damage.py IN OUT KIND
-KIND: chunk_byte      one byte of the second chunk's records flipped (its CRC fails)
-      chunk_length    the second chunk's record length far past the end of the file
-      chunk_size      the second chunk's declared uncompressed size wrong by one
-      message_length  a message's length inside the second chunk past the chunk's end (CRC zeroed)
+KIND: chunk_byte      one byte of the middle chunk's records flipped (its CRC fails)
+      chunk_length    the middle chunk's record length far past the end of the file
+      chunk_size      the middle chunk's declared uncompressed size wrong by one
+      message_length  a message's length inside the middle chunk past the chunk's end (CRC zeroed)
       summary_byte    one byte of the summary section flipped (the footer's CRC fails)
       summary_offset  the footer's summary start moved by one byte
 Prints the byte offset of the damaged record.
@@ -30,8 +30,9 @@ def records(buf, start):
 
 top = list(records(data, 8))
 chunks = [r for r in top if r[1] == 0x06]
-assert len(chunks) >= 3, "the recording needs at least three chunks"
-at, _, body, _ = chunks[1]
+# A chunk in the middle: the first may hold only the start handshake, the last the final state.
+assert len(chunks) >= 4, "the recording needs at least four chunks"
+at, _, body, _ = chunks[len(chunks) // 2]
 # Chunk body: start, end (u64), uncompressed size (u64), CRC (u32), compression (u32 length + ""), records length (u64).
 size_at, crc_at, records_len_at = body + 16, body + 24, body + 32
 records_at = body + 40

@@ -17,6 +17,7 @@ const char* role_name(Role r) {
     case Role::plant: return "plant";
     case Role::controller: return "controller";
     case Role::trajectory: return "trajectory";
+    case Role::recorder: return "recorder";
   }
   return "";
 }
@@ -82,27 +83,38 @@ Handshake::Handshake(Participant& participant, const runtime::RunConfig& config,
   if (role == Role::plant) {
     announcements_.emplace(participant, topic::kAnnounce, step_reader_qos());
     start_out_.emplace(participant, topic::kRunStart, step_writer_qos(config.dds.peer_timeout));
-  } else {
+  } else if (role != Role::recorder) {
     start_in_.emplace(participant, topic::kRunStart, step_reader_qos());
   }
   msg::NodeAnnounce a = announcement(config, role, name_);
   if (!announce_.write(a)) throw NodeError("could not publish its announcement");
 }
 
-bool Handshake::start() { return role_ == Role::plant ? start_as_plant() : start_as_peer(); }
+bool Handshake::start() {
+  if (role_ == Role::recorder) return true;
+  return role_ == Role::plant ? start_as_plant() : start_as_peer();
+}
 
 bool Handshake::start_as_plant() {
   const msg::NodeAnnounce mine = announcement(config_, role_, name_);
   std::optional<msg::NodeAnnounce> controller, trajectory;
+  std::vector<msg::NodeAnnounce> recorders;
+  const auto recorders_wanted = static_cast<std::size_t>(config_.dds.recorders);
   const auto deadline = peer_deadline(config_.dds);
-  while (!controller || !trajectory) {
+  while (!controller || !trajectory || recorders.size() < recorders_wanted) {
     msg::NodeAnnounce a;
     const Wait w = announcements_->take(a, deadline);
     if (w == Wait::stopped) return false;
     if (w == Wait::timeout) {
-      throw NodeError(std::string("timed out after ") + std::to_string(config_.dds.peer_timeout) +
-                      " s waiting for " + (controller ? "a trajectory_node" : "a controller_node") +
+      const std::string missing = !controller ? "a controller_node"
+                                  : !trajectory ? "a trajectory_node"
+                                                : std::to_string(recorders_wanted - recorders.size()) + " more recorder(s)";
+      throw NodeError("timed out after " + std::to_string(config_.dds.peer_timeout) + " s waiting for " + missing +
                       " to announce itself in this session");
+    }
+    if (a.role() == "recorder") {
+      recorders.push_back(a);
+      continue;
     }
     if (a.role() != "controller" && a.role() != "trajectory") {
       if (a.node() != name_) {
@@ -119,12 +131,14 @@ bool Handshake::start_as_plant() {
     slot = a;
   }
   msg::RunStart start;
+  // Recorders take part but run no experiment of their own: they are counted, not compared.
+  const std::vector<const msg::NodeAnnounce*> peers{&*controller, &*trajectory};
   start.accepted({name_, controller->node(), trajectory->node()});
   std::string reason;
-  for (const msg::NodeAnnounce* peer : {&*controller, &*trajectory}) {
+  for (const msg::NodeAnnounce* peer : peers) {
     if (reason.empty()) reason = difference(mine, *peer);
   }
-  for (const msg::NodeAnnounce* peer : {&*controller, &*trajectory}) {
+  for (const msg::NodeAnnounce* peer : peers) {
     if (reason.empty() && peer->config_digest() != mine.config_digest()) {
       std::fprintf(stderr, "plant_node: note: %s was started from another config (same experiment)\n",
                    peer->node().c_str());

@@ -1,8 +1,8 @@
 // The start handshake (docs/topics.md). Before step 0 every node publishes a NodeAnnounce on
 // `announce`: its role and what it runs (robot digest, joint names, dt, duration, mode, config
-// digest). The plant takes the first controller and the first trajectory that announce, checks
-// that they run its experiment, and publishes RunStart on `run_start`: go, or the reason it
-// refuses, with the accepted nodes. The controller and the trajectory wait for a RunStart that
+// digest). The plant takes the first controller and the first trajectory that announce, and
+// dds.recorders recorders, checks that the controller and trajectory run its experiment, and publishes RunStart on
+// `run_start`: go, or the reason it refuses, with the accepted nodes. Recorders only announce. The controller and the trajectory wait for a RunStart that
 // accepts them; a node of a role already taken, or a refused run, ends with a message naming
 // both nodes and the field that differs. Replaces nothing: the nodes still wait for their
 // matched peers (recorders included) afterwards.
@@ -17,15 +17,16 @@
 
 namespace subtask::dds {
 
-enum class Role { plant, controller, trajectory };
+enum class Role { plant, controller, trajectory, recorder };
 
 class Handshake {
  public:
   // Announces `role` for `config`'s experiment (the node's own name is made here).
   Handshake(Participant& participant, const runtime::RunConfig& config, Role role);
 
-  // Plant: waits for one controller and one trajectory (each within dds.peer_timeout), checks
-  // them and publishes RunStart. Others: waits for the plant's RunStart. Throws NodeError for a
+  // Plant: waits for one controller, one trajectory and dds.recorders recorders (within
+  // dds.peer_timeout), checks them and publishes RunStart. Controller and trajectory: wait for
+  // the plant's RunStart. Recorder: returns at once. Throws NodeError for a
   // refused run, a mismatch or a timeout; false if a stop was requested.
   bool start();
 
@@ -39,7 +40,7 @@ class Handshake {
   Role role_;
   std::string name_;
   Writer<msg::NodeAnnounce, msg::NodeAnnouncePubSubType> announce_;
-  // The plant reads the announcements and writes RunStart; the others read RunStart.
+  // The plant reads the announcements and writes RunStart; controller and trajectory read it.
   std::optional<Reader<msg::NodeAnnounce, msg::NodeAnnouncePubSubType>> announcements_;
   std::optional<Writer<msg::RunStart, msg::RunStartPubSubType>> start_out_;
   std::optional<Reader<msg::RunStart, msg::RunStartPubSubType>> start_in_;

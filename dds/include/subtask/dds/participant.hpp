@@ -12,7 +12,7 @@
 #include <stdexcept>
 #include <string>
 
-#include "subtask/runtime/run_config.hpp"
+#include "subtask/runtime/dds_config.hpp"
 
 namespace subtask::dds {
 

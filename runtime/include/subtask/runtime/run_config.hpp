@@ -23,6 +23,7 @@
 #include <vector>
 
 #include "subtask/plant.hpp"
+#include "subtask/runtime/dds_config.hpp"
 #include "subtask/runtime/config_reader.hpp"
 #include "subtask/subtask_controller.hpp"
 #include "subtask/trajectory.hpp"
@@ -33,22 +34,6 @@ struct ControllerConfig {
   std::string subtask = "none";
   ControllerParams params;
   SubtaskGains gains;
-};
-
-// How the DDS nodes talk (see configs/dds_profiles.xml for the transports).
-struct DdsConfig {
-  std::string profiles_file;     // Fast DDS XML profiles; default: the project's configs/
-  std::string profile = "loopback";  // participant profile: UDP on 127.0.0.1 plus shared memory
-  int domain = 0;
-  std::string prefix = "subtask/";   // topic names start with it (several runs per domain)
-  std::string session;               // a run's own topics: "" for hand-started nodes (and tools
-                                     // that join them); `subtask run` picks one per run
-  // The DDS topic name of `topic`: prefix, then "session/" unless the session is "".
-  std::string topic_name(const std::string& topic) const {
-    return prefix + (session.empty() ? "" : session + "/") + topic;
-  }
-  double peer_timeout = 10.0;        // [s] a peer silent this long ends the run
-  int recorders = 0;                 // extra subscribers the plant waits for before step 0
 };
 
 struct RunConfig {
