@@ -40,12 +40,14 @@ runtime::RunConfig config(int domain) {
 int pong(int domain) {
   const runtime::RunConfig c = config(domain);
   Participant p(c.dds, "pong");
-  StateReader states(p, topic::kJointState, step_reader_qos());
-  TorqueWriter torques(p, topic::kJointTorque, step_writer_qos(c.dds.peer_timeout));
-  if (!wait_for_peers(torques, 1, c.dds, "ping")) return 1;
+  StateReader states(p, topic::kJointState, step_reader_qos(c.dds));
+  TorqueWriter torques(p, topic::kJointTorque, step_writer_qos(c.dds));
+  if (!wait_for_peers(torques, 1, c.dds, "ping") || !wait_for_peers(states, 1, c.dds, "ping")) return 1;
   msg::JointState s;
   msg::JointTorque t;
   t.tau(std::vector<double>(7, 0.0));
+  t.k(-1);  // ready: both endpoints matched from this side (the handshake in small)
+  torques.write(t);
   while (states.take(s, peer_deadline(c.dds)) == Wait::ok && !s.last()) {
     t.k(s.k());
     torques.write(t);
@@ -75,14 +77,14 @@ std::vector<double> round_trips(const char* self, int domain, int count) {
   std::vector<double> us;
   {
     Participant p(c.dds, "ping");
-    StateWriter states(p, topic::kJointState, step_writer_qos(c.dds.peer_timeout));
-    TorqueReader torques(p, topic::kJointTorque, step_reader_qos());
+    StateWriter states(p, topic::kJointState, step_writer_qos(c.dds));
+    TorqueReader torques(p, topic::kJointTorque, step_reader_qos(c.dds));
     wait_for_peers(states, 1, c.dds, "pong");
-    wait_for_peers(torques, 1, c.dds, "pong");
     msg::JointState s;
     s.q(std::vector<double>(7, 0.1));
     s.qd(std::vector<double>(7, 0.0));
     msg::JointTorque t;
+    if (torques.take(t, peer_deadline(c.dds)) != Wait::ok || t.k() != -1) throw NodeError("pong did not get ready");
     for (int k = 0; k < count + 100; ++k) {  // the first 100 warm up
       s.k(k);
       const auto start = Clock::now();
@@ -159,7 +161,7 @@ std::pair<double, std::uint64_t> recorder_throughput(int domain, int count) {
   double rate = 0.0;
   {
     Participant p(c.dds, "throughput");
-    auto qos = step_writer_qos(c.dds.peer_timeout);
+    auto qos = step_writer_qos(c.dds);
     qos.history().kind = eprosima::fastdds::dds::KEEP_ALL_HISTORY_QOS;
     TorqueWriter torques(p, topic::kJointTorque, qos);
     wait_for_peers(torques, 1, c.dds, "the recorder");

@@ -22,6 +22,7 @@ constexpr const char* kUsage =
     "joins a run's session (the one `subtask run` prints; none: the hand-started nodes').\n";
 
 constexpr auto kFlushPeriod = std::chrono::milliseconds(250);  // at most this much is lost to a kill
+constexpr auto kMatchPoll = std::chrono::milliseconds(10);     // until the step topics have matched
 constexpr auto kQuiet = std::chrono::milliseconds(500);        // after the final state
 constexpr auto kMaxDrain = std::chrono::seconds(5);
 
@@ -59,12 +60,14 @@ int record_command(const Args& args) {
     // Counted by the plant. On a participant of its own: this one holds the `announce` topic
     // with the recorder's raw type, which cannot write a NodeAnnounce.
     dds::Participant announcer(config.dds, "subtask_record_announce");
-    const dds::Handshake announce(announcer, config, dds::Role::recorder);
+    dds::Handshake announce(announcer, config, dds::Role::recorder);
+    bool announced = false;
     auto last_change = std::chrono::steady_clock::now();
     std::optional<std::chrono::steady_clock::time_point> ended;
     std::uint64_t seen = 0;
     while (!dds::stop_requested()) {
-      std::this_thread::sleep_for(kFlushPeriod);
+      std::this_thread::sleep_for(announced ? kFlushPeriod : kMatchPoll);
+      if (!announced && recorder.writers_matched()) announced = announce.start();
       recorder.flush();
       const auto now = std::chrono::steady_clock::now();
       if (recorder.total() != seen) {

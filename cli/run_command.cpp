@@ -102,7 +102,8 @@ int supervise(const runtime::RunConfig& config, const std::string& config_path,
   dds::Participant participant(config.dds, "subtask_run");
   runtime::RunRecorder recorder(config, out_dir);
   dds::StepCollector collector(participant, config, recorder);
-  const dds::Handshake announce(participant, config, dds::Role::recorder);  // counted by the plant
+  dds::Handshake announce(participant, config, dds::Role::recorder);  // counted by the plant
+  bool announced = false;
 
   ChildProcesses nodes;
   std::vector<std::string> node_args{"--config", config_path};
@@ -127,7 +128,8 @@ int supervise(const runtime::RunConfig& config, const std::string& config_path,
   long recorded = 0;
   try {
     for (bool done = false; !done;) {
-      done = collector.collect(now() + std::chrono::milliseconds(100));
+      if (!announced && collector.writers_matched()) announced = announce.start();
+      done = collector.collect(now() + std::chrono::milliseconds(announced ? 100 : 10));
       if (collector.steps_recorded() != recorded) {
         if (recorded == 0) first_step = now();
         recorded = collector.steps_recorded();

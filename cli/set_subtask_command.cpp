@@ -77,7 +77,7 @@ int set_subtask_command(const Args& args) {
     dds::Writer<msg::ControllerCommand, msg::ControllerCommandPubSubType> commands(
         participant, dds::topic::kControllerCommand, dds::command_writer_qos());
     dds::Reader<msg::ControllerStatus, msg::ControllerStatusPubSubType> status(
-        participant, dds::topic::kControllerStatus, dds::step_reader_qos());
+        participant, dds::topic::kControllerStatus, dds::step_reader_qos(config.dds));
     // The controller role is there once its status arrives (a recorder also matches commands).
     // A run that is making progress is waited for as long as it goes on; silence ends the wait.
     msg::ControllerStatus s;

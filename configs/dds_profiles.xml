@@ -23,7 +23,7 @@
       </transport_descriptor>
     </transport_descriptors>
 
-    <!-- Default: one host, UDP on 127.0.0.1 for discovery plus shared memory for data. -->
+    <!-- Default: one host, UDP on 127.0.0.1 for discovery, shared memory (and UDP) for data. -->
     <participant profile_name="loopback">
       <rtps>
         <useBuiltinTransports>false</useBuiltinTransports>
@@ -36,6 +36,14 @@
             <leaseDuration><sec>3</sec></leaseDuration>
             <leaseAnnouncement><sec>1</sec></leaseAnnouncement>
           </discovery_config>
+          <!-- Discovery over UDP only: over shared memory, 5 of 60 runs started five at a
+               time on a loaded 2-core machine never discovered the plant (0 of 120 so). -->
+          <metatrafficUnicastLocatorList>
+            <locator><udpv4><address>127.0.0.1</address></udpv4></locator>
+          </metatrafficUnicastLocatorList>
+          <metatrafficMulticastLocatorList>
+            <locator><udpv4><address>239.255.0.1</address></udpv4></locator>
+          </metatrafficMulticastLocatorList>
         </builtin>
       </rtps>
     </participant>
@@ -54,7 +62,8 @@
       </rtps>
     </participant>
 
-    <!-- One host, shared memory only (discovery too). -->
+    <!-- One host, shared memory only (discovery too: less robust when many participants start
+         at once on a loaded machine, see the loopback profile). -->
     <participant profile_name="shm">
       <rtps>
         <useBuiltinTransports>false</useBuiltinTransports>

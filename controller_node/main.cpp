@@ -16,34 +16,35 @@ class ControllerNode {
  public:
   explicit ControllerNode(const runtime::RunConfig& c)
       : config_(c), participant_(c.dds, "controller_node"),
-        states_(participant_, topic::kJointState, step_reader_qos()),
-        setpoints_(participant_, topic::kTaskSetpoint, step_reader_qos()),
+        states_(participant_, topic::kJointState, step_reader_qos(c.dds)),
+        setpoints_(participant_, topic::kTaskSetpoint, step_reader_qos(c.dds)),
         commands_(participant_, topic::kControllerCommand, command_reader_qos()),
-        torque_(participant_, topic::kJointTorque, step_writer_qos(c.dds.peer_timeout)),
-        status_(participant_, topic::kControllerStatus, step_writer_qos(c.dds.peer_timeout)),
-        applied_(participant_, topic::kAppliedCommand, step_writer_qos(c.dds.peer_timeout)),
+        torque_(participant_, topic::kJointTorque, step_writer_qos(c.dds)),
+        status_(participant_, topic::kControllerStatus, step_writer_qos(c.dds)),
+        applied_(participant_, topic::kAppliedCommand, event_writer_qos(c.dds)),
         handshake_(participant_, c, Role::controller),
         controller_(c), subtask_(c.controller.subtask),
         kp_key_(runtime::config_key("controller.kp")), kv_key_(runtime::config_key("controller.kv")) {}
 
   int run() {
     const int recorders = config_.dds.recorders;
-    if (!handshake_.start() || !wait_for_peers(states_, 1, config_.dds, "a plant_node (publisher of joint_state)") ||
+    if (!wait_for_peers(states_, 1, config_.dds, "a plant_node (publisher of joint_state)") ||
         !wait_for_peers(setpoints_, 1, config_.dds, "a trajectory_node (publisher of task_setpoint)") ||
         !wait_for_peers(torque_, 1 + recorders, config_.dds, "the subscribers of joint_torque") ||
-        !wait_for_peers(status_, recorders, config_.dds, "the recorders of controller_status")) {
+        !wait_for_peers(status_, recorders, config_.dds, "the recorders of controller_status") ||
+        !handshake_.start()) {
       return kExitInterrupted;
     }
     msg::JointState state;
     for (;;) {
       if (!take_next(states_, state, config_.dds, "plant_node", topic::kJointState)) return kExitInterrupted;
-      if (state.last()) break;
       if (config_.mode == "realtime") {  // answer the newest state only
         std::size_t skipped = 0;
         msg::JointState newer;
-        if (states_.take_latest(newer, skipped)) state = newer;
-        if (state.last()) break;
+        if (!state.last() && states_.take_latest(newer, skipped)) state = newer;
       }
+      check_order(state);
+      if (state.last()) break;
       if (!step(state)) return kExitInterrupted;
     }
     torque_.wait_acknowledged(kFinalAckTimeout);
@@ -97,6 +98,18 @@ class ControllerNode {
                  controller_.params().kp, controller_.params().kv);
   }
 
+  // States come from one plant, in order (with gaps in realtime mode): anything else, such as
+  // a second plant publishing in this session, ends the run instead of being answered.
+  void check_order(const msg::JointState& s) {
+    const bool lockstep = config_.mode == "lockstep";
+    if (lockstep ? s.k() != next_state_ : s.k() < next_state_) {
+      throw NodeError("joint_state " + std::to_string(s.k()) + " arrived while step " + std::to_string(next_state_) +
+                      " was expected: " +
+                      (s.k() < next_state_ ? "is a second plant_node publishing in this session?" : "samples were lost"));
+    }
+    next_state_ = s.k() + 1;
+  }
+
   bool step(const msg::JointState& m) {
     const runtime::JointState state = from_msg(m);
     msg::TaskSetpoint setpoint;
@@ -132,6 +145,7 @@ class ControllerNode {
   std::vector<msg::ControllerCommand> pending_;  // received, not yet due, in arrival order
   std::set<long long> seen_;                      // ids received
   long long command_id_ = 0;                      // the last applied
+  std::int64_t next_state_ = 0;                   // the step of the joint_state due next
 };
 
 }  // namespace

@@ -22,19 +22,20 @@ class PlantNode {
  public:
   explicit PlantNode(const runtime::RunConfig& c)
       : config_(c), participant_(c.dds, "plant_node"),
-        state_(participant_, topic::kJointState, step_writer_qos(c.dds.peer_timeout)),
-        status_(participant_, topic::kPlantStatus, step_writer_qos(c.dds.peer_timeout)),
-        torque_(participant_, topic::kJointTorque, step_reader_qos()),
+        state_(participant_, topic::kJointState, step_writer_qos(c.dds)),
+        status_(participant_, topic::kPlantStatus, step_writer_qos(c.dds)),
+        torque_(participant_, topic::kJointTorque, step_reader_qos(c.dds)),
         handshake_(participant_, c, Role::plant),
         plant_(c, simbody::make_plant) {}
 
   int run() {
     const int recorders = config_.dds.recorders;
-    if (!handshake_.start() || !wait_for_peers(torque_, 1, config_.dds, "a controller_node (publisher of joint_torque)") ||
+    if (!wait_for_peers(torque_, 1, config_.dds, "a controller_node (publisher of joint_torque)") ||
         !wait_for_peers(state_, 2 + recorders, config_.dds,
                         "the subscribers of joint_state (controller_node, trajectory_node and " +
                             std::to_string(recorders) + " recorder(s))") ||
-        !wait_for_peers(status_, recorders, config_.dds, "the recorders of plant_status")) {
+        !wait_for_peers(status_, recorders, config_.dds, "the recorders of plant_status") ||
+        !handshake_.start()) {
       return kExitInterrupted;
     }
     const int code = config_.mode == "lockstep" ? lockstep() : realtime();

@@ -52,7 +52,7 @@ set_tests_properties(cli_test PROPERTIES TIMEOUT 120)
 # The DDS system, process by process (tests/dds_test.sh); each case in its own DDS domain.
 set(dds_domain 40)
 foreach(case lockstep_matches_in_process transports_agree realtime node_killed subtask_switch two_hosts
-    nodes_by_hand concurrent_runs commands_in_order plant_memory_flat handshake)
+    nodes_by_hand concurrent_runs commands_in_order plant_memory_flat handshake start_race)
   add_test(NAME dds_${case} COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/dds_test.sh ${case}
     ${CMAKE_BINARY_DIR}/bin ${PROJECT_SOURCE_DIR} ${dds_domain})
   set_tests_properties(dds_${case} PROPERTIES TIMEOUT 400 SKIP_RETURN_CODE 77)
@@ -63,7 +63,7 @@ set_tests_properties(dds_realtime dds_node_killed dds_nodes_by_hand PROPERTIES R
 
 # Recordings (tests/recording_test.sh); each case in its own DDS domain.
 set(recording_domain 50)
-foreach(case counts_match_steps killed_recorder bad_input damaged_files foxglove_reader plot_report)
+foreach(case counts_match_steps paused_recorder killed_recorder bad_input damaged_files foxglove_reader plot_report)
   add_test(NAME recording_${case} COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/recording_test.sh ${case}
     ${CMAKE_BINARY_DIR}/bin ${PROJECT_SOURCE_DIR} ${recording_domain} ${CMAKE_BINARY_DIR})
   set_tests_properties(recording_${case} PROPERTIES TIMEOUT 600)

@@ -279,9 +279,9 @@ handshake)
       || fail "the refusal does not name both nodes and the field: $(cat "$tmp/$f.err")"
   done
   # A second trajectory_node (another radius) joining a running run is refused by name, and the
-  # run goes on with its own: the in-process state_sha256.
-  want=$(sim_hash "$cfg" --set duration=4) || fail "sim"
-  timeout 300 "$bin/subtask" run "$cfg" --set duration=4 --session dup "${dds[@]}" >"$tmp/run.json" 2>"$tmp/run.err" &
+  # run goes on with its own: the in-process state_sha256. (8 s: still running at the end.)
+  want=$(sim_hash "$cfg" --set duration=8) || fail "sim"
+  timeout 300 "$bin/subtask" run "$cfg" --set duration=8 --session dup "${dds[@]}" >"$tmp/run.json" 2>"$tmp/run.err" &
   launcher=$!
   children+=($launcher)
   # Once a command is applied, the run is under way (none -> none changes nothing).
@@ -290,8 +290,34 @@ handshake)
   timeout 60 "$bin/trajectory_node" --config "$cfg" --session dup --set trajectory.radius=0.1 "${dds[@]}" 2>"$tmp/t2.err"
   [ $? -eq 1 ] && grep -q "refused: this session's run already has its trajectory" "$tmp/t2.err" \
     || fail "the second trajectory_node was not refused: $(cat "$tmp/t2.err")"
+  # So is a second plant_node, which would otherwise publish states into the run.
+  timeout 60 "$bin/plant_node" --config "$cfg" --session dup --set duration=8 "${dds[@]}" 2>"$tmp/p2.err"
+  [ $? -eq 1 ] && grep -qE "refused: (this session's run already has its plant|another plant_node \(plant_node)" "$tmp/p2.err" \
+    || fail "the second plant_node was not refused: $(cat "$tmp/p2.err")"
   wait $launcher || fail "the run: $(cat "$tmp/run.err")"
   [ "$(field "$tmp/run.json" "['state_sha256']")" = "$want" ] || fail "the run was disturbed"
+  pass ;;
+
+start_race)
+  # The step topics are VOLATILE: nothing may be lost at the start because every node
+  # announces only once its endpoints have matched. 20 short runs, five at a time (discovery
+  # under load is when a late match shows), each bit-identical to the in-process run.
+  cfg=$src/configs/paper_sim2.json
+  want=$(sim_hash "$cfg" --set duration=0.05) || fail "sim"
+  for batch in 1 2 3 4; do
+    pids=()
+    for n in 1 2 3 4 5; do
+      timeout 120 "$bin/subtask" run "$cfg" --set duration=0.05 "${dds[@]}" \
+        >"$tmp/run$n.json" 2>"$tmp/run$n.err" &
+      pids+=($!)
+      children+=($!)
+    done
+    for n in 1 2 3 4 5; do
+      wait "${pids[$((n - 1))]}" || fail "batch $batch, run $n: $(cat "$tmp/run$n.err")"
+      got=$(field "$tmp/run$n.json" "['state_sha256']")
+      [ "$got" = "$want" ] || fail "batch $batch, run $n: $got, in-process $want"
+    done
+  done
   pass ;;
 
 concurrent_runs)

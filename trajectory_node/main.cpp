@@ -14,14 +14,15 @@ constexpr std::int64_t kWindow = 64;  // < the step QoS's max_samples
 
 int run(const runtime::RunConfig& c) {
   Participant participant(c.dds, "trajectory_node");
-  Reader<msg::JointState, msg::JointStatePubSubType> states(participant, topic::kJointState, step_reader_qos());
+  Reader<msg::JointState, msg::JointStatePubSubType> states(participant, topic::kJointState, step_reader_qos(c.dds));
   Writer<msg::TaskSetpoint, msg::TaskSetpointPubSubType> setpoints(participant, topic::kTaskSetpoint,
-                                                                   step_writer_qos(c.dds.peer_timeout));
+                                                                   step_writer_qos(c.dds));
   Handshake handshake(participant, c, Role::trajectory);
   const runtime::TrajectoryComponent trajectory(c);
-  if (!handshake.start() || !wait_for_peers(states, 1, c.dds, "a plant_node (publisher of joint_state)") ||
+  if (!wait_for_peers(states, 1, c.dds, "a plant_node (publisher of joint_state)") ||
       !wait_for_peers(setpoints, 1 + c.dds.recorders, c.dds,
-                      "the subscribers of task_setpoint (controller_node and recorders)")) {
+                      "the subscribers of task_setpoint (controller_node and recorders)") ||
+      !handshake.start()) {
     return kExitInterrupted;
   }
   std::int64_t next = 0;

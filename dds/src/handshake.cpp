@@ -41,6 +41,12 @@ msg::NodeAnnounce announcement(const runtime::RunConfig& c, Role role, const std
   return a;
 }
 
+std::vector<std::string> names(const msg::RunStart& start) {
+  std::vector<std::string> out;
+  for (const auto& n : start.accepted()) out.push_back(n.to_string());
+  return out;
+}
+
 std::string text(double v) {
   std::ostringstream out;
   out << v;
@@ -79,57 +85,75 @@ Handshake::Handshake(Participant& participant, const runtime::RunConfig& config,
     : config_(config),
       role_(role),
       name_(std::string(role_name(role)) + "_node[" + std::to_string(getpid()) + "@" + host_name() + "]"),
-      announce_(participant, topic::kAnnounce, step_writer_qos(config.dds.peer_timeout)) {
+      announce_(participant, topic::kAnnounce, event_writer_qos(config.dds)) {
   if (role == Role::plant) {
-    announcements_.emplace(participant, topic::kAnnounce, step_reader_qos());
-    start_out_.emplace(participant, topic::kRunStart, step_writer_qos(config.dds.peer_timeout));
+    announcements_.emplace(participant, topic::kAnnounce, event_reader_qos());
+    start_out_.emplace(participant, topic::kRunStart, event_writer_qos(config.dds));
   } else if (role != Role::recorder) {
-    start_in_.emplace(participant, topic::kRunStart, step_reader_qos());
+    start_in_.emplace(participant, topic::kRunStart, event_reader_qos());
   }
-  msg::NodeAnnounce a = announcement(config, role, name_);
-  if (!announce_.write(a)) throw NodeError("could not publish its announcement");
 }
 
 bool Handshake::start() {
+  msg::NodeAnnounce a = announcement(config_, role_, name_);
+  if (!announce_.write(a)) throw NodeError("could not publish its announcement");
   if (role_ == Role::recorder) return true;
   return role_ == Role::plant ? start_as_plant() : start_as_peer();
+}
+
+Wait Handshake::next_announcement(msg::NodeAnnounce& a, Clock::time_point deadline, const char* waiting_for) {
+  const Wait w = deadline == Clock::time_point::min() ? (announcements_->try_take(a) ? Wait::ok : Wait::timeout)
+                                                      : announcements_->take(a, deadline);
+  if (w == Wait::timeout && deadline != Clock::time_point::min()) {
+    throw NodeError("timed out after " + std::to_string(config_.dds.peer_timeout) + " s waiting for " + waiting_for);
+  }
+  if (w != Wait::ok) return w;
+  if (a.role() == "plant" && a.node() != name_) {
+    throw NodeError("refused: another plant_node (" + a.node().to_string() + ") is in this session");
+  }
+  if (a.plant().size() > 0 && a.plant() != name_) {
+    throw NodeError("refused: this session's run already has its plant (" + a.plant().to_string() + ", named by " +
+                    a.node().to_string() + ")");
+  }
+  return w;
 }
 
 bool Handshake::start_as_plant() {
   const msg::NodeAnnounce mine = announcement(config_, role_, name_);
   std::optional<msg::NodeAnnounce> controller, trajectory;
-  std::vector<msg::NodeAnnounce> recorders;
+  std::size_t recorders = 0;
   const auto recorders_wanted = static_cast<std::size_t>(config_.dds.recorders);
-  const auto deadline = peer_deadline(config_.dds);
-  while (!controller || !trajectory || recorders.size() < recorders_wanted) {
-    msg::NodeAnnounce a;
-    const Wait w = announcements_->take(a, deadline);
-    if (w == Wait::stopped) return false;
-    if (w == Wait::timeout) {
-      const std::string missing = !controller ? "a controller_node"
-                                  : !trajectory ? "a trajectory_node"
-                                                : std::to_string(recorders_wanted - recorders.size()) + " more recorder(s)";
-      throw NodeError("timed out after " + std::to_string(config_.dds.peer_timeout) + " s waiting for " + missing +
-                      " to announce itself in this session");
-    }
+  // Takes `a` into the run, or says why not; the plant's own announcement is passed over.
+  const auto consider = [&](const msg::NodeAnnounce& a) {
+    if (a.node() == name_) return;
     if (a.role() == "recorder") {
-      recorders.push_back(a);
-      continue;
-    }
-    if (a.role() != "controller" && a.role() != "trajectory") {
-      if (a.node() != name_) {
-        std::fprintf(stderr, "plant_node: ignored %s (role '%s')\n", a.node().c_str(), a.role().c_str());
+      ++recorders;
+    } else if (a.role() == "controller" || a.role() == "trajectory") {
+      std::optional<msg::NodeAnnounce>& slot = a.role() == "controller" ? controller : trajectory;
+      if (!slot) {
+        slot = a;
+      } else if (slot->node() != a.node()) {
+        std::fprintf(stderr, "plant_node: refused %s: %s is the run's %s\n", a.node().c_str(), slot->node().c_str(),
+                     a.role().c_str());
       }
-      continue;
+    } else {
+      std::fprintf(stderr, "plant_node: ignored %s (role '%s')\n", a.node().c_str(), a.role().c_str());
     }
-    std::optional<msg::NodeAnnounce>& slot = a.role() == "controller" ? controller : trajectory;
-    if (slot) {
-      std::fprintf(stderr, "plant_node: refused %s: %s is the run's %s\n", a.node().c_str(),
-                   slot->node().c_str(), a.role().c_str());
-      continue;
-    }
-    slot = a;
+  };
+  auto deadline = peer_deadline(config_.dds);
+  msg::NodeAnnounce a;
+  while (!controller || !trajectory || recorders < recorders_wanted) {
+    const std::string missing = !controller ? "a controller_node"
+                                : !trajectory ? "a trajectory_node"
+                                              : std::to_string(recorders_wanted - recorders) + " more recorder(s)";
+    const Wait w = next_announcement(a, deadline, (missing + " to announce itself in this session").c_str());
+    if (w == Wait::stopped) return false;
+    consider(a);
   }
+  // What has already arrived may show that the session's run has a plant (a late second plant
+  // gets the running nodes' kept announcements at once); the confirmations below make sure.
+  while (next_announcement(a, Clock::time_point::min(), "") == Wait::ok) consider(a);
+
   msg::RunStart start;
   // Recorders take part but run no experiment of their own: they are counted, not compared.
   const std::vector<const msg::NodeAnnounce*> peers{&*controller, &*trajectory};
@@ -151,19 +175,35 @@ bool Handshake::start_as_plant() {
     start_out_->wait_acknowledged(kFinalAckTimeout);  // the peers learn why before we go
     throw NodeError("the run is refused: " + reason);
   }
+  // The controller and the trajectory confirm that this plant is theirs; one that runs with
+  // another plant says so instead (next_announcement() throws).
+  std::vector<std::string> unconfirmed{controller->node().to_string(), trajectory->node().to_string()};
+  deadline = peer_deadline(config_.dds);
+  while (!unconfirmed.empty()) {
+    const std::string waiting = unconfirmed.front() + " to confirm the start";
+    const Wait w = next_announcement(a, deadline, waiting.c_str());
+    if (w == Wait::stopped) return false;
+    if (a.plant() == name_) {
+      unconfirmed.erase(std::remove(unconfirmed.begin(), unconfirmed.end(), a.node().to_string()), unconfirmed.end());
+    } else {
+      consider(a);
+    }
+  }
   return true;
 }
 
 bool Handshake::start_as_peer() {
   msg::RunStart start;
   if (!take_next(*start_in_, start, config_.dds, "plant_node", "run_start")) return false;
-  std::vector<std::string> accepted;
-  for (const auto& n : start.accepted()) accepted.push_back(n.to_string());
+  const std::vector<std::string> accepted = names(start);
   if (std::find(accepted.begin(), accepted.end(), name_) == accepted.end()) {
     throw NodeError("refused: this session's run already has its " + std::string(role_name(role_)) +
                     " (accepted: " + joined(accepted) + ")");
   }
   if (!start.go()) throw NodeError("the plant " + start.reason().to_string());
+  msg::NodeAnnounce confirmed = announcement(config_, role_, name_);
+  confirmed.plant(accepted.front());
+  if (!announce_.write(confirmed)) throw NodeError("could not confirm the start");
   return true;
 }
 

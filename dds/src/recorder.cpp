@@ -79,12 +79,15 @@ const std::vector<TopicInfo>& project_topics() {
 class Recorder::Channel : public eprosima::fastdds::dds::DataReaderListener {
  public:
   Channel(Recorder& owner, const TopicInfo& t, std::uint16_t channel_id)
-      : owner_(owner), name(t.topic), id(channel_id), is_state(t.topic == topic::kJointState) {
+      : owner_(owner), name(t.topic), id(channel_id), is_state(t.topic == topic::kJointState),
+        is_step(is_step_topic(t.topic)) {
     eprosima::fastdds::dds::TypeSupport type(new RawType(t.type, t.max_size));
     auto* topic = owner.participant_.topic(t.topic, type);
-    const bool command = t.topic == topic::kControllerCommand;
-    reader_ = owner.participant_.subscriber()->create_datareader(
-        topic, command ? command_reader_qos() : step_reader_qos(), this);
+    const auto& dds = owner.participant_.config();
+    const auto qos = is_step                                ? step_reader_qos(dds)
+                     : t.topic == topic::kControllerCommand ? command_reader_qos()
+                                                            : event_reader_qos();
+    reader_ = owner.participant_.subscriber()->create_datareader(topic, qos, this);
     if (!reader_) throw DdsError("could not create a recorder reader on '" + t.topic + "'");
   }
   ~Channel() override { owner_.participant_.subscriber()->delete_datareader(reader_); }
@@ -96,11 +99,17 @@ class Recorder::Channel : public eprosima::fastdds::dds::DataReaderListener {
       if (info.valid_data) owner_.write(*this, sample.bytes, info.source_timestamp.to_ns());
     }
   }
+  void on_subscription_matched(eprosima::fastdds::dds::DataReader*,
+                               const eprosima::fastdds::dds::SubscriptionMatchedStatus& info) override {
+    matched = info.current_count;
+  }
 
   Recorder& owner_;
   const std::string name;
   const std::uint16_t id;
   const bool is_state;
+  const bool is_step;
+  std::atomic<int> matched{0};  // publishers, set from the middleware's thread
   std::uint64_t count = 0;
 
  private:
@@ -152,6 +161,10 @@ void Recorder::flush() {
 void Recorder::close() {
   std::lock_guard<std::mutex> lock(mutex_);
   writer_.close();
+}
+
+bool Recorder::writers_matched() const {
+  return std::all_of(channels_.begin(), channels_.end(), [](const auto& c) { return !c->is_step || c->matched > 0; });
 }
 
 std::vector<std::pair<std::string, std::uint64_t>> Recorder::counts() const {

@@ -25,11 +25,16 @@ bool front_is(const Q& queue, long k, const char* topic) {
 StepCollector::StepCollector(Participant& p, const runtime::RunConfig& config,
                              runtime::RunRecorder& recorder)
     : config_(config), recorder_(recorder),
-      states_(p, topic::kJointState, step_reader_qos()),
-      setpoints_(p, topic::kTaskSetpoint, step_reader_qos()),
-      torques_(p, topic::kJointTorque, step_reader_qos()),
-      controller_status_(p, topic::kControllerStatus, step_reader_qos()),
-      plant_status_(p, topic::kPlantStatus, step_reader_qos()) {}
+      states_(p, topic::kJointState, step_reader_qos(config.dds)),
+      setpoints_(p, topic::kTaskSetpoint, step_reader_qos(config.dds)),
+      torques_(p, topic::kJointTorque, step_reader_qos(config.dds)),
+      controller_status_(p, topic::kControllerStatus, step_reader_qos(config.dds)),
+      plant_status_(p, topic::kPlantStatus, step_reader_qos(config.dds)) {}
+
+bool StepCollector::writers_matched() {
+  return states_.matched() > 0 && setpoints_.matched() > 0 && torques_.matched() > 0 &&
+         controller_status_.matched() > 0 && plant_status_.matched() > 0;
+}
 
 template <typename R, typename Q>
 void StepCollector::drain(R& reader, Q& queue) {

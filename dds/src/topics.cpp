@@ -11,9 +11,9 @@ namespace {
 constexpr int kDepth = 1024;  // samples a reliable reader may lag behind before it loses one
 
 template <typename Qos>
-void step_qos(Qos& qos) {
+void deep_reliable(Qos& qos, DurabilityQosPolicyKind durability) {
   qos.reliability().kind = RELIABLE_RELIABILITY_QOS;
-  qos.durability().kind = TRANSIENT_LOCAL_DURABILITY_QOS;
+  qos.durability().kind = durability;
   qos.history().kind = KEEP_LAST_HISTORY_QOS;
   qos.history().depth = kDepth;
   qos.resource_limits().max_samples = kDepth;
@@ -21,6 +21,14 @@ void step_qos(Qos& qos) {
   qos.resource_limits().max_samples_per_instance = kDepth;
   qos.resource_limits().allocated_samples = 256;
   qos.data_sharing().off();
+}
+
+template <typename Qos>
+void step_qos(Qos& qos, const runtime::DdsConfig& dds) {
+  deep_reliable(qos, VOLATILE_DURABILITY_QOS);
+  qos.history().kind = KEEP_ALL_HISTORY_QOS;
+  // Fast DDS 2.9 would turn data sharing on by itself for bounded types; it is a choice here.
+  if (dds.data_sharing) qos.data_sharing().automatic();
 }
 
 template <typename Qos>
@@ -32,30 +40,59 @@ void command_qos(Qos& qos) {
   qos.data_sharing().off();
 }
 
+// Fast DDS's default heartbeat of 3 s is how long a sample lost on the way (a shared-memory
+// port overflows while its reader is descheduled) waits for its repair, and how long a KEEP_ALL
+// writer's history and a client waiting for acknowledgements are held up. Heartbeats are sent
+// only while samples are unacknowledged, so 10 ms costs little.
+void heartbeat_often(DataWriterQos& qos) {
+  qos.reliable_writer_qos().times.heartbeatPeriod = eprosima::fastrtps::Duration_t(0, 10'000'000);
+}
+
+void block_at_most(DataWriterQos& qos, double seconds) {
+  const double whole = std::floor(seconds);
+  qos.reliability().max_blocking_time = eprosima::fastrtps::Duration_t(
+      static_cast<int32_t>(whole), static_cast<uint32_t>((seconds - whole) * 1e9));
+}
+
 }  // namespace
 
-DataWriterQos step_writer_qos(double peer_timeout_s) {
+bool is_step_topic(const std::string& t) {
+  return t == topic::kJointState || t == topic::kJointTorque || t == topic::kTaskSetpoint ||
+         t == topic::kControllerStatus || t == topic::kPlantStatus;
+}
+
+DataWriterQos step_writer_qos(const runtime::DdsConfig& dds) {
   DataWriterQos qos = DATAWRITER_QOS_DEFAULT;
-  step_qos(qos);
-  const double whole = std::floor(peer_timeout_s);
-  qos.reliability().max_blocking_time =
-      eprosima::fastrtps::Duration_t(static_cast<int32_t>(whole),
-                                     static_cast<uint32_t>((peer_timeout_s - whole) * 1e9));
+  step_qos(qos, dds);
+  block_at_most(qos, dds.peer_timeout);
+  heartbeat_often(qos);
   return qos;
 }
 
-DataReaderQos step_reader_qos() {
+DataReaderQos step_reader_qos(const runtime::DdsConfig& dds) {
   DataReaderQos qos = DATAREADER_QOS_DEFAULT;
-  step_qos(qos);
+  step_qos(qos, dds);
+  return qos;
+}
+
+DataWriterQos event_writer_qos(const runtime::DdsConfig& dds) {
+  DataWriterQos qos = DATAWRITER_QOS_DEFAULT;
+  deep_reliable(qos, TRANSIENT_LOCAL_DURABILITY_QOS);
+  block_at_most(qos, dds.peer_timeout);
+  heartbeat_often(qos);
+  return qos;
+}
+
+DataReaderQos event_reader_qos() {
+  DataReaderQos qos = DATAREADER_QOS_DEFAULT;
+  deep_reliable(qos, TRANSIENT_LOCAL_DURABILITY_QOS);
   return qos;
 }
 
 DataWriterQos command_writer_qos() {
   DataWriterQos qos = DATAWRITER_QOS_DEFAULT;
   command_qos(qos);
-  // Fast DDS's default 3 s heartbeat held a late reader's copy, and the acknowledgements a
-  // client waits for before it exits, for up to 3 s; a command is rare, so 50 ms costs nothing.
-  qos.reliable_writer_qos().times.heartbeatPeriod = eprosima::fastrtps::Duration_t(0, 50'000'000);
+  heartbeat_often(qos);
   return qos;
 }
 

@@ -12,6 +12,7 @@
 #include <fastdds/dds/subscriber/DataReaderListener.hpp>
 #include <fastdds/dds/subscriber/SampleInfo.hpp>
 #include <mutex>
+#include <thread>
 
 #include "subtask/dds/participant.hpp"
 #include "subtask/dds/stop.hpp"
@@ -69,13 +70,26 @@ class Writer : public eprosima::fastdds::dds::DataWriterListener {
       : publisher_(p.publisher()) {
     writer_ = publisher_->create_datawriter(p.topic<PubSub>(topic), qos, this);
     if (!writer_) throw DdsError("could not create a writer on '" + p.config().topic_name(topic) + "'");
+    blocking_ = std::chrono::duration_cast<Clock::duration>(
+        std::chrono::nanoseconds(qos.reliability().max_blocking_time.to_ns()));
   }
   ~Writer() override { publisher_->delete_datawriter(writer_); }
   Writer(const Writer&) = delete;
   Writer& operator=(const Writer&) = delete;
 
-  // False if the sample could not be written (e.g. blocked past max_blocking_time).
-  bool write(Msg& sample) { return writer_->write(&sample); }
+  // False if the sample could not be written within the QoS's max_blocking_time.
+  bool write(Msg& sample) {
+    const auto deadline = Clock::now() + blocking_;
+    // Fast DDS 2.9 can fail a KEEP_ALL VOLATILE write at once while it was blocked on a full
+    // history: when the reader it waited for goes away, the history empties under it (what
+    // every remaining reader acknowledged is dropped) and the wait reports failure. The
+    // history has room then, so the write is tried again until the deadline.
+    for (int attempt = 0;; ++attempt) {
+      if (writer_->write(&sample)) return true;
+      if (Clock::now() >= deadline) return false;
+      if (attempt > 0) std::this_thread::sleep_for(std::chrono::milliseconds(1));
+    }
+  }
 
   // Waits (up to timeout_s) until every matched reader has acknowledged every sample.
   bool wait_acknowledged(double timeout_s) {
@@ -97,6 +111,7 @@ class Writer : public eprosima::fastdds::dds::DataWriterListener {
  private:
   eprosima::fastdds::dds::Publisher* publisher_;
   eprosima::fastdds::dds::DataWriter* writer_ = nullptr;
+  Clock::duration blocking_{};  // the QoS's max_blocking_time
   MatchCounter matched_;
 };
 

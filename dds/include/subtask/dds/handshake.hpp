@@ -1,11 +1,14 @@
 // The start handshake (docs/topics.md). Before step 0 every node publishes a NodeAnnounce on
 // `announce`: its role and what it runs (robot digest, joint names, dt, duration, mode, config
-// digest). The plant takes the first controller and the first trajectory that announce, and
-// dds.recorders recorders, checks that the controller and trajectory run its experiment, and publishes RunStart on
-// `run_start`: go, or the reason it refuses, with the accepted nodes. Recorders only announce. The controller and the trajectory wait for a RunStart that
-// accepts them; a node of a role already taken, or a refused run, ends with a message naming
-// both nodes and the field that differs. Replaces nothing: the nodes still wait for their
-// matched peers (recorders included) afterwards.
+// digest). A node announces only once its step endpoints have matched their peers from its own
+// side; that is what lets the step topics be VOLATILE (topics.hpp). The plant takes the first
+// controller and the first trajectory that announce, and dds.recorders recorders, checks that
+// the controller and trajectory run its experiment, and publishes RunStart on `run_start`: go,
+// or the reason it refuses, with the accepted nodes. Recorders only announce. The controller
+// and the trajectory wait for a RunStart that accepts them and announce again, naming their
+// plant; the plant starts once both have. A node of a role already taken (a second plant
+// included: it sees the running nodes name another), or a refused run, ends with a message
+// naming both nodes and the field that differs.
 #pragma once
 
 #include <optional>
@@ -21,13 +24,14 @@ enum class Role { plant, controller, trajectory, recorder };
 
 class Handshake {
  public:
-  // Announces `role` for `config`'s experiment (the node's own name is made here).
+  // Takes part as `role` in `config`'s experiment (the node's own name is made here).
   Handshake(Participant& participant, const runtime::RunConfig& config, Role role);
 
-  // Plant: waits for one controller, one trajectory and dds.recorders recorders (within
-  // dds.peer_timeout), checks them and publishes RunStart. Controller and trajectory: wait for
-  // the plant's RunStart. Recorder: returns at once. Throws NodeError for a
-  // refused run, a mismatch or a timeout; false if a stop was requested.
+  // Call once the node's step endpoints have matched their peers. Announces; then the plant
+  // waits for one controller, one trajectory and dds.recorders recorders (within
+  // dds.peer_timeout), checks them and publishes RunStart; the controller and trajectory wait
+  // for the plant's RunStart; a recorder returns at once. Throws NodeError for a refused run, a
+  // mismatch or a timeout; false if a stop was requested.
   bool start();
 
   const std::string& node_name() const { return name_; }
@@ -35,6 +39,10 @@ class Handshake {
  private:
   bool start_as_plant();
   bool start_as_peer();
+  // The plant's next announcement (Wait::timeout at once if none and `deadline` is min());
+  // throws NodeError on timeout, naming `waiting_for`, and for one that shows another plant in
+  // the session.
+  Wait next_announcement(msg::NodeAnnounce& a, Clock::time_point deadline, const char* waiting_for);
 
   const runtime::RunConfig& config_;
   Role role_;

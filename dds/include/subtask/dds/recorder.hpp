@@ -37,6 +37,9 @@ class Recorder {
   // Finishes the file.
   void close();
 
+  // Whether every recorded step topic has matched a publisher (then it may announce, see
+  // handshake.hpp).
+  bool writers_matched() const;
   // Whether the final joint_state (last = true) has been recorded.
   bool saw_last_state() const { return saw_last_.load(); }
   // Messages recorded per topic (in project_topics() order of the recorded topics).

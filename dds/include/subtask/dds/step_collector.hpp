@@ -24,6 +24,9 @@ class StepCollector {
   // steps. True once the final state has been recorded.
   bool collect(Clock::time_point until);
 
+  // Whether every step topic has matched its publisher (then it may announce as a recorder).
+  bool writers_matched();
+
   long steps_recorded() const { return next_k_; }
   // Real-time figures from plant_status: p50/p99/max period [us], stale commands.
   nlohmann::json realtime_summary() const;

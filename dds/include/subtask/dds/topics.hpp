@@ -1,20 +1,24 @@
 // The run's topics, their types and their QoS. Names get the run's prefix (DdsConfig::prefix).
 //
-// QoS, chosen per topic:
+// QoS, chosen per topic (docs/topics.md gives the same for authors of other nodes):
 // - Step data (joint_state, joint_torque, task_setpoint, controller_status, plant_status):
-//   RELIABLE, KEEP_LAST 1024, TRANSIENT_LOCAL, data sharing off.
-//   Reliable and deep: the lockstep peers are never more than a step or two behind, and a
-//   recorder may fall up to 1024 samples (a third of a second at full speed) behind before it
-//   would lose one. Every consumer checks the step counters, so a loss ends the run with a
-//   message instead of passing silently. KEEP_ALL (the writer blocks instead) was measured:
-//   the loop ran 25 to 35 % slower (2500 against 3500 steps/s).
-//   TRANSIENT_LOCAL: writers wait for their expected readers before the first sample, but a
-//   reader may match the writer a moment later than the writer matched it, and a VOLATILE
-//   reader then ignores what was written before (runs hung at step 0); TRANSIENT_LOCAL hands
-//   it the history. Data sharing, which Fast DDS 2.9 turns on by itself for bounded types on
-//   one host, intermittently lost a node's first samples (1 run in 3 hung at step 0 with it,
-//   none in 30 without).
-// - controller_command: RELIABLE, KEEP_LAST 64, TRANSIENT_LOCAL, data sharing off. A client
+//   RELIABLE, KEEP_ALL within 1024 samples, VOLATILE, writer heartbeat 10 ms; data sharing only
+//   if dds.data_sharing (no faster here, and its segments are world-readable).
+//   KEEP_ALL is the flow control: a writer whose oldest sample some reader (a recorder on a
+//   busy machine) has not acknowledged waits, up to dds.peer_timeout, instead of dropping it,
+//   so nothing is ever lost. KEEP_LAST 1024 lost samples to a launcher that fell a third of a
+//   second behind on a loaded machine. The 10 ms heartbeat brings the acknowledgements that
+//   free the history long before it fills (with Fast DDS's default 3 s, KEEP_ALL ran 25-35 %
+//   slower); every consumer still checks the step counters.
+//   VOLATILE is enough because nothing is written before step 0 and the start handshake
+//   orders it: a node announces only once each of its step endpoints has matched its peers
+//   from its own side, so when the plant has every announcement, every pair is matched from
+//   both sides. (A reader that matches a writer after the writer's first sample loses that
+//   sample: the VOLATILE start race that once hung runs at step 0.)
+// - Events (announce, run_start, applied_command): RELIABLE, KEEP_LAST 1024, TRANSIENT_LOCAL,
+//   writer heartbeat 10 ms, data sharing off: a node or recorder that joins late still gets all of them.
+// - controller_command: RELIABLE, KEEP_LAST 64, TRANSIENT_LOCAL, writer heartbeat 10 ms, data
+//   sharing off. A client
 //   cannot tell the controller's reader from a recorder's among its matches, so it writes at
 //   once and keeps its history until controller_status echoes the command's id: a reader that
 //   matches late still gets it. Each command is applied once (the controller remembers ids).
@@ -23,6 +27,7 @@
 #include <fastdds/dds/publisher/qos/DataWriterQos.hpp>
 #include <fastdds/dds/subscriber/qos/DataReaderQos.hpp>
 
+#include "subtask/runtime/dds_config.hpp"
 #include "subtaskPubSubTypes.h"
 
 namespace subtask::dds {
@@ -34,17 +39,21 @@ inline constexpr const char* kTaskSetpoint = "task_setpoint";
 inline constexpr const char* kControllerStatus = "controller_status";
 inline constexpr const char* kPlantStatus = "plant_status";
 inline constexpr const char* kControllerCommand = "controller_command";
-// Each command the controller applied, with apply_at_k set to the step it took effect at;
-// step-data QoS: the controller's writer lives the whole run, so a recorder that matches it
-// late still gets every one from its history.
+// Each command the controller applied, with apply_at_k set to the step it took effect at.
 inline constexpr const char* kAppliedCommand = "applied_command";
-// The start handshake (handshake.hpp), step-data QoS so that late nodes see it.
+// The start handshake (handshake.hpp).
 inline constexpr const char* kAnnounce = "announce";
 inline constexpr const char* kRunStart = "run_start";
 }  // namespace topic
 
-eprosima::fastdds::dds::DataWriterQos step_writer_qos(double peer_timeout_s);
-eprosima::fastdds::dds::DataReaderQos step_reader_qos();
+// Whether `topic` carries step data (VOLATILE: its readers must be matched before step 0).
+bool is_step_topic(const std::string& topic);
+
+// A writer blocks at most dds.peer_timeout on a full history.
+eprosima::fastdds::dds::DataWriterQos step_writer_qos(const runtime::DdsConfig& dds);
+eprosima::fastdds::dds::DataReaderQos step_reader_qos(const runtime::DdsConfig& dds);
+eprosima::fastdds::dds::DataWriterQos event_writer_qos(const runtime::DdsConfig& dds);
+eprosima::fastdds::dds::DataReaderQos event_reader_qos();
 eprosima::fastdds::dds::DataWriterQos command_writer_qos();
 eprosima::fastdds::dds::DataReaderQos command_reader_qos();
 

@@ -19,6 +19,8 @@ struct DdsConfig {
   }
   double peer_timeout = 10.0;        // [s] a peer silent this long ends the run
   int recorders = 0;                 // extra subscribers the plant waits for before step 0
+  bool data_sharing = false;         // step topics through Fast DDS data sharing on one host
+                                     // (off: no faster here, and its segments are world-readable)
 };
 
 }  // namespace subtask::runtime
