@@ -101,13 +101,7 @@ bool Handshake::start() {
   return role_ == Role::plant ? start_as_plant() : start_as_peer();
 }
 
-Wait Handshake::next_announcement(msg::NodeAnnounce& a, Clock::time_point deadline, const char* waiting_for) {
-  const Wait w = deadline == Clock::time_point::min() ? (announcements_->try_take(a) ? Wait::ok : Wait::timeout)
-                                                      : announcements_->take(a, deadline);
-  if (w == Wait::timeout && deadline != Clock::time_point::min()) {
-    throw NodeError("timed out after " + std::to_string(config_.dds.peer_timeout) + " s waiting for " + waiting_for);
-  }
-  if (w != Wait::ok) return w;
+void Handshake::refuse_if_other_plant(const msg::NodeAnnounce& a) const {
   if (a.role() == "plant" && a.node() != name_) {
     throw NodeError("refused: another plant_node (" + a.node().to_string() + ") is in this session");
   }
@@ -115,7 +109,15 @@ Wait Handshake::next_announcement(msg::NodeAnnounce& a, Clock::time_point deadli
     throw NodeError("refused: this session's run already has its plant (" + a.plant().to_string() + ", named by " +
                     a.node().to_string() + ")");
   }
-  return w;
+}
+
+bool Handshake::next_announcement(msg::NodeAnnounce& a, Clock::time_point deadline, const std::string& waiting_for) {
+  const Wait w = announcements_->take(a, deadline);
+  if (w == Wait::timeout) {
+    throw NodeError("timed out after " + std::to_string(config_.dds.peer_timeout) + " s waiting for " + waiting_for);
+  }
+  if (w == Wait::ok) refuse_if_other_plant(a);
+  return w == Wait::ok;
 }
 
 bool Handshake::start_as_plant() {
@@ -146,13 +148,15 @@ bool Handshake::start_as_plant() {
     const std::string missing = !controller ? "a controller_node"
                                 : !trajectory ? "a trajectory_node"
                                               : std::to_string(recorders_wanted - recorders) + " more recorder(s)";
-    const Wait w = next_announcement(a, deadline, (missing + " to announce itself in this session").c_str());
-    if (w == Wait::stopped) return false;
+    if (!next_announcement(a, deadline, missing + " to announce itself in this session")) return false;
     consider(a);
   }
   // What has already arrived may show that the session's run has a plant (a late second plant
   // gets the running nodes' kept announcements at once); the confirmations below make sure.
-  while (next_announcement(a, Clock::time_point::min(), "") == Wait::ok) consider(a);
+  while (announcements_->try_take(a)) {
+    refuse_if_other_plant(a);
+    consider(a);
+  }
 
   msg::RunStart start;
   // Recorders take part but run no experiment of their own: they are counted, not compared.
@@ -176,13 +180,11 @@ bool Handshake::start_as_plant() {
     throw NodeError("the run is refused: " + reason);
   }
   // The controller and the trajectory confirm that this plant is theirs; one that runs with
-  // another plant says so instead (next_announcement() throws).
+  // another plant says so instead (refuse_if_other_plant() throws).
   std::vector<std::string> unconfirmed{controller->node().to_string(), trajectory->node().to_string()};
   deadline = peer_deadline(config_.dds);
   while (!unconfirmed.empty()) {
-    const std::string waiting = unconfirmed.front() + " to confirm the start";
-    const Wait w = next_announcement(a, deadline, waiting.c_str());
-    if (w == Wait::stopped) return false;
+    if (!next_announcement(a, deadline, unconfirmed.front() + " to confirm the start")) return false;
     if (a.plant() == name_) {
       unconfirmed.erase(std::remove(unconfirmed.begin(), unconfirmed.end(), a.node().to_string()), unconfirmed.end());
     } else {

@@ -42,10 +42,12 @@ void command_qos(Qos& qos) {
 
 // Fast DDS's default heartbeat of 3 s is how long a sample lost on the way (a shared-memory
 // port overflows while its reader is descheduled) waits for its repair, and how long a KEEP_ALL
-// writer's history and a client waiting for acknowledgements are held up. Heartbeats are sent
-// only while samples are unacknowledged, so 10 ms costs little.
+// writer's history and a client waiting for acknowledgements are held up: lockstep ran 3240,
+// 3072, 2712 steps/s with it, 3282, 3419, 3503 with 30 ms. 10 ms was no faster, and after a
+// refused second plant had matched a run's endpoints it sometimes slowed the run to a few
+// steps per second (the readers spent their time in GAP messages; 0 of 24 tries with 30 ms).
 void heartbeat_often(DataWriterQos& qos) {
-  qos.reliable_writer_qos().times.heartbeatPeriod = eprosima::fastrtps::Duration_t(0, 10'000'000);
+  qos.reliable_writer_qos().times.heartbeatPeriod = eprosima::fastrtps::Duration_t(0, 30'000'000);
 }
 
 void block_at_most(DataWriterQos& qos, double seconds) {

@@ -39,10 +39,12 @@ class Handshake {
  private:
   bool start_as_plant();
   bool start_as_peer();
-  // The plant's next announcement (Wait::timeout at once if none and `deadline` is min());
-  // throws NodeError on timeout, naming `waiting_for`, and for one that shows another plant in
-  // the session.
-  Wait next_announcement(msg::NodeAnnounce& a, Clock::time_point deadline, const char* waiting_for);
+  // Throws NodeError if `a` shows another plant in this session (its own announcement, or a
+  // node that names it as its plant).
+  void refuse_if_other_plant(const msg::NodeAnnounce& a) const;
+  // The plant's next announcement, checked by refuse_if_other_plant(); NodeError naming
+  // `waiting_for` at the deadline; false if a stop was requested.
+  bool next_announcement(msg::NodeAnnounce& a, Clock::time_point deadline, const std::string& waiting_for);
 
   const runtime::RunConfig& config_;
   Role role_;

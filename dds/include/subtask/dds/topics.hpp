@@ -2,24 +2,24 @@
 //
 // QoS, chosen per topic (docs/topics.md gives the same for authors of other nodes):
 // - Step data (joint_state, joint_torque, task_setpoint, controller_status, plant_status):
-//   RELIABLE, KEEP_ALL within 1024 samples, VOLATILE, writer heartbeat 10 ms; data sharing only
+//   RELIABLE, KEEP_ALL within 1024 samples, VOLATILE, writer heartbeat 30 ms; data sharing only
 //   if dds.data_sharing (no faster here, and its segments are world-readable).
 //   KEEP_ALL is the flow control: a writer whose oldest sample some reader (a recorder on a
 //   busy machine) has not acknowledged waits, up to dds.peer_timeout, instead of dropping it,
 //   so nothing is ever lost. KEEP_LAST 1024 lost samples to a launcher that fell a third of a
-//   second behind on a loaded machine. The 10 ms heartbeat brings the acknowledgements that
-//   free the history long before it fills (with Fast DDS's default 3 s, KEEP_ALL ran 25-35 %
-//   slower); every consumer still checks the step counters.
+//   second behind on a loaded machine. The 30 ms heartbeat brings the acknowledgements that
+//   free the history long before it fills (topics.cpp); every consumer still checks the step
+//   counters.
 //   VOLATILE is enough because nothing is written before step 0 and the start handshake
 //   orders it: a node announces only once each of its step endpoints has matched its peers
 //   from its own side, so when the plant has every announcement, every pair is matched from
 //   both sides. (A reader that matches a writer after the writer's first sample loses that
 //   sample: the VOLATILE start race that once hung runs at step 0.)
 // - Events (announce, run_start, applied_command): RELIABLE, KEEP_LAST 1024, TRANSIENT_LOCAL,
-//   writer heartbeat 10 ms, data sharing off: a node or recorder that joins late still gets all of them.
-// - controller_command: RELIABLE, KEEP_LAST 64, TRANSIENT_LOCAL, writer heartbeat 10 ms, data
-//   sharing off. A client
-//   cannot tell the controller's reader from a recorder's among its matches, so it writes at
+//   writer heartbeat 30 ms, data sharing off: a node or recorder that joins late still gets
+//   all of them.
+// - controller_command: RELIABLE, KEEP_LAST 64, TRANSIENT_LOCAL, writer heartbeat 30 ms, data
+//   sharing off. A client cannot tell the controller's reader from a recorder's among its matches, so it writes at
 //   once and keeps its history until controller_status echoes the command's id: a reader that
 //   matches late still gets it. Each command is applied once (the controller remembers ids).
 #pragma once
