@@ -19,9 +19,10 @@
 //   writer heartbeat 30 ms, data sharing off: a node or recorder that joins late still gets
 //   all of them.
 // - controller_command: RELIABLE, KEEP_LAST 64, TRANSIENT_LOCAL, writer heartbeat 30 ms, data
-//   sharing off. A client cannot tell the controller's reader from a recorder's among its matches, so it writes at
-//   once and keeps its history until controller_status echoes the command's id: a reader that
-//   matches late still gets it. Each command is applied once (the controller remembers ids).
+//   sharing off. A client cannot tell the controller's reader from a recorder's among its
+//   matches, so it writes at once and keeps its history until controller_status echoes the
+//   command's id: a reader that matches late still gets it. Each command is applied once (the
+//   controller remembers ids).
 #pragma once
 
 #include <fastdds/dds/publisher/qos/DataWriterQos.hpp>
