@@ -8,13 +8,15 @@ using namespace eprosima::fastdds::dds;
 
 namespace {
 
-constexpr int kDepth = 1024;  // samples a reliable reader may lag behind before it loses one
+// Samples a reliable reader may lag behind: then a KEEP_ALL writer waits, a KEEP_LAST one drops
+// the oldest.
+constexpr int kDepth = 1024;
 
 template <typename Qos>
-void deep_reliable(Qos& qos, DurabilityQosPolicyKind durability) {
+void deep_reliable(Qos& qos, DurabilityQosPolicyKind durability, HistoryQosPolicyKind history) {
   qos.reliability().kind = RELIABLE_RELIABILITY_QOS;
   qos.durability().kind = durability;
-  qos.history().kind = KEEP_LAST_HISTORY_QOS;
+  qos.history().kind = history;
   qos.history().depth = kDepth;
   qos.resource_limits().max_samples = kDepth;
   qos.resource_limits().max_instances = 1;
@@ -25,8 +27,7 @@ void deep_reliable(Qos& qos, DurabilityQosPolicyKind durability) {
 
 template <typename Qos>
 void step_qos(Qos& qos, const runtime::DdsConfig& dds) {
-  deep_reliable(qos, VOLATILE_DURABILITY_QOS);
-  qos.history().kind = KEEP_ALL_HISTORY_QOS;
+  deep_reliable(qos, VOLATILE_DURABILITY_QOS, KEEP_ALL_HISTORY_QOS);
   // Fast DDS 2.9 would turn data sharing on by itself for bounded types; it is a choice here.
   if (dds.data_sharing) qos.data_sharing().automatic();
 }
@@ -79,7 +80,7 @@ DataReaderQos step_reader_qos(const runtime::DdsConfig& dds) {
 
 DataWriterQos event_writer_qos(const runtime::DdsConfig& dds) {
   DataWriterQos qos = DATAWRITER_QOS_DEFAULT;
-  deep_reliable(qos, TRANSIENT_LOCAL_DURABILITY_QOS);
+  deep_reliable(qos, TRANSIENT_LOCAL_DURABILITY_QOS, KEEP_LAST_HISTORY_QOS);
   block_at_most(qos, dds.peer_timeout);
   heartbeat_often(qos);
   return qos;
@@ -87,7 +88,7 @@ DataWriterQos event_writer_qos(const runtime::DdsConfig& dds) {
 
 DataReaderQos event_reader_qos() {
   DataReaderQos qos = DATAREADER_QOS_DEFAULT;
-  deep_reliable(qos, TRANSIENT_LOCAL_DURABILITY_QOS);
+  deep_reliable(qos, TRANSIENT_LOCAL_DURABILITY_QOS, KEEP_LAST_HISTORY_QOS);
   return qos;
 }
 
