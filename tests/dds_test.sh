@@ -76,7 +76,7 @@ rt = s["realtime"]
 print("realtime:", json.dumps(rt), "max error mm:", s["max_abs_error_mm"])
 assert s["mode"] == "realtime" and s["steps"] == 5000
 assert max(s["max_abs_error_mm"]) < 1.0, s["max_abs_error_mm"]
-# Stale ticks: about 4 % over 60 s on an idle machine, 45 % with both cores busy elsewhere; 90 %
+# Stale ticks: about 2 % over 60 s on an idle machine, 45 % with both cores busy elsewhere; 90 %
 # still fails a controller that falls behind for good (then nearly every tick is stale).
 assert rt["ticks"] == 5000 and 0 <= rt["stale_commands"] < 4500, rt
 assert 900 < rt["period_p50_us"] < 1100, rt
