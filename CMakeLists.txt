@@ -53,6 +53,7 @@ add_subdirectory(plant_node)
 add_subdirectory(controller_node)
 add_subdirectory(trajectory_node)
 add_subdirectory(cli)
+add_subdirectory(python)
 
 if(SUBTASK_BUILD_TESTS)
   enable_testing()

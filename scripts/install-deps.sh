@@ -8,7 +8,7 @@ packages=(
   libsimbody-dev
   libfastrtps-dev libfastcdr-dev fastddsgen fastdds-tools
   libgtest-dev libbenchmark-dev liborocos-kdl-dev
-  pybind11-dev python3-dev python3-numpy python3-matplotlib
+  pybind11-dev python3-dev python3-numpy python3-matplotlib python3-pytest
   iproute2 procps    # the tests: network namespaces, pgrep
 )
 # The recording test reads MCAP files with npm packages; take Debian's Node.js only where no

@@ -69,3 +69,10 @@ foreach(case counts_match_steps paused_recorder killed_recorder bad_input damage
   set_tests_properties(recording_${case} PROPERTIES TIMEOUT 600)
   math(EXPR recording_domain "${recording_domain} + 1")
 endforeach()
+
+# The Python front end (tests/python, pytest), where the module is built.
+if(TARGET subtask_python)
+  add_test(NAME python_core COMMAND ${SUBTASK_PYTHON} -m pytest -q -p no:cacheprovider ${CMAKE_CURRENT_SOURCE_DIR}/python)
+  set_tests_properties(python_core PROPERTIES ENVIRONMENT
+    "PYTHONPATH=${CMAKE_BINARY_DIR}/python;SUBTASK_SOURCE_DIR=${PROJECT_SOURCE_DIR};SUBTASK_BIN_DIR=${CMAKE_BINARY_DIR}/bin")
+endif()

@@ -1,0 +1,20 @@
+# The Python front end: the extension module subtask._core and the package `subtask` around it,
+# laid out in build/python/subtask (PYTHONPATH=build/python). Built only where pybind11 and
+# Debian's Python (/usr/bin/python3, the interpreter with numpy) are found.
+set(PYBIND11_FINDPYTHON ON)
+if(EXISTS /usr/bin/python3 AND NOT Python_EXECUTABLE)
+  set(Python_EXECUTABLE /usr/bin/python3)
+endif()
+find_package(pybind11 2.10 CONFIG QUIET)
+if(NOT pybind11_FOUND)
+  message(STATUS "pybind11 not found: the Python module is not built")
+  return()
+endif()
+
+set(package_dir ${CMAKE_BINARY_DIR}/python/subtask)
+pybind11_add_module(subtask_python NO_EXTRAS src/module.cpp src/model.cpp src/controller.cpp)
+target_link_libraries(subtask_python PRIVATE subtask::core subtask::urdf subtask_warnings)
+set_target_properties(subtask_python PROPERTIES OUTPUT_NAME _core LIBRARY_OUTPUT_DIRECTORY ${package_dir})
+configure_file(subtask/__init__.py ${package_dir}/__init__.py COPYONLY)
+set(SUBTASK_PYTHON ${Python_EXECUTABLE} CACHE INTERNAL "the interpreter the module is built for")
+

@@ -1,0 +1,50 @@
+// What the binding files share: numpy <-> Eigen conversions that check shape and finiteness
+// and raise ValueError naming the argument.
+#pragma once
+
+#include <pybind11/numpy.h>
+#include <pybind11/pybind11.h>
+#include <pybind11/stl.h>
+
+#include <string>
+
+#include "subtask/types.hpp"
+
+namespace subtask::python {
+
+namespace py = pybind11;
+using Array = py::array_t<double, py::array::c_style | py::array::forcecast>;
+
+// A finite vector of `size` values (any 1-D array-like); ValueError naming `what` otherwise.
+template <typename Vector>
+Vector vector_arg(const Array& a, py::ssize_t size, const char* what) {
+  if (a.ndim() != 1 || a.shape(0) != size) {
+    std::string got = "(";
+    for (py::ssize_t d = 0; d < a.ndim(); ++d) got += (d ? ", " : "") + std::to_string(a.shape(d));
+    throw py::value_error(std::string(what) + " must have shape (" + std::to_string(size) + ",), got " + got +
+                          (a.ndim() == 1 ? ",)" : ")"));
+  }
+  Vector v(size);
+  for (py::ssize_t i = 0; i < size; ++i) {
+    v[i] = a.at(i);
+    if (!std::isfinite(v[i])) throw py::value_error(std::string(what) + " is not finite");
+  }
+  return v;
+}
+
+// A new numpy array (rows x cols, or (rows,) if cols == 0) holding `m`, row-major.
+template <typename Matrix>
+py::array_t<double> to_numpy(const Matrix& m, bool as_vector = false) {
+  const auto rows = static_cast<py::ssize_t>(m.rows()), cols = static_cast<py::ssize_t>(m.cols());
+  py::array_t<double> out = as_vector ? py::array_t<double>(rows * cols) : py::array_t<double>({rows, cols});
+  double* data = out.mutable_data();
+  for (py::ssize_t r = 0; r < rows; ++r) {
+    for (py::ssize_t c = 0; c < cols; ++c) data[r * cols + c] = m(r, c);
+  }
+  return out;
+}
+
+void bind_model(py::module_& m);
+void bind_controller(py::module_& m);
+
+}  // namespace subtask::python

@@ -1,0 +1,107 @@
+// subtask.Controller: the general subtask controller (Eq. 9 with Eq. 14) on a Model.
+#include <memory>
+
+#include "model.hpp"
+#include "subtask/subtask_controller.hpp"
+
+namespace subtask::python {
+namespace {
+
+std::unique_ptr<Subtask> subtask_named(const std::string& name, const SubtaskGains& gains) {
+  std::unique_ptr<Subtask> s = make_subtask(name, gains);
+  if (!s) throw py::value_error("unknown subtask '" + name + "' (known: " + subtask_name_list() + ")");
+  return s;
+}
+
+class Controller {
+ public:
+  Controller(Model& model, const std::string& subtask, double kp, double kv, const py::object& K_N, double k,
+             double joint_limit_gain, bool coriolis_compensation)
+      : model_(model), gains_{k, joint_limit_gain},
+        controller_(model.model(), params(model, kp, kv, K_N, coriolis_compensation), subtask_named(subtask, gains_)),
+        subtask_(subtask) {}
+
+  py::tuple update(const Array& q, const Array& qd, const Array& x_d, const Array& xd_d, const Array& xdd_d) {
+    const VectorN q_v = model_.joints(q, "q"), qd_v = model_.joints(qd, "qd");
+    const TaskSetpoint sp{vector_arg<VectorM>(x_d, 3, "x_d"), vector_arg<VectorM>(xd_d, 3, "xd_d"),
+                          vector_arg<VectorM>(xdd_d, 3, "xdd_d")};
+    VectorN tau;
+    ControllerStatus s;
+    controller_.update(q_v, qd_v, sp, tau, s);  // inputs are finite: checked above
+    py::dict status;
+    status["e"] = to_numpy(s.e, true);
+    status["ed"] = to_numpy(s.ed, true);
+    status["eN_dot"] = to_numpy(s.eN_dot, true);
+    status["thetaN_dd"] = to_numpy(s.thetaN_dd, true);
+    status["manipulability"] = s.manipulability;
+    status["sigma_min"] = s.sigma_min;
+    status["damped"] = s.damped;
+    return py::make_tuple(to_numpy(tau, true), status);
+  }
+
+  void set_subtask(const std::string& name) {
+    controller_.set_subtask(subtask_named(name, gains_));
+    subtask_ = name;
+  }
+  const std::string& subtask() const { return subtask_; }
+  ControllerParams& params() { return controller_.params(); }
+
+ private:
+  static ControllerParams params(const Model& model, double kp, double kv, const py::object& K_N, bool coriolis) {
+    ControllerParams p;
+    p.kp = kp;
+    p.kv = kv;
+    p.coriolis_compensation = coriolis;
+    if (py::isinstance<py::float_>(K_N) || py::isinstance<py::int_>(K_N)) {
+      p.K_N = VectorN::Constant(model.model().dof, K_N.cast<double>());
+    } else {
+      p.K_N = model.joints(K_N.cast<Array>(), "K_N");
+    }
+    if (!std::isfinite(kp) || !std::isfinite(kv) || kp < 0.0 || kv < 0.0 || (p.K_N.array() < 0.0).any() ||
+        !p.K_N.allFinite()) {
+      throw py::value_error("kp, kv and K_N must be finite and >= 0");
+    }
+    return p;
+  }
+
+  Model& model_;
+  SubtaskGains gains_;
+  SubtaskController controller_;
+  std::string subtask_;
+};
+
+}  // namespace
+
+void bind_controller(py::module_& m) {
+  py::class_<Controller>(m, "Controller", R"(The general subtask controller (Eq. 9 with Eq. 14) for the position task.
+
+Controller(model, subtask="manipulability", kp=100, kv=100, K_N=100, k=50,
+           joint_limit_gain=1, coriolis_compensation=False)
+    kp [1/s^2] and kv [1/s]: task gains (Kp = kp I, Kv = kv I); K_N [1/s]: null-space gain, a
+    number or one per joint; k: gain of the manipulability subtask f = k det(J J^T);
+    joint_limit_gain: gain of the joint-limit subtask; coriolis_compensation: N = G + C qd
+    instead of G. The defaults are the paper's. Keeps `model` alive and uses its chain.)")
+      .def(py::init<Model&, const std::string&, double, double, const py::object&, double, double, bool>(),
+           py::arg("model"), py::arg("subtask") = "manipulability", py::arg("kp") = 100.0, py::arg("kv") = 100.0,
+           py::arg("K_N") = kPaperNullSpaceGain, py::arg("k") = SubtaskGains{}.manipulability,
+           py::arg("joint_limit_gain") = SubtaskGains{}.joint_limits, py::arg("coriolis_compensation") = false,
+           py::keep_alive<1, 2>())
+      .def("update", &Controller::update, py::arg("q"), py::arg("qd"), py::arg("x_d"), py::arg("xd_d"),
+           py::arg("xdd_d"), R"(One control step: (tau, status).
+
+q [rad], qd [rad/s]: (n,); x_d [m], xd_d [m/s], xdd_d [m/s^2]: the desired end-effector
+position, velocity and acceleration in B, (3,). tau [N m], (n,). status: e = x_d - x [m],
+ed = xd_d - J qd [m/s], eN_dot = P (g - qd) [rad/s], thetaN_dd [rad/s^2], manipulability
+sqrt(det(J J^T)), sigma_min (smallest singular value of J), damped (J# was damped).)")
+      .def("set_subtask", &Controller::set_subtask, py::arg("name"), "switch the subtask (a name of subtask.subtasks())")
+      .def_property_readonly("subtask", &Controller::subtask, "the subtask in force")
+      .def_property(
+          "kp", [](Controller& c) { return c.params().kp; }, [](Controller& c, double v) { c.params().kp = v; },
+          "task stiffness [1/s^2]")
+      .def_property(
+          "kv", [](Controller& c) { return c.params().kv; }, [](Controller& c, double v) { c.params().kv = v; },
+          "task damping [1/s]");
+  m.def("subtasks", &subtask_names, "the subtasks a Controller takes, by name");
+}
+
+}  // namespace subtask::python

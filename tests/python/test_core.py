@@ -1,0 +1,129 @@
+"""subtask.Model and subtask.Controller against the C++ core (the `subtask model` command), the
+physics they must obey (finite differences, energy), and bad input. Run by ctest as python_core."""
+import json
+import os
+import subprocess
+
+import numpy as np
+import pytest
+
+import subtask
+
+SOURCE = os.environ["SUBTASK_SOURCE_DIR"]
+URDF = os.path.join(SOURCE, "robots", "lwa4d.urdf")
+CLI = os.path.join(os.environ["SUBTASK_BIN_DIR"], "subtask")
+RNG = np.random.default_rng(7)
+
+
+@pytest.fixture(scope="module")
+def model():
+    return subtask.Model(URDF)
+
+
+def states(m, count=20):
+    """Random joint states inside the limits, velocities within the velocity limits."""
+    for _ in range(count):
+        yield RNG.uniform(m.lower, m.upper) * 0.9, RNG.uniform(-1, 1, m.dof) * m.velocity_limits
+
+
+def test_model_matches_the_cli_bit_for_bit(model):
+    q = np.array([0.1, 0.2, 0.3, 0.4, 0.5, 0.6, 0.7])
+    out = subprocess.run([CLI, "model", URDF, "--q", ",".join(repr(v) for v in q)], check=True,
+                         capture_output=True, text=True).stdout
+    cli = json.loads(out)
+    assert model.joint_names == cli["joints"]
+    assert list(model.lower) == cli["lower"] and list(model.upper) == cli["upper"]
+    assert list(model.velocity_limits) == cli["velocity"] and list(model.effort_limits) == cli["effort"]
+    assert list(model.ee_position(q)) == cli["ee_position"]
+    assert list(model.ee_rotation(q).ravel()) == cli["ee_rotation"]
+    assert model.manipulability(q) == cli["manipulability"]
+
+
+def test_jacobian_is_the_derivative_of_the_pose(model):
+    h = 1e-6
+    for q, _ in states(model):
+        J = model.jacobian(q)
+        assert J.shape == (6, model.dof)
+        R = model.ee_rotation(q)
+        for i in range(model.dof):
+            dq = np.zeros(model.dof)
+            dq[i] = h
+            dp = (model.ee_position(q + dq) - model.ee_position(q - dq)) / (2 * h)
+            dR = (model.ee_rotation(q + dq) - model.ee_rotation(q - dq)) / (2 * h)
+            w = dR @ R.T  # skew(omega)
+            np.testing.assert_allclose(J[:3, i], dp, atol=1e-8)
+            np.testing.assert_allclose(J[3:, i], [w[2, 1], w[0, 2], w[1, 0]], atol=1e-8)
+
+
+def test_jacobian_dot_is_the_time_derivative_of_the_jacobian(model):
+    h = 1e-6
+    for q, qd in states(model):
+        fd = (model.jacobian(q + h * qd) - model.jacobian(q - h * qd)) / (2 * h)
+        np.testing.assert_allclose(model.jacobian_dot(q, qd), fd, atol=1e-7)
+
+
+def test_dynamics_obey_the_energy_identities(model):
+    h = 1e-6
+    for q, qd in states(model):
+        M = model.mass_matrix(q)
+        np.testing.assert_allclose(M, M.T, atol=1e-12)
+        assert np.linalg.eigvalsh(M).min() > 0
+        # qd^T (Mdot - 2 C) qd = 0: the power of C qd is half that of Mdot qd.
+        Mdot = (model.mass_matrix(q + h * qd) - model.mass_matrix(q - h * qd)) / (2 * h)
+        assert abs(qd @ Mdot @ qd - 2 * qd @ model.coriolis(q, qd)) < 1e-6 * (1 + abs(qd @ Mdot @ qd))
+        # C(q, s qd) s qd is quadratic in the velocity.
+        np.testing.assert_allclose(model.coriolis(q, 2 * qd), 4 * model.coriolis(q, qd), atol=1e-10)
+
+
+def test_gravity_is_the_torque_that_holds_the_arm(model):
+    # At rest on its own setpoint, with no subtask, the controller outputs G(q) alone.
+    controller = subtask.Controller(model, subtask="none")
+    for q, _ in states(model, 5):
+        x = model.ee_position(q)
+        tau, status = controller.update(q, np.zeros(model.dof), x, np.zeros(3), np.zeros(3))
+        np.testing.assert_allclose(tau, model.gravity(q), atol=1e-9)
+        assert np.abs(status["e"]).max() == 0.0 and not status["damped"]
+
+
+def test_controller_status_and_subtasks(model):
+    assert subtask.subtasks() == ["none", "min_motion", "manipulability", "joint_limits"]
+    controller = subtask.Controller(model, kp=225, kv=20, K_N=[100.0] * 7, k=50)
+    q, qd = next(states(model, 1))
+    x = model.ee_position(q)
+    tau, status = controller.update(q, qd, x + 0.01, np.zeros(3), np.zeros(3))
+    assert tau.shape == (7,) and np.isfinite(tau).all()
+    np.testing.assert_allclose(status["e"], [0.01] * 3, atol=1e-15)
+    np.testing.assert_allclose(status["ed"], -model.jacobian(q)[:3] @ qd, atol=1e-12)
+    assert status["manipulability"] == pytest.approx(model.manipulability(q), rel=1e-12)
+    for name in subtask.subtasks():
+        controller.set_subtask(name)
+        assert controller.subtask == name
+        assert np.isfinite(controller.update(q, qd, x, np.zeros(3), np.zeros(3))[0]).all()
+
+
+@pytest.mark.parametrize("call, message", [
+    (lambda m, c: m.jacobian(np.zeros(3)), r"q must have shape \(7,\), got \(3,\)"),
+    (lambda m, c: m.mass_matrix(np.zeros((7, 1))), r"q must have shape \(7,\), got \(7, 1\)"),
+    (lambda m, c: m.gravity([np.nan] * 7), "q is not finite"),
+    (lambda m, c: m.coriolis(np.zeros(7), [np.inf] * 7), "qd is not finite"),
+    (lambda m, c: c.update(np.zeros(7), np.zeros(7), [0, 0], np.zeros(3), np.zeros(3)), "x_d must have shape"),
+    (lambda m, c: c.set_subtask("no_such"), "unknown subtask 'no_such' \\(known: none, min_motion"),
+    (lambda m, c: subtask.Controller(m, subtask="no_such"), "unknown subtask"),
+    (lambda m, c: subtask.Controller(m, kp=-1), "must be finite and >= 0"),
+    (lambda m, c: subtask.Model("/no/such.urdf"), "/no/such.urdf: cannot open"),
+    (lambda m, c: subtask.Model(URDF, tip_link="no_link"), "no_link"),
+    (lambda m, c: subtask.Model(URDF, tool_offset=np.eye(3)), "tool_offset must be"),
+])
+def test_bad_input_raises_value_error(model, call, message):
+    with pytest.raises(ValueError, match=message):
+        call(model, subtask.Controller(model))
+
+
+def test_tool_offset_moves_the_end_effector(model):
+    q = np.full(7, 0.3)
+    shifted = subtask.Model(URDF, tool_offset=[0, 0, 0.1])
+    T = np.eye(4)
+    T[2, 3] = 0.1
+    expected = model.ee_position(q) + model.ee_rotation(q) @ [0, 0, 0.1]
+    np.testing.assert_allclose(shifted.ee_position(q), expected, atol=1e-15)
+    np.testing.assert_allclose(subtask.Model(URDF, tool_offset=T).ee_position(q), expected, atol=1e-15)
