@@ -47,9 +47,7 @@ class ControllerNode {
       if (state.last()) break;
       if (!step(state)) return kExitInterrupted;
     }
-    torque_.wait_acknowledged(kFinalAckTimeout);
-    status_.wait_acknowledged(kFinalAckTimeout);
-    applied_.wait_acknowledged(kFinalAckTimeout);
+    wait_acknowledged(config_.dds, torque_, status_, applied_);
     return kExitOk;
   }
 

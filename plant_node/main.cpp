@@ -41,8 +41,7 @@ class PlantNode {
     const int code = config_.mode == "lockstep" ? lockstep() : realtime();
     if (code != kExitOk) return code;
     publish_state(true);
-    state_.wait_acknowledged(kFinalAckTimeout);
-    status_.wait_acknowledged(kFinalAckTimeout);
+    wait_acknowledged(config_.dds, state_, status_);
     return kExitOk;
   }
 

@@ -39,7 +39,7 @@ int run(const runtime::RunConfig& c) {
     if (state.last()) break;
     if (next <= state.k() + kWindow / 2) publish_until(state.k() + kWindow);
   }
-  setpoints.wait_acknowledged(kFinalAckTimeout);
+  wait_acknowledged(c.dds, setpoints);
   return kExitOk;
 }
 

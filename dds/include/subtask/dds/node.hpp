@@ -2,6 +2,7 @@
 // SIGINT/SIGTERM handling, exit codes and messages, and waiting for its peers.
 #pragma once
 
+#include <algorithm>
 #include <functional>
 #include <stdexcept>
 #include <string>
@@ -75,8 +76,15 @@ bool take_step(Reader& reader, std::int64_t k, Msg& out, const runtime::DdsConfi
   }
 }
 
-// How long a node that has finished waits for its last samples to be acknowledged [s]. A
-// subscriber that died holds this up until its lease expires; the run is over by then.
-inline constexpr double kFinalAckTimeout = 2.0;
+// Waits until every matched reader has acknowledged everything `writers` wrote, within
+// dds.peer_timeout in all: a reader that lags (a recorder on a busy machine) still gets every
+// sample before the node exits, and one that died stops counting when its lease (3 s) ends.
+// False if some sample was still unacknowledged at the deadline.
+template <typename... Writers>
+bool wait_acknowledged(const runtime::DdsConfig& dds, Writers&... writers) {
+  const auto deadline = peer_deadline(dds);
+  const auto left = [&] { return std::max(0.0, std::chrono::duration<double>(deadline - Clock::now()).count()); };
+  return (writers.wait_acknowledged(left()) && ...);
+}
 
 }  // namespace subtask::dds
