@@ -7,6 +7,11 @@
 namespace subtask::python {
 namespace {
 
+double gain(double v, const char* what) {
+  if (!std::isfinite(v) || v < 0.0) throw py::value_error(std::string(what) + " must be finite and >= 0");
+  return v;
+}
+
 std::unique_ptr<Subtask> subtask_named(const std::string& name, const SubtaskGains& gains) {
   std::unique_ptr<Subtask> s = make_subtask(name, gains);
   if (!s) throw py::value_error("unknown subtask '" + name + "' (known: " + subtask_name_list() + ")");
@@ -49,18 +54,15 @@ class Controller {
  private:
   static ControllerParams params(const Model& model, double kp, double kv, const py::object& K_N, bool coriolis) {
     ControllerParams p;
-    p.kp = kp;
-    p.kv = kv;
+    p.kp = gain(kp, "kp");
+    p.kv = gain(kv, "kv");
     p.coriolis_compensation = coriolis;
     if (py::isinstance<py::float_>(K_N) || py::isinstance<py::int_>(K_N)) {
       p.K_N = VectorN::Constant(model.model().dof, K_N.cast<double>());
     } else {
       p.K_N = model.joints(K_N.cast<Array>(), "K_N");
     }
-    if (!std::isfinite(kp) || !std::isfinite(kv) || kp < 0.0 || kv < 0.0 || (p.K_N.array() < 0.0).any() ||
-        !p.K_N.allFinite()) {
-      throw py::value_error("kp, kv and K_N must be finite and >= 0");
-    }
+    if (!p.K_N.allFinite() || (p.K_N.array() < 0.0).any()) throw py::value_error("K_N must be finite and >= 0");
     return p;
   }
 
@@ -96,11 +98,11 @@ sqrt(det(J J^T)), sigma_min (smallest singular value of J), damped (J# was dampe
       .def("set_subtask", &Controller::set_subtask, py::arg("name"), "switch the subtask (a name of subtask.subtasks())")
       .def_property_readonly("subtask", &Controller::subtask, "the subtask in force")
       .def_property(
-          "kp", [](Controller& c) { return c.params().kp; }, [](Controller& c, double v) { c.params().kp = v; },
-          "task stiffness [1/s^2]")
+          "kp", [](Controller& c) { return c.params().kp; },
+          [](Controller& c, double v) { c.params().kp = gain(v, "kp"); }, "task stiffness [1/s^2]")
       .def_property(
-          "kv", [](Controller& c) { return c.params().kv; }, [](Controller& c, double v) { c.params().kv = v; },
-          "task damping [1/s]");
+          "kv", [](Controller& c) { return c.params().kv; },
+          [](Controller& c, double v) { c.params().kv = gain(v, "kv"); }, "task damping [1/s]");
   m.def("subtasks", &subtask_names, "the subtasks a Controller takes, by name");
 }
 
