@@ -38,7 +38,7 @@ class ControllerNode {
     msg::JointState state;
     for (;;) {
       if (!take_next(states_, state, config_.dds, "plant_node", topic::kJointState)) return kExitInterrupted;
-      if (config_.mode == "realtime") {  // answer the newest state only
+      if (!lockstep_) {  // realtime: answer the newest state only
         std::size_t skipped = 0;
         msg::JointState newer;
         if (!state.last() && states_.take_latest(newer, skipped)) state = newer;
@@ -99,8 +99,7 @@ class ControllerNode {
   // States come from one plant, in order (with gaps in realtime mode): anything else, such as
   // a second plant publishing in this session, ends the run instead of being answered.
   void check_order(const msg::JointState& s) {
-    const bool lockstep = config_.mode == "lockstep";
-    if (lockstep ? s.k() != next_state_ : s.k() < next_state_) {
+    if (lockstep_ ? s.k() != next_state_ : s.k() < next_state_) {
       throw NodeError("joint_state " + std::to_string(s.k()) + " arrived while step " + std::to_string(next_state_) +
                       " was expected: " +
                       (s.k() < next_state_ ? "is a second plant_node publishing in this session?" : "samples were lost"));
@@ -127,6 +126,7 @@ class ControllerNode {
   }
 
   const runtime::RunConfig& config_;
+  const bool lockstep_ = config_.mode == "lockstep";  // else realtime
   Participant participant_;
   Reader<msg::JointState, msg::JointStatePubSubType> states_;
   Reader<msg::TaskSetpoint, msg::TaskSetpointPubSubType> setpoints_;

@@ -29,14 +29,15 @@ inline constexpr int kExitInterrupted = 130;
 int run_node(int argc, char** argv, const std::string& name, const std::string& description,
              const std::function<int(const runtime::RunConfig&)>& body);
 
+// The deadline peer_timeout from now.
+Clock::time_point peer_deadline(const runtime::DdsConfig& dds);
+
 // Waits until `endpoint` has matched `count` peers; throws NodeError naming `what` on timeout.
 // Returns false if a stop was requested.
 template <typename Endpoint>
 bool wait_for_peers(Endpoint& endpoint, int count, const runtime::DdsConfig& dds,
                     const std::string& what) {
-  const Wait w = endpoint.wait_matched(
-      count, Clock::now() + std::chrono::duration_cast<Clock::duration>(
-                                std::chrono::duration<double>(dds.peer_timeout)));
+  const Wait w = endpoint.wait_matched(count, peer_deadline(dds));
   if (w == Wait::timeout) {
     throw NodeError("timed out after " + std::to_string(dds.peer_timeout) + " s waiting for " + what +
                     " (matched " + std::to_string(endpoint.matched()) + " of " +
@@ -45,8 +46,6 @@ bool wait_for_peers(Endpoint& endpoint, int count, const runtime::DdsConfig& dds
   return w == Wait::ok;
 }
 
-// The deadline peer_timeout from now.
-Clock::time_point peer_deadline(const runtime::DdsConfig& dds);
 
 // The next sample `peer` publishes on `topic` (a topic name, or one and the step awaited);
 // NodeError naming both after dds.peer_timeout of silence. False if a stop was requested.
