@@ -86,7 +86,8 @@ int run_command(const Args& args) {
     config.dds.session = "run-" + std::to_string(getpid());
     overrides.push_back("dds.session=" + config.dds.session);
   }
-  std::fprintf(stderr, "subtask run: session %s\n", config.dds.session.c_str());
+  std::fprintf(stderr, "subtask run: session %s (a node started elsewhere joins with --session %s --set dds.recorders=%d)\n",
+               config.dds.session.c_str(), config.dds.session.c_str(), config.dds.recorders);
   dds::install_stop_handlers();
   bool killed = false;
   const int code = supervise(config, config_path, overrides, local, out_dir, record, killed);

@@ -4,6 +4,7 @@ subtask_add_library(dds
   src/stop.cpp
   src/participant.cpp
   src/topics.cpp
+  src/raw_type.cpp
   src/convert.cpp
   src/node.cpp
   src/handshake.cpp

@@ -12,9 +12,13 @@ if(NOT pybind11_FOUND)
 endif()
 
 set(package_dir ${CMAKE_BINARY_DIR}/python/subtask)
-pybind11_add_module(subtask_python NO_EXTRAS src/module.cpp src/model.cpp src/controller.cpp)
-target_link_libraries(subtask_python PRIVATE subtask::core subtask::urdf subtask_warnings)
+pybind11_add_module(subtask_python NO_EXTRAS src/module.cpp src/model.cpp src/controller.cpp src/simulation.cpp
+  src/recording.cpp src/participant.cpp)
+target_link_libraries(subtask_python PRIVATE subtask::core subtask::urdf subtask::runtime subtask::simbody
+  subtask::recording subtask::dds subtask_warnings)
 set_target_properties(subtask_python PROPERTIES OUTPUT_NAME _core LIBRARY_OUTPUT_DIRECTORY ${package_dir})
-configure_file(subtask/__init__.py ${package_dir}/__init__.py COPYONLY)
+foreach(file __init__.py node.py)
+  configure_file(subtask/${file} ${package_dir}/${file} COPYONLY)
+endforeach()
 set(SUBTASK_PYTHON ${Python_EXECUTABLE} CACHE INTERNAL "the interpreter the module is built for")
 

@@ -5,4 +5,5 @@ subtask_add_library(recording
   src/mcap_writer.cpp
   src/mcap_reader.cpp
   src/cdr_decoder.cpp
+  src/cdr_encoder.cpp
   src/csv_export.cpp)

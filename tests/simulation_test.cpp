@@ -132,7 +132,7 @@ TEST(InProcessRun, WritesTheSummaryAndTimeSeries) {
   std::ifstream csv(dir + "/timeseries.csv");
   std::string header;
   std::getline(csv, header);
-  EXPECT_EQ(header.rfind("k,t,q0,q1,q2,q3,q4,q5,q6,qd0,", 0), 0u) << header;
+  EXPECT_EQ(header.rfind("k,t,q_0,q_1,q_2,q_3,q_4,q_5,q_6,qd_0,", 0), 0u) << header;
   long k = 0;
   for (std::string line; std::getline(csv, line); ++k) {
     std::istringstream row(line);

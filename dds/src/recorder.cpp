@@ -5,8 +5,8 @@
 #include <fastdds/dds/subscriber/DataReader.hpp>
 #include <fastdds/dds/subscriber/DataReaderListener.hpp>
 #include <fastdds/dds/subscriber/SampleInfo.hpp>
-#include <fastdds/dds/topic/TopicDataType.hpp>
 
+#include "subtask/dds/raw_type.hpp"
 #include "subtask/dds/topics.hpp"
 #include "subtask/recording/cdr_decoder.hpp"
 #include "subtask_idl_text.hpp"
@@ -14,45 +14,6 @@
 
 namespace subtask::dds {
 namespace {
-
-using eprosima::fastrtps::rtps::SerializedPayload_t;
-
-struct RawSample {
-  std::vector<std::uint8_t> bytes;
-};
-
-// Carries serialized samples of the named type as opaque bytes.
-class RawType : public eprosima::fastdds::dds::TopicDataType {
- public:
-  RawType(const std::string& name, std::uint32_t max_size) {
-    setName(name.c_str());
-    m_typeSize = max_size;
-    m_isGetKeyDefined = false;
-  }
-  bool serialize(void* data, SerializedPayload_t* payload) override {
-    const auto& bytes = static_cast<RawSample*>(data)->bytes;
-    if (bytes.size() > payload->max_size) return false;
-    std::copy(bytes.begin(), bytes.end(), payload->data);
-    payload->length = static_cast<std::uint32_t>(bytes.size());
-    return true;
-  }
-  bool deserialize(SerializedPayload_t* payload, void* data) override {
-    static_cast<RawSample*>(data)->bytes.assign(payload->data, payload->data + payload->length);
-    return true;
-  }
-  std::function<std::uint32_t()> getSerializedSizeProvider(void* data) override {
-    return [data] { return static_cast<std::uint32_t>(static_cast<RawSample*>(data)->bytes.size()); };
-  }
-  void* createData() override { return new RawSample(); }
-  void deleteData(void* data) override { delete static_cast<RawSample*>(data); }
-  bool getKey(void*, eprosima::fastrtps::rtps::InstanceHandle_t*, bool) override { return false; }
-};
-
-template <typename PubSub>
-TopicInfo info(const char* topic) {
-  PubSub type;
-  return {topic, type.getName(), type.m_typeSize};
-}
 
 std::uint64_t now_ns() {
   return static_cast<std::uint64_t>(std::chrono::duration_cast<std::chrono::nanoseconds>(
@@ -62,20 +23,6 @@ std::uint64_t now_ns() {
 
 }  // namespace
 
-const std::vector<TopicInfo>& project_topics() {
-  static const std::vector<TopicInfo> topics{
-      info<msg::JointStatePubSubType>(topic::kJointState),
-      info<msg::JointTorquePubSubType>(topic::kJointTorque),
-      info<msg::TaskSetpointPubSubType>(topic::kTaskSetpoint),
-      info<msg::ControllerStatusPubSubType>(topic::kControllerStatus),
-      info<msg::PlantStatusPubSubType>(topic::kPlantStatus),
-      info<msg::ControllerCommandPubSubType>(topic::kControllerCommand),
-      info<msg::ControllerCommandPubSubType>(topic::kAppliedCommand),
-      info<msg::NodeAnnouncePubSubType>(topic::kAnnounce),
-      info<msg::RunStartPubSubType>(topic::kRunStart)};
-  return topics;
-}
-
 class Recorder::Channel : public eprosima::fastdds::dds::DataReaderListener {
  public:
   Channel(Recorder& owner, const TopicInfo& t, std::uint16_t channel_id)
@@ -84,10 +31,7 @@ class Recorder::Channel : public eprosima::fastdds::dds::DataReaderListener {
     eprosima::fastdds::dds::TypeSupport type(new RawType(t.type, t.max_size));
     auto* topic = owner.participant_.topic(t.topic, type);
     const auto& dds = owner.participant_.config();
-    const auto qos = is_step                                ? step_reader_qos(dds)
-                     : t.topic == topic::kControllerCommand ? command_reader_qos()
-                                                            : event_reader_qos();
-    reader_ = owner.participant_.subscriber()->create_datareader(topic, qos, this);
+    reader_ = owner.participant_.subscriber()->create_datareader(topic, reader_qos(t.topic, dds), this);
     if (!reader_) throw DdsError("could not create a recorder reader on '" + t.topic + "'");
   }
   ~Channel() override { owner_.participant_.subscriber()->delete_datareader(reader_); }
@@ -122,6 +66,7 @@ Recorder::Recorder(Participant& participant, const std::vector<std::string>& top
   const auto& fields = state_type_.fields;
   state_last_field_ = static_cast<std::size_t>(
       std::find_if(fields.begin(), fields.end(), [](const auto& f) { return f.name == "last"; }) - fields.begin());
+  for (const std::string& t : topics) find_topic(t);  // DdsError for a name that is none
   std::map<std::string, std::uint16_t> schemas;
   for (const TopicInfo& t : project_topics()) {
     if (!topics.empty() && std::find(topics.begin(), topics.end(), t.topic) == topics.end()) continue;
@@ -129,11 +74,6 @@ Recorder::Recorder(Participant& participant, const std::vector<std::string>& top
     const std::uint16_t id = writer_.add_channel(schemas[t.type], participant.config().topic_name(t.topic), "cdr",
                                                  {{"dds_type", t.type}});
     channels_.push_back(std::make_unique<Channel>(*this, t, id));
-  }
-  for (const std::string& t : topics) {
-    if (std::none_of(project_topics().begin(), project_topics().end(), [&](const TopicInfo& i) { return i.topic == t; })) {
-      throw DdsError("unknown topic '" + t + "'");
-    }
   }
 }
 

@@ -2,6 +2,8 @@
 
 #include <cmath>
 
+#include "subtask/dds/participant.hpp"
+
 namespace subtask::dds {
 
 using namespace eprosima::fastdds::dds;
@@ -57,7 +59,41 @@ void block_at_most(DataWriterQos& qos, double seconds) {
       static_cast<int32_t>(whole), static_cast<uint32_t>((seconds - whole) * 1e9));
 }
 
+template <typename PubSub>
+TopicInfo info(const char* topic) {
+  PubSub type;
+  return {topic, type.getName(), type.m_typeSize};
+}
+
 }  // namespace
+
+const std::vector<TopicInfo>& project_topics() {
+  static const std::vector<TopicInfo> topics{
+      info<msg::JointStatePubSubType>(topic::kJointState),
+      info<msg::JointTorquePubSubType>(topic::kJointTorque),
+      info<msg::TaskSetpointPubSubType>(topic::kTaskSetpoint),
+      info<msg::ControllerStatusPubSubType>(topic::kControllerStatus),
+      info<msg::PlantStatusPubSubType>(topic::kPlantStatus),
+      info<msg::ControllerCommandPubSubType>(topic::kControllerCommand),
+      info<msg::ControllerCommandPubSubType>(topic::kAppliedCommand),
+      info<msg::NodeAnnouncePubSubType>(topic::kAnnounce),
+      info<msg::RunStartPubSubType>(topic::kRunStart)};
+  return topics;
+}
+
+const TopicInfo& find_topic(const std::string& topic) {
+  std::string known;
+  for (const TopicInfo& t : project_topics()) {
+    if (t.topic == topic) return t;
+    known += (known.empty() ? "" : ", ") + t.topic;
+  }
+  throw DdsError("unknown topic '" + topic + "' (known: " + known + ")");
+}
+
+int step_subscribers(const std::string& t, const runtime::DdsConfig& dds) {
+  const int nodes = t == topic::kJointState ? 2 : (t == topic::kJointTorque || t == topic::kTaskSetpoint) ? 1 : 0;
+  return nodes + dds.recorders;
+}
 
 bool is_step_topic(const std::string& t) {
   return t == topic::kJointState || t == topic::kJointTorque || t == topic::kTaskSetpoint ||
@@ -103,6 +139,16 @@ DataReaderQos command_reader_qos() {
   DataReaderQos qos = DATAREADER_QOS_DEFAULT;
   command_qos(qos);
   return qos;
+}
+
+DataWriterQos writer_qos(const std::string& t, const runtime::DdsConfig& dds) {
+  if (is_step_topic(t)) return step_writer_qos(dds);
+  return t == topic::kControllerCommand ? command_writer_qos() : event_writer_qos(dds);
+}
+
+DataReaderQos reader_qos(const std::string& t, const runtime::DdsConfig& dds) {
+  if (is_step_topic(t)) return step_reader_qos(dds);
+  return t == topic::kControllerCommand ? command_reader_qos() : event_reader_qos();
 }
 
 }  // namespace subtask::dds

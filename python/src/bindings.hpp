@@ -9,6 +9,7 @@
 #include <cmath>
 #include <string>
 
+#include "subtask/runtime/run_config.hpp"
 #include "subtask/types.hpp"
 
 namespace subtask::python {
@@ -45,7 +46,14 @@ py::array_t<double> to_numpy(const Matrix& m, bool as_vector = false) {
   return out;
 }
 
+// The run config at `path` with `set`'s {key.path: value} overrides applied (values as JSON,
+// as `--set` takes them); ConfigError (ValueError) names what is wrong.
+runtime::RunConfig load_config(const std::string& path, const py::dict& set);
+
 void bind_model(py::module_& m);
 void bind_controller(py::module_& m);
+void bind_simulation(py::module_& m);
+void bind_recording(py::module_& m);
+void bind_participant(py::module_& m);
 
 }  // namespace subtask::python

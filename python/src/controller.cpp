@@ -22,8 +22,10 @@ class Controller {
  public:
   Controller(Model& model, const std::string& subtask, double kp, double kv, const py::object& K_N, double k,
              double joint_limit_gain, bool coriolis_compensation)
-      : model_(model), gains_{k, joint_limit_gain},
-        controller_(model.model(), params(model, kp, kv, K_N, coriolis_compensation), subtask_named(subtask, gains_)),
+      : Controller(model, subtask, params(model, kp, kv, K_N, coriolis_compensation), {k, joint_limit_gain}) {}
+  // Everything as given (a run config's controller section).
+  Controller(Model& model, const std::string& subtask, const ControllerParams& params, const SubtaskGains& gains)
+      : model_(model), gains_(gains), controller_(model.model(), params, subtask_named(subtask, gains_)),
         subtask_(subtask) {}
 
   py::tuple update(const Array& q, const Array& qd, const Array& x_d, const Array& xd_d, const Array& xdd_d) {
@@ -88,6 +90,18 @@ Controller(model, subtask="manipulability", kp=100, kv=100, K_N=100, k=50,
            py::arg("K_N") = kPaperNullSpaceGain, py::arg("k") = SubtaskGains{}.manipulability,
            py::arg("joint_limit_gain") = SubtaskGains{}.joint_limits, py::arg("coriolis_compensation") = false,
            py::keep_alive<1, 2>())
+      .def_static(
+          "from_config",
+          [](const std::string& config, const py::dict& set) {
+            const runtime::RunConfig c = load_config(config, set);
+            auto model = std::make_unique<Model>(c.model);
+            auto controller = std::make_unique<Controller>(*model, c.controller.subtask, c.controller.params,
+                                                           c.controller.gains);
+            return py::make_tuple(py::cast(std::move(model)), py::cast(std::move(controller)));
+          },
+          py::arg("config"), py::arg("set") = py::dict(),
+          R"((model, controller) exactly as a run config's controller_node makes them: its chain,
+subtask, gains, null-space gain, damping and Coriolis compensation.)")
       .def("update", &Controller::update, py::arg("q"), py::arg("qd"), py::arg("x_d"), py::arg("xd_d"),
            py::arg("xdd_d"), R"(One control step: (tau, status).
 

@@ -115,6 +115,9 @@ wrong shape or a value that is not finite. Not thread-safe: one Model per thread
                     const std::optional<Array>&>(),
            py::arg("urdf"), py::arg("base_link") = py::none(), py::arg("tip_link") = py::none(),
            py::arg("tool_offset") = py::none())
+      .def_static(
+          "from_config", [](const std::string& config, const py::dict& set) { return Model(load_config(config, set).model); },
+          py::arg("config"), py::arg("set") = py::dict(), "the chain a run config names (with its tool offset)")
       .def_property_readonly("dof", [](const Model& self) { return self.model().dof; }, "number of joints n")
       .def_property_readonly(
           "joint_names",

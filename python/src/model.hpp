@@ -16,6 +16,7 @@ class Model {
   // tool_offset: E in the tip link's frame, a (3,) translation [m] or a (4, 4) transform.
   Model(const std::string& urdf, const std::optional<std::string>& base_link,
         const std::optional<std::string>& tip_link, const std::optional<Array>& tool_offset);
+  explicit Model(RobotModel model) : model_(std::move(model)) {}  // a run config's chain
 
   const RobotModel& model() const { return model_; }
   // The joint vector of size dof in `a`, checked (ValueError naming `what`).

@@ -1,11 +1,27 @@
 // subtask._core: the C++ core for Python (the package `subtask` re-exports it).
 #include "bindings.hpp"
 #include "subtask/robot_model.hpp"
+#include "subtask/runtime/config_reader.hpp"
+
+namespace subtask::python {
+
+runtime::RunConfig load_config(const std::string& path, const py::dict& set) {
+  const py::object dumps = py::module_::import("json").attr("dumps");
+  std::vector<std::string> overrides;
+  for (const auto& [key, value] : set) overrides.push_back(py::str(key).cast<std::string>() + "=" + dumps(value).cast<std::string>());
+  return runtime::load_run_config(path, overrides);
+}
+
+}  // namespace subtask::python
 
 PYBIND11_MODULE(_core, m) {
-  m.doc() = "The general subtask controller's C++ core: models, kinematics, dynamics, the controller.";
-  // A model that cannot be built is bad input.
+  m.doc() = "The general subtask controller's C++ core: models, the controller, runs, recordings, DDS.";
+  // A model or config that cannot be built is bad input.
   pybind11::register_exception<subtask::ModelError>(m, "ModelError", PyExc_ValueError);
+  pybind11::register_exception<subtask::runtime::ConfigError>(m, "ConfigError", PyExc_ValueError);
   subtask::python::bind_model(m);
   subtask::python::bind_controller(m);
+  subtask::python::bind_simulation(m);
+  subtask::python::bind_recording(m);
+  subtask::python::bind_participant(m);
 }

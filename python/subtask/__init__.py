@@ -1,10 +1,14 @@
 """subtask: the general subtask controller for redundant arms, from Python.
 
-Model (a URDF chain with its kinematics and dynamics), Controller (Eq. 9 with Eq. 14) and
-subtasks() come from the C++ core underneath; arrays are numpy float64, expressed in the
+Model (a URDF chain with its kinematics and dynamics), Controller (Eq. 9 with Eq. 14),
+simulate() (a whole run in this process, as `subtask sim`), Recording (an MCAP recording as
+numpy arrays) and Participant (DDS with the C++ nodes' QoS and start handshake, to take any
+node's role) come from the C++ core underneath. Arrays are numpy float64, expressed in the
 arm's base frame B, SI units (m, rad, s, N m). Bad input raises ValueError with the core's
-message.
+message; a run or DDS failure raises RuntimeError.
 """
-from ._core import Controller, Model, ModelError, subtasks
+from ._core import (ConfigError, Controller, DdsError, DecodeError, Model, ModelError, Participant, Reader,
+                    Recording, RecordingError, Writer, simulate, subtasks)
 
-__all__ = ["Controller", "Model", "ModelError", "subtasks"]
+__all__ = ["ConfigError", "Controller", "DdsError", "DecodeError", "Model", "ModelError", "Participant",
+           "Reader", "Recording", "RecordingError", "Writer", "simulate", "subtasks"]

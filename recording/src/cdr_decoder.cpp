@@ -9,18 +9,27 @@ namespace {
 
 using Kind = IdlField::Kind;
 
-Kind kind_of(const std::string& type, const std::string& field) {
+// The field `type name` declares: its kind and bounds.
+IdlField field_of(const std::string& type, const std::string& name) {
   static const std::map<std::string, Kind> kinds{
       {"long", Kind::int32}, {"unsigned long", Kind::uint32}, {"long long", Kind::int64},
       {"unsigned long long", Kind::uint64}, {"float", Kind::float32}, {"double", Kind::float64},
       {"boolean", Kind::boolean}, {"string", Kind::string}};
-  if (const auto it = kinds.find(type); it != kinds.end()) return it->second;
-  if (std::regex_match(type, std::regex(R"(string\s*<\s*\d+\s*>)"))) return Kind::string;
-  if (std::regex_match(type, std::regex(R"(sequence\s*<\s*double\s*(,\s*\d+\s*)?>)"))) return Kind::double_sequence;
-  if (std::regex_match(type, std::regex(R"(sequence\s*<\s*string\s*(<\s*\d+\s*>)?\s*(,\s*\d+\s*)?>)"))) {
-    return Kind::string_sequence;
+  if (const auto it = kinds.find(type); it != kinds.end()) return {name, it->second};
+  const auto bound = [&](const std::ssub_match& m) {
+    if (!m.matched) return 0u;
+    if (m.length() > 9) throw DecodeError("IDL field '" + name + "' has a bound too large: " + m.str());
+    return static_cast<std::uint32_t>(std::stoul(m.str()));
+  };
+  std::smatch m;
+  if (std::regex_match(type, m, std::regex(R"(string\s*<\s*(\d+)\s*>)"))) return {name, Kind::string, bound(m[1])};
+  if (std::regex_match(type, m, std::regex(R"(sequence\s*<\s*double\s*(?:,\s*(\d+)\s*)?>)"))) {
+    return {name, Kind::double_sequence, bound(m[1])};
   }
-  throw DecodeError("IDL field '" + field + "' has type '" + type + "', which the decoder does not support");
+  if (std::regex_match(type, m, std::regex(R"(sequence\s*<\s*string\s*(?:<\s*(\d+)\s*>)?\s*(?:,\s*(\d+)\s*)?>)"))) {
+    return {name, Kind::string_sequence, bound(m[2]), bound(m[1])};
+  }
+  throw DecodeError("IDL field '" + name + "' has type '" + type + "', which the decoder does not support");
 }
 
 std::string strip_comments(const std::string& text) {
@@ -88,7 +97,7 @@ std::map<std::string, IdlStruct> parse_idl(const std::string& text) {
       const auto space = decl.find_last_of(' ');
       if (space == std::string::npos) throw DecodeError("IDL field without a type: '" + decl + "'");
       const std::string name = decl.substr(space + 1);
-      current->fields.push_back({name, kind_of(decl.substr(0, space), name)});
+      current->fields.push_back(field_of(decl.substr(0, space), name));
     } else if (current) {
       current = nullptr;  // a struct's closing brace
     } else if (!modules.empty()) {

@@ -8,7 +8,8 @@
 namespace subtask::runtime {
 
 nlohmann::json run_in_process(const RunConfig& config, const PlantFactory& make_plant,
-                              const std::string& out_dir, const Progress& progress) {
+                              const std::string& out_dir, const Progress& progress,
+                              const StepObserver& observer) {
   TrajectoryComponent trajectory(config);
   ControllerComponent controller(config);
   PlantComponent plant(config, make_plant);
@@ -33,6 +34,7 @@ nlohmann::json run_in_process(const RunConfig& config, const PlantFactory& make_
                      ": the plant's integration diverged (friction too stiff for dt?)");
     }
     recorder.add_step(state, setpoint, torque, status, ps);
+    if (observer) observer(state, setpoint, torque, status, ps);
     if (progress && (k % report_every == 0)) {
       progress(static_cast<double>(k) / static_cast<double>(steps), status.e.norm());
     }

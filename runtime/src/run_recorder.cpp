@@ -6,8 +6,9 @@
 namespace subtask::runtime {
 namespace {
 
+// name_0, name_1, ...: the columns of `subtask export --csv` (and the Python front end's names).
 void columns(std::ofstream& out, const char* name, int n) {
-  for (int i = 0; i < n; ++i) out << ',' << name << i;
+  for (int i = 0; i < n; ++i) out << ',' << name << '_' << i;
 }
 
 template <typename V>
@@ -31,7 +32,7 @@ RunRecorder::RunRecorder(const RunConfig& config, const std::string& dir)
   columns(csv_, "q", n);
   columns(csv_, "qd", n);
   columns(csv_, "tau", n);
-  csv_ << ",x,y,z,x_d,y_d,z_d,xd_d,yd_d,zd_d,e_x,e_y,e_z";
+  for (const char* name : {"x", "x_d", "xd_d", "xdd_d", "e"}) columns(csv_, name, 3);
   columns(csv_, "eN_dot", n);
   csv_ << ",eN_dot_norm,manipulability,sigma_min,damped,qd_norm,clamped\n";
 }
@@ -73,6 +74,7 @@ void RunRecorder::add_step(const JointState& state, const Setpoint& sp, const Jo
   values(csv_, (sp.value.x - e).eval());
   values(csv_, sp.value.x);
   values(csv_, sp.value.xd);
+  values(csv_, sp.value.xdd);
   values(csv_, e);
   values(csv_, status.eN_dot);
   csv_ << ',' << final_eN_ << ',' << status.manipulability << ',' << status.sigma_min << ','

@@ -67,8 +67,12 @@ template <typename Msg, typename PubSub>
 class Writer : public eprosima::fastdds::dds::DataWriterListener {
  public:
   Writer(Participant& p, const std::string& topic, const eprosima::fastdds::dds::DataWriterQos& qos)
+      : Writer(p, topic, eprosima::fastdds::dds::TypeSupport(new PubSub()), qos) {}
+  // With a type support made by the caller (a RawType: PubSub is then RawType, Msg RawSample).
+  Writer(Participant& p, const std::string& topic, eprosima::fastdds::dds::TypeSupport type,
+         const eprosima::fastdds::dds::DataWriterQos& qos)
       : publisher_(p.publisher()) {
-    writer_ = publisher_->create_datawriter(p.topic<PubSub>(topic), qos, this);
+    writer_ = publisher_->create_datawriter(p.topic(topic, type), qos, this);
     if (!writer_) throw DdsError("could not create a writer on '" + p.config().topic_name(topic) + "'");
     blocking_ = std::chrono::duration_cast<Clock::duration>(
         std::chrono::nanoseconds(qos.reliability().max_blocking_time.to_ns()));
@@ -119,8 +123,12 @@ template <typename Msg, typename PubSub>
 class Reader : public eprosima::fastdds::dds::DataReaderListener {
  public:
   Reader(Participant& p, const std::string& topic, const eprosima::fastdds::dds::DataReaderQos& qos)
+      : Reader(p, topic, eprosima::fastdds::dds::TypeSupport(new PubSub()), qos) {}
+  // With a type support made by the caller, as for Writer.
+  Reader(Participant& p, const std::string& topic, eprosima::fastdds::dds::TypeSupport type,
+         const eprosima::fastdds::dds::DataReaderQos& qos)
       : subscriber_(p.subscriber()) {
-    reader_ = subscriber_->create_datareader(p.topic<PubSub>(topic), qos, this);
+    reader_ = subscriber_->create_datareader(p.topic(topic, type), qos, this);
     if (!reader_) throw DdsError("could not create a reader on '" + p.config().topic_name(topic) + "'");
   }
   ~Reader() override { subscriber_->delete_datareader(reader_); }

@@ -30,14 +30,8 @@ class Participant {
   Participant(const Participant&) = delete;
   Participant& operator=(const Participant&) = delete;
 
-  // The topic `prefix + name` of type PubSub (registered on first use).
-  template <typename PubSub>
-  eprosima::fastdds::dds::Topic* topic(const std::string& name) {
-    eprosima::fastdds::dds::TypeSupport type(new PubSub());
-    return topic(name, type);
-  }
-
-  // The topic `prefix + name` of an already made type support (e.g. a raw type).
+  // The topic `prefix + name` of `type` (registered on first use; the first type support given
+  // for a topic is the one it keeps).
   eprosima::fastdds::dds::Topic* topic(const std::string& name, eprosima::fastdds::dds::TypeSupport& type);
 
   eprosima::fastdds::dds::Publisher* publisher() { return publisher_; }

@@ -13,18 +13,11 @@
 #include <vector>
 
 #include "subtask/dds/participant.hpp"
+#include "subtask/dds/topics.hpp"
 #include "subtask/recording/cdr_decoder.hpp"
 #include "subtask/recording/mcap_writer.hpp"
 
 namespace subtask::dds {
-
-// The project's topics: {topic name, type name}.
-struct TopicInfo {
-  std::string topic;
-  std::string type;
-  std::uint32_t max_size = 0;  // largest serialized sample [bytes] (every type is bounded)
-};
-const std::vector<TopicInfo>& project_topics();
 
 class Recorder {
  public:

@@ -25,8 +25,11 @@
 //   controller remembers ids).
 #pragma once
 
+#include <cstdint>
 #include <fastdds/dds/publisher/qos/DataWriterQos.hpp>
 #include <fastdds/dds/subscriber/qos/DataReaderQos.hpp>
+#include <string>
+#include <vector>
 
 #include "subtask/runtime/dds_config.hpp"
 #include "subtaskPubSubTypes.h"
@@ -47,8 +50,22 @@ inline constexpr const char* kAnnounce = "announce";
 inline constexpr const char* kRunStart = "run_start";
 }  // namespace topic
 
+// A project topic: its name (without prefix), its IDL type's name and size bound.
+struct TopicInfo {
+  std::string topic;
+  std::string type;            // "subtask::msg::JointState"
+  std::uint32_t max_size = 0;  // largest serialized sample [bytes] (every type is bounded)
+};
+const std::vector<TopicInfo>& project_topics();
+// The project topic named `topic`; DdsError naming the known ones otherwise.
+const TopicInfo& find_topic(const std::string& topic);
+
 // Whether `topic` carries step data (VOLATILE: its readers must be matched before step 0).
 bool is_step_topic(const std::string& topic);
+// How many readers a writer of step topic `topic` waits for before announcing: the nodes that
+// read it (joint_state: controller and trajectory; joint_torque: the plant; task_setpoint: the
+// controller; the status topics: none) plus dds.recorders. A step topic's reader waits for 1.
+int step_subscribers(const std::string& topic, const runtime::DdsConfig& dds);
 
 // A writer blocks at most dds.peer_timeout on a full history.
 eprosima::fastdds::dds::DataWriterQos step_writer_qos(const runtime::DdsConfig& dds);
@@ -57,5 +74,8 @@ eprosima::fastdds::dds::DataWriterQos event_writer_qos(const runtime::DdsConfig&
 eprosima::fastdds::dds::DataReaderQos event_reader_qos();
 eprosima::fastdds::dds::DataWriterQos command_writer_qos();
 eprosima::fastdds::dds::DataReaderQos command_reader_qos();
+// The QoS above that `topic` takes (a project topic; find_topic() first).
+eprosima::fastdds::dds::DataWriterQos writer_qos(const std::string& topic, const runtime::DdsConfig& dds);
+eprosima::fastdds::dds::DataReaderQos reader_qos(const std::string& topic, const runtime::DdsConfig& dds);
 
 }  // namespace subtask::dds

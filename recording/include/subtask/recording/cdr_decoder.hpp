@@ -23,6 +23,8 @@ struct IdlField {
   bool is_sequence() const { return kind == Kind::double_sequence || kind == Kind::string_sequence; }
   std::string name;
   Kind kind;
+  std::uint32_t bound = 0;          // max length of a bounded string or sequence; 0: unbounded
+  std::uint32_t element_bound = 0;  // max length of each string of a string sequence; 0: unbounded
 };
 
 struct IdlStruct {

@@ -1,0 +1,29 @@
+// A topic type that carries serialized samples as opaque bytes: it matches the project's type of
+// the same name and never deserializes. The recorder stores what it receives; the Python front
+// end encodes and decodes with the IDL text (recording/cdr_*.hpp).
+#pragma once
+
+#include <cstdint>
+#include <fastdds/dds/topic/TopicDataType.hpp>
+#include <string>
+#include <vector>
+
+namespace subtask::dds {
+
+struct RawSample {
+  std::vector<std::uint8_t> bytes;  // the CDR payload, encapsulation header included
+};
+
+class RawType : public eprosima::fastdds::dds::TopicDataType {
+ public:
+  // `name`: the IDL type's fully qualified name; `max_size` [bytes]: its serialized bound.
+  RawType(const std::string& name, std::uint32_t max_size);
+  bool serialize(void* data, eprosima::fastrtps::rtps::SerializedPayload_t* payload) override;
+  bool deserialize(eprosima::fastrtps::rtps::SerializedPayload_t* payload, void* data) override;
+  std::function<std::uint32_t()> getSerializedSizeProvider(void* data) override;
+  void* createData() override;
+  void deleteData(void* data) override;
+  bool getKey(void*, eprosima::fastrtps::rtps::InstanceHandle_t*, bool) override { return false; }
+};
+
+}  // namespace subtask::dds

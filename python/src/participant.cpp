@@ -1,0 +1,410 @@
+// subtask.Participant: DDS from Python with the C++ nodes' transports, QoS, session and start
+// handshake. Samples travel as CDR bytes (a raw type that matches the project's types by name)
+// and become dicts through the IDL text, so Python needs no generated code.
+#include <algorithm>
+#include <map>
+#include <memory>
+#include <optional>
+#include <vector>
+
+#include "bindings.hpp"
+#include "subtask/dds/handshake.hpp"
+#include "subtask/dds/node.hpp"
+#include "subtask/dds/raw_type.hpp"
+#include "subtask/dds/topics.hpp"
+#include "subtask/recording/cdr_encoder.hpp"
+#include "subtask_idl_text.hpp"
+
+namespace subtask::python {
+namespace {
+
+using recording::IdlField;
+using recording::IdlStruct;
+using recording::IdlValue;
+using RawReader = dds::Reader<dds::RawSample, dds::RawType>;
+using RawWriter = dds::Writer<dds::RawSample, dds::RawType>;
+
+const IdlStruct& idl_type(const std::string& name) {
+  static const std::map<std::string, IdlStruct> types = recording::parse_idl(msg::kIdlText);
+  return types.at(name);
+}
+
+py::dict to_dict(const IdlStruct& type, const std::vector<IdlValue>& values) {
+  py::dict out;
+  for (std::size_t f = 0; f < values.size(); ++f) {
+    const py::str key(type.fields[f].name);
+    std::visit([&](const auto& v) {
+      using T = std::decay_t<decltype(v)>;
+      if constexpr (std::is_same_v<T, std::vector<double>>) {
+        py::array_t<double> a(static_cast<py::ssize_t>(v.size()));
+        std::copy(v.begin(), v.end(), a.mutable_data());
+        out[key] = std::move(a);
+      } else {
+        out[key] = v;
+      }
+    }, values[f]);
+  }
+  return out;
+}
+
+// The value of `field` from Python: ints, reals (finite or not: receivers check), bools, str,
+// 1-D array-likes of reals, lists of str. Missing fields are zero, false or empty.
+IdlValue from_python(const IdlField& f, const py::handle& v, const std::string& topic) {
+  const auto wrong = [&](const char* expected) {
+    return py::value_error(topic + "." + f.name + " takes " + expected + ", got " +
+                           py::str(py::type::of(v).attr("__name__")).cast<std::string>());
+  };
+  switch (f.kind) {
+    case IdlField::Kind::int32:
+    case IdlField::Kind::int64:
+      if (!py::isinstance<py::int_>(v) || py::isinstance<py::bool_>(v)) throw wrong("an int");
+      return v.cast<std::int64_t>();
+    case IdlField::Kind::uint32:
+    case IdlField::Kind::uint64:
+      if (!py::isinstance<py::int_>(v) || py::isinstance<py::bool_>(v) || v.cast<py::int_>() < py::int_(0)) {
+        throw wrong("an int >= 0");
+      }
+      return v.cast<std::uint64_t>();
+    case IdlField::Kind::float32:
+    case IdlField::Kind::float64:
+      if (py::isinstance<py::str>(v)) throw wrong("a real number");
+      try {
+        return v.cast<double>();  // float, int or a numpy scalar
+      } catch (const py::cast_error&) {
+        throw wrong("a real number");
+      }
+    case IdlField::Kind::boolean:
+      if (!py::isinstance<py::bool_>(v) && !py::isinstance(v, py::module_::import("numpy").attr("bool_"))) {
+        throw wrong("a bool");
+      }
+      return v.cast<bool>();
+    case IdlField::Kind::string:
+      if (!py::isinstance<py::str>(v)) throw wrong("a str");
+      return v.cast<std::string>();
+    case IdlField::Kind::double_sequence: {
+      const Array a = Array::ensure(v);
+      if (!a || a.ndim() != 1) throw wrong("a 1-D sequence of reals");
+      return std::vector<double>(a.data(), a.data() + a.size());
+    }
+    case IdlField::Kind::string_sequence:
+      if (py::isinstance<py::str>(v)) throw wrong("a list of str");
+      return v.cast<std::vector<std::string>>();
+  }
+  return {};
+}
+
+IdlValue empty_value(const IdlField& f) {
+  switch (f.kind) {
+    case IdlField::Kind::int32:
+    case IdlField::Kind::int64: return std::int64_t{0};
+    case IdlField::Kind::uint32:
+    case IdlField::Kind::uint64: return std::uint64_t{0};
+    case IdlField::Kind::float32:
+    case IdlField::Kind::float64: return 0.0;
+    case IdlField::Kind::boolean: return false;
+    case IdlField::Kind::string: return std::string();
+    case IdlField::Kind::double_sequence: return std::vector<double>();
+    case IdlField::Kind::string_sequence: return std::vector<std::string>();
+  }
+  return {};
+}
+
+// Waits in slices with the GIL released, checking for Ctrl-C between them; true when `ready`.
+template <typename Try>
+bool wait_interruptibly(double timeout_s, Try attempt) {
+  const auto deadline = dds::Clock::now() + std::chrono::duration_cast<dds::Clock::duration>(
+                                                std::chrono::duration<double>(std::max(0.0, timeout_s)));
+  for (;;) {
+    const auto slice_end = std::min(deadline, dds::Clock::now() + std::chrono::milliseconds(100));
+    bool done;
+    {
+      py::gil_scoped_release unlocked;
+      done = attempt(slice_end);
+    }
+    if (done) return true;
+    if (PyErr_CheckSignals() != 0) throw py::error_already_set();
+    if (dds::Clock::now() >= deadline) return false;
+  }
+}
+
+// What readers and writers share: their topic, type and the participant that must outlive them.
+class Endpoint {
+ public:
+  Endpoint(std::shared_ptr<dds::Participant> participant, const dds::TopicInfo& topic, bool is_writer)
+      : participant_(std::move(participant)), topic_(topic), type_(idl_type(topic.type)), is_writer_(is_writer) {}
+  virtual ~Endpoint() = default;
+  virtual void close() = 0;
+  virtual int matched() = 0;
+  virtual dds::Wait wait_matched(int count, dds::Clock::time_point deadline) = 0;
+  const std::string& topic() const { return topic_.topic; }
+  bool is_writer() const { return is_writer_; }
+
+  // Waits up to `timeout` [s] until `count` peers have matched; false at the deadline.
+  bool wait_for_matches(int count, double timeout) {
+    return wait_interruptibly(timeout, [&](dds::Clock::time_point until) {
+      return wait_matched(count, until) == dds::Wait::ok;
+    });
+  }
+
+ protected:
+  void check_open(bool open) const {
+    if (!open) throw std::runtime_error("the " + topic_.topic + " endpoint's participant is closed");
+  }
+  eprosima::fastdds::dds::TypeSupport type_support() const {
+    return eprosima::fastdds::dds::TypeSupport(new dds::RawType(topic_.type, topic_.max_size));
+  }
+
+  std::shared_ptr<dds::Participant> participant_;
+  dds::TopicInfo topic_;
+  const IdlStruct& type_;
+  const bool is_writer_;
+};
+
+class Reader : public Endpoint {
+ public:
+  Reader(std::shared_ptr<dds::Participant> p, const dds::TopicInfo& t) : Endpoint(std::move(p), t, false) {
+    reader_.emplace(*participant_, t.topic, type_support(), dds::reader_qos(t.topic, participant_->config()));
+  }
+  void close() override { reader_.reset(); }
+  int matched() override {
+    check_open(reader_.has_value());
+    return reader_->matched();
+  }
+  dds::Wait wait_matched(int count, dds::Clock::time_point deadline) override {
+    return reader_->wait_matched(count, deadline);
+  }
+
+  // The oldest sample not yet taken, as a dict; None if none arrives within `timeout` [s]
+  // (None: dds.peer_timeout).
+  py::object take(const std::optional<double>& timeout) {
+    check_open(reader_.has_value());
+    dds::RawSample sample;
+    const bool got = wait_interruptibly(timeout.value_or(participant_->config().peer_timeout),
+                                        [&](dds::Clock::time_point until) {
+                                          return reader_->take(sample, until) == dds::Wait::ok;
+                                        });
+    if (!got) return py::none();
+    return to_dict(type_, recording::decode_cdr(type_, sample.bytes));
+  }
+
+ private:
+  std::optional<RawReader> reader_;
+};
+
+class Writer : public Endpoint {
+ public:
+  Writer(std::shared_ptr<dds::Participant> p, const dds::TopicInfo& t) : Endpoint(std::move(p), t, true) {
+    dds_writer_.emplace(*participant_, t.topic, type_support(), dds::writer_qos(t.topic, participant_->config()));
+  }
+  void close() override { dds_writer_.reset(); }
+  int matched() override {
+    check_open(dds_writer_.has_value());
+    return dds_writer_->matched();
+  }
+  dds::Wait wait_matched(int count, dds::Clock::time_point deadline) override {
+    return dds_writer_->wait_matched(count, deadline);
+  }
+
+  // Publishes one sample from its fields (keyword arguments named as in the IDL).
+  void write(const py::kwargs& fields) {
+    check_open(dds_writer_.has_value());
+    std::vector<IdlValue> values;
+    std::size_t used = 0;
+    for (const IdlField& f : type_.fields) {
+      const py::str key(f.name);
+      if (fields.contains(key)) {
+        values.push_back(from_python(f, fields[key], topic_.topic));
+        ++used;
+      } else {
+        values.push_back(empty_value(f));
+      }
+    }
+    if (used != fields.size()) {  // some keyword names no field
+      std::string known;
+      for (const IdlField& f : type_.fields) known += (known.empty() ? "" : ", ") + f.name;
+      for (const auto& [key, value] : fields) {
+        const std::string name = py::str(key);
+        if (std::none_of(type_.fields.begin(), type_.fields.end(), [&](const IdlField& f) { return f.name == name; })) {
+          throw py::value_error(topic_.topic + " has no field '" + name + "' (fields: " + known + ")");
+        }
+      }
+    }
+    dds::RawSample sample{recording::encode_cdr(type_, values)};
+    bool ok;
+    {
+      py::gil_scoped_release unlocked;
+      ok = dds_writer_->write(sample);
+    }
+    if (!ok) {
+      throw std::runtime_error("could not publish on " + topic_.topic + " within dds.peer_timeout (" +
+                               std::to_string(participant_->config().peer_timeout) +
+                               " s): a matched reader is not taking its samples");
+    }
+  }
+
+  // Waits (up to timeout [s]) until every matched reader has acknowledged every sample.
+  bool wait_acknowledged(double timeout) {
+    check_open(dds_writer_.has_value());
+    py::gil_scoped_release unlocked;
+    return acknowledged_within(timeout);
+  }
+  // The same without touching the GIL (the caller has released it).
+  bool acknowledged_within(double timeout) { return dds_writer_ && dds_writer_->wait_acknowledged(timeout); }
+
+ private:
+  std::optional<RawWriter> dds_writer_;
+};
+
+dds::Role role_named(const std::string& role) {
+  for (auto [name, r] : {std::pair<const char*, dds::Role>{"plant", dds::Role::plant}, {"controller", dds::Role::controller},
+                         {"trajectory", dds::Role::trajectory}, {"recorder", dds::Role::recorder}}) {
+    if (role == name || role == std::string(name) + "_node") return r;
+  }
+  throw py::value_error("unknown role '" + role + "' (roles: plant_node, controller_node, trajectory_node, recorder)");
+}
+
+class Participant {
+ public:
+  Participant(const std::string& config_path, const std::optional<std::string>& session, const py::dict& set,
+              const std::string& name)
+      : config_(load_config(config_path, set)) {
+    if (session) config_.dds.session = *session;
+    py::gil_scoped_release unlocked;
+    participant_ = std::make_shared<dds::Participant>(config_.dds, name);
+  }
+  ~Participant() { close(); }
+
+  std::shared_ptr<Reader> reader(const std::string& topic) { return add<Reader>(topic); }
+  std::shared_ptr<Writer> writer(const std::string& topic) { return add<Writer>(topic); }
+
+  // The start handshake as `role`: waits until each step endpoint made so far has matched its
+  // peers (a writer: step_subscribers(), a reader: its one publisher), then announces and waits
+  // for the plant's RunStart (as plant: for the other nodes). Raises RuntimeError for a refused
+  // run, a mismatch or a timeout.
+  void announce(const std::string& role_name) {
+    open();
+    if (handshake_) throw std::runtime_error("this participant has announced already");
+    const dds::Role role = role_named(role_name);
+    for (const auto& e : endpoints_) {
+      if (!dds::is_step_topic(e->topic())) continue;
+      const int count = e->is_writer() ? dds::step_subscribers(e->topic(), config_.dds) : 1;
+      if (!e->wait_for_matches(count, config_.dds.peer_timeout)) {
+        throw std::runtime_error("timed out after " + std::to_string(config_.dds.peer_timeout) + " s waiting for " +
+                                 std::to_string(count) + " peer(s) of its " + e->topic() +
+                                 (e->is_writer() ? " writer" : " reader") + " (matched " +
+                                 std::to_string(e->matched()) + ")");
+      }
+    }
+    handshake_.emplace(*participant_, config_, role);
+    py::gil_scoped_release unlocked;
+    handshake_->start();
+  }
+
+  // Waits for every writer's samples to be acknowledged (up to dds.peer_timeout in all), as the
+  // C++ nodes do before they exit, then leaves DDS. Its readers and writers stop working.
+  void close() {
+    if (!participant_) return;
+    {
+      py::gil_scoped_release unlocked;
+      const auto deadline = dds::peer_deadline(config_.dds);
+      for (const auto& e : endpoints_) {
+        if (!e->is_writer()) continue;
+        const double left = std::chrono::duration<double>(deadline - dds::Clock::now()).count();
+        if (left > 0.0) static_cast<Writer&>(*e).acknowledged_within(left);
+      }
+      handshake_.reset();
+      for (const auto& e : endpoints_) e->close();
+      endpoints_.clear();
+      participant_.reset();
+    }
+  }
+
+  py::dict run() const {
+    py::dict r;
+    r["config"] = config_.source;
+    r["dt"] = config_.plant.dt;
+    r["duration"] = config_.duration;
+    r["steps"] = config_.steps();
+    r["mode"] = config_.mode;
+    r["subtask"] = config_.controller.subtask;
+    r["q0"] = to_numpy(config_.q0, true);
+    r["session"] = config_.dds.session;
+    r["peer_timeout"] = config_.dds.peer_timeout;
+    r["recorders"] = config_.dds.recorders;
+    return r;
+  }
+  std::string topic_name(const std::string& topic) const { return config_.dds.topic_name(dds::find_topic(topic).topic); }
+
+ private:
+  void open() const {
+    if (!participant_) throw std::runtime_error("the participant is closed");
+  }
+  template <typename E>
+  std::shared_ptr<E> add(const std::string& topic) {
+    open();
+    const dds::TopicInfo& info = dds::find_topic(topic);
+    if (topic == dds::topic::kAnnounce || topic == dds::topic::kRunStart) {
+      throw py::value_error("'" + topic + "' belongs to the start handshake: use announce()");
+    }
+    auto e = std::make_shared<E>(participant_, info);
+    endpoints_.push_back(e);
+    return e;
+  }
+
+  runtime::RunConfig config_;
+  std::shared_ptr<dds::Participant> participant_;
+  std::vector<std::shared_ptr<Endpoint>> endpoints_;
+  std::optional<dds::Handshake> handshake_;
+};
+
+}  // namespace
+
+void bind_participant(py::module_& m) {
+  py::register_exception<dds::DdsError>(m, "DdsError", PyExc_RuntimeError);
+  py::class_<Reader, std::shared_ptr<Reader>>(m, "Reader", "A reader of one topic; made by Participant.reader().")
+      .def("take", &Reader::take, py::arg("timeout") = py::none(),
+           R"(The oldest sample not yet taken, as a dict (one entry per IDL field; sequences of reals as
+float64 arrays), or None if none arrives within timeout [s] (default: dds.peer_timeout).)")
+      .def_property_readonly("matched", &Reader::matched, "publishers matched")
+      .def("wait_matched", &Reader::wait_for_matches, py::arg("count"), py::arg("timeout"),
+           "wait up to timeout [s] for `count` matched publishers; False at the deadline")
+      .def_property_readonly("topic", &Reader::topic);
+  py::class_<Writer, std::shared_ptr<Writer>>(m, "Writer", "A writer of one topic; made by Participant.writer().")
+      .def("write", &Writer::write,
+           R"(Publishes one sample, its fields as keyword arguments named as in the IDL (docs/topics.md);
+a field left out is 0, False or empty. Blocks while a reliable reader is 1024 samples behind,
+up to dds.peer_timeout (then RuntimeError). Raises ValueError for an unknown field or a value
+that does not fit it.)")
+      .def("wait_acknowledged", &Writer::wait_acknowledged, py::arg("timeout"),
+           "wait up to timeout [s] until every matched reader has every sample")
+      .def_property_readonly("matched", &Writer::matched, "subscribers matched")
+      .def("wait_matched", &Writer::wait_for_matches, py::arg("count"), py::arg("timeout"),
+           "wait up to timeout [s] for `count` matched subscribers; False at the deadline")
+      .def_property_readonly("topic", &Writer::topic);
+  py::class_<Participant>(m, "Participant", R"(A DDS participant of a run, as the C++ nodes make it.
+
+Participant(config, session=None, set={}, name="python")
+    config: a run config (its dds section gives the profile, domain, topic prefix and
+    peer_timeout); session: the run's session, as `subtask run --session` (None: the config's,
+    "" unless set, which is what nodes started by hand use); set: overrides as in simulate().
+
+p.reader(topic) / p.writer(topic): endpoints on a project topic (joint_state, joint_torque,
+task_setpoint, controller_status, plant_status, controller_command, applied_command), with
+the C++ nodes' QoS. p.announce(role): the start handshake as plant_node, controller_node,
+trajectory_node or recorder, once the endpoints are made. p.run: dt, steps, q0, ... of the
+config. Use it as a context manager (or call close()): closing waits, as the nodes do, until
+every sample written is acknowledged.)")
+      .def(py::init<const std::string&, const std::optional<std::string>&, const py::dict&, const std::string&>(),
+           py::arg("config"), py::arg("session") = py::none(), py::arg("set") = py::dict(),
+           py::arg("name") = "python")
+      .def("reader", &Participant::reader, py::arg("topic"))
+      .def("writer", &Participant::writer, py::arg("topic"))
+      .def("announce", &Participant::announce, py::arg("role"))
+      .def("close", &Participant::close)
+      .def_property_readonly("run", &Participant::run, "what the config runs: dt [s], steps, duration [s], mode, q0 [rad], ...")
+      .def("topic_name", &Participant::topic_name, py::arg("topic"), "the DDS topic name (prefix and session)")
+      .def("__enter__", [](Participant& p) -> Participant& { return p; }, py::return_value_policy::reference)
+      .def("__exit__", [](Participant& p, const py::args&) { p.close(); });
+}
+
+}  // namespace subtask::python
