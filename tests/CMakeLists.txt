@@ -38,6 +38,9 @@ target_link_libraries(step_counter_test PRIVATE subtask::recording)
 subtask_test(cdr_decoder_test cdr_decoder_test.cpp)
 target_link_libraries(cdr_decoder_test PRIVATE subtask::recording)
 
+subtask_test(cdr_encoder_test cdr_encoder_test.cpp)
+target_link_libraries(cdr_encoder_test PRIVATE subtask::recording subtask::idl)
+
 subtask_test(config_test config_test.cpp)
 target_link_libraries(config_test PRIVATE subtask::runtime)
 
@@ -62,7 +65,7 @@ endforeach()
 set_tests_properties(dds_realtime dds_node_killed dds_nodes_by_hand PROPERTIES RUN_SERIAL TRUE)
 
 # Recordings (tests/recording_test.sh); each case in its own DDS domain.
-set(recording_domain 50)
+set(recording_domain 52)  # after the dds cases (40..51)
 foreach(case counts_match_steps paused_recorder killed_recorder bad_input damaged_files foxglove_reader plot_report)
   add_test(NAME recording_${case} COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/recording_test.sh ${case}
     ${CMAKE_BINARY_DIR}/bin ${PROJECT_SOURCE_DIR} ${recording_domain} ${CMAKE_BINARY_DIR})
@@ -70,9 +73,15 @@ foreach(case counts_match_steps paused_recorder killed_recorder bad_input damage
   math(EXPR recording_domain "${recording_domain} + 1")
 endforeach()
 
-# The Python front end (tests/python, pytest), where the module is built.
+# The Python front end (tests/python, pytest), where the module is built: one test per file,
+# each in its own DDS domain.
 if(TARGET subtask_python)
-  add_test(NAME python_core COMMAND ${SUBTASK_PYTHON} -m pytest -q -p no:cacheprovider ${CMAKE_CURRENT_SOURCE_DIR}/python)
-  set_tests_properties(python_core PROPERTIES ENVIRONMENT
-    "PYTHONPATH=${CMAKE_BINARY_DIR}/python;SUBTASK_SOURCE_DIR=${PROJECT_SOURCE_DIR};SUBTASK_BIN_DIR=${CMAKE_BINARY_DIR}/bin")
+  set(python_domain 60)
+  foreach(part core runs nodes)
+    add_test(NAME python_${part} COMMAND ${SUBTASK_PYTHON} -m pytest -q -p no:cacheprovider
+      ${CMAKE_CURRENT_SOURCE_DIR}/python/test_${part}.py)
+    set_tests_properties(python_${part} PROPERTIES TIMEOUT 900 ENVIRONMENT
+      "PYTHONPATH=${CMAKE_BINARY_DIR}/python;SUBTASK_SOURCE_DIR=${PROJECT_SOURCE_DIR};SUBTASK_BIN_DIR=${CMAKE_BINARY_DIR}/bin;SUBTASK_TEST_DDS_DOMAIN=${python_domain}")
+    math(EXPR python_domain "${python_domain} + 1")
+  endforeach()
 endif()

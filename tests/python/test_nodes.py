@@ -1,0 +1,126 @@
+"""Python DDS nodes in real runs: the example nodes replace the C++ trajectory_node and
+controller_node in a `subtask run` lockstep run, a Python node that dies mid-run ends the run
+with a message naming its role, and Participant refuses bad input. Run by ctest as
+python_nodes."""
+import json
+import os
+import subprocess
+import sys
+
+import numpy as np
+import pytest
+
+import subtask
+from conftest import CLI, SOURCE, config, set_args
+
+EXAMPLES = os.path.join(SOURCE, "examples", "python")
+DEADLINE = 300  # [s] for any one process: generous for a loaded two-core machine
+
+
+def run_with(node_command, cfg, local, overrides, session):
+    """`subtask run CFG --local LOCAL --session SESSION` with a Python node in its missing role.
+    Returns (the run's exit code, its summary or None, its stderr, the node's CompletedProcess)."""
+    run = subprocess.Popen([CLI, "run", cfg, "--local", local, "--session", session] + set_args(overrides),
+                           stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
+    try:
+        # The launcher counts its own step collector as a recorder; a joining node must too.
+        node = subprocess.run([sys.executable] + node_command + [cfg, "--session", session] +
+                              set_args({**overrides, "dds.recorders": 1}),
+                              capture_output=True, text=True, timeout=DEADLINE)
+        out, err = run.communicate(timeout=DEADLINE)
+    finally:
+        run.kill()
+    return run.returncode, json.loads(out) if run.returncode == 0 else None, err, node
+
+
+def sim_summary(cfg, overrides):
+    return json.loads(subprocess.run([CLI, "sim", cfg, "--quiet"] + set_args(overrides), check=True,
+                                     capture_output=True, text=True).stdout)
+
+
+def test_python_trajectory_node_replaces_the_cpp_one(dds):
+    code, summary, err, node = run_with([os.path.join(EXAMPLES, "trajectory_node.py")], config(1),
+                                        "plant_node,controller_node", dds, "fig8")
+    assert node.returncode == 0, node.stderr
+    assert code == 0, err
+    assert summary["steps"] == 12000
+    assert max(summary["max_abs_error_mm"]) < 0.5, summary["max_abs_error_mm"]
+    # Its own curve, not the paper's: the state stream differs from the C++ trajectory's.
+    assert summary["state_sha256"] != sim_summary(config(1), {})["state_sha256"]
+
+
+@pytest.mark.parametrize("n", [2, 3])
+def test_python_controller_node_gives_the_cpp_bits(dds, n):
+    overrides = {**dds, "duration": 4.0}
+    code, summary, err, node = run_with([os.path.join(EXAMPLES, "controller_node.py")], config(n),
+                                        "plant_node,trajectory_node", overrides, f"ctl{n}")
+    assert node.returncode == 0, node.stderr
+    assert code == 0, err
+    assert summary["steps"] == 4000
+    assert summary["state_sha256"] == sim_summary(config(n), {"duration": 4.0})["state_sha256"]
+
+
+DYING_TRAJECTORY = """
+import os, sys
+import subtask
+from subtask.node import parse_args
+args = parse_args("a trajectory node that dies at step 200")
+with subtask.Participant(args.config, session=args.session, set=args.set) as p:
+    states, setpoints = p.reader("joint_state"), p.writer("task_setpoint")
+    p.announce("trajectory_node")
+    x = subtask.Model.from_config(args.config).ee_position(p.run["q0"])
+    for k in range(p.run["steps"]):
+        state = states.take()
+        if state["k"] == 200:
+            os._exit(0)  # gone without a word, as a killed process
+        setpoints.write(k=state["k"], t=state["t"], x=x, xd=[0, 0, 0], xdd=[0, 0, 0])
+"""
+
+
+def test_a_python_node_that_dies_ends_the_run_naming_its_role(dds):
+    overrides = {**dds, "dds.peer_timeout": 3.0}
+    code, _, err, node = run_with(["-c", DYING_TRAJECTORY], config(1), "plant_node,controller_node", overrides,
+                                  "dies")
+    assert node.returncode == 0, node.stderr
+    assert code == 1, err
+    assert "trajectory_node sent no task_setpoint for step 200" in err, err
+
+
+def test_participant_refuses_bad_input(dds):
+    with subtask.Participant(config(1), session="bad", set=dds) as p:
+        with pytest.raises(RuntimeError, match="unknown topic 'joint_stat'"):
+            p.reader("joint_stat")
+        with pytest.raises(ValueError, match="start handshake"):
+            p.writer("announce")
+        w = p.writer("task_setpoint")
+        with pytest.raises(ValueError, match="task_setpoint has no field 'y'"):
+            w.write(k=0, y=[1.0])
+        with pytest.raises(ValueError, match=r"task_setpoint.k takes an int, got float"):
+            w.write(k=0.5)
+        with pytest.raises(ValueError, match="field 'x': a sequence of 7 exceeds its bound 6"):
+            w.write(x=np.zeros(7))
+        with pytest.raises(ValueError, match="unknown role 'planner'"):
+            p.announce("planner")
+        r = p.reader("joint_state")
+        assert r.take(timeout=0.05) is None and r.matched == 0
+        assert p.topic_name("joint_state") == dds["dds.prefix"] + "bad/joint_state"
+        assert p.run["steps"] == 12000 and p.run["q0"].shape == (7,)
+    with pytest.raises(RuntimeError, match="closed"):
+        r.take(timeout=0.05)
+    with pytest.raises(ValueError, match="dds.peer_timeout"):
+        subtask.Participant(config(1), set={"dds.peer_timeout": -1})
+
+
+def test_participants_talk_in_both_directions(dds):
+    """A Python writer and reader on one topic: the fields come back as written."""
+    with subtask.Participant(config(1), session="pair", set=dds) as a, \
+            subtask.Participant(config(1), session="pair", set=dds) as b:
+        w, r = a.writer("controller_status"), b.reader("controller_status")
+        assert w.wait_matched(1, 30) and r.wait_matched(1, 30)
+        w.write(k=5, t=0.005, subtask="min_motion", e=[1e-4, 2e-4, 3e-4], damped=True, command_id=-2,
+                manipulability=np.float64(0.25))
+        got = r.take(timeout=30)
+        assert got["k"] == 5 and got["subtask"] == "min_motion" and got["damped"] and got["command_id"] == -2
+        assert np.array_equal(got["e"], [1e-4, 2e-4, 3e-4]) and got["eN_dot"].shape == (0,)
+        assert got["manipulability"] == 0.25 and not got["fault"]
+        assert w.wait_acknowledged(30)
