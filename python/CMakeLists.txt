@@ -22,3 +22,10 @@ foreach(file __init__.py node.py)
 endforeach()
 set(SUBTASK_PYTHON ${Python_EXECUTABLE} CACHE INTERNAL "the interpreter the module is built for")
 
+
+# `cmake --install build [--component python]`: the package into the interpreter's site
+# directory under the prefix (/usr/local/lib/python3.11/dist-packages on Debian 12, on its path).
+set(SUBTASK_PYTHON_INSTALL_DIR "lib/python${Python_VERSION_MAJOR}.${Python_VERSION_MINOR}/dist-packages"
+  CACHE STRING "where `cmake --install` puts the Python package, relative to the prefix")
+install(TARGETS subtask_python LIBRARY DESTINATION ${SUBTASK_PYTHON_INSTALL_DIR}/subtask COMPONENT python)
+install(FILES subtask/__init__.py subtask/node.py DESTINATION ${SUBTASK_PYTHON_INSTALL_DIR}/subtask COMPONENT python)

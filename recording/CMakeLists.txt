@@ -7,3 +7,5 @@ subtask_add_library(recording
   src/cdr_decoder.cpp
   src/cdr_encoder.cpp
   src/csv_export.cpp)
+find_package(ZLIB REQUIRED)  # CRC-32
+target_link_libraries(subtask_recording PRIVATE ZLIB::ZLIB)

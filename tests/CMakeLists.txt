@@ -84,4 +84,7 @@ if(TARGET subtask_python)
       "PYTHONPATH=${CMAKE_BINARY_DIR}/python;SUBTASK_SOURCE_DIR=${PROJECT_SOURCE_DIR};SUBTASK_BIN_DIR=${CMAKE_BINARY_DIR}/bin;SUBTASK_TEST_DDS_DOMAIN=${python_domain}")
     math(EXPR python_domain "${python_domain} + 1")
   endforeach()
+  # The installed package (cmake --install) imports and runs outside the build tree.
+  add_test(NAME python_install COMMAND bash -c
+    "set -e; d=$(mktemp -d); trap 'rm -rf $d' EXIT; ${CMAKE_COMMAND} --install ${CMAKE_BINARY_DIR} --component python --prefix $d >/dev/null; cd $d; PYTHONPATH=$d/${SUBTASK_PYTHON_INSTALL_DIR} ${SUBTASK_PYTHON} -c \"import subtask, sys; assert subtask.__file__.startswith('$d'), subtask.__file__; r = subtask.simulate('${PROJECT_SOURCE_DIR}/configs/paper_sim1.json', set={'duration': 0.01}); assert r.q.shape == (10, 7); help(subtask)\" >/dev/null")
 endif()

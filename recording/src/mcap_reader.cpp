@@ -1,7 +1,8 @@
 #include "subtask/recording/mcap_reader.hpp"
 
+#include <algorithm>
+#include <filesystem>
 #include <fstream>
-#include <iterator>
 
 #include "mcap_format.hpp"
 
@@ -263,7 +264,24 @@ class Parser {
 McapContents read_mcap(const std::string& path, ReadMode mode) {
   std::ifstream file(path, std::ios::binary);
   if (!file) throw McapError(path + ": cannot open");
-  const std::vector<std::uint8_t> bytes((std::istreambuf_iterator<char>(file)), std::istreambuf_iterator<char>());
+  // One read for a regular file; a device or pipe (no size to ask) in blocks, up to kMaxStream,
+  // and no further than a first block that is no MCAP.
+  constexpr std::size_t kBlock = std::size_t{1} << 20, kMaxStream = std::size_t{1} << 30;
+  std::vector<std::uint8_t> bytes;
+  std::error_code not_regular;
+  const auto size = std::filesystem::file_size(path, not_regular);
+  std::size_t block = not_regular ? kBlock : static_cast<std::size_t>(size) + 1;
+  for (;;) {
+    const std::size_t at = bytes.size();
+    bytes.resize(at + block);
+    file.read(reinterpret_cast<char*>(bytes.data() + at), static_cast<std::streamsize>(block));
+    bytes.resize(at + static_cast<std::size_t>(file.gcount()));
+    if (!file) break;
+    if (bytes.size() >= 8 && !std::equal(mcap::kMagic, mcap::kMagic + 8, bytes.begin())) break;  // parse() says what it is
+    if (bytes.size() >= kMaxStream) throw McapError(path + ": not a recording (a stream of more than 1 GiB)");
+    block = kBlock;
+  }
+  if (file.bad()) throw McapError(path + ": cannot read");
   return Parser(path, mode).parse(bytes);
 }
 
