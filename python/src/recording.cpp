@@ -1,5 +1,6 @@
 // subtask.Recording: an MCAP recording of the project, one dict of numpy arrays per topic (the
 // columns of `subtask export --csv`).
+#include <algorithm>
 #include <map>
 #include <optional>
 #include <vector>
@@ -16,11 +17,84 @@ using recording::IdlValue;
 // A topic's name without the run's prefix and session: the part after the last '/'.
 std::string short_name(const std::string& topic) { return topic.substr(topic.find_last_of('/') + 1); }
 
-// The decoded messages of one channel, by field, before they become arrays.
+// One field of every message of a channel, decoded as the messages are read (no rows kept).
+class FieldColumn {
+ public:
+  explicit FieldColumn(const IdlField& field) : kind_(field.kind) {}
+
+  void add(IdlValue&& v) {
+    std::visit([&](auto&& x) {
+      using T = std::decay_t<decltype(x)>;
+      if constexpr (std::is_same_v<T, std::int64_t>) ints_.push_back(x);
+      if constexpr (std::is_same_v<T, std::uint64_t>) uints_.push_back(x);
+      if constexpr (std::is_same_v<T, double>) reals_.push_back(x);
+      if constexpr (std::is_same_v<T, bool>) bools_.push_back(x);
+      if constexpr (std::is_same_v<T, std::string>) strings_.push_back(std::move(x));
+      if constexpr (std::is_same_v<T, std::vector<double>>) {
+        lengths_.push_back(x.size());
+        reals_.insert(reals_.end(), x.begin(), x.end());
+      }
+      if constexpr (std::is_same_v<T, std::vector<std::string>>) string_lists_.push_back(std::move(x));
+    }, std::move(v));
+  }
+
+  // int64, uint64, float64 or bool arrays; a sequence of doubles as (rows, longest) with NaN
+  // past a shorter row's end; strings as lists.
+  py::object to_python() const {
+    switch (kind_) {
+      case IdlField::Kind::int32:
+      case IdlField::Kind::int64: return array(ints_);
+      case IdlField::Kind::uint32:
+      case IdlField::Kind::uint64: return array(uints_);
+      case IdlField::Kind::float32:
+      case IdlField::Kind::float64: return array(reals_);
+      case IdlField::Kind::boolean: {
+        py::array_t<bool> out(static_cast<py::ssize_t>(bools_.size()));
+        std::copy(bools_.begin(), bools_.end(), out.mutable_data());
+        return std::move(out);
+      }
+      case IdlField::Kind::double_sequence: {
+        const std::size_t width = lengths_.empty() ? 0 : *std::max_element(lengths_.begin(), lengths_.end());
+        py::array_t<double> out({static_cast<py::ssize_t>(lengths_.size()), static_cast<py::ssize_t>(width)});
+        double* data = out.mutable_data();
+        const double* from = reals_.data();
+        for (const std::size_t n : lengths_) {
+          data = std::copy(from, from + n, data);
+          data = std::fill_n(data, width - n, std::nan(""));
+          from += n;
+        }
+        return std::move(out);
+      }
+      case IdlField::Kind::string: return py::cast(strings_);
+      case IdlField::Kind::string_sequence: return py::cast(string_lists_);
+    }
+    return py::none();
+  }
+
+ private:
+  template <typename T>
+  static py::object array(const std::vector<T>& v) {
+    py::array_t<T> out(static_cast<py::ssize_t>(v.size()));
+    std::copy(v.begin(), v.end(), out.mutable_data());
+    return std::move(out);
+  }
+
+  IdlField::Kind kind_;
+  std::vector<std::int64_t> ints_;
+  std::vector<std::uint64_t> uints_;
+  std::vector<double> reals_;  // a sequence field's values, row after row
+  std::vector<std::uint8_t> bools_;
+  std::vector<std::size_t> lengths_;  // a sequence field's length per row
+  std::vector<std::string> strings_;
+  std::vector<std::vector<std::string>> string_lists_;
+};
+
+// The messages of one channel.
 struct Table {
   const recording::IdlStruct* type = nullptr;
   std::vector<std::uint64_t> log_time, publish_time;
-  std::vector<std::vector<IdlValue>> rows;
+  std::vector<FieldColumn> fields;
+  std::size_t rows() const { return log_time.size(); }
 };
 
 template <typename T>
@@ -28,59 +102,6 @@ py::array_t<T> column(const std::vector<T>& v) {
   py::array_t<T> out(static_cast<py::ssize_t>(v.size()));
   std::copy(v.begin(), v.end(), out.mutable_data());
   return out;
-}
-
-// One field over every row: int64, uint64, float64 or bool arrays; a sequence of doubles as
-// (rows, longest) with NaN past a shorter row's end; strings as lists.
-py::object field_column(const Table& t, std::size_t f) {
-  const auto rows = static_cast<py::ssize_t>(t.rows.size());
-  switch (t.type->fields[f].kind) {
-    case IdlField::Kind::int32:
-    case IdlField::Kind::int64: {
-      py::array_t<std::int64_t> out(rows);
-      for (py::ssize_t r = 0; r < rows; ++r) out.mutable_at(r) = std::get<std::int64_t>(t.rows[r][f]);
-      return std::move(out);
-    }
-    case IdlField::Kind::uint32:
-    case IdlField::Kind::uint64: {
-      py::array_t<std::uint64_t> out(rows);
-      for (py::ssize_t r = 0; r < rows; ++r) out.mutable_at(r) = std::get<std::uint64_t>(t.rows[r][f]);
-      return std::move(out);
-    }
-    case IdlField::Kind::float32:
-    case IdlField::Kind::float64: {
-      py::array_t<double> out(rows);
-      for (py::ssize_t r = 0; r < rows; ++r) out.mutable_at(r) = std::get<double>(t.rows[r][f]);
-      return std::move(out);
-    }
-    case IdlField::Kind::boolean: {
-      py::array_t<bool> out(rows);
-      for (py::ssize_t r = 0; r < rows; ++r) out.mutable_at(r) = std::get<bool>(t.rows[r][f]);
-      return std::move(out);
-    }
-    case IdlField::Kind::double_sequence: {
-      std::size_t width = 0;
-      for (const auto& row : t.rows) width = std::max(width, std::get<std::vector<double>>(row[f]).size());
-      py::array_t<double> out({rows, static_cast<py::ssize_t>(width)});
-      double* data = out.mutable_data();
-      for (py::ssize_t r = 0; r < rows; ++r) {
-        const auto& v = std::get<std::vector<double>>(t.rows[r][f]);
-        for (std::size_t i = 0; i < width; ++i) *data++ = i < v.size() ? v[i] : std::nan("");
-      }
-      return std::move(out);
-    }
-    case IdlField::Kind::string: {
-      py::list out;
-      for (const auto& row : t.rows) out.append(std::get<std::string>(row[f]));
-      return std::move(out);
-    }
-    case IdlField::Kind::string_sequence: {
-      py::list out;
-      for (const auto& row : t.rows) out.append(std::get<std::vector<std::string>>(row[f]));
-      return std::move(out);
-    }
-  }
-  return py::none();
 }
 
 class Recording {
@@ -98,6 +119,7 @@ class Recording {
       if (tables_.count(name)) throw recording::DecodeError(path + ": two channels are named '" + name + "'");
       Table& t = tables_[name];
       t.type = type;
+      for (const IdlField& f : type->fields) t.fields.emplace_back(f);
       full_names_[name] = channel.topic;
       by_id[id] = &t;
     }
@@ -107,14 +129,15 @@ class Recording {
       Table& t = *it->second;
       t.log_time.push_back(m.log_time);
       t.publish_time.push_back(m.publish_time);
-      t.rows.push_back(recording::decode_cdr(*t.type, m.data));
+      std::vector<IdlValue> values = recording::decode_cdr(*t.type, m.data);
+      for (std::size_t f = 0; f < values.size(); ++f) t.fields[f].add(std::move(values[f]));
     }
     complete_ = file.complete;
   }
 
   py::dict topics() const {
     py::dict out;
-    for (const auto& [name, t] : tables_) out[py::str(name)] = t.rows.size();
+    for (const auto& [name, t] : tables_) out[py::str(name)] = t.rows();
     return out;
   }
 
@@ -131,7 +154,7 @@ class Recording {
     py::dict out;
     out["log_time_ns"] = column(t.log_time);
     out["publish_time_ns"] = column(t.publish_time);
-    for (std::size_t f = 0; f < t.type->fields.size(); ++f) out[py::str(t.type->fields[f].name)] = field_column(t, f);
+    for (std::size_t f = 0; f < t.fields.size(); ++f) out[py::str(t.type->fields[f].name)] = t.fields[f].to_python();
     cache_[it->first] = out;
     return out;
   }
