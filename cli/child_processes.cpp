@@ -1,5 +1,7 @@
 #include "child_processes.hpp"
 
+#include <algorithm>
+
 #include <chrono>
 #include <csignal>
 #include <cstring>
@@ -63,17 +65,25 @@ bool ChildProcesses::wait_all(double timeout_s) {
   }
 }
 
-bool ChildProcesses::stop_all(double grace_s) {
-  reap();
-  for (const Child& c : children_) {
-    if (!c.exited) kill(c.pid, SIGTERM);
-  }
-  if (wait_all(grace_s)) return false;
+bool ChildProcesses::stop_all(double grace_s, const std::string& last, double last_grace_s) {
   bool killed = false;
-  for (const Child& c : children_) {
-    if (!c.exited) {
-      kill(c.pid, SIGKILL);
-      killed = true;
+  for (const bool stopping_last : {false, true}) {
+    const auto chosen = [&](const Child& c) { return !c.exited && (c.name == last) == stopping_last; };
+    const double grace = stopping_last ? last_grace_s : grace_s;
+    reap();
+    for (const Child& c : children_) {
+      if (chosen(c)) kill(c.pid, SIGTERM);
+    }
+    const auto deadline = std::chrono::steady_clock::now() + std::chrono::duration<double>(grace);
+    while (std::any_of(children_.begin(), children_.end(), chosen) && std::chrono::steady_clock::now() < deadline) {
+      std::this_thread::sleep_for(std::chrono::milliseconds(20));
+      reap();
+    }
+    for (const Child& c : children_) {
+      if (chosen(c)) {
+        kill(c.pid, SIGKILL);
+        killed = true;
+      }
     }
   }
   wait_all(5.0);

@@ -35,7 +35,9 @@ class ChildProcesses {
   // Waits up to timeout_s for every child to exit; false if some still run.
   bool wait_all(double timeout_s);
   // SIGTERM to all still running, SIGKILL to those alive after grace_s; true if any was killed.
-  bool stop_all(double grace_s);
+  // The child named `last` (a recorder, which records until the others have left) is stopped
+  // only after the others, with a grace of its own.
+  bool stop_all(double grace_s, const std::string& last = "", double last_grace_s = 0.0);
   const std::vector<Child>& children() const { return children_; }
 
  private:

@@ -1,6 +1,5 @@
 // `subtask record [--config CONFIG] [--set key=value]... --out FILE.mcap [--topics a,b] [--until-end]`
 #include <chrono>
-#include <optional>
 #include <cstdio>
 #include <thread>
 
@@ -18,13 +17,13 @@ constexpr const char* kUsage =
     "                      [--topics joint_state,joint_torque,...] [--until-end]\n"
     "Records the run's topics (all by default) to an MCAP file: CDR payloads as received, the\n"
     "project's IDL as each schema. Stops on SIGINT/SIGTERM or, with --until-end, once the run's\n"
-    "final joint_state is in and the topics are quiet. CONFIG supplies the DDS settings; --session\n"
+    "final joint_state is in; either way it first records until the run's nodes have left (they\n"
+    "leave once their samples are acknowledged), at most dds.peer_timeout. CONFIG supplies the\n"
+    "DDS settings; --session\n"
     "joins a run's session (the one `subtask run` prints; none: the hand-started nodes').\n";
 
 constexpr auto kFlushPeriod = std::chrono::milliseconds(250);  // at most this much is lost to a kill
-constexpr auto kMatchPoll = std::chrono::milliseconds(10);     // until the step topics have matched
-constexpr auto kQuiet = std::chrono::milliseconds(500);        // after the final state
-constexpr auto kMaxDrain = std::chrono::seconds(5);
+constexpr auto kMatchPoll = std::chrono::milliseconds(10);     // until the step topics match, and leave
 
 }  // namespace
 
@@ -62,22 +61,18 @@ int record_command(const Args& args) {
     dds::Participant announcer(config.dds, "subtask_record_announce");
     dds::Handshake announce(announcer, config, dds::Role::recorder);
     bool announced = false;
-    auto last_change = std::chrono::steady_clock::now();
-    std::optional<std::chrono::steady_clock::time_point> ended;
-    std::uint64_t seen = 0;
-    while (!dds::stop_requested()) {
+    while (!dds::stop_requested() && !(until_end && recorder.saw_last_state())) {
       std::this_thread::sleep_for(announced ? kFlushPeriod : kMatchPoll);
       if (!announced && recorder.writers_matched()) announced = announce.start();
       recorder.flush();
-      const auto now = std::chrono::steady_clock::now();
-      if (recorder.total() != seen) {
-        seen = recorder.total();
-        last_change = now;
-      }
-      if (until_end && recorder.saw_last_state()) {
-        if (!ended) ended = now;
-        if (now - last_change >= kQuiet || now - *ended >= kMaxDrain) break;
-      }
+    }
+    // The run has ended, or it is being stopped: its nodes may still be sending. Each waits for
+    // its samples' acknowledgements before it leaves, so once no step publisher is left,
+    // everything they sent is here (at most dds.peer_timeout).
+    const auto deadline = dds::peer_deadline(config.dds);
+    while (recorder.step_writers_present() && std::chrono::steady_clock::now() < deadline) {
+      std::this_thread::sleep_for(kMatchPoll);
+      recorder.flush();
     }
     recorder.close();
     std::string counts;

@@ -1,6 +1,7 @@
 // `subtask run CONFIG [--out DIR] [--set key=value]...`: the three nodes as separate processes.
 #include <cstdio>
 #include <algorithm>
+#include <optional>
 #include <iostream>
 #include <unistd.h>
 
@@ -102,7 +103,8 @@ int supervise(const runtime::RunConfig& config, const std::string& config_path,
               const std::string& out_dir, bool record, bool& killed) {
   dds::Participant participant(config.dds, "subtask_run");
   runtime::RunRecorder recorder(config, out_dir);
-  dds::StepCollector collector(participant, config, recorder);
+  std::optional<dds::StepCollector> collector;  // reset before the nodes are stopped (below)
+  collector.emplace(participant, config, recorder);
   dds::Handshake announce(participant, config, dds::Role::recorder);  // counted by the plant
   bool announced = false;
 
@@ -118,7 +120,10 @@ int supervise(const runtime::RunConfig& config, const std::string& config_path,
 
   const auto fail = [&](const std::string& why) {
     std::fprintf(stderr, "subtask run: %s\n", why.c_str());
-    killed |= nodes.stop_all(kStopGrace);
+    // A collector that no longer takes would hold up the nodes, which wait for every reader's
+    // acknowledgements before they exit; the recorder records until they have.
+    collector.reset();
+    killed |= nodes.stop_all(kStopGrace, "recorder", config.dds.peer_timeout + kStopGrace);
     for (const auto& c : nodes.children()) killed |= c.signal != 0;
     return 1;
   };
@@ -129,11 +134,11 @@ int supervise(const runtime::RunConfig& config, const std::string& config_path,
   long recorded = 0;
   try {
     for (bool done = false; !done;) {
-      if (!announced && collector.writers_matched()) announced = announce.start();
-      done = collector.collect(now() + std::chrono::milliseconds(announced ? 100 : 10));
-      if (collector.steps_recorded() != recorded) {
+      if (!announced && collector->writers_matched()) announced = announce.start();
+      done = collector->collect(now() + std::chrono::milliseconds(announced ? 100 : 10));
+      if (collector->steps_recorded() != recorded) {
         if (recorded == 0) first_step = now();
-        recorded = collector.steps_recorded();
+        recorded = collector->steps_recorded();
         last_progress = now();
         stall_limit = config.dds.peer_timeout;
       }
@@ -159,7 +164,7 @@ int supervise(const runtime::RunConfig& config, const std::string& config_path,
     if (c.failed()) return fail(c.describe());
   }
   nlohmann::json extra{{"mode", config.mode}, {"dds_profile", config.dds.profile}};
-  if (config.mode == "realtime") extra["realtime"] = collector.realtime_summary();
+  if (config.mode == "realtime") extra["realtime"] = collector->realtime_summary();
   std::cout << recorder.finish(wall, extra).dump(2) << "\n";
   return 0;
 }

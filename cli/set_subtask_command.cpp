@@ -105,7 +105,7 @@ int set_subtask_command(const Args& args) {
       }
       if (!next_status("showing command " + std::to_string(cmd.id()) + " applied")) return dds::kExitInterrupted;
     }
-    dds::wait_acknowledged(config.dds, commands);  // recorders of controller_command too
+    dds::wait_acknowledged(config.dds.peer_timeout, commands);  // recorders of controller_command too
     std::printf("controller_node runs subtask %s since step %lld (command %lld)\n", name.c_str(),
                 static_cast<long long>(s.k()), static_cast<long long>(cmd.id()));
   } catch (const std::exception& e) {

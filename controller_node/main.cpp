@@ -27,14 +27,24 @@ class ControllerNode {
         kp_key_(runtime::config_key("controller.kp")), kv_key_(runtime::config_key("controller.kv")) {}
 
   int run() {
-    const int recorders = config_.dds.recorders;
-    if (!wait_for_peers(states_, 1, config_.dds, "a plant_node (publisher of joint_state)") ||
-        !wait_for_peers(setpoints_, 1, config_.dds, "a trajectory_node (publisher of task_setpoint)") ||
-        !wait_for_peers(torque_, 1 + recorders, config_.dds, "the subscribers of joint_torque") ||
-        !wait_for_peers(status_, recorders, config_.dds, "the recorders of controller_status") ||
+    const runtime::DdsConfig& dds = config_.dds;
+    if (!wait_for_peers(states_, 1, dds, "a plant_node (publisher of joint_state)") ||
+        !wait_for_peers(setpoints_, 1, dds, "a trajectory_node (publisher of task_setpoint)") ||
+        !wait_for_peers(torque_, step_subscribers(topic::kJointTorque, dds), dds,
+                        "the subscribers of joint_torque (plant_node and recorders)") ||
+        !wait_for_peers(status_, step_subscribers(topic::kControllerStatus, dds), dds,
+                        "the recorders of controller_status") ||
         !handshake_.start()) {
       return kExitInterrupted;
     }
+    const int code = answer_states();
+    wait_acknowledged(exit_ack_timeout(config_.dds, code), torque_, status_, applied_);
+    return code;
+  }
+
+ private:
+  // Answers every joint_state until the last one (kExitOk) or a stop request.
+  int answer_states() {
     msg::JointState state;
     for (;;) {
       if (!take_next(states_, state, config_.dds, "plant_node", topic::kJointState)) return kExitInterrupted;
@@ -44,14 +54,11 @@ class ControllerNode {
         if (!state.last() && states_.take_latest(newer, skipped)) state = newer;
       }
       check_order(state);
-      if (state.last()) break;
+      if (state.last()) return kExitOk;
       if (!step(state)) return kExitInterrupted;
     }
-    wait_acknowledged(config_.dds, torque_, status_, applied_);
-    return kExitOk;
   }
 
- private:
   // Every command received is applied once, in the order received, at the step it names (or
   // at once), between two updates. Commands are untrusted input: an unknown subtask or a gain
   // outside the config's range is refused whole, with a message.

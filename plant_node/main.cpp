@@ -29,20 +29,19 @@ class PlantNode {
         plant_(c, simbody::make_plant) {}
 
   int run() {
-    const int recorders = config_.dds.recorders;
-    if (!wait_for_peers(torque_, 1, config_.dds, "a controller_node (publisher of joint_torque)") ||
-        !wait_for_peers(state_, 2 + recorders, config_.dds,
+    const runtime::DdsConfig& dds = config_.dds;
+    if (!wait_for_peers(torque_, 1, dds, "a controller_node (publisher of joint_torque)") ||
+        !wait_for_peers(state_, step_subscribers(topic::kJointState, dds), dds,
                         "the subscribers of joint_state (controller_node, trajectory_node and " +
-                            std::to_string(recorders) + " recorder(s))") ||
-        !wait_for_peers(status_, recorders, config_.dds, "the recorders of plant_status") ||
+                            std::to_string(dds.recorders) + " recorder(s))") ||
+        !wait_for_peers(status_, step_subscribers(topic::kPlantStatus, dds), dds, "the recorders of plant_status") ||
         !handshake_.start()) {
       return kExitInterrupted;
     }
     const int code = config_.mode == "lockstep" ? lockstep() : realtime();
-    if (code != kExitOk) return code;
-    publish_state(true);
-    wait_acknowledged(config_.dds, state_, status_);
-    return kExitOk;
+    if (code == kExitOk) publish_state(true);
+    wait_acknowledged(exit_ack_timeout(config_.dds, code), state_, status_);
+    return code;
   }
 
  private:

@@ -20,7 +20,7 @@ int run(const runtime::RunConfig& c) {
   Handshake handshake(participant, c, Role::trajectory);
   const runtime::TrajectoryComponent trajectory(c);
   if (!wait_for_peers(states, 1, c.dds, "a plant_node (publisher of joint_state)") ||
-      !wait_for_peers(setpoints, 1 + c.dds.recorders, c.dds,
+      !wait_for_peers(setpoints, step_subscribers(topic::kTaskSetpoint, c.dds), c.dds,
                       "the subscribers of task_setpoint (controller_node and recorders)") ||
       !handshake.start()) {
     return kExitInterrupted;
@@ -34,13 +34,17 @@ int run(const runtime::RunConfig& c) {
   };
   publish_until(kWindow);
   msg::JointState state;
+  int code = kExitOk;
   for (;;) {
-    if (!take_next(states, state, c.dds, "plant_node", topic::kJointState)) return kExitInterrupted;
+    if (!take_next(states, state, c.dds, "plant_node", topic::kJointState)) {
+      code = kExitInterrupted;
+      break;
+    }
     if (state.last()) break;
     if (next <= state.k() + kWindow / 2) publish_until(state.k() + kWindow);
   }
-  wait_acknowledged(c.dds, setpoints);
-  return kExitOk;
+  wait_acknowledged(exit_ack_timeout(c.dds, code), setpoints);
+  return code;
 }
 
 }  // namespace

@@ -180,7 +180,7 @@ bool Handshake::start_as_plant() {
   start.reason(reason.empty() ? "" : "refused: " + reason.substr(0, 240));
   if (!start_out_->write(start)) throw NodeError("could not publish run_start");
   if (!reason.empty()) {
-    wait_acknowledged(config_.dds, *start_out_);  // the peers learn why before we go
+    wait_acknowledged(config_.dds.peer_timeout, *start_out_);  // the peers learn why before we go
     throw NodeError("the run is refused: " + reason);
   }
   // The controller and the trajectory confirm that this plant is theirs; one that runs with

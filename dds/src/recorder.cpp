@@ -107,6 +107,10 @@ bool Recorder::writers_matched() const {
   return std::all_of(channels_.begin(), channels_.end(), [](const auto& c) { return !c->is_step || c->matched > 0; });
 }
 
+bool Recorder::step_writers_present() const {
+  return std::any_of(channels_.begin(), channels_.end(), [](const auto& c) { return c->is_step && c->matched > 0; });
+}
+
 std::vector<std::pair<std::string, std::uint64_t>> Recorder::counts() const {
   std::lock_guard<std::mutex> lock(mutex_);
   std::vector<std::pair<std::string, std::uint64_t>> out;

@@ -75,13 +75,20 @@ bool take_step(Reader& reader, std::int64_t k, Msg& out, const runtime::DdsConfi
   }
 }
 
+// How long a node waits for its readers' last acknowledgements before it exits: a finished run
+// waits up to dds.peer_timeout in all (a reader that lags, a recorder on a busy machine, still
+// gets every sample, and one that died stops counting when its lease, 3 s, ends); a stopped
+// one (exit code kExitInterrupted) 1 s, within the 2 s `subtask run` gives between its SIGTERM
+// and its SIGKILL.
+inline double exit_ack_timeout(const runtime::DdsConfig& dds, int exit_code) {
+  return exit_code == kExitInterrupted ? 1.0 : dds.peer_timeout;
+}
+
 // Waits until every matched reader has acknowledged everything `writers` wrote, within
-// dds.peer_timeout in all: a reader that lags (a recorder on a busy machine) still gets every
-// sample before the node exits, and one that died stops counting when its lease (3 s) ends.
-// False if some sample was still unacknowledged at the deadline.
+// timeout_s in all. False if some sample was still unacknowledged at the deadline.
 template <typename... Writers>
-bool wait_acknowledged(const runtime::DdsConfig& dds, Writers&... writers) {
-  const auto deadline = peer_deadline(dds);
+bool wait_acknowledged(double timeout_s, Writers&... writers) {
+  const auto deadline = Clock::now() + std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(timeout_s));
   const auto left = [&] { return std::max(0.0, std::chrono::duration<double>(deadline - Clock::now()).count()); };
   return (writers.wait_acknowledged(left()) && ...);
 }

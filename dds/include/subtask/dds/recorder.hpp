@@ -33,6 +33,8 @@ class Recorder {
   // Whether every recorded step topic has matched a publisher (then it may announce, see
   // handshake.hpp).
   bool writers_matched() const;
+  // Whether any recorded step topic still has a publisher (a node that has not left yet).
+  bool step_writers_present() const;
   // Whether the final joint_state (last = true) has been recorded.
   bool saw_last_state() const { return saw_last_.load(); }
   // Messages recorded per topic (in project_topics() order of the recorded topics).
