@@ -124,3 +124,36 @@ def test_participants_talk_in_both_directions(dds):
         assert np.array_equal(got["e"], [1e-4, 2e-4, 3e-4]) and got["eN_dot"].shape == (0,)
         assert got["manipulability"] == 0.25 and not got["fault"]
         assert w.wait_acknowledged(30)
+
+
+PYTHON_PLANT = """
+import numpy as np
+import subtask
+from subtask.node import parse_args, take_step
+args = parse_args("a plant_node in Python: semi-implicit Euler on the model's own dynamics")
+model = subtask.Model.from_config(args.config, args.set)
+with subtask.Participant(args.config, session=args.session, set=args.set) as p:
+    run = p.run
+    states, status, torques = p.writer("joint_state"), p.writer("plant_status"), p.reader("joint_torque")
+    p.announce("plant_node")
+    q, qd, dt = run["q0"].copy(), np.zeros(model.dof), run["dt"]
+    for k in range(run["steps"]):
+        states.write(k=k, t=k * dt, q=q, qd=qd)
+        tau = take_step(torques, k, "controller_node")["tau"]
+        qdd = np.linalg.solve(model.mass_matrix(q), tau - model.gravity(q) - model.coriolis(q, qd))
+        qd = qd + dt * qdd
+        q = q + dt * qd
+        status.write(k=k, t=k * dt)
+    states.write(k=run["steps"], t=run["steps"] * dt, q=q, qd=qd, last=True)
+"""
+
+
+def test_python_plant_node_takes_the_plant_role(dds):
+    """Any role: a Python plant (the model's dynamics, Euler) runs the C++ controller and
+    trajectory through the start handshake and a whole lockstep run."""
+    overrides = {**dds, "duration": 1.0}
+    code, summary, err, node = run_with(["-c", PYTHON_PLANT], config(3), "controller_node,trajectory_node",
+                                        overrides, "plant")
+    assert node.returncode == 0, node.stderr
+    assert code == 0, err
+    assert summary["steps"] == 1000 and max(summary["max_abs_error_mm"]) < 0.5, summary["max_abs_error_mm"]
