@@ -6,7 +6,6 @@
 #include <pybind11/pybind11.h>
 #include <pybind11/stl.h>
 
-#include <cmath>
 #include <string>
 
 #include "subtask/runtime/run_config.hpp"
@@ -26,11 +25,8 @@ Vector vector_arg(const Array& a, py::ssize_t size, const char* what) {
     throw py::value_error(std::string(what) + " must have shape (" + std::to_string(size) + ",), got " + got +
                           (a.ndim() == 1 ? ",)" : ")"));
   }
-  Vector v(size);
-  for (py::ssize_t i = 0; i < size; ++i) {
-    v[i] = a.at(i);
-    if (!std::isfinite(v[i])) throw py::value_error(std::string(what) + " is not finite");
-  }
+  Vector v = Eigen::Map<const Eigen::VectorXd>(a.data(), size);  // c_style: contiguous
+  if (!v.allFinite()) throw py::value_error(std::string(what) + " is not finite");
   return v;
 }
 
@@ -39,10 +35,7 @@ template <typename Matrix>
 py::array_t<double> to_numpy(const Matrix& m, bool as_vector = false) {
   const auto rows = static_cast<py::ssize_t>(m.rows()), cols = static_cast<py::ssize_t>(m.cols());
   py::array_t<double> out = as_vector ? py::array_t<double>(rows * cols) : py::array_t<double>({rows, cols});
-  double* data = out.mutable_data();
-  for (py::ssize_t r = 0; r < rows; ++r) {
-    for (py::ssize_t c = 0; c < cols; ++c) data[r * cols + c] = m(r, c);
-  }
+  Eigen::Map<Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>>(out.mutable_data(), rows, cols) = m;
   return out;
 }
 

@@ -1,4 +1,5 @@
 // subtask.Controller: the general subtask controller (Eq. 9 with Eq. 14) on a Model.
+#include <cmath>
 #include <memory>
 
 #include "model.hpp"

@@ -134,6 +134,7 @@ class Endpoint {
       : participant_(std::move(participant)), topic_(topic), type_(idl_type(topic.type)), is_writer_(is_writer) {}
   virtual ~Endpoint() = default;
   virtual void close() = 0;
+  virtual bool is_open() const = 0;
   virtual int matched() = 0;
   virtual dds::Wait wait_matched(int count, dds::Clock::time_point deadline) = 0;
   const std::string& topic() const { return topic_.topic; }
@@ -141,14 +142,15 @@ class Endpoint {
 
   // Waits up to `timeout` [s] until `count` peers have matched; false at the deadline.
   bool wait_for_matches(int count, double timeout) {
+    check_open();
     return wait_interruptibly(timeout, [&](dds::Clock::time_point until) {
       return wait_matched(count, until) == dds::Wait::ok;
     });
   }
 
  protected:
-  void check_open(bool open) const {
-    if (!open) throw std::runtime_error("the " + topic_.topic + " endpoint's participant is closed");
+  void check_open() const {
+    if (!is_open()) throw std::runtime_error("the " + topic_.topic + " endpoint's participant is closed");
   }
   eprosima::fastdds::dds::TypeSupport type_support() const {
     return eprosima::fastdds::dds::TypeSupport(new dds::RawType(topic_.type, topic_.max_size));
@@ -166,8 +168,9 @@ class Reader : public Endpoint {
     reader_.emplace(*participant_, t.topic, type_support(), dds::reader_qos(t.topic, participant_->config()));
   }
   void close() override { reader_.reset(); }
+  bool is_open() const override { return reader_.has_value(); }
   int matched() override {
-    check_open(reader_.has_value());
+    check_open();
     return reader_->matched();
   }
   dds::Wait wait_matched(int count, dds::Clock::time_point deadline) override {
@@ -177,7 +180,7 @@ class Reader : public Endpoint {
   // The oldest sample not yet taken, as a dict; None if none arrives within `timeout` [s]
   // (None: dds.peer_timeout).
   py::object take(const std::optional<double>& timeout) {
-    check_open(reader_.has_value());
+    check_open();
     dds::RawSample sample;
     const bool got = wait_interruptibly(timeout.value_or(participant_->config().peer_timeout),
                                         [&](dds::Clock::time_point until) {
@@ -197,8 +200,9 @@ class Writer : public Endpoint {
     dds_writer_.emplace(*participant_, t.topic, type_support(), dds::writer_qos(t.topic, participant_->config()));
   }
   void close() override { dds_writer_.reset(); }
+  bool is_open() const override { return dds_writer_.has_value(); }
   int matched() override {
-    check_open(dds_writer_.has_value());
+    check_open();
     return dds_writer_->matched();
   }
   dds::Wait wait_matched(int count, dds::Clock::time_point deadline) override {
@@ -207,7 +211,7 @@ class Writer : public Endpoint {
 
   // Publishes one sample from its fields (keyword arguments named as in the IDL).
   void write(const py::kwargs& fields) {
-    check_open(dds_writer_.has_value());
+    check_open();
     std::vector<IdlValue> values;
     std::size_t used = 0;
     for (const IdlField& f : type_.fields) {
@@ -244,7 +248,7 @@ class Writer : public Endpoint {
 
   // Waits (up to timeout [s]) until every matched reader has acknowledged every sample.
   bool wait_acknowledged(double timeout) {
-    check_open(dds_writer_.has_value());
+    check_open();
     py::gil_scoped_release unlocked;
     return acknowledged_within(timeout);
   }
