@@ -17,15 +17,16 @@ EXAMPLES = os.path.join(SOURCE, "examples", "python")
 DEADLINE = 300  # [s] for any one process: generous for a loaded two-core machine
 
 
-def run_with(node_command, cfg, local, overrides, session):
-    """`subtask run CFG --local LOCAL --session SESSION` with a Python node in its missing role.
-    Returns (the run's exit code, its summary or None, its stderr, the node's CompletedProcess)."""
+def run_with(node_command, cfg, local, overrides, session, recorders=1):
+    """`subtask run CFG --local LOCAL --session SESSION` with a Python node in its missing role,
+    started with dds.recorders = `recorders`. Returns (the run's exit code, its summary or None,
+    its stderr, the node's CompletedProcess)."""
     run = subprocess.Popen([CLI, "run", cfg, "--local", local, "--session", session] + set_args(overrides),
                            stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
     try:
         # The launcher counts its own step collector as a recorder; a joining node must too.
         node = subprocess.run([sys.executable] + node_command + [cfg, "--session", session] +
-                              set_args({**overrides, "dds.recorders": 1}),
+                              set_args({**overrides, "dds.recorders": recorders}),
                               capture_output=True, text=True, timeout=DEADLINE)
         out, err = run.communicate(timeout=DEADLINE)
     finally:
@@ -75,6 +76,15 @@ with subtask.Participant(args.config, session=args.session, set=args.set) as p:
             os._exit(0)  # gone without a word, as a killed process
         setpoints.write(k=state["k"], t=state["t"], x=x, xd=[0, 0, 0], xdd=[0, 0, 0])
 """
+
+
+def test_a_node_that_counts_other_recorders_is_refused_by_name(dds):
+    """A joining node that waits for fewer recorders than the run has could publish step 0
+    before a recorder matched; the handshake refuses it before step 0, naming the field."""
+    code, _, err, node = run_with([os.path.join(EXAMPLES, "trajectory_node.py")], config(1),
+                                  "plant_node,controller_node", dds, "count", recorders=0)
+    assert code == 1 and node.returncode == 1, (err, node.stderr)
+    assert "dds.recorders 0, plant_node" in node.stderr and "dds.recorders 1" in node.stderr, node.stderr
 
 
 def test_a_python_node_that_dies_ends_the_run_naming_its_role(dds):
