@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <memory>
 #include <optional>
+#include <type_traits>
 #include <vector>
 
 #include "samples.hpp"
@@ -38,96 +39,91 @@ bool wait_interruptibly(double timeout_s, Try attempt) {
   }
 }
 
-// What readers and writers share: their topic, type and the participant that must outlive them.
-class Endpoint {
+// What the participant keeps of each reader and writer it made.
+class EndpointBase {
  public:
-  Endpoint(std::shared_ptr<dds::Participant> participant, const dds::TopicInfo& topic, bool is_writer)
-      : participant_(std::move(participant)), topic_(topic), type_(idl_type(topic.type)), is_writer_(is_writer) {}
-  virtual ~Endpoint() = default;
-  virtual void close() = 0;
-  virtual bool is_open() const = 0;
+  virtual ~EndpointBase() = default;
+  virtual const std::string& topic() const = 0;
+  virtual bool is_writer() const = 0;
   virtual int matched() = 0;
-  virtual dds::Wait wait_matched(int count, dds::Clock::time_point deadline) = 0;
-  const std::string& topic() const { return topic_.topic; }
-  bool is_writer() const { return is_writer_; }
-
   // Waits up to `timeout` [s] until `count` peers have matched; false at the deadline.
-  bool wait_for_matches(int count, double timeout) {
-    check_open();
+  virtual bool wait_for_matches(int count, double timeout) = 0;
+  // Waits up to `timeout` [s] for every reader's acknowledgements (a writer), without the GIL.
+  virtual bool acknowledged_within(double timeout) = 0;
+  virtual void close() = 0;  // deletes the DDS entity; every call after raises
+};
+
+// A reader or writer (RawReader, RawWriter) of one topic, with the project's QoS for it.
+template <typename DdsEndpoint>
+class Endpoint : public EndpointBase {
+ public:
+  Endpoint(std::shared_ptr<dds::Participant> participant, const dds::TopicInfo& topic)
+      : participant_(std::move(participant)), topic_(topic), type_(idl_type(topic.type)) {
+    eprosima::fastdds::dds::TypeSupport type(new dds::RawType(topic_.type, topic_.max_size));
+    const runtime::DdsConfig& dds = participant_->config();
+    if constexpr (std::is_same_v<DdsEndpoint, RawWriter>) {
+      endpoint_.emplace(*participant_, topic_.topic, type, dds::writer_qos(topic_.topic, dds));
+    } else {
+      endpoint_.emplace(*participant_, topic_.topic, type, dds::reader_qos(topic_.topic, dds));
+    }
+  }
+  const std::string& topic() const override { return topic_.topic; }
+  bool is_writer() const override { return std::is_same_v<DdsEndpoint, RawWriter>; }
+  int matched() override { return open().matched(); }
+  bool wait_for_matches(int count, double timeout) override {
+    DdsEndpoint& e = open();
     return wait_interruptibly(timeout, [&](dds::Clock::time_point until) {
-      return wait_matched(count, until) == dds::Wait::ok;
+      return e.wait_matched(count, until) == dds::Wait::ok;
     });
   }
+  bool acknowledged_within(double timeout) override {
+    if constexpr (std::is_same_v<DdsEndpoint, RawWriter>) return endpoint_ && endpoint_->wait_acknowledged(timeout);
+    return true;
+  }
+  void close() override { endpoint_.reset(); }
 
  protected:
-  void check_open() const {
-    if (!is_open()) throw std::runtime_error("the " + topic_.topic + " endpoint's participant is closed");
-  }
-  eprosima::fastdds::dds::TypeSupport type_support() const {
-    return eprosima::fastdds::dds::TypeSupport(new dds::RawType(topic_.type, topic_.max_size));
+  DdsEndpoint& open() {
+    if (!endpoint_) throw std::runtime_error("the " + topic_.topic + " endpoint's participant is closed");
+    return *endpoint_;
   }
 
   std::shared_ptr<dds::Participant> participant_;
   dds::TopicInfo topic_;
   const IdlStruct& type_;
-  const bool is_writer_;
+  std::optional<DdsEndpoint> endpoint_;
 };
 
-class Reader : public Endpoint {
+class Reader : public Endpoint<RawReader> {
  public:
-  Reader(std::shared_ptr<dds::Participant> p, const dds::TopicInfo& t) : Endpoint(std::move(p), t, false) {
-    reader_.emplace(*participant_, t.topic, type_support(), dds::reader_qos(t.topic, participant_->config()));
-  }
-  void close() override { reader_.reset(); }
-  bool is_open() const override { return reader_.has_value(); }
-  int matched() override {
-    check_open();
-    return reader_->matched();
-  }
-  dds::Wait wait_matched(int count, dds::Clock::time_point deadline) override {
-    return reader_->wait_matched(count, deadline);
-  }
+  using Endpoint::Endpoint;
 
   // The oldest sample not yet taken, as a dict; None if none arrives within `timeout` [s]
   // (None: dds.peer_timeout).
   py::object take(const std::optional<double>& timeout) {
-    check_open();
+    RawReader& reader = open();
     dds::RawSample sample;
     const bool got = wait_interruptibly(timeout.value_or(participant_->config().peer_timeout),
                                         [&](dds::Clock::time_point until) {
-                                          return reader_->take(sample, until) == dds::Wait::ok;
+                                          return reader.take(sample, until) == dds::Wait::ok;
                                         });
     if (!got) return py::none();
     return to_dict(type_, recording::decode_cdr(type_, sample.bytes));
   }
-
- private:
-  std::optional<RawReader> reader_;
 };
 
-class Writer : public Endpoint {
+class Writer : public Endpoint<RawWriter> {
  public:
-  Writer(std::shared_ptr<dds::Participant> p, const dds::TopicInfo& t) : Endpoint(std::move(p), t, true) {
-    dds_writer_.emplace(*participant_, t.topic, type_support(), dds::writer_qos(t.topic, participant_->config()));
-  }
-  void close() override { dds_writer_.reset(); }
-  bool is_open() const override { return dds_writer_.has_value(); }
-  int matched() override {
-    check_open();
-    return dds_writer_->matched();
-  }
-  dds::Wait wait_matched(int count, dds::Clock::time_point deadline) override {
-    return dds_writer_->wait_matched(count, deadline);
-  }
+  using Endpoint::Endpoint;
 
   // Publishes one sample from its fields (keyword arguments named as in the IDL).
   void write(const py::kwargs& fields) {
-    check_open();
+    RawWriter& writer = open();
     dds::RawSample sample{recording::encode_cdr(type_, from_kwargs(type_, fields, topic_.topic))};
     bool ok;
     {
       py::gil_scoped_release unlocked;
-      ok = dds_writer_->write(sample);
+      ok = writer.write(sample);
     }
     if (!ok) {
       throw std::runtime_error("could not publish on " + topic_.topic + " within dds.peer_timeout (" +
@@ -138,15 +134,10 @@ class Writer : public Endpoint {
 
   // Waits (up to timeout [s]) until every matched reader has acknowledged every sample.
   bool wait_acknowledged(double timeout) {
-    check_open();
+    open();
     py::gil_scoped_release unlocked;
     return acknowledged_within(timeout);
   }
-  // The same without touching the GIL (the caller has released it).
-  bool acknowledged_within(double timeout) { return dds_writer_ && dds_writer_->wait_acknowledged(timeout); }
-
- private:
-  std::optional<RawWriter> dds_writer_;
 };
 
 dds::Role role_named(const std::string& role) {
@@ -202,9 +193,8 @@ class Participant {
       py::gil_scoped_release unlocked;
       const auto deadline = dds::peer_deadline(config_.dds);
       for (const auto& e : endpoints_) {
-        if (!e->is_writer()) continue;
         const double left = std::chrono::duration<double>(deadline - dds::Clock::now()).count();
-        if (left > 0.0) static_cast<Writer&>(*e).acknowledged_within(left);
+        if (left > 0.0) e->acknowledged_within(left);
       }
       handshake_.reset();
       for (const auto& e : endpoints_) e->close();
@@ -247,7 +237,7 @@ class Participant {
 
   runtime::RunConfig config_;
   std::shared_ptr<dds::Participant> participant_;
-  std::vector<std::shared_ptr<Endpoint>> endpoints_;
+  std::vector<std::shared_ptr<EndpointBase>> endpoints_;
   std::optional<dds::Handshake> handshake_;
 };
 
