@@ -3,7 +3,8 @@
 position, one loop over the run, with zero velocity and acceleration at both ends.
 
     subtask run configs/paper_sim1.json --local plant_node,controller_node --session fig8 &
-    PYTHONPATH=build/python /usr/bin/python3 examples/python/trajectory_node.py configs/paper_sim1.json --session fig8
+    PYTHONPATH=build/python /usr/bin/python3 examples/python/trajectory_node.py configs/paper_sim1.json \
+        --session fig8 --set dds.recorders=1      # the launcher's collector counts as a recorder
 
 It keeps task_setpoint up to WINDOW steps ahead of the newest joint_state, as the C++ node does,
 and stops after the final state (joint_state.last).
