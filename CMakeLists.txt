@@ -1,5 +1,5 @@
 cmake_minimum_required(VERSION 3.22)
-project(subtask VERSION 0.1.0 LANGUAGES CXX)
+project(subtask VERSION 0.1.0 LANGUAGES CXX C)
 
 set(CMAKE_CXX_STANDARD 17)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
@@ -54,6 +54,7 @@ add_subdirectory(controller_node)
 add_subdirectory(trajectory_node)
 add_subdirectory(cli)
 add_subdirectory(python)
+add_subdirectory(c)
 
 if(SUBTASK_BUILD_TESTS)
   enable_testing()

@@ -41,6 +41,24 @@ target_link_libraries(cdr_decoder_test PRIVATE subtask::recording)
 subtask_test(cdr_encoder_test cdr_encoder_test.cpp)
 target_link_libraries(cdr_encoder_test PRIVATE subtask::recording subtask::idl)
 
+# The C ABI (c/): against the core bit for bit; as a C99 program sees it, under AddressSanitizer
+# (nothing leaks); and the C example.
+subtask_test(c_abi_test c/c_abi_test.cpp)
+target_link_libraries(c_abi_test PRIVATE subtask::c subtask::urdf)
+add_executable(c_header_test c/c_header_test.c)
+target_link_libraries(c_header_test PRIVATE subtask::c)
+set_target_properties(c_header_test PROPERTIES C_STANDARD 99 C_STANDARD_REQUIRED ON C_EXTENSIONS OFF)
+target_compile_options(c_header_test PRIVATE -Wall -Wextra -pedantic -Werror -fsanitize=address -fno-omit-frame-pointer)
+target_link_options(c_header_test PRIVATE -fsanitize=address)
+add_test(NAME c_header_test COMMAND c_header_test ${PROJECT_SOURCE_DIR}/robots/lwa4d.urdf)
+add_executable(c_controller_step ${PROJECT_SOURCE_DIR}/examples/c/controller_step.c)
+target_link_libraries(c_controller_step PRIVATE subtask::c)
+set_target_properties(c_controller_step PROPERTIES C_STANDARD 99 C_EXTENSIONS OFF)
+add_test(NAME c_example COMMAND c_controller_step ${PROJECT_SOURCE_DIR}/robots/lwa4d.urdf)
+# Seven torques, and no error at its own position (CMake's regular expressions have no {7}).
+string(REPEAT " -?[0-9]+[.][0-9]+" 7 seven_torques)
+set_tests_properties(c_example PROPERTIES PASS_REGULAR_EXPRESSION "tau \\[N m\\]:${seven_torques}\ne = \\(0, 0, 0\\) m")
+
 subtask_test(config_test config_test.cpp)
 target_link_libraries(config_test PRIVATE subtask::runtime)
 

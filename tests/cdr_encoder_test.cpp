@@ -4,7 +4,7 @@
 
 #include <gtest/gtest.h>
 
-#include "subtaskPubSubTypes.h"
+#include "subtask/msg/subtaskPubSubTypes.h"
 #include "subtask_idl_text.hpp"
 
 namespace subtask::recording {

@@ -10,7 +10,7 @@
 #include "subtask/dds/topics.hpp"
 #include "subtask/recording/cdr_decoder.hpp"
 #include "subtask_idl_text.hpp"
-#include "subtaskPubSubTypes.h"
+#include "subtask/msg/subtaskPubSubTypes.h"
 
 namespace subtask::dds {
 namespace {

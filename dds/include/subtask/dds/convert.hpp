@@ -1,7 +1,7 @@
 // IDL samples <-> the runtime's plain samples. Bounded sequences carry exactly the used size.
 #pragma once
 
-#include "subtask.h"
+#include "subtask/msg/subtask.h"
 #include "subtask/runtime/components.hpp"
 
 namespace subtask::dds {

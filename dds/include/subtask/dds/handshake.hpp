@@ -15,7 +15,7 @@
 #include <string>
 
 #include "subtask/dds/endpoint.hpp"
-#include "subtaskPubSubTypes.h"
+#include "subtask/msg/subtaskPubSubTypes.h"
 #include "subtask/runtime/run_config.hpp"
 
 namespace subtask::dds {

@@ -11,7 +11,7 @@
 
 #include "subtask/dds/endpoint.hpp"
 #include "subtask/runtime/run_recorder.hpp"
-#include "subtaskPubSubTypes.h"
+#include "subtask/msg/subtaskPubSubTypes.h"
 
 namespace subtask::dds {
 

@@ -32,7 +32,7 @@
 #include <vector>
 
 #include "subtask/runtime/dds_config.hpp"
-#include "subtaskPubSubTypes.h"
+#include "subtask/msg/subtaskPubSubTypes.h"
 
 namespace subtask::dds {
 

@@ -1,0 +1,105 @@
+/* subtask.h: the general subtask controller's C ABI (C99), for C, Rust, Julia, Go, ...
+ *
+ * Opaque handles, caller-owned buffers, int status codes. Matrices are row-major. Units are
+ * SI (m, rad, s, N m), positions and Jacobians in the arm's base frame B. Every function that
+ * can fail returns a status code (SUBTASK_OK = 0, or a negative SUBTASK_E_* below) and leaves a
+ * message for subtask_last_error(). No function throws, and none keeps global state besides that
+ * message. subtask_controller_update() allocates nothing. A handle is used by one thread at a
+ * time; different handles may be used by different threads.
+ */
+#ifndef SUBTASK_H
+#define SUBTASK_H
+
+#ifdef __cplusplus
+extern "C" {
+#endif
+
+enum {
+  SUBTASK_OK = 0,
+  SUBTASK_E_ARGUMENT = -1,   /* a NULL pointer, a size or a name that is wrong */
+  SUBTASK_E_NOT_FINITE = -2, /* an input holds NaN or an infinity */
+  SUBTASK_E_FILE = -3,       /* a file that cannot be read or parsed (URDF, config) */
+  SUBTASK_E_TIMEOUT = -4,    /* a peer sent nothing within the deadline */
+  SUBTASK_E_STOPPED = -5,    /* a stop was requested (SIGINT, SIGTERM) */
+  SUBTASK_E_FAILED = -6      /* anything else: the message says what */
+};
+
+/* The message of the calling thread's last failure ("" if none yet). Valid until the thread's
+ * next failing call. */
+const char* subtask_last_error(void);
+
+/* The largest number of joints a model may have (a bound for callers' buffers). */
+#define SUBTASK_MAX_JOINTS 16
+
+/* ---- Models: a serial chain of revolute joints from URDF ---------------------------------- */
+
+typedef struct subtask_model subtask_model;
+
+/* Loads the chain from base_link (NULL: the URDF's root) to tip_link (NULL: the single leaf).
+ * SUBTASK_E_FILE for a missing or invalid file, with the file and the problem in the message. */
+int subtask_model_load(const char* urdf_path, const char* base_link, const char* tip_link, subtask_model** out);
+void subtask_model_free(subtask_model* model); /* NULL is fine */
+/* Number of joints n, or SUBTASK_E_ARGUMENT for NULL. */
+int subtask_model_dof(const subtask_model* model);
+/* The name of joint i (0 <= i < n), base to tip; NULL if out of range. Valid while the model is. */
+const char* subtask_model_joint_name(const subtask_model* model, int i);
+/* Position limits [rad], |qd| bounds [rad/s] and |tau| bounds [N m]: n values each. */
+int subtask_model_limits(const subtask_model* model, double* lower, double* upper, double* velocity, double* effort);
+
+/* Each takes q [rad] (n values), updates the model's workspace and writes its result. */
+int subtask_model_ee_position(subtask_model* model, const double* q, double p[3]); /* p_BE [m] */
+int subtask_model_ee_rotation(subtask_model* model, const double* q, double R[9]); /* R_BE, row-major */
+/* J_BE, 6 x n row-major: rows 0-2 linear velocity of E [m/rad], rows 3-5 angular velocity. */
+int subtask_model_jacobian(subtask_model* model, const double* q, double* J);
+int subtask_model_mass_matrix(subtask_model* model, const double* q, double* M); /* n x n [kg m^2] */
+int subtask_model_gravity(subtask_model* model, const double* q, double* G);     /* n [N m] */
+/* C(q, qd) qd [N m], n values; qd [rad/s]. */
+int subtask_model_coriolis(subtask_model* model, const double* q, const double* qd, double* Cqd);
+/* sqrt(det(Jp Jp^T)) [m^3] of the position rows Jp of J_BE. */
+int subtask_model_manipulability(subtask_model* model, const double* q, double* w);
+
+/* ---- The controller: Eq. 9 (position task) with the subtask law Eq. 14 --------------------- */
+
+typedef struct subtask_controller subtask_controller;
+
+typedef struct {
+  const char* subtask;       /* "none", "min_motion", "manipulability", "joint_limits" */
+  double kp;                 /* task stiffness [1/s^2] (Kp = kp I) */
+  double kv;                 /* task damping [1/s] (Kv = kv I) */
+  double K_N;                /* null-space gain [1/s], every joint */
+  double k;                  /* gain of the manipulability subtask f = k det(J J^T) */
+  int coriolis_compensation; /* nonzero: N = G + C qd instead of G */
+} subtask_controller_params;
+
+/* The paper's values: manipulability, kp = kv = 100, K_N = 100, k = 50, no Coriolis term. */
+void subtask_controller_params_default(subtask_controller_params* params);
+
+typedef struct {
+  double e[3];                           /* x_d - x [m] */
+  double ed[3];                          /* xd_d - J qd [m/s] */
+  double eN_dot[SUBTASK_MAX_JOINTS];     /* P (g - qd) [rad/s], n values */
+  double thetaN_dd[SUBTASK_MAX_JOINTS];  /* null-space acceleration [rad/s^2], n values */
+  double manipulability;                 /* sqrt(det(J J^T)) [m^3] */
+  double sigma_min;                      /* smallest singular value of J */
+  int damped;                            /* nonzero: the pseudo-inverse was damped */
+} subtask_controller_status;
+
+/* A controller on a copy of `model` (the model may be freed afterwards). SUBTASK_E_ARGUMENT for
+ * an unknown subtask or a gain that is negative or not finite. */
+int subtask_controller_new(const subtask_model* model, const subtask_controller_params* params,
+                           subtask_controller** out);
+void subtask_controller_free(subtask_controller* controller); /* NULL is fine */
+/* One control step: tau [N m] (n values) for q [rad], qd [rad/s] and the desired position x_d
+ * [m], velocity xd_d [m/s] and acceleration xdd_d [m/s^2] of E in B. SUBTASK_E_NOT_FINITE (and
+ * zero torque) if an input is not finite. `status` may be NULL. Allocates nothing. */
+int subtask_controller_update(subtask_controller* controller, const double* q, const double* qd,
+                              const double x_d[3], const double xd_d[3], const double xdd_d[3], double* tau,
+                              subtask_controller_status* status);
+/* Switches the subtask (by name) from the next update. */
+int subtask_controller_set_subtask(subtask_controller* controller, const char* subtask);
+
+#ifdef __cplusplus
+}
+#endif
+
+#endif /* SUBTASK_H */

@@ -1,0 +1,120 @@
+// subtask_controller_*: the general subtask controller (Eq. 9 with Eq. 14) on a copy of a model.
+// update() checks and copies its inputs into fixed-capacity vectors and runs the core's update,
+// which allocates nothing (tests/no_allocation_test.cpp; tests/c/c_abi_test.cpp for this path).
+#include <cmath>
+#include <memory>
+
+#include "boundary.hpp"
+#include "model.hpp"
+#include "subtask/subtask_controller.hpp"
+
+struct subtask_controller {
+  subtask_controller(const subtask::RobotModel& m, const subtask::ControllerParams& params,
+                     const subtask::SubtaskGains& g, std::unique_ptr<subtask::Subtask> subtask)
+      : model(m), gains(g), controller(model, params, std::move(subtask)) {}
+
+  subtask::RobotModel model;  // its own copy: the controller refers to it
+  subtask::SubtaskGains gains;
+  subtask::SubtaskController controller;
+  subtask::VectorN q, qd, tau;
+  subtask::TaskSetpoint setpoint;
+  subtask::ControllerStatus status;
+};
+
+using subtask::c_abi::fail;
+using subtask::c_abi::guarded;
+using subtask::c_abi::null_argument;
+using subtask::c_abi::read_values;
+
+namespace {
+
+int unknown_subtask(const char* function, const char* name) {
+  return fail(SUBTASK_E_ARGUMENT, std::string(function) + ": unknown subtask '" + name +
+                                      "' (known: " + subtask::subtask_name_list() + ")");
+}
+
+bool valid_gain(double v) { return std::isfinite(v) && v >= 0.0; }
+
+}  // namespace
+
+extern "C" {
+
+void subtask_controller_params_default(subtask_controller_params* params) {
+  if (!params) return;
+  const subtask::ControllerParams core;
+  *params = subtask_controller_params{"manipulability", core.kp, core.kv, subtask::kPaperNullSpaceGain,
+                                      subtask::SubtaskGains{}.manipulability, core.coriolis_compensation ? 1 : 0};
+}
+
+int subtask_controller_new(const subtask_model* model, const subtask_controller_params* params,
+                           subtask_controller** out) {
+  constexpr const char* f = "subtask_controller_new";
+  if (!model) return null_argument(f, "model");
+  if (!params) return null_argument(f, "params");
+  if (!params->subtask) return null_argument(f, "params->subtask");
+  if (!out) return null_argument(f, "out");
+  *out = nullptr;
+  for (const auto& [name, value] : {std::pair<const char*, double>{"kp", params->kp}, {"kv", params->kv},
+                                    {"K_N", params->K_N}, {"k", params->k}}) {
+    if (!valid_gain(value)) return fail(SUBTASK_E_ARGUMENT, std::string(f) + ": " + name + " must be finite and >= 0");
+  }
+  return guarded(f, [&]() -> int {
+    subtask::SubtaskGains gains;
+    gains.manipulability = params->k;
+    std::unique_ptr<subtask::Subtask> subtask = subtask::make_subtask(params->subtask, gains);
+    if (!subtask) return unknown_subtask(f, params->subtask);
+    subtask::ControllerParams core;
+    core.kp = params->kp;
+    core.kv = params->kv;
+    core.K_N = subtask::VectorN::Constant(model->model.dof, params->K_N);
+    core.coriolis_compensation = params->coriolis_compensation != 0;
+    *out = new subtask_controller(model->model, core, gains, std::move(subtask));
+    return SUBTASK_OK;
+  });
+}
+
+void subtask_controller_free(subtask_controller* controller) { delete controller; }
+
+int subtask_controller_update(subtask_controller* c, const double* q, const double* qd, const double x_d[3],
+                              const double xd_d[3], const double xdd_d[3], double* tau,
+                              subtask_controller_status* status) {
+  constexpr const char* f = "subtask_controller_update";
+  if (!c) return null_argument(f, "controller");
+  if (!tau) return null_argument(f, "tau");
+  const int n = c->model.dof;
+  int code = read_values(n, q, c->q, f, "q");
+  if (code == SUBTASK_OK) code = read_values(n, qd, c->qd, f, "qd");
+  if (code == SUBTASK_OK) code = read_values(3, x_d, c->setpoint.x, f, "x_d");
+  if (code == SUBTASK_OK) code = read_values(3, xd_d, c->setpoint.xd, f, "xd_d");
+  if (code == SUBTASK_OK) code = read_values(3, xdd_d, c->setpoint.xdd, f, "xdd_d");
+  if (code != SUBTASK_OK) {
+    Eigen::Map<Eigen::VectorXd>{tau, n}.setZero();
+    return code;
+  }
+  c->controller.update(c->q, c->qd, c->setpoint, c->tau, c->status);  // inputs are finite: checked above
+  Eigen::Map<Eigen::VectorXd>{tau, n} = c->tau;
+  if (status) {
+    Eigen::Map<Eigen::Vector3d>{status->e} = c->status.e.head<3>();
+    Eigen::Map<Eigen::Vector3d>{status->ed} = c->status.ed.head<3>();
+    Eigen::Map<Eigen::VectorXd>{status->eN_dot, n} = c->status.eN_dot;
+    Eigen::Map<Eigen::VectorXd>{status->thetaN_dd, n} = c->status.thetaN_dd;
+    status->manipulability = c->status.manipulability;
+    status->sigma_min = c->status.sigma_min;
+    status->damped = c->status.damped ? 1 : 0;
+  }
+  return SUBTASK_OK;
+}
+
+int subtask_controller_set_subtask(subtask_controller* controller, const char* subtask) {
+  constexpr const char* f = "subtask_controller_set_subtask";
+  if (!controller) return null_argument(f, "controller");
+  if (!subtask) return null_argument(f, "subtask");
+  return guarded(f, [&]() -> int {
+    std::unique_ptr<subtask::Subtask> s = subtask::make_subtask(subtask, controller->gains);
+    if (!s) return unknown_subtask(f, subtask);
+    controller->controller.set_subtask(std::move(s));
+    return SUBTASK_OK;
+  });
+}
+
+}  // extern "C"

@@ -1,0 +1,172 @@
+// The C ABI against the C++ core it wraps: every query and the controller bit for bit, on
+// seeded random states and every subtask; the error paths (NULL, NaN, missing URDF, unknown
+// subtask, bad gains) with their codes and messages.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <vector>
+
+#include "subtask.h"
+#include "subtask/subtask_controller.hpp"
+#include "../test_support.hpp"
+
+namespace subtask {
+namespace {
+
+using test::lwa4d;
+
+struct Handles {
+  Handles() {
+    EXPECT_EQ(subtask_model_load(test::source_path("robots/lwa4d.urdf").c_str(), nullptr, nullptr, &model), SUBTASK_OK)
+        << subtask_last_error();
+  }
+  ~Handles() {
+    subtask_controller_free(controller);
+    subtask_model_free(model);
+  }
+  subtask_model* model = nullptr;
+  subtask_controller* controller = nullptr;
+};
+
+// Seeded random states (q inside the limits, |qd| up to 1 rad/s).
+std::vector<std::pair<VectorN, VectorN>> states(int count) {
+  test::RandomStates random(lwa4d(), 11);
+  std::vector<std::pair<VectorN, VectorN>> out;
+  for (int s = 0; s < count; ++s) {
+    VectorN q = random.q();
+    out.emplace_back(q, random.qd());
+  }
+  return out;
+}
+
+template <typename Matrix>
+bool equal_row_major(const Matrix& a, const std::vector<double>& b) {
+  for (int r = 0; r < a.rows(); ++r) {
+    for (int c = 0; c < a.cols(); ++c) {
+      if (a(r, c) != b[static_cast<std::size_t>(r * a.cols() + c)]) return false;
+    }
+  }
+  return true;
+}
+
+TEST(CAbi, ModelQueriesEqualTheCore) {
+  Handles h;
+  ASSERT_EQ(subtask_model_dof(h.model), 7);
+  EXPECT_STREQ(subtask_model_joint_name(h.model, 0), lwa4d().joint(0).name.c_str());
+  EXPECT_EQ(subtask_model_joint_name(h.model, 7), nullptr);
+  std::vector<double> lower(7), upper(7), velocity(7), effort(7);
+  ASSERT_EQ(subtask_model_limits(h.model, lower.data(), upper.data(), velocity.data(), effort.data()), SUBTASK_OK);
+  EXPECT_EQ(effort[3], lwa4d().joint(3).limits.effort);
+  Kinematics kin;
+  Dynamics dyn;
+  for (const auto& [q, qd] : states(20)) {
+    update_kinematics(lwa4d(), q, kin);
+    update_velocity_kinematics(qd, kin);
+    dyn.update(lwa4d(), kin);
+    MatrixN M;
+    VectorN G, Cqd;
+    dyn.mass_matrix(kin, M);
+    dyn.gravity_torques(kin, lwa4d().gravity_B, G);
+    dyn.coriolis_torques(kin, Cqd);
+    std::vector<double> p(3), R(9), J(42), Mc(49), Gc(7), Cc(7);
+    double w = 0.0;
+    ASSERT_EQ(subtask_model_ee_position(h.model, q.data(), p.data()), SUBTASK_OK);
+    ASSERT_EQ(subtask_model_ee_rotation(h.model, q.data(), R.data()), SUBTASK_OK);
+    ASSERT_EQ(subtask_model_jacobian(h.model, q.data(), J.data()), SUBTASK_OK);
+    ASSERT_EQ(subtask_model_mass_matrix(h.model, q.data(), Mc.data()), SUBTASK_OK);
+    ASSERT_EQ(subtask_model_gravity(h.model, q.data(), Gc.data()), SUBTASK_OK);
+    ASSERT_EQ(subtask_model_coriolis(h.model, q.data(), qd.data(), Cc.data()), SUBTASK_OK);
+    ASSERT_EQ(subtask_model_manipulability(h.model, q.data(), &w), SUBTASK_OK);
+    EXPECT_TRUE(equal_row_major(kin.p_BE, p));
+    EXPECT_TRUE(equal_row_major(kin.R_BE, R));
+    EXPECT_TRUE(equal_row_major(kin.J_BE, J));
+    EXPECT_TRUE(equal_row_major(M, Mc));
+    EXPECT_TRUE(equal_row_major(G, Gc));
+    EXPECT_TRUE(equal_row_major(Cqd, Cc));
+    const auto Jp = kin.J_BE.topRows(3);
+    EXPECT_NEAR(w, std::sqrt((Jp * Jp.transpose()).determinant()), 1e-12);
+  }
+}
+
+TEST(CAbi, ControllerEqualsTheCoreBitForBit) {
+  Handles h;
+  for (const char* name : {"none", "min_motion", "manipulability", "joint_limits"}) {
+    subtask_controller_params params;
+    subtask_controller_params_default(&params);
+    params.subtask = name;
+    params.coriolis_compensation = 1;
+    subtask_controller* c = nullptr;
+    ASSERT_EQ(subtask_controller_new(h.model, &params, &c), SUBTASK_OK) << subtask_last_error();
+    ControllerParams core;
+    core.kp = params.kp;
+    core.kv = params.kv;
+    core.K_N = VectorN::Constant(7, params.K_N);
+    core.coriolis_compensation = true;
+    SubtaskGains gains;
+    SubtaskController reference(lwa4d(), core, make_subtask(name, gains));
+    for (const auto& [q, qd] : states(100)) {
+      Kinematics kin;
+      update_kinematics(lwa4d(), q, kin);
+      const Vector3 x_d = kin.p_BE + Vector3(0.01, -0.02, 0.005), xd_d(0.1, 0.0, -0.1), xdd_d(0.0, 0.5, 0.0);
+      VectorN tau_ref;
+      ControllerStatus s_ref;
+      ASSERT_TRUE(reference.update(q, qd, TaskSetpoint{x_d, xd_d, xdd_d}, tau_ref, s_ref));
+      std::vector<double> tau(7);
+      subtask_controller_status s;
+      ASSERT_EQ(subtask_controller_update(c, q.data(), qd.data(), x_d.data(), xd_d.data(), xdd_d.data(), tau.data(), &s),
+                SUBTASK_OK);
+      ASSERT_TRUE(equal_row_major(tau_ref, tau)) << name;
+      EXPECT_EQ(s.e[2], s_ref.e[2]);
+      EXPECT_EQ(s.eN_dot[6], s_ref.eN_dot[6]);
+      EXPECT_EQ(s.manipulability, s_ref.manipulability);
+      EXPECT_EQ(s.damped != 0, s_ref.damped);
+    }
+    subtask_controller_free(c);
+  }
+}
+
+TEST(CAbi, ErrorsComeBackAsCodesWithMessages) {
+  Handles h;
+  subtask_model* missing = reinterpret_cast<subtask_model*>(1);
+  EXPECT_EQ(subtask_model_load("/nonexistent/arm.urdf", nullptr, nullptr, &missing), SUBTASK_E_FILE);
+  EXPECT_EQ(missing, nullptr);
+  EXPECT_NE(std::string(subtask_last_error()).find("/nonexistent/arm.urdf"), std::string::npos) << subtask_last_error();
+  EXPECT_EQ(subtask_model_load(test::source_path("robots/lwa4d.urdf").c_str(), "no_such_link", nullptr, &missing),
+            SUBTASK_E_FILE);
+  EXPECT_EQ(subtask_model_load(nullptr, nullptr, nullptr, &missing), SUBTASK_E_ARGUMENT);
+  EXPECT_STREQ(subtask_last_error(), "subtask_model_load: urdf_path is NULL");
+  EXPECT_EQ(subtask_model_dof(nullptr), SUBTASK_E_ARGUMENT);
+
+  double q[7] = {0, 0, 0, 0, 0, 0, 0}, p[3];
+  q[4] = std::nan("");
+  EXPECT_EQ(subtask_model_ee_position(h.model, q, p), SUBTASK_E_NOT_FINITE);
+  EXPECT_STREQ(subtask_last_error(), "subtask_model_ee_position: q is not finite");
+  EXPECT_EQ(subtask_model_jacobian(h.model, nullptr, p), SUBTASK_E_ARGUMENT);
+
+  subtask_controller_params params;
+  subtask_controller_params_default(&params);
+  EXPECT_STREQ(params.subtask, "manipulability");
+  EXPECT_EQ(params.kp, 100.0);
+  EXPECT_EQ(params.K_N, 100.0);
+  EXPECT_EQ(params.k, 50.0);
+  params.subtask = "fastest";
+  EXPECT_EQ(subtask_controller_new(h.model, &params, &h.controller), SUBTASK_E_ARGUMENT);
+  EXPECT_NE(std::string(subtask_last_error()).find("unknown subtask 'fastest' (known: "), std::string::npos);
+  params.subtask = "none";
+  params.kv = -1.0;
+  EXPECT_EQ(subtask_controller_new(h.model, &params, &h.controller), SUBTASK_E_ARGUMENT);
+  EXPECT_STREQ(subtask_last_error(), "subtask_controller_new: kv must be finite and >= 0");
+  params.kv = 100.0;
+  ASSERT_EQ(subtask_controller_new(h.model, &params, &h.controller), SUBTASK_OK);
+  double tau[7] = {1, 1, 1, 1, 1, 1, 1}, zero[3] = {0, 0, 0};
+  EXPECT_EQ(subtask_controller_update(h.controller, q, zero, zero, zero, zero, tau, nullptr), SUBTASK_E_NOT_FINITE);
+  EXPECT_STREQ(subtask_last_error(), "subtask_controller_update: q is not finite");
+  for (double t : tau) EXPECT_EQ(t, 0.0);  // zero torque on a refused input
+  EXPECT_EQ(subtask_controller_set_subtask(h.controller, "min_motion"), SUBTASK_OK);
+  EXPECT_EQ(subtask_controller_set_subtask(h.controller, "bogus"), SUBTASK_E_ARGUMENT);
+  subtask_model_free(nullptr);
+  subtask_controller_free(nullptr);
+}
+
+}  // namespace
+}  // namespace subtask
