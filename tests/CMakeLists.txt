@@ -59,6 +59,17 @@ add_test(NAME c_example COMMAND c_controller_step ${PROJECT_SOURCE_DIR}/robots/l
 string(REPEAT " -?[0-9]+[.][0-9]+" 7 seven_torques)
 set_tests_properties(c_example PROPERTIES PASS_REGULAR_EXPRESSION "tau \\[N m\\]:${seven_torques}\ne = \\(0, 0, 0\\) m")
 
+# The core's answers for the Rust crate's tests (rust/subtask/tests/against_cpp.rs).
+add_executable(subtask_reference c/reference_dump.cpp)
+target_link_libraries(subtask_reference PRIVATE subtask::urdf subtask_warnings)
+target_compile_definitions(subtask_reference PRIVATE SUBTASK_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+# The Rust crates (rust/) with Debian's cargo and rustc, offline, against this build.
+if(EXISTS /usr/bin/cargo AND EXISTS /usr/bin/rustc AND EXISTS /usr/bin/rustdoc)
+  add_test(NAME rust_crates COMMAND /usr/bin/cargo test --offline --manifest-path ${PROJECT_SOURCE_DIR}/rust/Cargo.toml)
+  set_tests_properties(rust_crates PROPERTIES TIMEOUT 600 ENVIRONMENT
+    "RUSTC=/usr/bin/rustc;RUSTDOC=/usr/bin/rustdoc;CARGO_TARGET_DIR=${CMAKE_BINARY_DIR}/rust-target;SUBTASK_BUILD_DIR=${CMAKE_BINARY_DIR}")
+endif()
+
 subtask_test(config_test config_test.cpp)
 target_link_libraries(config_test PRIVATE subtask::runtime)
 

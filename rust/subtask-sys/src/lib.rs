@@ -1,0 +1,99 @@
+//! The subtask C ABI, declared by hand to match `c/include/subtask.h` (the `subtask` crate is
+//! the safe interface). Units are SI, positions in the arm's base frame B, matrices row-major.
+#![allow(non_camel_case_types, non_snake_case)] // the names of subtask.h
+
+use std::os::raw::{c_char, c_double, c_int};
+
+pub const SUBTASK_OK: c_int = 0;
+pub const SUBTASK_E_ARGUMENT: c_int = -1;
+pub const SUBTASK_E_NOT_FINITE: c_int = -2;
+pub const SUBTASK_E_FILE: c_int = -3;
+pub const SUBTASK_E_TIMEOUT: c_int = -4;
+pub const SUBTASK_E_STOPPED: c_int = -5;
+pub const SUBTASK_E_FAILED: c_int = -6;
+pub const SUBTASK_MAX_JOINTS: usize = 16;
+
+#[repr(C)]
+pub struct subtask_model {
+    _private: [u8; 0],
+}
+
+#[repr(C)]
+pub struct subtask_controller {
+    _private: [u8; 0],
+}
+
+#[repr(C)]
+#[derive(Clone, Copy, Debug)]
+pub struct subtask_controller_params {
+    pub subtask: *const c_char,
+    pub kp: c_double,
+    pub kv: c_double,
+    pub K_N: c_double,
+    pub k: c_double,
+    pub coriolis_compensation: c_int,
+}
+
+#[repr(C)]
+#[derive(Clone, Copy, Debug)]
+pub struct subtask_controller_status {
+    pub e: [c_double; 3],
+    pub ed: [c_double; 3],
+    pub eN_dot: [c_double; SUBTASK_MAX_JOINTS],
+    pub thetaN_dd: [c_double; SUBTASK_MAX_JOINTS],
+    pub manipulability: c_double,
+    pub sigma_min: c_double,
+    pub damped: c_int,
+}
+
+extern "C" {
+    pub fn subtask_last_error() -> *const c_char;
+
+    pub fn subtask_model_load(
+        urdf_path: *const c_char,
+        base_link: *const c_char,
+        tip_link: *const c_char,
+        out: *mut *mut subtask_model,
+    ) -> c_int;
+    pub fn subtask_model_free(model: *mut subtask_model);
+    pub fn subtask_model_dof(model: *const subtask_model) -> c_int;
+    pub fn subtask_model_joint_name(model: *const subtask_model, i: c_int) -> *const c_char;
+    pub fn subtask_model_limits(
+        model: *const subtask_model,
+        lower: *mut c_double,
+        upper: *mut c_double,
+        velocity: *mut c_double,
+        effort: *mut c_double,
+    ) -> c_int;
+    pub fn subtask_model_ee_position(model: *mut subtask_model, q: *const c_double, p: *mut c_double) -> c_int;
+    pub fn subtask_model_ee_rotation(model: *mut subtask_model, q: *const c_double, r: *mut c_double) -> c_int;
+    pub fn subtask_model_jacobian(model: *mut subtask_model, q: *const c_double, j: *mut c_double) -> c_int;
+    pub fn subtask_model_mass_matrix(model: *mut subtask_model, q: *const c_double, m: *mut c_double) -> c_int;
+    pub fn subtask_model_gravity(model: *mut subtask_model, q: *const c_double, g: *mut c_double) -> c_int;
+    pub fn subtask_model_coriolis(
+        model: *mut subtask_model,
+        q: *const c_double,
+        qd: *const c_double,
+        cqd: *mut c_double,
+    ) -> c_int;
+    pub fn subtask_model_manipulability(model: *mut subtask_model, q: *const c_double, w: *mut c_double) -> c_int;
+
+    pub fn subtask_controller_params_default(params: *mut subtask_controller_params);
+    pub fn subtask_controller_new(
+        model: *const subtask_model,
+        params: *const subtask_controller_params,
+        out: *mut *mut subtask_controller,
+    ) -> c_int;
+    pub fn subtask_controller_free(controller: *mut subtask_controller);
+    pub fn subtask_controller_update(
+        controller: *mut subtask_controller,
+        q: *const c_double,
+        qd: *const c_double,
+        x_d: *const c_double,
+        xd_d: *const c_double,
+        xdd_d: *const c_double,
+        tau: *mut c_double,
+        status: *mut subtask_controller_status,
+    ) -> c_int;
+    pub fn subtask_controller_set_subtask(controller: *mut subtask_controller, subtask: *const c_char) -> c_int;
+}

@@ -1,0 +1,182 @@
+//! The general subtask controller on a model: Eq. 9 for the position task with Eq. 14.
+use std::ffi::CString;
+use std::ptr;
+
+use crate::error::{check, Error};
+use crate::model::Model;
+use subtask_sys as sys;
+
+/// The controller's gains and subtask; `Default` gives the paper's values.
+#[derive(Clone, Debug, PartialEq)]
+pub struct ControllerParams {
+    /// "none", "min_motion", "manipulability" or "joint_limits".
+    pub subtask: String,
+    /// Task stiffness [1/s^2] (Kp = kp I).
+    pub kp: f64,
+    /// Task damping [1/s] (Kv = kv I).
+    pub kv: f64,
+    /// Null-space gain [1/s], every joint.
+    pub k_n: f64,
+    /// Gain k of the manipulability subtask f = k det(J J^T).
+    pub k: f64,
+    /// N = G + C qd instead of G.
+    pub coriolis_compensation: bool,
+}
+
+impl Default for ControllerParams {
+    fn default() -> ControllerParams {
+        let mut p = sys::subtask_controller_params {
+            subtask: ptr::null(),
+            kp: 0.0,
+            kv: 0.0,
+            K_N: 0.0,
+            k: 0.0,
+            coriolis_compensation: 0,
+        };
+        // SAFETY: fills the struct; its subtask points to a static string.
+        unsafe { sys::subtask_controller_params_default(&mut p) };
+        ControllerParams {
+            // SAFETY: a static NUL-terminated string of the library.
+            subtask: unsafe { std::ffi::CStr::from_ptr(p.subtask) }.to_string_lossy().into_owned(),
+            kp: p.kp,
+            kv: p.kv,
+            k_n: p.K_N,
+            k: p.k,
+            coriolis_compensation: p.coriolis_compensation != 0,
+        }
+    }
+}
+
+/// What one update computed besides the torque.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Status {
+    /// x_d - x [m].
+    pub e: [f64; 3],
+    /// xd_d - J qd [m/s].
+    pub ed: [f64; 3],
+    /// P (g - qd) [rad/s], n values.
+    pub en_dot: Vec<f64>,
+    /// Null-space acceleration [rad/s^2], n values.
+    pub thetan_dd: Vec<f64>,
+    /// sqrt(det(J J^T)) [m^3].
+    pub manipulability: f64,
+    /// Smallest singular value of J.
+    pub sigma_min: f64,
+    /// The pseudo-inverse was damped.
+    pub damped: bool,
+}
+
+/// A controller on its own copy of a model (the model may be dropped afterwards).
+pub struct Controller {
+    raw: *mut sys::subtask_controller,
+    dof: usize,
+    status: sys::subtask_controller_status,
+}
+
+// SAFETY: a controller handle may move between threads; it is used by one at a time (&mut).
+unsafe impl Send for Controller {}
+
+impl Controller {
+    /// `ErrorKind::Argument` for an unknown subtask or a gain that is negative or not finite.
+    pub fn new(model: &Model, params: &ControllerParams) -> Result<Controller, Error> {
+        let name = CString::new(params.subtask.as_str()).map_err(|_| Error::argument("the subtask name holds a NUL byte".into()))?;
+        let p = sys::subtask_controller_params {
+            subtask: name.as_ptr(),
+            kp: params.kp,
+            kv: params.kv,
+            K_N: params.k_n,
+            k: params.k,
+            coriolis_compensation: params.coriolis_compensation as i32,
+        };
+        let mut raw = ptr::null_mut();
+        // SAFETY: a live model handle, params whose string outlives the call, an out pointer.
+        check(unsafe { sys::subtask_controller_new(model.raw(), &p, &mut raw) })?;
+        Ok(Controller {
+            raw,
+            dof: model.dof(),
+            status: sys::subtask_controller_status {
+                e: [0.0; 3],
+                ed: [0.0; 3],
+                eN_dot: [0.0; sys::SUBTASK_MAX_JOINTS],
+                thetaN_dd: [0.0; sys::SUBTASK_MAX_JOINTS],
+                manipulability: 0.0,
+                sigma_min: 0.0,
+                damped: 0,
+            },
+        })
+    }
+
+    /// One control step into `tau` [N m] (n values), allocating nothing: q [rad] and qd [rad/s]
+    /// (n values each), the desired position x_d [m], velocity xd_d [m/s] and acceleration
+    /// xdd_d [m/s^2] of E in B. `ErrorKind::NotFinite` (and zero torque) for NaN or infinity.
+    pub fn update_into(
+        &mut self,
+        q: &[f64],
+        qd: &[f64],
+        x_d: &[f64; 3],
+        xd_d: &[f64; 3],
+        xdd_d: &[f64; 3],
+        tau: &mut [f64],
+    ) -> Result<(), Error> {
+        for (v, what) in [(q, "q"), (qd, "qd"), (&tau[..], "tau")] {
+            if v.len() != self.dof {
+                return Err(Error::argument(format!("{} has {} values, the model {} joints", what, v.len(), self.dof)));
+            }
+        }
+        // SAFETY: every buffer has the size the C ABI reads or writes (checked above).
+        check(unsafe {
+            sys::subtask_controller_update(
+                self.raw,
+                q.as_ptr(),
+                qd.as_ptr(),
+                x_d.as_ptr(),
+                xd_d.as_ptr(),
+                xdd_d.as_ptr(),
+                tau.as_mut_ptr(),
+                &mut self.status,
+            )
+        })
+    }
+
+    /// The same, returning the torque and the status.
+    pub fn update(
+        &mut self,
+        q: &[f64],
+        qd: &[f64],
+        x_d: &[f64; 3],
+        xd_d: &[f64; 3],
+        xdd_d: &[f64; 3],
+    ) -> Result<(Vec<f64>, Status), Error> {
+        let mut tau = vec![0.0; self.dof];
+        self.update_into(q, qd, x_d, xd_d, xdd_d, &mut tau)?;
+        Ok((tau, self.status()))
+    }
+
+    /// The status of the last update.
+    pub fn status(&self) -> Status {
+        let s = &self.status;
+        Status {
+            e: s.e,
+            ed: s.ed,
+            en_dot: s.eN_dot[..self.dof].to_vec(),
+            thetan_dd: s.thetaN_dd[..self.dof].to_vec(),
+            manipulability: s.manipulability,
+            sigma_min: s.sigma_min,
+            damped: s.damped != 0,
+        }
+    }
+
+    /// Switches the subtask from the next update.
+    pub fn set_subtask(&mut self, name: &str) -> Result<(), Error> {
+        let name = CString::new(name).map_err(|_| Error::argument("the subtask name holds a NUL byte".into()))?;
+        // SAFETY: a live handle and a C string.
+        check(unsafe { sys::subtask_controller_set_subtask(self.raw, name.as_ptr()) })
+    }
+}
+
+impl Drop for Controller {
+    fn drop(&mut self) {
+        // SAFETY: the handle is ours and freed once.
+        unsafe { sys::subtask_controller_free(self.raw) }
+    }
+}

@@ -1,0 +1,22 @@
+//! The general subtask controller (task-space computed torque, Eq. 9, with the null-space law
+//! Eq. 14) for redundant arms, over the project's C++ core through its C ABI.
+//!
+//! Units are SI (m, rad, s, N m); positions, rotations and Jacobians are in the arm's base
+//! frame B; matrices are row-major. Every fallible call returns `Result<_, Error>` with the
+//! C++ message.
+//!
+//! ```no_run
+//! let mut model = subtask::Model::load("robots/lwa4d.urdf", None, None)?;
+//! let q = [0.0, -0.44, 0.0, -0.61, 0.0, 0.0, 0.0];
+//! let x = model.ee_position(&q)?;
+//! let mut controller = subtask::Controller::new(&model, &subtask::ControllerParams::default())?;
+//! let (tau, status) = controller.update(&q, &[0.0; 7], &x, &[0.0; 3], &[0.0; 3])?;
+//! # Ok::<(), subtask::Error>(())
+//! ```
+mod controller;
+mod error;
+mod model;
+
+pub use controller::{Controller, ControllerParams, Status};
+pub use error::{Error, ErrorKind};
+pub use model::Model;

@@ -1,0 +1,100 @@
+//! The Rust crate against the C++ core, bit for bit: FK, Jacobian and mass matrix on 20 seeded
+//! states, and the controller's torques on 100 seeded states for each of three subtasks. The
+//! C++ answers come from the build's `subtask_reference` (tests/c/reference_dump.cpp); errors
+//! come back as `Err` with the C++ message.
+use std::path::PathBuf;
+use std::process::Command;
+
+use subtask::{Controller, ControllerParams, ErrorKind, Model};
+
+fn build_dir() -> PathBuf {
+    std::env::var("SUBTASK_BUILD_DIR")
+        .map(PathBuf::from)
+        .unwrap_or_else(|_| PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("../../build"))
+}
+
+fn urdf() -> String {
+    PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("../../robots/lwa4d.urdf").to_string_lossy().into_owned()
+}
+
+/// The reference lines: a tag and its doubles.
+fn reference() -> Vec<(String, Vec<f64>)> {
+    let program = build_dir().join("bin/subtask_reference");
+    let out = Command::new(&program).arg(urdf()).output().unwrap_or_else(|e| panic!("{}: {}", program.display(), e));
+    assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
+    String::from_utf8(out.stdout)
+        .unwrap()
+        .lines()
+        .map(|line| {
+            let mut words = line.split(' ');
+            let tag = words.next().unwrap().to_string();
+            let values = words.map(|w| f64::from_bits(u64::from_str_radix(w, 16).unwrap())).collect();
+            (tag, values)
+        })
+        .collect()
+}
+
+fn same_bits(a: &[f64], b: &[f64]) -> bool {
+    a.len() == b.len() && a.iter().zip(b).all(|(x, y)| x.to_bits() == y.to_bits())
+}
+
+#[test]
+fn model_equals_the_cpp_core() {
+    let mut model = Model::load(&urdf(), None, None).unwrap();
+    let n = model.dof();
+    assert_eq!(n, 7);
+    assert_eq!(model.joint_names().len(), 7);
+    let mut checked = 0;
+    for (tag, v) in reference().iter().filter(|(tag, _)| tag == "model") {
+        assert_eq!(v.len(), n + 3 + 6 * n + n * n, "{}", tag);
+        let q = &v[..n];
+        assert!(same_bits(&model.ee_position(q).unwrap(), &v[n..n + 3]));
+        assert!(same_bits(&model.jacobian(q).unwrap(), &v[n + 3..n + 3 + 6 * n]));
+        assert!(same_bits(&model.mass_matrix(q).unwrap(), &v[n + 3 + 6 * n..]));
+        checked += 1;
+    }
+    assert_eq!(checked, 20);
+}
+
+#[test]
+fn controller_gives_the_cpp_torques_bit_for_bit() {
+    let model = Model::load(&urdf(), None, None).unwrap();
+    let n = model.dof();
+    let lines = reference();
+    for name in ["none", "min_motion", "manipulability"] {
+        let params = ControllerParams { subtask: name.to_string(), ..ControllerParams::default() };
+        let mut controller = Controller::new(&model, &params).unwrap();
+        let mut checked = 0;
+        for (_, v) in lines.iter().filter(|(tag, _)| tag == name) {
+            let (q, qd) = (&v[..n], &v[n..2 * n]);
+            let vec3 = |at: usize| [v[at], v[at + 1], v[at + 2]];
+            let (tau, _) = controller.update(q, qd, &vec3(2 * n), &vec3(2 * n + 3), &vec3(2 * n + 6)).unwrap();
+            assert!(same_bits(&tau, &v[2 * n + 9..]), "{} state {}: {:?} vs {:?}", name, checked, tau, &v[2 * n + 9..]);
+            checked += 1;
+        }
+        assert_eq!(checked, 100, "{}", name);
+    }
+}
+
+#[test]
+fn errors_come_back_with_the_cpp_message() {
+    let missing = Model::load("/nonexistent/arm.urdf", None, None).err().unwrap();
+    assert_eq!(missing.kind, ErrorKind::File);
+    assert!(missing.message.contains("/nonexistent/arm.urdf"), "{}", missing.message);
+    let mut model = Model::load(&urdf(), None, None).unwrap();
+    let nan = model.gravity(&[0.0, 0.0, f64::NAN, 0.0, 0.0, 0.0, 0.0]).err().unwrap();
+    assert_eq!(nan.kind, ErrorKind::NotFinite);
+    assert_eq!(nan.message, "subtask_model_gravity: q is not finite");
+    assert_eq!(model.ee_position(&[0.0; 6]).err().unwrap().kind, ErrorKind::Argument);
+    let unknown = ControllerParams { subtask: "fastest".into(), ..ControllerParams::default() };
+    let err = Controller::new(&model, &unknown).err().unwrap();
+    assert_eq!(err.kind, ErrorKind::Argument);
+    assert!(err.message.contains("unknown subtask 'fastest'"), "{}", err.message);
+    let mut controller = Controller::new(&model, &ControllerParams::default()).unwrap();
+    assert!(controller.set_subtask("bogus").is_err() && controller.set_subtask("min_motion").is_ok());
+    let mut tau = [1.0; 7];
+    let q = [0.0; 7];
+    let bad = controller.update_into(&q, &q, &[f64::INFINITY, 0.0, 0.0], &[0.0; 3], &[0.0; 3], &mut tau);
+    assert_eq!(bad.err().unwrap().kind, ErrorKind::NotFinite);
+    assert_eq!(tau, [0.0; 7]);
+}

@@ -1,0 +1,77 @@
+// The C++ core's answers for seeded random states, for the Rust crate's tests to compare with
+// bit for bit (rust/subtask/tests/against_cpp.rs). Each line is a tag and doubles as the hex of
+// their bits (exact, and trivial to parse without a crate):
+//   model  q[n] p_BE[3] J_BE[6 n] M[n n]                      (20 states)
+//   SUBTASK q[n] qd[n] x_d[3] xd_d[3] xdd_d[3] tau[n]         (100 states per subtask)
+// usage: subtask_reference URDF
+#include <cinttypes>
+#include <cstdio>
+#include <cstring>
+
+#include "subtask/subtask_controller.hpp"
+#include "subtask/urdf_loader.hpp"
+#include "../test_support.hpp"
+
+namespace {
+
+using namespace subtask;
+
+void put(const double* v, long count) {
+  for (long i = 0; i < count; ++i) {
+    std::uint64_t bits;
+    std::memcpy(&bits, v + i, sizeof bits);
+    std::printf(" %016" PRIx64, bits);
+  }
+}
+
+template <typename Matrix>
+void put_row_major(const Matrix& m) {
+  for (int r = 0; r < m.rows(); ++r) {
+    for (int c = 0; c < m.cols(); ++c) put(&m.coeffRef(r, c), 1);
+  }
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  if (argc != 2) {
+    std::fprintf(stderr, "usage: subtask_reference URDF\n");
+    return 2;
+  }
+  const RobotModel model = load_urdf(argv[1]);
+  test::RandomStates random(model, 23);
+  Kinematics kin;
+  Dynamics dyn;
+  MatrixN M;
+  for (int s = 0; s < 20; ++s) {
+    const VectorN q = random.q();
+    update_kinematics(model, q, kin);
+    dyn.update(model, kin);
+    dyn.mass_matrix(kin, M);
+    std::printf("model");
+    put(q.data(), q.size());
+    put(kin.p_BE.data(), 3);
+    put_row_major(kin.J_BE);
+    put_row_major(M);
+    std::printf("\n");
+  }
+  for (const char* name : {"none", "min_motion", "manipulability"}) {
+    ControllerParams params;  // the paper's gains, as subtask_controller_params_default()
+    params.K_N = VectorN::Constant(model.dof, kPaperNullSpaceGain);
+    SubtaskController controller(model, params, make_subtask(name, SubtaskGains{}));
+    for (int s = 0; s < 100; ++s) {
+      const VectorN q = random.q(), qd = random.qd();
+      update_kinematics(model, q, kin);
+      const Vector3 x_d = kin.p_BE + 0.01 * Vector3(qd[0], qd[1], qd[2]), xd_d(0.1, -0.05, 0.02), xdd_d(0.0, 0.3, -0.2);
+      VectorN tau;
+      ControllerStatus status;
+      controller.update(q, qd, TaskSetpoint{x_d, xd_d, xdd_d}, tau, status);
+      std::printf("%s", name);
+      for (const auto* v : {&q, &qd}) put(v->data(), v->size());
+      for (const auto* v : {&x_d, &xd_d, &xdd_d}) put(v->data(), 3);
+      put(tau.data(), tau.size());
+      std::printf("\n");
+    }
+  }
+  return 0;
+}
