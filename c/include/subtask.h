@@ -98,6 +98,78 @@ int subtask_controller_update(subtask_controller* controller, const double* q, c
 /* Switches the subtask (by name) from the next update. */
 int subtask_controller_set_subtask(subtask_controller* controller, const char* subtask);
 
+/* ---- Nodes: a run's DDS topics, with the C++ nodes' transports, QoS, session and handshake -- */
+
+typedef struct subtask_node subtask_node;
+
+typedef struct {
+  long long k;                   /* step */
+  double t;                      /* k dt [s] */
+  int last;                      /* nonzero: the run's final state (stop after it) */
+  int n;                         /* joints */
+  double q[SUBTASK_MAX_JOINTS];  /* [rad] */
+  double qd[SUBTASK_MAX_JOINTS]; /* [rad/s] */
+} subtask_joint_state;
+
+typedef struct {
+  long long k;
+  double t;
+  double x[3];   /* x_d [m], in B */
+  double xd[3];  /* xd_d [m/s] */
+  double xdd[3]; /* xdd_d [m/s^2] */
+} subtask_task_setpoint;
+
+typedef struct {
+  long long k;
+  double t;
+  int n;
+  double tau[SUBTASK_MAX_JOINTS]; /* [N m] */
+} subtask_joint_torque;
+
+typedef struct {
+  double dt;                     /* plant.dt [s] */
+  long long steps;               /* duration / dt */
+  int n;                         /* joints */
+  double q0[SUBTASK_MAX_JOINTS]; /* initial joint positions [rad] */
+  double peer_timeout;           /* dds.peer_timeout [s] */
+  const char* subtask;           /* controller.subtask; valid while the node is */
+} subtask_run_info;
+
+/* A participant of the run `config_path` names (JSON; its dds section: profile, domain, topic
+ * prefix, peer_timeout, recorders), in `session` (NULL: the config's, as for nodes started by
+ * hand; `subtask run` prints its own), as `role`: "plant_node", "controller_node" or
+ * "trajectory_node". `overrides` (count of them, may be NULL) are "key.path=value" as --set.
+ * The role decides the topics: a controller reads joint_state and task_setpoint and writes
+ * joint_torque and controller_status; a trajectory reads joint_state and writes task_setpoint;
+ * a plant reads joint_torque and writes joint_state and plant_status. */
+int subtask_node_open(const char* config_path, const char* session, const char* const* overrides, int count,
+                      const char* role, subtask_node** out);
+/* Waits (up to dds.peer_timeout) until its topics have matched their peers, then runs the start
+ * handshake. SUBTASK_E_TIMEOUT if a peer is missing; SUBTASK_E_FAILED for a refused run. */
+int subtask_node_start(subtask_node* node);
+int subtask_node_run_info(const subtask_node* node, subtask_run_info* info);
+/* The controller the node's config describes, exactly as controller_node builds it (chain,
+ * subtask, gains, null-space gain, damping, Coriolis compensation); free it with
+ * subtask_controller_free(). */
+int subtask_node_controller(const subtask_node* node, subtask_controller** out);
+/* The oldest sample not yet taken, waiting up to timeout_s [s]; SUBTASK_E_TIMEOUT if none came.
+ * SUBTASK_E_ARGUMENT if the role does not read that topic. */
+int subtask_node_take_joint_state(subtask_node* node, double timeout_s, subtask_joint_state* out);
+int subtask_node_take_task_setpoint(subtask_node* node, double timeout_s, subtask_task_setpoint* out);
+int subtask_node_take_joint_torque(subtask_node* node, double timeout_s, subtask_joint_torque* out);
+/* Publishes one sample; SUBTASK_E_ARGUMENT if the role does not write that topic. */
+int subtask_node_write_joint_state(subtask_node* node, const subtask_joint_state* state);
+int subtask_node_write_task_setpoint(subtask_node* node, const subtask_task_setpoint* setpoint);
+int subtask_node_write_joint_torque(subtask_node* node, const subtask_joint_torque* torque);
+/* controller_status of step k with what an update reported (subtask: its name). */
+int subtask_node_write_controller_status(subtask_node* node, long long k, double t, const char* subtask,
+                                         const subtask_controller_status* status);
+/* plant_status of step k: whether its torque was clamped, whether a joint is outside its range. */
+int subtask_node_write_plant_status(subtask_node* node, long long k, double t, int clamped, int outside_limits);
+/* Waits (up to dds.peer_timeout) until every sample written is acknowledged, as the C++ nodes
+ * do before they exit, then leaves DDS. NULL is fine. */
+void subtask_node_close(subtask_node* node);
+
 #ifdef __cplusplus
 }
 #endif

@@ -2,24 +2,9 @@
 // update() checks and copies its inputs into fixed-capacity vectors and runs the core's update,
 // which allocates nothing (tests/no_allocation_test.cpp; tests/c/c_abi_test.cpp for this path).
 #include <cmath>
-#include <memory>
 
 #include "boundary.hpp"
-#include "model.hpp"
-#include "subtask/subtask_controller.hpp"
-
-struct subtask_controller {
-  subtask_controller(const subtask::RobotModel& m, const subtask::ControllerParams& params,
-                     const subtask::SubtaskGains& g, std::unique_ptr<subtask::Subtask> subtask)
-      : model(m), gains(g), controller(model, params, std::move(subtask)) {}
-
-  subtask::RobotModel model;  // its own copy: the controller refers to it
-  subtask::SubtaskGains gains;
-  subtask::SubtaskController controller;
-  subtask::VectorN q, qd, tau;
-  subtask::TaskSetpoint setpoint;
-  subtask::ControllerStatus status;
-};
+#include "controller.hpp"
 
 using subtask::c_abi::fail;
 using subtask::c_abi::guarded;

@@ -46,6 +46,52 @@ pub struct subtask_controller_status {
     pub damped: c_int,
 }
 
+#[repr(C)]
+pub struct subtask_node {
+    _private: [u8; 0],
+}
+
+#[repr(C)]
+#[derive(Clone, Copy, Debug)]
+pub struct subtask_joint_state {
+    pub k: i64,
+    pub t: c_double,
+    pub last: c_int,
+    pub n: c_int,
+    pub q: [c_double; SUBTASK_MAX_JOINTS],
+    pub qd: [c_double; SUBTASK_MAX_JOINTS],
+}
+
+#[repr(C)]
+#[derive(Clone, Copy, Debug)]
+pub struct subtask_task_setpoint {
+    pub k: i64,
+    pub t: c_double,
+    pub x: [c_double; 3],
+    pub xd: [c_double; 3],
+    pub xdd: [c_double; 3],
+}
+
+#[repr(C)]
+#[derive(Clone, Copy, Debug)]
+pub struct subtask_joint_torque {
+    pub k: i64,
+    pub t: c_double,
+    pub n: c_int,
+    pub tau: [c_double; SUBTASK_MAX_JOINTS],
+}
+
+#[repr(C)]
+#[derive(Clone, Copy, Debug)]
+pub struct subtask_run_info {
+    pub dt: c_double,
+    pub steps: i64,
+    pub n: c_int,
+    pub q0: [c_double; SUBTASK_MAX_JOINTS],
+    pub peer_timeout: c_double,
+    pub subtask: *const c_char,
+}
+
 extern "C" {
     pub fn subtask_last_error() -> *const c_char;
 
@@ -96,4 +142,41 @@ extern "C" {
         status: *mut subtask_controller_status,
     ) -> c_int;
     pub fn subtask_controller_set_subtask(controller: *mut subtask_controller, subtask: *const c_char) -> c_int;
+
+    pub fn subtask_node_open(
+        config_path: *const c_char,
+        session: *const c_char,
+        overrides: *const *const c_char,
+        count: c_int,
+        role: *const c_char,
+        out: *mut *mut subtask_node,
+    ) -> c_int;
+    pub fn subtask_node_start(node: *mut subtask_node) -> c_int;
+    pub fn subtask_node_run_info(node: *const subtask_node, info: *mut subtask_run_info) -> c_int;
+    pub fn subtask_node_controller(node: *const subtask_node, out: *mut *mut subtask_controller) -> c_int;
+    pub fn subtask_node_take_joint_state(node: *mut subtask_node, timeout_s: c_double, out: *mut subtask_joint_state) -> c_int;
+    pub fn subtask_node_take_task_setpoint(
+        node: *mut subtask_node,
+        timeout_s: c_double,
+        out: *mut subtask_task_setpoint,
+    ) -> c_int;
+    pub fn subtask_node_take_joint_torque(node: *mut subtask_node, timeout_s: c_double, out: *mut subtask_joint_torque) -> c_int;
+    pub fn subtask_node_write_joint_state(node: *mut subtask_node, state: *const subtask_joint_state) -> c_int;
+    pub fn subtask_node_write_task_setpoint(node: *mut subtask_node, setpoint: *const subtask_task_setpoint) -> c_int;
+    pub fn subtask_node_write_joint_torque(node: *mut subtask_node, torque: *const subtask_joint_torque) -> c_int;
+    pub fn subtask_node_write_controller_status(
+        node: *mut subtask_node,
+        k: i64,
+        t: c_double,
+        subtask: *const c_char,
+        status: *const subtask_controller_status,
+    ) -> c_int;
+    pub fn subtask_node_write_plant_status(
+        node: *mut subtask_node,
+        k: i64,
+        t: c_double,
+        clamped: c_int,
+        outside_limits: c_int,
+    ) -> c_int;
+    pub fn subtask_node_close(node: *mut subtask_node);
 }

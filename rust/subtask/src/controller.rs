@@ -70,7 +70,20 @@ pub struct Status {
 pub struct Controller {
     raw: *mut sys::subtask_controller,
     dof: usize,
+    subtask: CString,
     status: sys::subtask_controller_status,
+}
+
+fn empty_status() -> sys::subtask_controller_status {
+    sys::subtask_controller_status {
+        e: [0.0; 3],
+        ed: [0.0; 3],
+        eN_dot: [0.0; sys::SUBTASK_MAX_JOINTS],
+        thetaN_dd: [0.0; sys::SUBTASK_MAX_JOINTS],
+        manipulability: 0.0,
+        sigma_min: 0.0,
+        damped: 0,
+    }
 }
 
 // SAFETY: a controller handle may move between threads; it is used by one at a time (&mut).
@@ -91,19 +104,22 @@ impl Controller {
         let mut raw = ptr::null_mut();
         // SAFETY: a live model handle, params whose string outlives the call, an out pointer.
         check(unsafe { sys::subtask_controller_new(model.raw(), &p, &mut raw) })?;
-        Ok(Controller {
-            raw,
-            dof: model.dof(),
-            status: sys::subtask_controller_status {
-                e: [0.0; 3],
-                ed: [0.0; 3],
-                eN_dot: [0.0; sys::SUBTASK_MAX_JOINTS],
-                thetaN_dd: [0.0; sys::SUBTASK_MAX_JOINTS],
-                manipulability: 0.0,
-                sigma_min: 0.0,
-                damped: 0,
-            },
-        })
+        Ok(Controller { raw, dof: model.dof(), subtask: name, status: empty_status() })
+    }
+
+    /// Takes a handle the C ABI made (subtask_node_controller()).
+    pub(crate) fn from_raw(raw: *mut sys::subtask_controller, dof: usize, subtask: &str) -> Controller {
+        let subtask = CString::new(subtask).unwrap_or_default();
+        Controller { raw, dof, subtask, status: empty_status() }
+    }
+
+    /// The subtask in force, by name.
+    pub fn subtask(&self) -> &str {
+        self.subtask.to_str().unwrap_or("")
+    }
+
+    pub(crate) fn raw_status(&self) -> (&CString, &sys::subtask_controller_status) {
+        (&self.subtask, &self.status)
     }
 
     /// One control step into `tau` [N m] (n values), allocating nothing: q [rad] and qd [rad/s]
@@ -170,7 +186,9 @@ impl Controller {
     pub fn set_subtask(&mut self, name: &str) -> Result<(), Error> {
         let name = CString::new(name).map_err(|_| Error::argument("the subtask name holds a NUL byte".into()))?;
         // SAFETY: a live handle and a C string.
-        check(unsafe { sys::subtask_controller_set_subtask(self.raw, name.as_ptr()) })
+        check(unsafe { sys::subtask_controller_set_subtask(self.raw, name.as_ptr()) })?;
+        self.subtask = name;
+        Ok(())
     }
 }
 

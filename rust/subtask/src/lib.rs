@@ -16,7 +16,9 @@
 mod controller;
 mod error;
 mod model;
+mod node;
 
 pub use controller::{Controller, ControllerParams, Status};
 pub use error::{Error, ErrorKind};
 pub use model::Model;
+pub use node::{JointState, JointTorque, Node, RunInfo, TaskSetpoint};

@@ -1,0 +1,355 @@
+// subtask_node_*: a run's DDS topics for a node written in C or Rust, through the same layer as
+// the C++ nodes (subtask::dds): profiles, per-topic QoS, session, start handshake.
+#include <optional>
+
+#include "boundary.hpp"
+#include "controller.hpp"
+#include "subtask/dds/convert.hpp"
+#include "subtask/dds/handshake.hpp"
+#include "subtask/dds/node.hpp"
+#include "subtask/dds/topics.hpp"
+#include "subtask/runtime/run_config.hpp"
+
+// Short names, not `dds` and `msg`: Fast DDS declares namespaces of those names.
+namespace sdds = subtask::dds;
+namespace smsg = subtask::msg;
+
+template <typename Msg, typename PubSub>
+using In = std::optional<sdds::Reader<Msg, PubSub>>;
+template <typename Msg, typename PubSub>
+using Out = std::optional<sdds::Writer<Msg, PubSub>>;
+
+struct subtask_node {
+  subtask::runtime::RunConfig config;
+  sdds::Role role;
+  std::optional<sdds::Participant> participant;
+  In<smsg::JointState, smsg::JointStatePubSubType> states;
+  In<smsg::TaskSetpoint, smsg::TaskSetpointPubSubType> setpoints;
+  In<smsg::JointTorque, smsg::JointTorquePubSubType> torques;
+  Out<smsg::JointState, smsg::JointStatePubSubType> states_out;
+  Out<smsg::TaskSetpoint, smsg::TaskSetpointPubSubType> setpoints_out;
+  Out<smsg::JointTorque, smsg::JointTorquePubSubType> torques_out;
+  Out<smsg::ControllerStatus, smsg::ControllerStatusPubSubType> controller_status_out;
+  Out<smsg::PlantStatus, smsg::PlantStatusPubSubType> plant_status_out;
+  std::optional<sdds::Handshake> handshake;
+};
+
+using subtask::c_abi::fail;
+using subtask::c_abi::guarded;
+using subtask::c_abi::null_argument;
+
+namespace {
+
+std::optional<sdds::Role> role_named(const std::string& name) {
+  if (name == "plant_node") return sdds::Role::plant;
+  if (name == "controller_node") return sdds::Role::controller;
+  if (name == "trajectory_node") return sdds::Role::trajectory;
+  return std::nullopt;
+}
+
+sdds::Clock::time_point after(double seconds) {
+  return sdds::Clock::now() + std::chrono::duration_cast<sdds::Clock::duration>(std::chrono::duration<double>(seconds));
+}
+
+// SUBTASK_E_TIMEOUT or SUBTASK_E_STOPPED for a wait that did not succeed, naming `what`.
+int wait_failed(sdds::Wait w, const char* function, const std::string& what) {
+  if (w == sdds::Wait::stopped) return fail(SUBTASK_E_STOPPED, std::string(function) + ": stopped");
+  return fail(SUBTASK_E_TIMEOUT, std::string(function) + ": timed out waiting for " + what);
+}
+
+// The endpoint `e` if the node's role has it; SUBTASK_E_ARGUMENT otherwise.
+template <typename Endpoint>
+int require(const subtask_node* node, const Endpoint& e, const char* function, const char* what) {
+  if (!node) return null_argument(function, "node");
+  if (!e) return fail(SUBTASK_E_ARGUMENT, std::string(function) + ": a " + what + " is not this node's role");
+  return SUBTASK_OK;
+}
+
+template <typename Reader, typename Msg>
+int take(Reader& reader, double timeout_s, Msg& out, const char* function, const char* topic) {
+  const sdds::Wait w = reader.take(out, after(timeout_s));
+  return w == sdds::Wait::ok ? SUBTASK_OK : wait_failed(w, function, std::string("a ") + topic);
+}
+
+template <typename Writer, typename Msg>
+int write(Writer& writer, Msg& sample, const char* function, const char* topic) {
+  if (writer.write(sample)) return SUBTASK_OK;
+  return fail(SUBTASK_E_TIMEOUT, std::string(function) + ": could not publish " + topic +
+                                     " within dds.peer_timeout (a reader is not taking)");
+}
+
+template <typename V>
+void copy_out(const V& from, double* to) {
+  std::copy(from.begin(), from.end(), to);
+}
+
+}  // namespace
+
+extern "C" {
+
+int subtask_node_open(const char* config_path, const char* session, const char* const* overrides, int count,
+                      const char* role, subtask_node** out) {
+  constexpr const char* f = "subtask_node_open";
+  if (!config_path) return null_argument(f, "config_path");
+  if (!role) return null_argument(f, "role");
+  if (!out) return null_argument(f, "out");
+  if (count > 0 && !overrides) return null_argument(f, "overrides");
+  *out = nullptr;
+  const std::optional<sdds::Role> r = role_named(role);
+  if (!r) {
+    return fail(SUBTASK_E_ARGUMENT, std::string(f) + ": unknown role '" + role +
+                                        "' (roles: plant_node, controller_node, trajectory_node)");
+  }
+  return guarded(f, [&]() -> int {
+    std::vector<std::string> sets;
+    for (int i = 0; i < count; ++i) {
+      if (!overrides[i]) return null_argument(f, "an override");
+      sets.emplace_back(overrides[i]);
+    }
+    auto node = std::make_unique<subtask_node>();
+    try {
+      node->config = subtask::runtime::load_run_config(config_path, sets);
+    } catch (const std::exception& e) {  // ConfigError, ModelError
+      return fail(SUBTASK_E_FILE, std::string(f) + ": " + e.what());
+    }
+    if (session) node->config.dds.session = session;
+    node->role = *r;
+    const subtask::runtime::DdsConfig& c = node->config.dds;
+    node->participant.emplace(c, role);
+    sdds::Participant& p = *node->participant;
+    if (*r == sdds::Role::plant) {
+      node->torques.emplace(p, sdds::topic::kJointTorque, sdds::step_reader_qos(c));
+      node->states_out.emplace(p, sdds::topic::kJointState, sdds::step_writer_qos(c));
+      node->plant_status_out.emplace(p, sdds::topic::kPlantStatus, sdds::step_writer_qos(c));
+    } else {
+      node->states.emplace(p, sdds::topic::kJointState, sdds::step_reader_qos(c));
+    }
+    if (*r == sdds::Role::controller) {
+      node->setpoints.emplace(p, sdds::topic::kTaskSetpoint, sdds::step_reader_qos(c));
+      node->torques_out.emplace(p, sdds::topic::kJointTorque, sdds::step_writer_qos(c));
+      node->controller_status_out.emplace(p, sdds::topic::kControllerStatus, sdds::step_writer_qos(c));
+    }
+    if (*r == sdds::Role::trajectory) node->setpoints_out.emplace(p, sdds::topic::kTaskSetpoint, sdds::step_writer_qos(c));
+    node->handshake.emplace(p, node->config, *r);
+    *out = node.release();
+    return SUBTASK_OK;
+  });
+}
+
+int subtask_node_start(subtask_node* node) {
+  constexpr const char* f = "subtask_node_start";
+  if (!node) return null_argument(f, "node");
+  return guarded(f, [&]() -> int {
+    const subtask::runtime::DdsConfig& c = node->config.dds;
+    const auto deadline = sdds::peer_deadline(c);
+    // Every step endpoint matched from this side before the announcement (topics.hpp).
+    sdds::Wait w = sdds::Wait::ok;
+    const auto reader = [&](auto& r, const char* topic) {
+      if (r && w == sdds::Wait::ok && (w = r->wait_matched(1, deadline)) != sdds::Wait::ok) return std::string(topic);
+      return std::string();
+    };
+    const auto writer = [&](auto& wr, const char* topic) {
+      if (wr && w == sdds::Wait::ok && (w = wr->wait_matched(sdds::step_subscribers(topic, c), deadline)) != sdds::Wait::ok) {
+        return std::string(topic);
+      }
+      return std::string();
+    };
+    std::string missing = reader(node->states, sdds::topic::kJointState) + reader(node->setpoints, sdds::topic::kTaskSetpoint) +
+                          reader(node->torques, sdds::topic::kJointTorque) + writer(node->states_out, sdds::topic::kJointState) +
+                          writer(node->setpoints_out, sdds::topic::kTaskSetpoint) +
+                          writer(node->torques_out, sdds::topic::kJointTorque) +
+                          writer(node->controller_status_out, sdds::topic::kControllerStatus) +
+                          writer(node->plant_status_out, sdds::topic::kPlantStatus);
+    if (w != sdds::Wait::ok) return wait_failed(w, f, "the peers of its " + missing + " (dds.peer_timeout)");
+    try {
+      if (!node->handshake->start()) return fail(SUBTASK_E_STOPPED, std::string(f) + ": stopped");
+    } catch (const sdds::NodeError& e) {
+      return fail(SUBTASK_E_FAILED, std::string(f) + ": " + e.what());
+    }
+    return SUBTASK_OK;
+  });
+}
+
+int subtask_node_run_info(const subtask_node* node, subtask_run_info* info) {
+  constexpr const char* f = "subtask_node_run_info";
+  if (!node) return null_argument(f, "node");
+  if (!info) return null_argument(f, "info");
+  info->dt = node->config.plant.dt;
+  info->steps = node->config.steps();
+  info->n = node->config.model.dof;
+  copy_out(node->config.q0, info->q0);
+  info->peer_timeout = node->config.dds.peer_timeout;
+  info->subtask = node->config.controller.subtask.c_str();
+  return SUBTASK_OK;
+}
+
+int subtask_node_controller(const subtask_node* node, subtask_controller** out) {
+  constexpr const char* f = "subtask_node_controller";
+  if (!node) return null_argument(f, "node");
+  if (!out) return null_argument(f, "out");
+  *out = nullptr;
+  return guarded(f, [&]() -> int {
+    const subtask::runtime::ControllerConfig& c = node->config.controller;
+    *out = new subtask_controller(node->config.model, c.params, c.gains, subtask::make_subtask(c.subtask, c.gains));
+    return SUBTASK_OK;  // the config reader checked the subtask's name
+  });
+}
+
+int subtask_node_take_joint_state(subtask_node* node, double timeout_s, subtask_joint_state* out) {
+  constexpr const char* f = "subtask_node_take_joint_state";
+  if (const int code = require(node, node ? &node->states : nullptr, f, "joint_state reader"); code != SUBTASK_OK) return code;
+  if (!out) return null_argument(f, "out");
+  return guarded(f, [&]() -> int {
+    smsg::JointState m;
+    if (const int code = take(*node->states, timeout_s, m, f, "joint_state"); code != SUBTASK_OK) return code;
+    if (m.q().size() > SUBTASK_MAX_JOINTS || m.qd().size() != m.q().size()) {
+      return fail(SUBTASK_E_FAILED, std::string(f) + ": a malformed joint_state (" + std::to_string(m.q().size()) + " q, " +
+                                        std::to_string(m.qd().size()) + " qd)");
+    }
+    out->k = m.k();
+    out->t = m.t();
+    out->last = m.last() ? 1 : 0;
+    out->n = static_cast<int>(m.q().size());
+    copy_out(m.q(), out->q);
+    copy_out(m.qd(), out->qd);
+    return SUBTASK_OK;
+  });
+}
+
+int subtask_node_take_task_setpoint(subtask_node* node, double timeout_s, subtask_task_setpoint* out) {
+  constexpr const char* f = "subtask_node_take_task_setpoint";
+  if (const int code = require(node, node ? &node->setpoints : nullptr, f, "task_setpoint reader"); code != SUBTASK_OK) return code;
+  if (!out) return null_argument(f, "out");
+  return guarded(f, [&]() -> int {
+    smsg::TaskSetpoint m;
+    if (const int code = take(*node->setpoints, timeout_s, m, f, "task_setpoint"); code != SUBTASK_OK) return code;
+    if (m.x().size() != 3 || m.xd().size() != 3 || m.xdd().size() != 3) {
+      return fail(SUBTASK_E_FAILED, std::string(f) + ": a task_setpoint without 3 rows (position task)");
+    }
+    out->k = m.k();
+    out->t = m.t();
+    copy_out(m.x(), out->x);
+    copy_out(m.xd(), out->xd);
+    copy_out(m.xdd(), out->xdd);
+    return SUBTASK_OK;
+  });
+}
+
+int subtask_node_take_joint_torque(subtask_node* node, double timeout_s, subtask_joint_torque* out) {
+  constexpr const char* f = "subtask_node_take_joint_torque";
+  if (const int code = require(node, node ? &node->torques : nullptr, f, "joint_torque reader"); code != SUBTASK_OK) return code;
+  if (!out) return null_argument(f, "out");
+  return guarded(f, [&]() -> int {
+    smsg::JointTorque m;
+    if (const int code = take(*node->torques, timeout_s, m, f, "joint_torque"); code != SUBTASK_OK) return code;
+    if (m.tau().size() > SUBTASK_MAX_JOINTS) return fail(SUBTASK_E_FAILED, std::string(f) + ": a malformed joint_torque");
+    out->k = m.k();
+    out->t = m.t();
+    out->n = static_cast<int>(m.tau().size());
+    copy_out(m.tau(), out->tau);
+    return SUBTASK_OK;
+  });
+}
+
+int subtask_node_write_joint_state(subtask_node* node, const subtask_joint_state* s) {
+  constexpr const char* f = "subtask_node_write_joint_state";
+  if (const int code = require(node, node ? &node->states_out : nullptr, f, "joint_state writer"); code != SUBTASK_OK) return code;
+  if (!s) return null_argument(f, "state");
+  if (s->n != node->config.model.dof) return fail(SUBTASK_E_ARGUMENT, std::string(f) + ": n is not the model's dof");
+  return guarded(f, [&]() -> int {
+    smsg::JointState m;
+    m.k(s->k);
+    m.t(s->t);
+    m.last(s->last != 0);
+    m.q(std::vector<double>(s->q, s->q + s->n));
+    m.qd(std::vector<double>(s->qd, s->qd + s->n));
+    return write(*node->states_out, m, f, "joint_state");
+  });
+}
+
+int subtask_node_write_task_setpoint(subtask_node* node, const subtask_task_setpoint* s) {
+  constexpr const char* f = "subtask_node_write_task_setpoint";
+  if (const int code = require(node, node ? &node->setpoints_out : nullptr, f, "task_setpoint writer"); code != SUBTASK_OK) return code;
+  if (!s) return null_argument(f, "setpoint");
+  return guarded(f, [&]() -> int {
+    smsg::TaskSetpoint m;
+    m.k(s->k);
+    m.t(s->t);
+    m.x(std::vector<double>(s->x, s->x + 3));
+    m.xd(std::vector<double>(s->xd, s->xd + 3));
+    m.xdd(std::vector<double>(s->xdd, s->xdd + 3));
+    return write(*node->setpoints_out, m, f, "task_setpoint");
+  });
+}
+
+int subtask_node_write_joint_torque(subtask_node* node, const subtask_joint_torque* torque) {
+  constexpr const char* f = "subtask_node_write_joint_torque";
+  if (const int code = require(node, node ? &node->torques_out : nullptr, f, "joint_torque writer"); code != SUBTASK_OK) return code;
+  if (!torque) return null_argument(f, "torque");
+  if (torque->n != node->config.model.dof) return fail(SUBTASK_E_ARGUMENT, std::string(f) + ": n is not the model's dof");
+  return guarded(f, [&]() -> int {
+    smsg::JointTorque m;
+    m.k(torque->k);
+    m.t(torque->t);
+    m.tau(std::vector<double>(torque->tau, torque->tau + torque->n));
+    return write(*node->torques_out, m, f, "joint_torque");
+  });
+}
+
+int subtask_node_write_controller_status(subtask_node* node, long long k, double t, const char* subtask,
+                                         const subtask_controller_status* status) {
+  constexpr const char* f = "subtask_node_write_controller_status";
+  if (const int code = require(node, node ? &node->controller_status_out : nullptr, f, "controller_status writer");
+      code != SUBTASK_OK) {
+    return code;
+  }
+  if (!subtask) return null_argument(f, "subtask");
+  if (!status) return null_argument(f, "status");
+  return guarded(f, [&]() -> int {
+    const int n = node->config.model.dof;
+    subtask::ControllerStatus s;
+    s.e = Eigen::Map<const Eigen::Vector3d>(status->e);
+    s.ed = Eigen::Map<const Eigen::Vector3d>(status->ed);
+    s.eN_dot = Eigen::Map<const Eigen::VectorXd>(status->eN_dot, n);
+    s.manipulability = status->manipulability;
+    s.sigma_min = status->sigma_min;
+    s.damped = status->damped != 0;
+    smsg::ControllerStatus m = sdds::to_msg(k, t, subtask, 0, s, false, 0.0);
+    return write(*node->controller_status_out, m, f, "controller_status");
+  });
+}
+
+int subtask_node_write_plant_status(subtask_node* node, long long k, double t, int clamped, int outside_limits) {
+  constexpr const char* f = "subtask_node_write_plant_status";
+  if (const int code = require(node, node ? &node->plant_status_out : nullptr, f, "plant_status writer"); code != SUBTASK_OK) {
+    return code;
+  }
+  return guarded(f, [&]() -> int {
+    smsg::PlantStatus m;
+    m.k(k);
+    m.t(t);
+    m.clamped(clamped != 0);
+    m.outside_limits(outside_limits != 0);
+    return write(*node->plant_status_out, m, f, "plant_status");
+  });
+}
+
+void subtask_node_close(subtask_node* node) {
+  if (!node) return;
+  guarded("subtask_node_close", [&]() -> int {
+    const auto deadline = sdds::peer_deadline(node->config.dds);
+    const auto left = [&] { return std::max(0.0, std::chrono::duration<double>(deadline - sdds::Clock::now()).count()); };
+    const auto drain = [&](auto& w) {
+      if (w) w->wait_acknowledged(left());
+    };
+    drain(node->states_out);
+    drain(node->setpoints_out);
+    drain(node->torques_out);
+    drain(node->controller_status_out);
+    drain(node->plant_status_out);
+    return SUBTASK_OK;
+  });
+  delete node;
+}
+
+}  // extern "C"
