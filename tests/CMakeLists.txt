@@ -50,7 +50,11 @@ target_link_libraries(c_header_test PRIVATE subtask::c)
 set_target_properties(c_header_test PROPERTIES C_STANDARD 99 C_STANDARD_REQUIRED ON C_EXTENSIONS OFF)
 target_compile_options(c_header_test PRIVATE -Wall -Wextra -pedantic -Werror -fsanitize=address -fno-omit-frame-pointer)
 target_link_options(c_header_test PRIVATE -fsanitize=address)
-add_test(NAME c_header_test COMMAND c_header_test ${PROJECT_SOURCE_DIR}/robots/lwa4d.urdf)
+add_test(NAME c_header_test COMMAND c_header_test ${PROJECT_SOURCE_DIR}/robots/lwa4d.urdf
+  ${PROJECT_SOURCE_DIR}/configs/paper_sim1.json dds.domain=63)
+# Fast DDS 2.9 deletes its statistics readers through the base class of another size: ASan's
+# new/delete size check fires inside libfastrtps, not here.
+set_tests_properties(c_header_test PROPERTIES ENVIRONMENT "ASAN_OPTIONS=new_delete_type_mismatch=0")
 add_executable(c_controller_step ${PROJECT_SOURCE_DIR}/examples/c/controller_step.c)
 target_link_libraries(c_controller_step PRIVATE subtask::c)
 set_target_properties(c_controller_step PROPERTIES C_STANDARD 99 C_EXTENSIONS OFF)
@@ -68,6 +72,11 @@ if(EXISTS /usr/bin/cargo AND EXISTS /usr/bin/rustc AND EXISTS /usr/bin/rustdoc)
   add_test(NAME rust_crates COMMAND /usr/bin/cargo test --offline --manifest-path ${PROJECT_SOURCE_DIR}/rust/Cargo.toml)
   set_tests_properties(rust_crates PROPERTIES TIMEOUT 600 ENVIRONMENT
     "RUSTC=/usr/bin/rustc;RUSTDOC=/usr/bin/rustdoc;CARGO_TARGET_DIR=${CMAKE_BINARY_DIR}/rust-target;SUBTASK_BUILD_DIR=${CMAKE_BINARY_DIR}")
+  add_test(NAME rust_controller_node COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/rust_test.sh ${CMAKE_BINARY_DIR}
+    ${PROJECT_SOURCE_DIR} 64)
+  # Both build in rust-target: one after the other.
+  set_tests_properties(rust_controller_node PROPERTIES TIMEOUT 600 DEPENDS rust_crates RESOURCE_LOCK rust_target)
+  set_tests_properties(rust_crates PROPERTIES RESOURCE_LOCK rust_target)
 endif()
 
 subtask_test(config_test config_test.cpp)

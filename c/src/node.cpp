@@ -57,11 +57,11 @@ int wait_failed(sdds::Wait w, const char* function, const std::string& what) {
   return fail(SUBTASK_E_TIMEOUT, std::string(function) + ": timed out waiting for " + what);
 }
 
-// The endpoint `e` if the node's role has it; SUBTASK_E_ARGUMENT otherwise.
+// SUBTASK_OK if the node's role has the endpoint `member` (an optional of subtask_node).
 template <typename Endpoint>
-int require(const subtask_node* node, const Endpoint& e, const char* function, const char* what) {
+int require(const subtask_node* node, Endpoint subtask_node::*member, const char* function, const char* what) {
   if (!node) return null_argument(function, "node");
-  if (!e) return fail(SUBTASK_E_ARGUMENT, std::string(function) + ": a " + what + " is not this node's role");
+  if (!(node->*member)) return fail(SUBTASK_E_ARGUMENT, std::string(function) + ": a " + what + " is not this node's role");
   return SUBTASK_OK;
 }
 
@@ -142,24 +142,24 @@ int subtask_node_start(subtask_node* node) {
   return guarded(f, [&]() -> int {
     const subtask::runtime::DdsConfig& c = node->config.dds;
     const auto deadline = sdds::peer_deadline(c);
-    // Every step endpoint matched from this side before the announcement (topics.hpp).
+    // Every step endpoint matched from this side before the announcement (topics.hpp), in
+    // turn: a reader by its one publisher, a writer by step_subscribers().
     sdds::Wait w = sdds::Wait::ok;
-    const auto reader = [&](auto& r, const char* topic) {
-      if (r && w == sdds::Wait::ok && (w = r->wait_matched(1, deadline)) != sdds::Wait::ok) return std::string(topic);
-      return std::string();
+    std::string missing;
+    const auto wait = [&](auto& endpoint, const char* topic, int count) {
+      if (!endpoint || w != sdds::Wait::ok) return;
+      w = endpoint->wait_matched(count, deadline);
+      if (w != sdds::Wait::ok) missing = topic;
     };
-    const auto writer = [&](auto& wr, const char* topic) {
-      if (wr && w == sdds::Wait::ok && (w = wr->wait_matched(sdds::step_subscribers(topic, c), deadline)) != sdds::Wait::ok) {
-        return std::string(topic);
-      }
-      return std::string();
-    };
-    std::string missing = reader(node->states, sdds::topic::kJointState) + reader(node->setpoints, sdds::topic::kTaskSetpoint) +
-                          reader(node->torques, sdds::topic::kJointTorque) + writer(node->states_out, sdds::topic::kJointState) +
-                          writer(node->setpoints_out, sdds::topic::kTaskSetpoint) +
-                          writer(node->torques_out, sdds::topic::kJointTorque) +
-                          writer(node->controller_status_out, sdds::topic::kControllerStatus) +
-                          writer(node->plant_status_out, sdds::topic::kPlantStatus);
+    wait(node->states, sdds::topic::kJointState, 1);
+    wait(node->setpoints, sdds::topic::kTaskSetpoint, 1);
+    wait(node->torques, sdds::topic::kJointTorque, 1);
+    const auto subscribers = [&](const char* topic) { return sdds::step_subscribers(topic, c); };
+    wait(node->states_out, sdds::topic::kJointState, subscribers(sdds::topic::kJointState));
+    wait(node->setpoints_out, sdds::topic::kTaskSetpoint, subscribers(sdds::topic::kTaskSetpoint));
+    wait(node->torques_out, sdds::topic::kJointTorque, subscribers(sdds::topic::kJointTorque));
+    wait(node->controller_status_out, sdds::topic::kControllerStatus, subscribers(sdds::topic::kControllerStatus));
+    wait(node->plant_status_out, sdds::topic::kPlantStatus, subscribers(sdds::topic::kPlantStatus));
     if (w != sdds::Wait::ok) return wait_failed(w, f, "the peers of its " + missing + " (dds.peer_timeout)");
     try {
       if (!node->handshake->start()) return fail(SUBTASK_E_STOPPED, std::string(f) + ": stopped");
@@ -197,7 +197,7 @@ int subtask_node_controller(const subtask_node* node, subtask_controller** out) 
 
 int subtask_node_take_joint_state(subtask_node* node, double timeout_s, subtask_joint_state* out) {
   constexpr const char* f = "subtask_node_take_joint_state";
-  if (const int code = require(node, node ? &node->states : nullptr, f, "joint_state reader"); code != SUBTASK_OK) return code;
+  if (const int code = require(node, &subtask_node::states, f, "joint_state reader"); code != SUBTASK_OK) return code;
   if (!out) return null_argument(f, "out");
   return guarded(f, [&]() -> int {
     smsg::JointState m;
@@ -218,7 +218,7 @@ int subtask_node_take_joint_state(subtask_node* node, double timeout_s, subtask_
 
 int subtask_node_take_task_setpoint(subtask_node* node, double timeout_s, subtask_task_setpoint* out) {
   constexpr const char* f = "subtask_node_take_task_setpoint";
-  if (const int code = require(node, node ? &node->setpoints : nullptr, f, "task_setpoint reader"); code != SUBTASK_OK) return code;
+  if (const int code = require(node, &subtask_node::setpoints, f, "task_setpoint reader"); code != SUBTASK_OK) return code;
   if (!out) return null_argument(f, "out");
   return guarded(f, [&]() -> int {
     smsg::TaskSetpoint m;
@@ -237,7 +237,7 @@ int subtask_node_take_task_setpoint(subtask_node* node, double timeout_s, subtas
 
 int subtask_node_take_joint_torque(subtask_node* node, double timeout_s, subtask_joint_torque* out) {
   constexpr const char* f = "subtask_node_take_joint_torque";
-  if (const int code = require(node, node ? &node->torques : nullptr, f, "joint_torque reader"); code != SUBTASK_OK) return code;
+  if (const int code = require(node, &subtask_node::torques, f, "joint_torque reader"); code != SUBTASK_OK) return code;
   if (!out) return null_argument(f, "out");
   return guarded(f, [&]() -> int {
     smsg::JointTorque m;
@@ -253,7 +253,7 @@ int subtask_node_take_joint_torque(subtask_node* node, double timeout_s, subtask
 
 int subtask_node_write_joint_state(subtask_node* node, const subtask_joint_state* s) {
   constexpr const char* f = "subtask_node_write_joint_state";
-  if (const int code = require(node, node ? &node->states_out : nullptr, f, "joint_state writer"); code != SUBTASK_OK) return code;
+  if (const int code = require(node, &subtask_node::states_out, f, "joint_state writer"); code != SUBTASK_OK) return code;
   if (!s) return null_argument(f, "state");
   if (s->n != node->config.model.dof) return fail(SUBTASK_E_ARGUMENT, std::string(f) + ": n is not the model's dof");
   return guarded(f, [&]() -> int {
@@ -269,7 +269,7 @@ int subtask_node_write_joint_state(subtask_node* node, const subtask_joint_state
 
 int subtask_node_write_task_setpoint(subtask_node* node, const subtask_task_setpoint* s) {
   constexpr const char* f = "subtask_node_write_task_setpoint";
-  if (const int code = require(node, node ? &node->setpoints_out : nullptr, f, "task_setpoint writer"); code != SUBTASK_OK) return code;
+  if (const int code = require(node, &subtask_node::setpoints_out, f, "task_setpoint writer"); code != SUBTASK_OK) return code;
   if (!s) return null_argument(f, "setpoint");
   return guarded(f, [&]() -> int {
     smsg::TaskSetpoint m;
@@ -284,7 +284,7 @@ int subtask_node_write_task_setpoint(subtask_node* node, const subtask_task_setp
 
 int subtask_node_write_joint_torque(subtask_node* node, const subtask_joint_torque* torque) {
   constexpr const char* f = "subtask_node_write_joint_torque";
-  if (const int code = require(node, node ? &node->torques_out : nullptr, f, "joint_torque writer"); code != SUBTASK_OK) return code;
+  if (const int code = require(node, &subtask_node::torques_out, f, "joint_torque writer"); code != SUBTASK_OK) return code;
   if (!torque) return null_argument(f, "torque");
   if (torque->n != node->config.model.dof) return fail(SUBTASK_E_ARGUMENT, std::string(f) + ": n is not the model's dof");
   return guarded(f, [&]() -> int {
@@ -299,7 +299,7 @@ int subtask_node_write_joint_torque(subtask_node* node, const subtask_joint_torq
 int subtask_node_write_controller_status(subtask_node* node, long long k, double t, const char* subtask,
                                          const subtask_controller_status* status) {
   constexpr const char* f = "subtask_node_write_controller_status";
-  if (const int code = require(node, node ? &node->controller_status_out : nullptr, f, "controller_status writer");
+  if (const int code = require(node, &subtask_node::controller_status_out, f, "controller_status writer");
       code != SUBTASK_OK) {
     return code;
   }
@@ -321,7 +321,7 @@ int subtask_node_write_controller_status(subtask_node* node, long long k, double
 
 int subtask_node_write_plant_status(subtask_node* node, long long k, double t, int clamped, int outside_limits) {
   constexpr const char* f = "subtask_node_write_plant_status";
-  if (const int code = require(node, node ? &node->plant_status_out : nullptr, f, "plant_status writer"); code != SUBTASK_OK) {
+  if (const int code = require(node, &subtask_node::plant_status_out, f, "plant_status writer"); code != SUBTASK_OK) {
     return code;
   }
   return guarded(f, [&]() -> int {

@@ -1,9 +1,10 @@
 /* subtask.h as a C99 program sees it (built with -std=c99 -pedantic -Werror): every function
  * called, the error paths included, and under AddressSanitizer nothing leaks.
- * usage: c_header_test URDF */
+ * usage: c_header_test URDF CONFIG dds.domain=N */
 #include <math.h>
 #include <stdio.h>
 #include <string.h>
+#include <time.h>
 
 #include "subtask.h"
 
@@ -16,6 +17,50 @@ static int failures = 0;
     }                                                                         \
   } while (0)
 
+/* The node functions, in DDS domain `domain` with topics of this process alone: a controller
+ * with no peers times out, and a role's missing topics are refused. */
+static void node_checks(const char* config, const char* domain) {
+  subtask_node* node = NULL;
+  subtask_controller* controller = NULL;
+  subtask_run_info info;
+  subtask_joint_state state;
+  subtask_task_setpoint setpoint;
+  subtask_joint_torque torque;
+  subtask_controller_status status;
+  char prefix[64];
+  const char* overrides[3];
+  memset(&state, 0, sizeof state);
+  memset(&status, 0, sizeof status);
+  sprintf(prefix, "dds.prefix=test_c_header_%ld/", (long)clock());
+  overrides[0] = domain;
+  overrides[1] = prefix;
+  overrides[2] = "dds.peer_timeout=0.2";
+  EXPECT(subtask_node_open("/nonexistent.json", NULL, overrides, 3, "controller_node", &node) == SUBTASK_E_FILE);
+  EXPECT(subtask_node_open(config, NULL, overrides, 3, "planner", &node) == SUBTASK_E_ARGUMENT && node == NULL);
+  EXPECT(strstr(subtask_last_error(), "unknown role 'planner'") != NULL);
+  EXPECT(subtask_node_open(config, "c_test", overrides, 3, "controller_node", &node) == SUBTASK_OK);
+  EXPECT(subtask_node_run_info(node, &info) == SUBTASK_OK && info.n == 7 && info.steps == 12000);
+  EXPECT(info.dt == 0.001 && info.peer_timeout == 0.2 && strcmp(info.subtask, "none") == 0);
+  EXPECT(subtask_node_controller(node, &controller) == SUBTASK_OK);
+  EXPECT(subtask_node_take_joint_state(node, 0.05, &state) == SUBTASK_E_TIMEOUT);
+  EXPECT(subtask_node_take_task_setpoint(node, 0.0, &setpoint) == SUBTASK_E_TIMEOUT);
+  EXPECT(subtask_node_take_joint_torque(node, 0.0, &torque) == SUBTASK_E_ARGUMENT); /* not a controller's */
+  state.n = 7;
+  EXPECT(subtask_node_write_joint_state(node, &state) == SUBTASK_E_ARGUMENT);
+  EXPECT(subtask_node_write_task_setpoint(node, &setpoint) == SUBTASK_E_ARGUMENT);
+  EXPECT(subtask_node_write_plant_status(node, 0, 0.0, 0, 0) == SUBTASK_E_ARGUMENT);
+  torque.n = 3;
+  EXPECT(subtask_node_write_joint_torque(node, &torque) == SUBTASK_E_ARGUMENT); /* 3 of 7 joints */
+  torque.n = 7;
+  EXPECT(subtask_node_write_joint_torque(node, &torque) == SUBTASK_OK); /* no reader: nothing waits */
+  EXPECT(subtask_node_write_controller_status(node, 0, 0.0, "none", &status) == SUBTASK_OK);
+  EXPECT(subtask_node_start(node) == SUBTASK_E_TIMEOUT); /* no plant in this domain and prefix */
+  EXPECT(strstr(subtask_last_error(), "joint_state") != NULL);
+  subtask_controller_free(controller);
+  subtask_node_close(node);
+  subtask_node_close(NULL);
+}
+
 int main(int argc, char** argv) {
   subtask_model* model = NULL;
   subtask_controller* controller = NULL;
@@ -24,7 +69,7 @@ int main(int argc, char** argv) {
   double q[7] = {0.1, -0.4, 0.2, -0.6, 0.3, 0.5, -0.2}, qd[7] = {0.1, 0, 0, 0, 0, 0, 0};
   double lower[7], upper[7], velocity[7], effort[7], p[3], R[9], J[42], M[49], G[7], C[7], tau[7], w = 0.0;
   double zero[3] = {0, 0, 0};
-  if (argc != 2) return 2;
+  if (argc != 4) return 2;
 
   EXPECT(subtask_model_load("/nonexistent.urdf", NULL, NULL, &model) == SUBTASK_E_FILE && model == NULL);
   EXPECT(strstr(subtask_last_error(), "/nonexistent.urdf") != NULL);
@@ -58,6 +103,7 @@ int main(int argc, char** argv) {
   EXPECT(subtask_controller_set_subtask(controller, "none") == SUBTASK_OK);
   EXPECT(subtask_controller_update(controller, q, qd, p, zero, zero, tau, NULL) == SUBTASK_OK);
   subtask_controller_free(controller);
+  node_checks(argv[2], argv[3]);
   if (failures == 0) printf("c_header_test: all checks passed\n");
   return failures == 0 ? 0 : 1;
 }

@@ -1,0 +1,38 @@
+#!/usr/bin/env bash
+# The Rust controller node (rust/subtask/examples/controller_node.rs) in place of the C++ one in
+# lockstep runs: every step, and the in-process run's state_sha256 (the same C++ update runs
+# underneath).  usage: rust_test.sh BUILD_DIR SOURCE_DIR DOMAIN
+set -uo pipefail
+build=$1
+src=$2
+domain=$3
+tmp=$(mktemp -d)
+run_pid=""
+cleanup() { [ -n "$run_pid" ] && kill -9 "$run_pid" 2>/dev/null; rm -rf "$tmp"; }
+trap cleanup EXIT
+fail() { echo "FAIL: $*"; exit 1; }
+export RUSTC=/usr/bin/rustc RUSTDOC=/usr/bin/rustdoc CARGO_TARGET_DIR=$build/rust-target SUBTASK_BUILD_DIR=$build
+/usr/bin/cargo build --offline --release --example controller_node --manifest-path "$src/rust/Cargo.toml" \
+  2>"$tmp/cargo.err" || fail "cargo build: $(cat "$tmp/cargo.err")"
+node=$build/rust-target/release/examples/controller_node
+suite=$(echo "$build" | md5sum | cut -c1-8)
+dds=(--set "dds.domain=$domain" --set "dds.prefix=test_${suite}_rust/")
+field() { /usr/bin/python3 -c "import json,sys; print(json.load(open(sys.argv[1]))$2)" "$1"; }
+
+for n in 2 3; do
+  cfg=$src/configs/paper_sim$n.json
+  "$build/bin/subtask" sim "$cfg" --set duration=4 --quiet >"$tmp/sim.json" || fail "sim $n"
+  timeout 300 "$build/bin/subtask" run "$cfg" --set duration=4 --local plant_node,trajectory_node --session "rust$n" \
+    "${dds[@]}" >"$tmp/run.json" 2>"$tmp/run.err" &
+  run_pid=$!
+  timeout 300 "$node" "$cfg" --session "rust$n" --set duration=4 --set dds.recorders=1 "${dds[@]}" 2>"$tmp/node.err" \
+    || fail "simulation $n: the Rust node: $(cat "$tmp/node.err") / $(cat "$tmp/run.err")"
+  wait "$run_pid" || fail "simulation $n: subtask run: $(cat "$tmp/run.err")"
+  run_pid=""
+  [ "$(field "$tmp/run.json" "['steps']")" = 4000 ] || fail "simulation $n: steps"
+  a=$(field "$tmp/sim.json" "['state_sha256']")
+  b=$(field "$tmp/run.json" "['state_sha256']")
+  [ "$a" = "$b" ] || fail "simulation $n: in-process $a, with the Rust controller $b"
+  echo "simulation $n: the Rust controller node gives the in-process state_sha256 $a"
+done
+echo "1 passed, 0 failed"
