@@ -9,7 +9,7 @@ target_link_libraries(model_bench PRIVATE subtask::urdf subtask::simbody benchma
 target_compile_definitions(model_bench PRIVATE SUBTASK_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
 add_executable(controller_bench controller_bench.cpp)
-target_link_libraries(controller_bench PRIVATE subtask::runtime subtask::simbody benchmark::benchmark
+target_link_libraries(controller_bench PRIVATE subtask::runtime subtask::simbody subtask::c benchmark::benchmark
   nlohmann_json::nlohmann_json subtask_warnings)
 target_compile_definitions(controller_bench PRIVATE SUBTASK_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 

@@ -7,6 +7,7 @@
 #include <nlohmann/json.hpp>
 
 #include "median_reporter.hpp"
+#include "subtask.h"
 #include "subtask/runtime/components.hpp"
 #include "subtask/runtime/in_process_run.hpp"
 #include "subtask/simbody/simbody_plant.hpp"
@@ -33,6 +34,34 @@ void controller_update(benchmark::State& st, const std::string& subtask) {
   }
 }
 
+// The same update through the C ABI (c/include/subtask.h), with the same config, state and
+// setpoint: the difference is the ABI's cost.
+void c_abi_controller_update(benchmark::State& st, const std::string& subtask) {
+  const runtime::RunConfig c = config(subtask);
+  subtask_model* model = nullptr;
+  subtask_controller* controller = nullptr;
+  const VectorN& K_N = c.controller.params.K_N;  // the same value on every joint in the paper's configs
+  subtask_controller_params params{subtask.c_str(), c.controller.params.kp, c.controller.params.kv,
+                                   K_N.size() > 0 ? K_N[0] : kPaperNullSpaceGain, c.controller.gains.manipulability,
+                                   c.controller.params.coriolis_compensation};
+  if (subtask_model_load(c.urdf_path.c_str(), nullptr, nullptr, &model) != SUBTASK_OK ||
+      subtask_controller_new(model, &params, &controller) != SUBTASK_OK) {
+    st.SkipWithError(subtask_last_error());
+    return;
+  }
+  const VectorN qd = VectorN::Constant(c.model.dof, 0.1);
+  const runtime::Setpoint sp = runtime::TrajectoryComponent(c).at(3000);
+  double tau[kMaxJoints];
+  subtask_controller_status status;
+  for (auto _ : st) {
+    subtask_controller_update(controller, c.q0.data(), qd.data(), sp.value.x.data(), sp.value.xd.data(),
+                              sp.value.xdd.data(), tau, &status);
+    benchmark::DoNotOptimize(tau);
+  }
+  subtask_controller_free(controller);
+  subtask_model_free(model);
+}
+
 void plant_step(benchmark::State& st) {
   const runtime::RunConfig c = config("none");
   simbody::SimbodyPlant plant(c.model, c.plant);
@@ -54,11 +83,13 @@ void in_process_run(benchmark::State& st, const std::string& subtask) {
 }  // namespace subtask::bench
 
 using subtask::bench::controller_update;
+using subtask::bench::c_abi_controller_update;
 using subtask::bench::in_process_run;
 BENCHMARK_CAPTURE(controller_update, none, "none")->Unit(benchmark::kNanosecond);
 BENCHMARK_CAPTURE(controller_update, min_motion, "min_motion")->Unit(benchmark::kNanosecond);
 BENCHMARK_CAPTURE(controller_update, manipulability, "manipulability")->Unit(benchmark::kNanosecond);
 BENCHMARK_CAPTURE(controller_update, joint_limits, "joint_limits")->Unit(benchmark::kNanosecond);
+BENCHMARK_CAPTURE(c_abi_controller_update, manipulability, "manipulability")->Unit(benchmark::kNanosecond);
 BENCHMARK(subtask::bench::plant_step)->Unit(benchmark::kMicrosecond);
 BENCHMARK_CAPTURE(in_process_run, none, "none")->Unit(benchmark::kMillisecond)->Iterations(1);
 BENCHMARK_CAPTURE(in_process_run, manipulability, "manipulability")->Unit(benchmark::kMillisecond)->Iterations(1);

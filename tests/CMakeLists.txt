@@ -20,7 +20,7 @@ target_link_libraries(dynamics_test PRIVATE subtask::urdf subtask::simbody)
 
 # Replaces malloc for the whole process, so it gets an executable of its own.
 subtask_test(no_allocation_test no_allocation_test.cpp)
-target_link_libraries(no_allocation_test PRIVATE subtask::urdf)
+target_link_libraries(no_allocation_test PRIVATE subtask::urdf subtask::c)
 
 subtask_test(controller_test controller_test.cpp)
 target_link_libraries(controller_test PRIVATE subtask::urdf)

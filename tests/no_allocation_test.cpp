@@ -6,6 +6,7 @@
 #include "subtask/dynamics.hpp"
 #include "subtask/manipulability.hpp"
 #include "subtask/subtask_controller.hpp"
+#include "subtask.h"
 #include "test_support.hpp"
 
 namespace {
@@ -95,6 +96,33 @@ TEST_P(EverySubtask, ControllerUpdateAndPseudoInverseDoNotAllocate) {
 
 INSTANTIATE_TEST_SUITE_P(Subtasks, EverySubtask,
                          ::testing::Values("none", "min_motion", "manipulability", "joint_limits"));
+
+TEST(HotPath, TheCAbiControllerUpdateDoesNotAllocate) {
+  subtask_model* model = nullptr;
+  subtask_controller* controller = nullptr;
+  ASSERT_EQ(subtask_model_load(test::source_path("robots/lwa4d.urdf").c_str(), nullptr, nullptr, &model), SUBTASK_OK);
+  subtask_controller_params params;
+  subtask_controller_params_default(&params);
+  ASSERT_EQ(subtask_controller_new(model, &params, &controller), SUBTASK_OK);
+  test::RandomStates states(test::lwa4d());
+  const double x_d[3] = {-0.4, 0.1, 0.6}, xd_d[3] = {0.01, 0, 0}, xdd_d[3] = {0, 0.1, 0};
+  double tau[7];
+  subtask_controller_status status;
+  int failures = 0;
+
+  const long before = g_allocations.load();
+  for (int s = 0; s < 20; ++s) {
+    const VectorN q = states.q();  // fixed capacity: on the stack
+    const VectorN qd = states.qd();
+    failures += subtask_controller_update(controller, q.data(), qd.data(), x_d, xd_d, xdd_d, tau, &status) != SUBTASK_OK;
+  }
+  const long during = g_allocations.load() - before;
+
+  EXPECT_EQ(during, 0);
+  EXPECT_EQ(failures, 0);
+  subtask_controller_free(controller);
+  subtask_model_free(model);
+}
 
 TEST(HotPath, TheCounterSeesAllocations) {
   const long before = g_allocations.load();
