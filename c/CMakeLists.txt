@@ -11,6 +11,8 @@ target_link_options(subtask_c PRIVATE "-Wl,--version-script=${CMAKE_CURRENT_SOUR
 set_property(TARGET subtask_c APPEND PROPERTY LINK_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/exports.map)
 
 include(GNUInstallDirs)
+# Relocatable: the prefix is found from the .pc file's own place (cmake --install --prefix DIR).
+file(RELATIVE_PATH pc_to_prefix "${CMAKE_INSTALL_FULL_LIBDIR}/pkgconfig" "${CMAKE_INSTALL_PREFIX}")
 configure_file(subtask.pc.in ${CMAKE_CURRENT_BINARY_DIR}/subtask.pc @ONLY)
 install(TARGETS subtask_c LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR} COMPONENT c)
 install(FILES include/subtask.h DESTINATION ${CMAKE_INSTALL_INCLUDEDIR} COMPONENT c)

@@ -11,6 +11,7 @@ packages=(
   pybind11-dev python3-dev python3-numpy python3-matplotlib python3-pytest
   zlib1g-dev
   cargo rustc        # the Rust crates (rust/), offline
+  pkgconf            # the C ABI's install test
   iproute2 procps    # the tests: network namespaces, pgrep
 )
 # The recording test reads MCAP files with npm packages; take Debian's Node.js only where no

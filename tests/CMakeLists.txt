@@ -59,6 +59,11 @@ add_executable(c_controller_step ${PROJECT_SOURCE_DIR}/examples/c/controller_ste
 target_link_libraries(c_controller_step PRIVATE subtask::c)
 set_target_properties(c_controller_step PROPERTIES C_STANDARD 99 C_EXTENSIONS OFF)
 add_test(NAME c_example COMMAND c_controller_step ${PROJECT_SOURCE_DIR}/robots/lwa4d.urdf)
+# The installed library (cmake --install --component c): the example builds with pkg-config
+# against it, outside the build tree, and runs.
+add_test(NAME c_install COMMAND bash -c
+  "set -e; d=$(mktemp -d); trap 'rm -rf $d' EXIT; ${CMAKE_COMMAND} --install ${CMAKE_BINARY_DIR} --component c --prefix $d >/dev/null; export PKG_CONFIG_PATH=$(dirname $(find $d -name subtask.pc)); cc -std=c99 ${PROJECT_SOURCE_DIR}/examples/c/controller_step.c $(pkg-config --cflags --libs subtask) -o $d/step; LD_LIBRARY_PATH=$(pkg-config --variable=libdir subtask) $d/step ${PROJECT_SOURCE_DIR}/robots/lwa4d.urdf")
+set_tests_properties(c_install PROPERTIES PASS_REGULAR_EXPRESSION "7 joints")
 # Seven torques, and no error at its own position (CMake's regular expressions have no {7}).
 string(REPEAT " -?[0-9]+[.][0-9]+" 7 seven_torques)
 set_tests_properties(c_example PROPERTIES PASS_REGULAR_EXPRESSION "tau \\[N m\\]:${seven_torques}\ne = \\(0, 0, 0\\) m")
