@@ -13,6 +13,9 @@
 //! let (tau, status) = controller.update(&q, &[0.0; 7], &x, &[0.0; 3], &[0.0; 3])?;
 //! # Ok::<(), subtask::Error>(())
 //! ```
+// Units are written in brackets, as in the C++ headers ([m], [rad/s]), not as links.
+#![allow(rustdoc::broken_intra_doc_links)]
+
 mod controller;
 mod error;
 mod model;
