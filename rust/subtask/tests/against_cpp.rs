@@ -58,7 +58,7 @@ fn model_equals_the_cpp_core() {
 
 #[test]
 fn controller_gives_the_cpp_torques_bit_for_bit() {
-    let model = Model::load(&urdf(), None, None).unwrap();
+    let mut model = Model::load(&urdf(), None, None).unwrap();
     let n = model.dof();
     let lines = reference();
     for name in ["none", "min_motion", "manipulability"] {
@@ -68,8 +68,17 @@ fn controller_gives_the_cpp_torques_bit_for_bit() {
         for (_, v) in lines.iter().filter(|(tag, _)| tag == name) {
             let (q, qd) = (&v[..n], &v[n..2 * n]);
             let vec3 = |at: usize| [v[at], v[at + 1], v[at + 2]];
-            let (tau, _) = controller.update(q, qd, &vec3(2 * n), &vec3(2 * n + 3), &vec3(2 * n + 6)).unwrap();
+            let x_d = vec3(2 * n);
+            let (tau, status) = controller.update(q, qd, &x_d, &vec3(2 * n + 3), &vec3(2 * n + 6)).unwrap();
             assert!(same_bits(&tau, &v[2 * n + 9..]), "{} state {}: {:?} vs {:?}", name, checked, tau, &v[2 * n + 9..]);
+            // The status struct's layout matches subtask.h: each field where the C++ put it.
+            let x = model.ee_position(q).unwrap();
+            for i in 0..3 {
+                assert!((status.e[i] - (x_d[i] - x[i])).abs() < 1e-15, "e: {:?}", status.e);
+            }
+            let w = model.manipulability(q).unwrap();
+            assert!((status.manipulability - w).abs() <= 1e-12 * w, "{} vs {}", status.manipulability, w);
+            assert!(status.sigma_min > 0.0 && status.sigma_min < 2.0 && status.en_dot.len() == n);
             checked += 1;
         }
         assert_eq!(checked, 100, "{}", name);
