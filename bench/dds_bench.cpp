@@ -4,6 +4,7 @@
 //   - the recorder's throughput: small samples per second it takes in without loss,
 //   - the bare round trip between two processes (joint_state out, joint_torque back, the
 //     nodes' QoS and reader/writer code),
+//   - the operating system's floor for it: a blocking pipe ping-pong between two processes,
 //   - one plant step and one controller update, in process.
 // The loop's per-step cost should be within 1.3x of round trip + plant step + controller update.
 // Prints a table and one JSON line.  usage: dds_bench [--steps N]   (internal: dds_bench pong)
@@ -100,6 +101,33 @@ std::vector<double> round_trips(const char* self, int domain, int count) {
   return us;
 }
 
+// The operating system's floor for the same exchange: round trips [us] of one byte over two
+// blocking pipes between this process and a forked child, which wakes on each byte and answers.
+std::vector<double> pipe_round_trips(int count) {
+  int ping[2], pong[2];
+  if (pipe(ping) != 0 || pipe(pong) != 0) throw NodeError("pipe() failed");
+  const pid_t child = fork();
+  if (child == 0) {
+    char byte;
+    while (read(ping[0], &byte, 1) == 1 && byte != 'q') {
+      if (write(pong[1], &byte, 1) != 1) _exit(1);
+    }
+    _exit(0);
+  }
+  std::vector<double> us;
+  char byte = 'p';
+  for (int i = 0; i < count + 100; ++i) {  // the first 100 warm up
+    const auto start = Clock::now();
+    if (write(ping[1], &byte, 1) != 1 || read(pong[0], &byte, 1) != 1) throw NodeError("the pipe child did not answer");
+    if (i >= 100) us.push_back(std::chrono::duration<double, std::micro>(Clock::now() - start).count());
+  }
+  byte = 'q';
+  if (write(ping[1], &byte, 1) != 1) throw NodeError("could not stop the pipe child");
+  waitpid(child, nullptr, 0);
+  for (int fd : {ping[0], ping[1], pong[0], pong[1]}) close(fd);
+  return us;
+}
+
 double plant_step_us(int steps) {
   const runtime::RunConfig c = config(0);
   runtime::PlantComponent plant(c, simbody::make_plant);
@@ -190,6 +218,7 @@ int main(int argc, char** argv) {
   if (argc == 3 && std::string(argv[1]) == "--steps") steps = std::stol(argv[2]);
   try {
     const std::vector<double> rtt = round_trips(argv[0], 71, 5000);
+    const std::vector<double> pipe_rtt = pipe_round_trips(20000);
     const double plant = plant_step_us(2000);
     const double ctrl = controller_us(20000);
     const double rate = lockstep_steps_per_s(steps, 72, false);
@@ -203,11 +232,16 @@ int main(int argc, char** argv) {
                         {"recording_slowdown", 1.0 - recorded_rate / rate},
                         {"recorder_messages_per_s", throughput}, {"recorder_lost", kSamples - static_cast<long>(recorded)},
                         {"round_trip_median_us", median(rtt)}, {"round_trip_p99_us", percentile(rtt, 0.99)},
+                        {"pipe_round_trip_median_us", median(pipe_rtt)},
+                        {"pipe_round_trip_p99_us", percentile(pipe_rtt, 0.99)},
+                        {"round_trip_over_pipe", median(rtt) / median(pipe_rtt)},
                         {"plant_step_us", plant}, {"controller_update_us", ctrl},
                         {"parts_sum_us", parts}, {"step_over_parts", per_step / parts}};
     std::printf("lockstep: %.0f steps/s (%.1f us a step)\n", rate, per_step);
     std::printf("round trip: median %.1f us, p99 %.1f us; plant step %.1f us; controller %.2f us\n",
                 median(rtt), percentile(rtt, 0.99), plant, ctrl);
+    std::printf("pipe round trip (the OS floor): median %.1f us, p99 %.1f us; DDS / pipe = %.1f\n", median(pipe_rtt),
+                percentile(pipe_rtt, 0.99), median(rtt) / median(pipe_rtt));
     std::printf("step / (round trip + plant + controller) = %.2f\n", per_step / parts);
     std::printf("recording every topic: %.0f steps/s (%.1f %% slower); recorder: %.0f messages/s, %ld of %d lost\n",
                 recorded_rate, 100.0 * (1.0 - recorded_rate / rate), throughput, kSamples - static_cast<long>(recorded),
