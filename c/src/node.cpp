@@ -337,16 +337,8 @@ int subtask_node_write_plant_status(subtask_node* node, long long k, double t, i
 void subtask_node_close(subtask_node* node) {
   if (!node) return;
   guarded("subtask_node_close", [&]() -> int {
-    const auto deadline = sdds::peer_deadline(node->config.dds);
-    const auto left = [&] { return std::max(0.0, std::chrono::duration<double>(deadline - sdds::Clock::now()).count()); };
-    const auto drain = [&](auto& w) {
-      if (w) w->wait_acknowledged(left());
-    };
-    drain(node->states_out);
-    drain(node->setpoints_out);
-    drain(node->torques_out);
-    drain(node->controller_status_out);
-    drain(node->plant_status_out);
+    sdds::wait_acknowledged(node->config.dds.peer_timeout, node->states_out, node->setpoints_out, node->torques_out,
+                            node->controller_status_out, node->plant_status_out);
     return SUBTASK_OK;
   });
   delete node;

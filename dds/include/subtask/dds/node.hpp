@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <functional>
+#include <optional>
 #include <stdexcept>
 #include <string>
 
@@ -84,13 +85,23 @@ inline double exit_ack_timeout(const runtime::DdsConfig& dds, int exit_code) {
   return exit_code == kExitInterrupted ? 1.0 : dds.peer_timeout;
 }
 
+// One writer's wait; a writer held in an optional (a role without it) has nothing to wait for.
+template <typename Writer>
+bool acknowledged_within(Writer& writer, double timeout_s) {
+  return writer.wait_acknowledged(timeout_s);
+}
+template <typename Writer>
+bool acknowledged_within(std::optional<Writer>& writer, double timeout_s) {
+  return !writer || writer->wait_acknowledged(timeout_s);
+}
+
 // Waits until every matched reader has acknowledged everything `writers` wrote, within
 // timeout_s in all. False if some sample was still unacknowledged at the deadline.
 template <typename... Writers>
 bool wait_acknowledged(double timeout_s, Writers&... writers) {
   const auto deadline = Clock::now() + std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(timeout_s));
   const auto left = [&] { return std::max(0.0, std::chrono::duration<double>(deadline - Clock::now()).count()); };
-  return (writers.wait_acknowledged(left()) && ...);
+  return (acknowledged_within(writers, left()) && ...);
 }
 
 }  // namespace subtask::dds
