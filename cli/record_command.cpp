@@ -4,7 +4,6 @@
 #include <thread>
 
 #include "arguments.hpp"
-#include "subtask/dds/handshake.hpp"
 #include "subtask/dds/node.hpp"
 #include "subtask/dds/recorder.hpp"
 #include "subtask/dds/stop.hpp"
@@ -56,14 +55,13 @@ int record_command(const Args& args) {
   try {
     dds::Participant participant(config.dds, "subtask_record");
     dds::Recorder recorder(participant, topics, out);
-    // Counted by the plant. On a participant of its own: this one holds the `announce` topic
-    // with the recorder's raw type, which cannot write a NodeAnnounce.
-    dds::Participant announcer(config.dds, "subtask_record_announce");
-    dds::Handshake announce(announcer, config, dds::Role::recorder);
-    bool announced = false;
+    bool announced = false;  // as a recorder the plant counts
     while (!dds::stop_requested() && !(until_end && recorder.saw_last_state())) {
       std::this_thread::sleep_for(announced ? kFlushPeriod : kMatchPoll);
-      if (!announced && recorder.writers_matched()) announced = announce.start();
+      if (!announced && recorder.writers_matched()) {
+        recorder.announce(config);
+        announced = true;
+      }
       recorder.flush();
     }
     // The run has ended, or it is being stopped: its nodes may still be sending. Each waits for

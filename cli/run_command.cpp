@@ -1,15 +1,15 @@
 // `subtask run CONFIG [--out DIR] [--set key=value]...`: the three nodes as separate processes.
 #include <cstdio>
 #include <algorithm>
-#include <optional>
 #include <iostream>
+#include <thread>
 #include <unistd.h>
 
 #include "child_processes.hpp"
 #include "shm_cleanup.hpp"
 #include "arguments.hpp"
-#include "subtask/dds/handshake.hpp"
 #include "subtask/dds/node.hpp"
+#include "subtask/dds/recorder.hpp"
 #include "subtask/dds/step_collector.hpp"
 #include "subtask/dds/stop.hpp"
 
@@ -22,8 +22,8 @@ constexpr const char* kUsage =
     "Starts plant_node, controller_node and trajectory_node as separate processes (with --local,\n"
     "only those named: the others run elsewhere, e.g. on another host), records every\n"
     "step over DDS, prints the summary as JSON and, with --out, writes DIR/summary.json and\n"
-    "DIR/timeseries.csv (the same files as `subtask sim`) and DIR/run.mcap (every topic, by a\n"
-    "`subtask record` process; --no-record leaves it out). A node that fails, a run that makes no\n"
+    "DIR/timeseries.csv (the same files as `subtask sim`) and DIR/run.mcap (every topic, recorded\n"
+    "as `subtask record` does; --no-record leaves it out). A node that fails, a run that makes no\n"
     "progress for dds.peer_timeout, or Ctrl-C stops every node; the exit code is then non-zero\n"
     "and the message names the node. Each run has a DDS session of its own (run-PID, printed on\n"
     "stderr), so runs side by side never see each other; --session NAME joins nodes started\n"
@@ -73,9 +73,9 @@ int run_command(const Args& args) {
     return 2;
   }
   record = record && !out_dir.empty();
-  // The launcher's own step collector, and the MCAP recorder; first, so that a user's
-  // --set dds.recorders=N (counting recorders of their own) wins.
-  overrides.insert(overrides.begin(), record ? "dds.recorders=2" : "dds.recorders=1");
+  // The launcher's readers (its step collector and MCAP recorder share them); first, so that a
+  // user's --set dds.recorders=N (counting recorders of their own) wins.
+  overrides.insert(overrides.begin(), "dds.recorders=1");
   runtime::RunConfig config;
   try {
     config = runtime::load_run_config(config_path, overrides);
@@ -101,30 +101,33 @@ namespace {
 int supervise(const runtime::RunConfig& config, const std::string& config_path,
               const std::vector<std::string>& overrides, const std::vector<std::string>& local,
               const std::string& out_dir, bool record, bool& killed) {
+  runtime::RunRecorder summary(config, out_dir);
+  dds::StepCollector collector(config, summary);
+  // One set of readers for the collector and the MCAP file: a second reader process would cost
+  // every writer a send per sample (about a quarter of the lockstep rate here).
   dds::Participant participant(config.dds, "subtask_run");
-  runtime::RunRecorder recorder(config, out_dir);
-  std::optional<dds::StepCollector> collector;  // reset before the nodes are stopped (below)
-  collector.emplace(participant, config, recorder);
-  dds::Handshake announce(participant, config, dds::Role::recorder);  // counted by the plant
-  bool announced = false;
+  dds::Recorder recorder(participant, {}, record ? out_dir + "/run.mcap" : "",
+                         [&](const std::string& topic, const std::vector<std::uint8_t>& cdr) { collector.offer(topic, cdr); });
+  bool announced = false;  // as the recorder the plant counts
 
   ChildProcesses nodes;
   std::vector<std::string> node_args{"--config", config_path};
   for (const std::string& o : overrides) node_args.insert(node_args.end(), {"--set", o});
-  if (record) {
-    std::vector<std::string> record_args{"record", "--out", out_dir + "/run.mcap", "--until-end"};
-    record_args.insert(record_args.end(), node_args.begin(), node_args.end());
-    nodes.start("recorder", executable_dir() + "/subtask", record_args);
-  }
   for (const std::string& node : local) nodes.start(node, executable_dir() + "/" + node, node_args);
 
+  // Records until no step publisher is left (each leaves once its samples are acknowledged, so
+  // then everything it sent is here), at most dds.peer_timeout, and finishes the file.
+  const auto finish_recording = [&] {
+    for (const auto end = dds::peer_deadline(config.dds); recorder.step_writers_present() && dds::Clock::now() < end;) {
+      std::this_thread::sleep_for(std::chrono::milliseconds(10));
+    }
+    recorder.close();
+  };
   const auto fail = [&](const std::string& why) {
     std::fprintf(stderr, "subtask run: %s\n", why.c_str());
-    // A collector that no longer takes would hold up the nodes, which wait for every reader's
-    // acknowledgements before they exit; the recorder records until they have.
-    collector.reset();
-    killed |= nodes.stop_all(kStopGrace, "recorder", config.dds.peer_timeout + kStopGrace);
+    killed |= nodes.stop_all(kStopGrace);
     for (const auto& c : nodes.children()) killed |= c.signal != 0;
+    finish_recording();
     return 1;
   };
   const auto now = [] { return dds::Clock::now(); };
@@ -134,11 +137,15 @@ int supervise(const runtime::RunConfig& config, const std::string& config_path,
   long recorded = 0;
   try {
     for (bool done = false; !done;) {
-      if (!announced && collector->writers_matched()) announced = announce.start();
-      done = collector->collect(now() + std::chrono::milliseconds(announced ? 100 : 10));
-      if (collector->steps_recorded() != recorded) {
+      if (!announced && recorder.writers_matched()) {
+        recorder.announce(config);
+        announced = true;
+      }
+      done = collector.collect(now() + std::chrono::milliseconds(announced ? 100 : 10));
+      recorder.flush();
+      if (collector.steps_recorded() != recorded) {
         if (recorded == 0) first_step = now();
-        recorded = collector->steps_recorded();
+        recorded = collector.steps_recorded();
         last_progress = now();
         stall_limit = config.dds.peer_timeout;
       }
@@ -163,9 +170,10 @@ int supervise(const runtime::RunConfig& config, const std::string& config_path,
   for (const auto& c : nodes.children()) {
     if (c.failed()) return fail(c.describe());
   }
+  finish_recording();
   nlohmann::json extra{{"mode", config.mode}, {"dds_profile", config.dds.profile}};
-  if (config.mode == "realtime") extra["realtime"] = collector->realtime_summary();
-  std::cout << recorder.finish(wall, extra).dump(2) << "\n";
+  if (config.mode == "realtime") extra["realtime"] = collector.realtime_summary();
+  std::cout << summary.finish(wall, extra).dump(2) << "\n";
   return 0;
 }
 

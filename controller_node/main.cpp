@@ -16,7 +16,7 @@ class ControllerNode {
  public:
   explicit ControllerNode(const runtime::RunConfig& c)
       : config_(c), participant_(c.dds, "controller_node"),
-        states_(participant_, topic::kJointState, step_reader_qos(c.dds)),
+        states_(participant_, topic::kJointState, lockstep_reader_qos(c.dds)),
         setpoints_(participant_, topic::kTaskSetpoint, step_reader_qos(c.dds)),
         commands_(participant_, topic::kControllerCommand, command_reader_qos()),
         torque_(participant_, topic::kJointTorque, step_writer_qos(c.dds)),
@@ -43,15 +43,22 @@ class ControllerNode {
   }
 
  private:
-  // Answers every joint_state until the last one (kExitOk) or a stop request.
+  // Answers every joint_state until the last one (kExitOk) or a stop request. In lockstep, the
+  // state answered last may come again (the plant's torque was lost): it gets the same torque.
   int answer_states() {
     msg::JointState state;
     for (;;) {
-      if (!take_next(states_, state, config_.dds, "plant_node", topic::kJointState)) return kExitInterrupted;
+      if (!take_state(states_, state, config_.steps(), config_.dds, [&] { return next_state_ == config_.steps(); })) {
+        return kExitInterrupted;
+      }
       if (!lockstep_) {  // realtime: answer the newest state only
         std::size_t skipped = 0;
         msg::JointState newer;
         if (!state.last() && states_.take_latest(newer, skipped)) state = newer;
+      }
+      if (lockstep_ && next_state_ > 0 && state.k() == next_state_ - 1) {
+        if (!torque_.write(last_torque_)) throw NodeError("could not publish joint_torque " + std::to_string(state.k()));
+        continue;
       }
       check_order(state);
       if (state.last()) return kExitOk;
@@ -124,9 +131,9 @@ class ControllerNode {
     runtime::JointTorque torque;
     const bool ok = controller_.compute(state, sp, torque, status_value_);
     const double us = std::chrono::duration<double, std::micro>(Clock::now() - start).count();
-    msg::JointTorque out = to_msg(torque);
+    last_torque_ = to_msg(torque);
     msg::ControllerStatus status = to_msg(state.k, state.t, subtask_, command_id_, status_value_, !ok, us);
-    if (!torque_.write(out)) throw NodeError("could not publish joint_torque " + std::to_string(state.k));
+    if (!torque_.write(last_torque_)) throw NodeError("could not publish joint_torque " + std::to_string(state.k));
     if (!status_.write(status)) throw NodeError("could not publish controller_status " + std::to_string(state.k));
     if (!ok) throw NodeError("step " + std::to_string(state.k) + ": the joint_state was not finite");
     return true;
@@ -151,6 +158,7 @@ class ControllerNode {
   std::set<long long> seen_;                      // ids received
   long long command_id_ = 0;                      // the last applied
   std::int64_t next_state_ = 0;                   // the step of the joint_state due next
+  msg::JointTorque last_torque_;                  // the answer to state next_state_ - 1
 };
 
 }  // namespace

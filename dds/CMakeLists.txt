@@ -5,6 +5,7 @@ subtask_add_library(dds
   src/participant.cpp
   src/topics.cpp
   src/raw_type.cpp
+  src/step_filter.cpp
   src/convert.cpp
   src/node.cpp
   src/handshake.cpp

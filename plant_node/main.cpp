@@ -24,7 +24,7 @@ class PlantNode {
       : config_(c), participant_(c.dds, "plant_node"),
         state_(participant_, topic::kJointState, step_writer_qos(c.dds)),
         status_(participant_, topic::kPlantStatus, step_writer_qos(c.dds)),
-        torque_(participant_, topic::kJointTorque, step_reader_qos(c.dds)),
+        torque_(participant_, topic::kJointTorque, lockstep_reader_qos(c.dds)),
         handshake_(participant_, c, Role::plant),
         plant_(c, simbody::make_plant) {}
 
@@ -74,8 +74,12 @@ class PlantNode {
     if (!status_.write(status)) throw NodeError("could not publish plant_status " + std::to_string(status.k()));
   }
 
+  // Joint_state k is sent again while joint_torque k is missing (lockstep_reader_qos()).
   bool wait_torque(long k, msg::JointTorque& m) {
-    return take_step(torque_, k, m, config_.dds, "controller_node", topic::kJointTorque);
+    return take_step(torque_, k, m, config_.dds, "controller_node", topic::kJointTorque, [&] {
+      publish_state(false);
+      ++states_resent_;
+    });
   }
 
   int lockstep() {
@@ -90,8 +94,9 @@ class PlantNode {
     }
     if (config_.steps() > 0) publish_status(status);
     const double wall = std::chrono::duration<double>(Clock::now() - start).count();
-    std::fprintf(stderr, "plant_node: lockstep %ld steps in %.3f s (%.0f steps/s)\n", config_.steps(), wall,
-                 static_cast<double>(config_.steps()) / wall);
+    std::fprintf(stderr, "plant_node: lockstep %ld steps in %.3f s (%.0f steps/s; %llu states sent again)\n",
+                 config_.steps(), wall, static_cast<double>(config_.steps()) / wall,
+                 static_cast<unsigned long long>(states_resent_));
     return kExitOk;
   }
 
@@ -149,6 +154,7 @@ class PlantNode {
   Handshake handshake_;
   runtime::PlantComponent plant_;
   std::uint64_t clamped_steps_ = 0;
+  std::uint64_t states_resent_ = 0;
 };
 
 }  // namespace

@@ -40,27 +40,32 @@ PY
 
 paused_recorder)
   # A recorder that stops taking samples for 1.5 s (SIGSTOP, shorter than the 3 s lease) makes
-  # the plant wait instead of losing samples: once it goes on, every step is in the file.
-  timeout 300 "$bin/subtask" run "$cfg" --set duration=8 --out "$tmp/run" "${dds[@]}" >/dev/null 2>"$tmp/err" &
+  # the plant wait instead of losing samples: once it goes on, every step is in the file once.
+  "$bin/subtask" record --config "$cfg" --session pause "${dds[@]}" --out "$tmp/p.mcap" --until-end 2>"$tmp/rec.err" &
+  recorder=$!
+  children+=("$recorder")
+  timeout 300 "$bin/subtask" run "$cfg" --set duration=8 --no-record --set dds.recorders=2 --session pause \
+    "${dds[@]}" >/dev/null 2>"$tmp/err" &
   run=$!
   children+=("$run")
   for _ in $(seq 1200); do  # until the run is under way: a generous deadline, no fixed sleep
-    [ "$(stat -c %s "$tmp/run/run.mcap" 2>/dev/null || echo 0)" -gt 300000 ] && break
+    [ "$(stat -c %s "$tmp/p.mcap" 2>/dev/null || echo 0)" -gt 300000 ] && break
     kill -0 "$run" 2>/dev/null || break
     sleep 0.05
   done
-  recorder=$(pgrep -f "record --out $tmp/run/run.mcap") || fail "no recorder: $(cat "$tmp/err")"
   kill -STOP "$recorder"
   sleep 1.5  # the pause under test: 1024 samples fill in a third of a second at full speed
   kill -CONT "$recorder"
   wait "$run" || fail "run: $(cat "$tmp/err")"
-  "$bin/subtask" info "$tmp/run/run.mcap" >"$tmp/info.json" || fail "info"
+  wait "$recorder" || fail "recorder: $(cat "$tmp/rec.err")"
+  "$bin/subtask" info "$tmp/p.mcap" >"$tmp/info.json" || fail "info"
   /usr/bin/python3 - "$tmp/info.json" <<'PY' || fail "samples were lost while the recorder was paused"
 import json, sys
 counts = {t["topic"].split("/")[-1]: t for t in json.load(open(sys.argv[1]))["topics"]}
 assert counts["joint_state"]["count"] == 8001, counts["joint_state"]
 for topic in ("joint_torque", "task_setpoint", "controller_status", "plant_status"):
-    assert counts[topic]["count"] == 8000 and counts[topic]["step_counter"]["missing"] == 0, counts[topic]
+    assert counts[topic]["count"] == 8000, counts[topic]
+    assert counts[topic]["step_counter"] == {"first": 0, "last": 7999, "missing": 0, "repeated": 0}, counts[topic]
 PY
   pass ;;
 

@@ -1,7 +1,8 @@
 // trajectory_node: streams the desired end-effector motion. It keeps task_setpoint up to
 // kWindow steps ahead of the newest joint_state, so the controller never waits for it, and
 // refills half the window at a time, so the controller takes setpoints in bursts rather than
-// one wake-up per step.
+// one wake-up per step. It reads joint_state through the step filter (step_filter.hpp) from
+// the step that calls for the next refill on, so the plant sends it one state per refill.
 #include "subtask/dds/convert.hpp"
 #include "subtask/dds/handshake.hpp"
 #include "subtask/dds/node.hpp"
@@ -10,11 +11,12 @@
 namespace subtask::dds {
 namespace {
 
-constexpr std::int64_t kWindow = 64;  // < the step QoS's max_samples
+constexpr std::int64_t kWindow = 256;  // < the step QoS's max_samples
 
 int run(const runtime::RunConfig& c) {
   Participant participant(c.dds, "trajectory_node");
-  Reader<msg::JointState, msg::JointStatePubSubType> states(participant, topic::kJointState, step_reader_qos(c.dds));
+  Reader<msg::JointState, msg::JointStatePubSubType> states(participant, topic::kJointState,
+                                                            lockstep_reader_qos(c.dds), 0);
   Writer<msg::TaskSetpoint, msg::TaskSetpointPubSubType> setpoints(participant, topic::kTaskSetpoint,
                                                                    step_writer_qos(c.dds));
   Handshake handshake(participant, c, Role::trajectory);
@@ -25,18 +27,20 @@ int run(const runtime::RunConfig& c) {
       !handshake.start()) {
     return kExitInterrupted;
   }
-  std::int64_t next = 0;
+  std::int64_t next = 0;  // the first step not published yet
   const auto publish_until = [&](std::int64_t end) {
     for (; next < std::min<std::int64_t>(end, c.steps()); ++next) {
       msg::TaskSetpoint m = to_msg(trajectory.at(next));
       if (!setpoints.write(m)) throw NodeError("could not publish task_setpoint " + std::to_string(next));
     }
+    // The state that calls for the next refill, or once all are out, the final one.
+    states.pass_from(next < c.steps() ? next - kWindow / 2 : c.steps());
   };
   publish_until(kWindow);
   msg::JointState state;
   int code = kExitOk;
   for (;;) {
-    if (!take_next(states, state, c.dds, "plant_node", topic::kJointState)) {
+    if (!take_state(states, state, c.steps(), c.dds, [&] { return next == c.steps(); })) {
       code = kExitInterrupted;
       break;
     }

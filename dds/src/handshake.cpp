@@ -28,6 +28,12 @@ std::string host_name() {
   return host;
 }
 
+}  // namespace
+
+std::string node_name(Role role) {
+  return std::string(role_name(role)) + "_node[" + std::to_string(getpid()) + "@" + host_name() + "]";
+}
+
 msg::NodeAnnounce announcement(const runtime::RunConfig& c, Role role, const std::string& name) {
   msg::NodeAnnounce a;
   a.role(role_name(role));
@@ -41,6 +47,8 @@ msg::NodeAnnounce announcement(const runtime::RunConfig& c, Role role, const std
   a.recorders(c.dds.recorders);
   return a;
 }
+
+namespace {
 
 std::vector<std::string> names(const msg::RunStart& start) {
   std::vector<std::string> out;
@@ -88,7 +96,7 @@ std::string difference(const msg::NodeAnnounce& mine, const msg::NodeAnnounce& t
 Handshake::Handshake(Participant& participant, const runtime::RunConfig& config, Role role)
     : config_(config),
       role_(role),
-      name_(std::string(role_name(role)) + "_node[" + std::to_string(getpid()) + "@" + host_name() + "]"),
+      name_(dds::node_name(role)),
       announce_(participant, topic::kAnnounce, event_writer_qos(config.dds)) {
   if (role == Role::plant) {
     announcements_.emplace(participant, topic::kAnnounce, event_reader_qos());

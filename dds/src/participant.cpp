@@ -3,6 +3,8 @@
 #include <fastdds/dds/domain/DomainParticipantFactory.hpp>
 #include <filesystem>
 
+#include "subtask/dds/step_filter.hpp"
+
 namespace subtask::dds {
 
 using eprosima::fastdds::dds::DomainParticipantFactory;
@@ -25,6 +27,10 @@ Participant::Participant(const runtime::DdsConfig& config, const std::string& na
   qos.name(name);
   participant_ = factory->create_participant(static_cast<eprosima::fastdds::dds::DomainId_t>(config.domain), qos);
   if (!participant_) throw DdsError("could not create the DDS participant '" + name + "'");
+  if (participant_->register_content_filter_factory(kStepFilterClass, &StepFilterFactory::instance()) !=
+      ReturnCode_t::RETCODE_OK) {
+    throw DdsError("could not register the step filter on the DDS participant '" + name + "'");
+  }
   publisher_ = participant_->create_publisher(eprosima::fastdds::dds::PUBLISHER_QOS_DEFAULT);
   subscriber_ = participant_->create_subscriber(eprosima::fastdds::dds::SUBSCRIBER_QOS_DEFAULT);
   if (!publisher_ || !subscriber_) throw DdsError("could not create a DDS publisher or subscriber");
@@ -47,6 +53,17 @@ eprosima::fastdds::dds::Topic* Participant::topic(const std::string& name,
       participant_->create_topic(full, type.get_type_name(), eprosima::fastdds::dds::TOPIC_QOS_DEFAULT);
   if (!t) throw DdsError("could not create the topic '" + full + "'");
   topics_.emplace(full, t);
+  return t;
+}
+
+eprosima::fastdds::dds::ContentFilteredTopic* Participant::steps_from(const std::string& name,
+                                                                     eprosima::fastdds::dds::TypeSupport& type,
+                                                                     std::int64_t from) {
+  eprosima::fastdds::dds::Topic* related = topic(name, type);
+  const std::string view = config_.topic_name(name) + "/from#" + std::to_string(++filtered_topics_);
+  auto* t = participant_->create_contentfilteredtopic(view, related, kStepFilterExpression, {std::to_string(from)},
+                                                      kStepFilterClass);
+  if (!t) throw DdsError("could not create the filtered topic '" + view + "'");
   return t;
 }
 

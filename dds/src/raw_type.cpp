@@ -6,6 +6,17 @@ namespace subtask::dds {
 
 using eprosima::fastrtps::rtps::SerializedPayload_t;
 
+std::optional<std::int64_t> step_of(const std::uint8_t* b, std::size_t size) {
+  constexpr std::size_t kHeader = 4;
+  if (!b || size < kHeader + 8 || b[0] != 0 || b[1] > 1) return std::nullopt;  // CDR_BE 0x0000, CDR_LE 0x0001
+  std::uint64_t u = 0;
+  for (std::size_t i = 0; i < 8; ++i) {
+    const std::size_t byte = b[1] == 1 ? kHeader + 7 - i : kHeader + i;  // most significant first
+    u = (u << 8) | b[byte];
+  }
+  return static_cast<std::int64_t>(u);
+}
+
 RawType::RawType(const std::string& name, std::uint32_t max_size) {
   setName(name.c_str());
   m_typeSize = max_size;

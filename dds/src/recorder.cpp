@@ -1,11 +1,15 @@
 #include "subtask/dds/recorder.hpp"
 
 #include <algorithm>
+#include <array>
 #include <chrono>
+#include <map>
 #include <fastdds/dds/subscriber/DataReader.hpp>
 #include <fastdds/dds/subscriber/DataReaderListener.hpp>
 #include <fastdds/dds/subscriber/SampleInfo.hpp>
 
+#include "subtask/dds/handshake.hpp"
+#include "subtask/dds/node.hpp"
 #include "subtask/dds/raw_type.hpp"
 #include "subtask/dds/topics.hpp"
 #include "subtask/recording/cdr_decoder.hpp"
@@ -40,8 +44,22 @@ class Recorder::Channel : public eprosima::fastdds::dds::DataReaderListener {
     RawSample sample;
     eprosima::fastdds::dds::SampleInfo info;
     while (reader->take_next_sample(&sample, &info) == eprosima::fastrtps::types::ReturnCode_t::RETCODE_OK) {
-      if (info.valid_data) owner_.write(*this, sample.bytes, info.source_timestamp.to_ns());
+      if (info.valid_data && !repeated(sample, info)) owner_.write(*this, sample.bytes, info.source_timestamp.to_ns());
     }
+  }
+  // A step sample sent again by the lockstep's repair (lockstep_reader_qos()) is recorded once:
+  // a writer's step counters only grow.
+  bool repeated(const RawSample& sample, const eprosima::fastdds::dds::SampleInfo& info) {
+    if (!is_step) return false;
+    const std::optional<std::int64_t> k = step_of(sample);
+    if (!k) return false;
+    std::array<std::uint8_t, 16> writer;
+    for (std::size_t i = 0; i < writer.size(); ++i) writer[i] = info.publication_handle.value[i];
+    const auto [it, first] = newest_.try_emplace(writer, *k);
+    if (first) return false;
+    if (*k <= it->second) return true;
+    it->second = *k;
+    return false;
   }
   void on_subscription_matched(eprosima::fastdds::dds::DataReader*,
                                const eprosima::fastdds::dds::SubscriptionMatchedStatus& info) override {
@@ -58,21 +76,27 @@ class Recorder::Channel : public eprosima::fastdds::dds::DataReaderListener {
 
  private:
   eprosima::fastdds::dds::DataReader* reader_ = nullptr;
+  std::map<std::array<std::uint8_t, 16>, std::int64_t> newest_;  // per writer: the newest step recorded
 };
 
-Recorder::Recorder(Participant& participant, const std::vector<std::string>& topics, const std::string& path)
-    : participant_(participant), writer_(path),
+Recorder::Recorder(Participant& participant, const std::vector<std::string>& topics, const std::string& path,
+                   Tap tap)
+    : participant_(participant), tap_(std::move(tap)),
       state_type_(recording::parse_idl(msg::kIdlText).at(msg::JointStatePubSubType().getName())) {
   const auto& fields = state_type_.fields;
   state_last_field_ = static_cast<std::size_t>(
       std::find_if(fields.begin(), fields.end(), [](const auto& f) { return f.name == "last"; }) - fields.begin());
   for (const std::string& t : topics) find_topic(t);  // DdsError for a name that is none
+  if (!path.empty()) writer_.emplace(path);
   std::map<std::string, std::uint16_t> schemas;
   for (const TopicInfo& t : project_topics()) {
     if (!topics.empty() && std::find(topics.begin(), topics.end(), t.topic) == topics.end()) continue;
-    if (!schemas.count(t.type)) schemas[t.type] = writer_.add_schema(t.type, "omgidl", msg::kIdlText);
-    const std::uint16_t id = writer_.add_channel(schemas[t.type], participant.config().topic_name(t.topic), "cdr",
-                                                 {{"dds_type", t.type}});
+    std::uint16_t id = 0;
+    if (writer_) {
+      if (!schemas.count(t.type)) schemas[t.type] = writer_->add_schema(t.type, "omgidl", msg::kIdlText);
+      id = writer_->add_channel(schemas[t.type], participant.config().topic_name(t.topic), "cdr",
+                                {{"dds_type", t.type}});
+    }
     channels_.push_back(std::make_unique<Channel>(*this, t, id));
   }
 }
@@ -84,23 +108,39 @@ Recorder::~Recorder() {
 
 void Recorder::write(Channel& channel, const std::vector<std::uint8_t>& bytes, std::int64_t source_ns) {
   std::lock_guard<std::mutex> lock(mutex_);
-  writer_.write(channel.id, now_ns(), static_cast<std::uint64_t>(std::max<std::int64_t>(source_ns, 0)),
-                bytes.data(), bytes.size());
+  if (writer_) {
+    writer_->write(channel.id, now_ns(), static_cast<std::uint64_t>(std::max<std::int64_t>(source_ns, 0)),
+                   bytes.data(), bytes.size());
+  }
+  if (tap_) tap_(channel.name, bytes);
   ++channel.count;
+  ++total_;
   if (channel.is_state) {
     const auto values = recording::decode_cdr(state_type_, bytes);
     if (std::get<bool>(values[state_last_field_])) saw_last_ = true;
   }
 }
 
+void Recorder::announce(const runtime::RunConfig& config) {
+  msg::NodeAnnounce a = announcement(config, Role::recorder, node_name(Role::recorder));
+  msg::NodeAnnouncePubSubType type;
+  eprosima::fastrtps::rtps::SerializedPayload_t payload(type.getSerializedSizeProvider(&a)());
+  if (!type.serialize(&a, &payload)) throw NodeError("could not encode the recorder's announcement");
+  RawSample sample{std::vector<std::uint8_t>(payload.data, payload.data + payload.length)};
+  const TopicInfo& t = find_topic(topic::kAnnounce);
+  announcement_.emplace(participant_, t.topic, eprosima::fastdds::dds::TypeSupport(new RawType(t.type, t.max_size)),
+                        event_writer_qos(participant_.config()));
+  if (!announcement_->write(sample)) throw NodeError("could not publish the recorder's announcement");
+}
+
 void Recorder::flush() {
   std::lock_guard<std::mutex> lock(mutex_);
-  writer_.flush_chunk();
+  if (writer_) writer_->flush_chunk();
 }
 
 void Recorder::close() {
   std::lock_guard<std::mutex> lock(mutex_);
-  writer_.close();
+  if (writer_) writer_->close();
 }
 
 bool Recorder::writers_matched() const {
@@ -120,7 +160,7 @@ std::vector<std::pair<std::string, std::uint64_t>> Recorder::counts() const {
 
 std::uint64_t Recorder::total() const {
   std::lock_guard<std::mutex> lock(mutex_);
-  return writer_.message_count();
+  return total_;
 }
 
 }  // namespace subtask::dds

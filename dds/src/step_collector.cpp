@@ -1,6 +1,7 @@
 #include "subtask/dds/step_collector.hpp"
 
 #include <algorithm>
+#include <thread>
 
 #include "subtask/dds/convert.hpp"
 #include "subtask/dds/node.hpp"
@@ -20,38 +21,70 @@ bool front_is(const Q& queue, long k, const char* topic) {
   return true;
 }
 
-}  // namespace
+enum Queue { kState, kSetpoint, kTorque, kControllerStatus, kPlantStatus };
 
-StepCollector::StepCollector(Participant& p, const runtime::RunConfig& config,
-                             runtime::RunRecorder& recorder)
-    : config_(config), recorder_(recorder),
-      states_(p, topic::kJointState, step_reader_qos(config.dds)),
-      setpoints_(p, topic::kTaskSetpoint, step_reader_qos(config.dds)),
-      torques_(p, topic::kJointTorque, step_reader_qos(config.dds)),
-      controller_status_(p, topic::kControllerStatus, step_reader_qos(config.dds)),
-      plant_status_(p, topic::kPlantStatus, step_reader_qos(config.dds)) {}
-
-bool StepCollector::writers_matched() {
-  return states_.matched() > 0 && setpoints_.matched() > 0 && torques_.matched() > 0 &&
-         controller_status_.matched() > 0 && plant_status_.matched() > 0;
+int queue_of(const std::string& t) {
+  if (t == topic::kJointState) return kState;
+  if (t == topic::kTaskSetpoint) return kSetpoint;
+  if (t == topic::kJointTorque) return kTorque;
+  if (t == topic::kControllerStatus) return kControllerStatus;
+  if (t == topic::kPlantStatus) return kPlantStatus;
+  return -1;
 }
 
-template <typename R, typename Q>
-void StepCollector::drain(R& reader, Q& queue) {
-  typename Q::value_type sample;
-  while (reader.take(sample, Clock::time_point::min()) == Wait::ok) queue.push_back(std::move(sample));
+// The sample in `cdr`, decoded by the IDL's generated type support.
+template <typename PubSub, typename Msg>
+Msg decode_as(const std::vector<std::uint8_t>& cdr, const char* topic) {
+  eprosima::fastrtps::rtps::SerializedPayload_t payload(static_cast<std::uint32_t>(cdr.size()));
+  std::copy(cdr.begin(), cdr.end(), payload.data);
+  payload.length = static_cast<std::uint32_t>(cdr.size());
+  Msg m;
+  bool ok = false;
+  try {
+    ok = PubSub().deserialize(&payload, &m);
+  } catch (const std::exception&) {  // Fast CDR throws for a sequence over its bound
+  }
+  if (!ok) throw NodeError(std::string("a ") + topic + " sample did not decode as its IDL type");
+  return m;
+}
+
+}  // namespace
+
+StepCollector::StepCollector(const runtime::RunConfig& config, runtime::RunRecorder& recorder)
+    : config_(config), recorder_(recorder) {}
+
+void StepCollector::offer(const std::string& topic, const std::vector<std::uint8_t>& cdr) {
+  const int q = queue_of(topic);
+  if (q < 0) return;
+  std::lock_guard<std::mutex> lock(inbox_mutex_);
+  inbox_.emplace_back(q, cdr);
 }
 
 bool StepCollector::collect(Clock::time_point until) {
-  msg::JointState state;
-  if (states_.take(state, until) == Wait::ok) state_q_.push_back(std::move(state));
-  drain(states_, state_q_);
-  drain(setpoints_, setpoint_q_);
-  drain(torques_, torque_q_);
-  drain(controller_status_, cstatus_q_);
-  drain(plant_status_, pstatus_q_);
+  // Woken by the period, not by each sample: the collector is not on the lockstep's path.
+  while (Clock::now() < until && !stop_requested()) {
+    std::this_thread::sleep_for(std::min<Clock::duration>(until - Clock::now(), std::chrono::milliseconds(50)));
+  }
+  decode();
   record_ready();
   return done_;
+}
+
+void StepCollector::decode() {
+  std::vector<std::pair<int, std::vector<std::uint8_t>>> arrived;
+  {
+    std::lock_guard<std::mutex> lock(inbox_mutex_);
+    arrived.swap(inbox_);
+  }
+  for (auto& [q, cdr] : arrived) {
+    switch (q) {
+      case kState: state_q_.push_back(decode_as<msg::JointStatePubSubType, msg::JointState>(cdr, topic::kJointState)); break;
+      case kSetpoint: setpoint_q_.push_back(decode_as<msg::TaskSetpointPubSubType, msg::TaskSetpoint>(cdr, topic::kTaskSetpoint)); break;
+      case kTorque: torque_q_.push_back(decode_as<msg::JointTorquePubSubType, msg::JointTorque>(cdr, topic::kJointTorque)); break;
+      case kControllerStatus: cstatus_q_.push_back(decode_as<msg::ControllerStatusPubSubType, msg::ControllerStatus>(cdr, topic::kControllerStatus)); break;
+      default: pstatus_q_.push_back(decode_as<msg::PlantStatusPubSubType, msg::PlantStatus>(cdr, topic::kPlantStatus)); break;
+    }
+  }
 }
 
 void StepCollector::record_ready() {

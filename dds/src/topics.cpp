@@ -51,6 +51,7 @@ void command_qos(Qos& qos) {
 // steps per second (the readers spent their time in GAP messages; 0 of 24 tries with 30 ms).
 void heartbeat_often(DataWriterQos& qos) {
   qos.reliable_writer_qos().times.heartbeatPeriod = eprosima::fastrtps::Duration_t(0, 30'000'000);
+  qos.reliable_writer_qos().disable_heartbeat_piggyback = true;
 }
 
 void block_at_most(DataWriterQos& qos, double seconds) {
@@ -111,6 +112,12 @@ DataWriterQos step_writer_qos(const runtime::DdsConfig& dds) {
 DataReaderQos step_reader_qos(const runtime::DdsConfig& dds) {
   DataReaderQos qos = DATAREADER_QOS_DEFAULT;
   step_qos(qos, dds);
+  return qos;
+}
+
+DataReaderQos lockstep_reader_qos(const runtime::DdsConfig& dds) {
+  DataReaderQos qos = step_reader_qos(dds);
+  qos.reliability().kind = BEST_EFFORT_RELIABILITY_QOS;
   return qos;
 }
 

@@ -29,8 +29,14 @@ def main():
         status = p.writer("controller_status")
         p.announce("controller_node")
         zero = np.zeros(model.dof)
+        answered = {}  # the torque sent for the last state: a repeated state gets it again
+
+        def answer_again(old):
+            if old["k"] == answered.get("k"):
+                torques.write(**answered)
+
         for k in range(p.run["steps"] + 1):
-            state = take_step(states, k, "plant_node")
+            state = take_step(states, k, "plant_node", on_older=answer_again)
             if state["last"]:
                 return
             sp = take_step(setpoints, k, "trajectory_node")
@@ -38,11 +44,13 @@ def main():
             try:
                 tau, s = controller.update(state["q"], state["qd"], sp["x"], sp["xd"], sp["xdd"])
             except ValueError as e:  # a state or setpoint that is not finite: zero torque, then stop
-                torques.write(k=k, t=state["t"], tau=zero)
+                answered = dict(k=k, t=state["t"], tau=zero)
+                torques.write(**answered)
                 status.write(k=k, t=state["t"], subtask=controller.subtask, fault=True)
                 raise PeerError(f"step {k}: {e}")
             compute_us = 1e6 * (time.perf_counter() - start)
-            torques.write(k=k, t=state["t"], tau=tau)
+            answered = dict(k=k, t=state["t"], tau=tau)
+            torques.write(**answered)
             status.write(k=k, t=state["t"], subtask=controller.subtask, e=s["e"], ed=s["ed"], eN_dot=s["eN_dot"],
                          manipulability=s["manipulability"], sigma_min=s["sigma_min"], damped=s["damped"],
                          compute_us=compute_us)

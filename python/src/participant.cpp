@@ -214,6 +214,7 @@ class Participant {
     r["q0"] = to_numpy(config_.q0, true);
     r["session"] = config_.dds.session;
     r["peer_timeout"] = config_.dds.peer_timeout;
+    r["resend_period"] = config_.dds.resend_period;
     r["recorders"] = config_.dds.recorders;
     return r;
   }

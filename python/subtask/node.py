@@ -2,6 +2,7 @@
 (CONFIG, --session, --set key.path=value) and their lockstep rule for taking step samples."""
 import argparse
 import json
+import time
 
 
 class PeerError(RuntimeError):
@@ -30,15 +31,30 @@ def parse_args(description, argv=None):
     return args
 
 
-def take_step(reader, k, peer, timeout=None):
+def take_step(reader, k, peer, timeout=None, on_older=None, ask_again=None, resend_period=0.02):
     """The sample of step k from `reader`, as the C++ nodes take it: older samples are passed
-    over, a newer one means samples were lost, silence past `timeout` [s] (None: the config's
-    dds.peer_timeout) raises PeerError naming `peer`."""
+    over (each handed to `on_older` first, if given), a newer one means samples were lost,
+    silence past `timeout` [s] (None: the config's dds.peer_timeout) raises PeerError naming
+    `peer`. The lockstep's repair (docs/topics.md): a controller answers a repeated state with
+    the torque it sent for it (`on_older`); a plant sends state k again while torque k is
+    missing (`ask_again`, called every `resend_period` [s], Participant.run["resend_period"];
+    it needs a `timeout`, Participant.run["peer_timeout"])."""
+    if ask_again and timeout is None:
+        raise ValueError("take_step: ask_again needs a timeout (Participant.run['peer_timeout'])")
+    give_up = None if timeout is None else time.monotonic() + timeout
     while True:
-        sample = reader.take(timeout)
+        wait = resend_period if ask_again else timeout
+        if give_up is not None:
+            wait = max(0.0, min(wait, give_up - time.monotonic()))
+        sample = reader.take(wait)
         if sample is None:
+            if ask_again and (give_up is None or time.monotonic() < give_up):
+                ask_again()
+                continue
             raise PeerError(f"{peer} sent no {reader.topic} for step {k} in time")
         if sample["k"] == k:
             return sample
         if sample["k"] > k:
             raise PeerError(f"{reader.topic} {sample['k']} arrived while step {k} was expected: samples were lost")
+        if on_older:
+            on_older(sample)

@@ -91,6 +91,7 @@ void read_dds(ObjectReader dds, const std::string& base_dir, DdsConfig& d) {
   });
   if (!session_ok) dds.fail("session", "'" + d.session + "' must be at most 64 letters, digits, '_' or '-'");
   d.peer_timeout = dds.number("peer_timeout", d.peer_timeout, 0.1, 3600.0);
+  d.resend_period = dds.number("resend_period", d.resend_period, 0.001, 1.0);
   d.recorders = static_cast<int>(dds.integer("recorders", d.recorders, 0, 16));
   d.data_sharing = dds.boolean("data_sharing", d.data_sharing);
   dds.finish();

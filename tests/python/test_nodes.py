@@ -4,6 +4,7 @@ with a message naming its role, and Participant refuses bad input. Run by ctest 
 python_nodes."""
 import json
 import os
+import re
 import subprocess
 import sys
 
@@ -17,11 +18,11 @@ EXAMPLES = os.path.join(SOURCE, "examples", "python")
 DEADLINE = 300  # [s] for any one process: generous for a loaded two-core machine
 
 
-def run_with(node_command, cfg, local, overrides, session, recorders=1):
-    """`subtask run CFG --local LOCAL --session SESSION` with a Python node in its missing role,
-    started with dds.recorders = `recorders`. Returns (the run's exit code, its summary or None,
-    its stderr, the node's CompletedProcess)."""
-    run = subprocess.Popen([CLI, "run", cfg, "--local", local, "--session", session] + set_args(overrides),
+def run_with(node_command, cfg, local, overrides, session, recorders=1, run_args=()):
+    """`subtask run CFG --local LOCAL --session SESSION [RUN_ARGS]` with a Python node in its
+    missing role, started with dds.recorders = `recorders`. Returns (the run's exit code, its
+    summary or None, its stderr, the node's CompletedProcess)."""
+    run = subprocess.Popen([CLI, "run", cfg, "--local", local, "--session", session, *run_args] + set_args(overrides),
                            stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
     try:
         # The launcher counts its own step collector as a recorder; a joining node must too.
@@ -59,6 +60,57 @@ def test_python_controller_node_gives_the_cpp_bits(dds, n):
     assert code == 0, err
     assert summary["steps"] == 4000
     assert summary["state_sha256"] == sim_summary(config(n), {"duration": 4.0})["state_sha256"]
+
+
+LOSSY_CONTROLLER = """
+import subtask
+from subtask.node import parse_args, take_step
+args = parse_args("a controller whose samples are lost now and then")
+model, controller = subtask.Controller.from_config(args.config, args.set)
+with subtask.Participant(args.config, session=args.session, set=args.set) as p:
+    states, setpoints, torques = p.reader("joint_state"), p.reader("task_setpoint"), p.writer("joint_torque")
+    status = p.writer("controller_status")
+    p.announce("controller_node")
+    answered, dropped = {}, set()
+    def answer_again(old):
+        if old["k"] == answered.get("k"):
+            torques.write(**answered)
+    k = 0
+    while True:
+        state = take_step(states, k, "plant_node", on_older=answer_again)
+        if state["last"]:
+            break
+        if k in (100, 2000) and k not in dropped:  # as if this state never arrived
+            dropped.add(k)
+            continue
+        sp = take_step(setpoints, k, "trajectory_node")
+        tau, s = controller.update(state["q"], state["qd"], sp["x"], sp["xd"], sp["xdd"])
+        answered = dict(k=k, t=state["t"], tau=tau)
+        torques.write(**answered)
+        if k == 300:
+            torques.write(**answered)  # as if sent twice
+        status.write(k=k, t=state["t"], subtask=controller.subtask, e=s["e"], ed=s["ed"], eN_dot=s["eN_dot"],
+                     manipulability=s["manipulability"], sigma_min=s["sigma_min"], damped=s["damped"])
+        k += 1
+"""
+
+
+def test_lost_and_repeated_step_samples_are_repaired_without_a_trace(dds, tmp_path):
+    """The lockstep's repair (docs/topics.md): a state the controller never answered is sent
+    again by the plant, a torque sent twice is taken once, the run gives the bits of `sim`,
+    and the recording has every step once."""
+    overrides = {**dds, "duration": 3.0}
+    code, summary, err, node = run_with(["-c", LOSSY_CONTROLLER], config(2), "plant_node,trajectory_node",
+                                        overrides, "lossy", run_args=("--out", str(tmp_path)))
+    assert node.returncode == 0, node.stderr
+    assert code == 0, err
+    resent = re.search(r"(\d+) states sent again", err)
+    assert resent and int(resent.group(1)) >= 2, err
+    assert summary["state_sha256"] == sim_summary(config(2), {"duration": 3.0})["state_sha256"]
+    rec = subtask.Recording(str(tmp_path / "run.mcap"))
+    assert np.array_equal(rec["joint_state"]["k"], np.arange(3001))
+    for name in ("joint_torque", "controller_status", "plant_status", "task_setpoint"):
+        assert np.array_equal(rec[name]["k"], np.arange(3000)), name
 
 
 DYING_TRAJECTORY = """
@@ -149,7 +201,9 @@ with subtask.Participant(args.config, session=args.session, set=args.set) as p:
     q, qd, dt = run["q0"].copy(), np.zeros(model.dof), run["dt"]
     for k in range(run["steps"]):
         states.write(k=k, t=k * dt, q=q, qd=qd)
-        tau = take_step(torques, k, "controller_node")["tau"]
+        resend = lambda: states.write(k=k, t=k * dt, q=q, qd=qd)
+        tau = take_step(torques, k, "controller_node", timeout=run["peer_timeout"], ask_again=resend,
+                        resend_period=run["resend_period"])["tau"]
         qdd = np.linalg.solve(model.mass_matrix(q), tau - model.gravity(q) - model.coriolis(q, qd))
         qd = qd + dt * qdd
         q = q + dt * qd

@@ -8,7 +8,8 @@
 //! ```
 //!
 //! For every joint_state k it takes the task_setpoint of step k (older ones are passed over, a
-//! newer one means samples were lost) and answers with joint_torque k and controller_status k.
+//! newer one means samples were lost) and answers with joint_torque k and controller_status k;
+//! a repeated joint_state k (the plant's repair of a lost torque) gets joint_torque k again.
 //! It does not take run-time commands (controller_command); the C++ node does.
 use std::process::exit;
 
@@ -54,11 +55,20 @@ fn run(config: &str, session: Option<&str>, sets: &[String]) -> Result<(), Error
     let info = node.run_info()?;
     node.start()?;
     let mut tau = vec![0.0; info.q0.len()];
+    let mut answered_t = 0.0; // the time of the state answered last (step k - 1)
     for k in 0..=info.steps {
-        let state = node.take_joint_state(info.peer_timeout)?;
-        if state.k != k {
+        let state = loop {
+            let state = node.take_joint_state(info.peer_timeout)?;
+            if state.k == k {
+                break state;
+            }
+            // The plant sends a state again when its torque was lost: the same torque answers it.
+            if k > 0 && state.k == k - 1 {
+                node.write_joint_torque(k - 1, answered_t, &tau)?;
+                continue;
+            }
             return Err(lost("joint_state", state.k, k));
-        }
+        };
         if state.last {
             return Ok(());
         }
@@ -73,6 +83,7 @@ fn run(config: &str, session: Option<&str>, sets: &[String]) -> Result<(), Error
         };
         controller.update_into(&state.q, &state.qd, &setpoint.x, &setpoint.xd, &setpoint.xdd, &mut tau)?;
         node.write_joint_torque(k, state.t, &tau)?;
+        answered_t = state.t;
         node.write_controller_status(k, state.t, &controller)?;
     }
     Err(Error { kind: subtask::ErrorKind::Failed, message: "the plant sent more states than the run has steps".into() })

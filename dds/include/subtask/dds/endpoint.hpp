@@ -131,7 +131,24 @@ class Reader : public eprosima::fastdds::dds::DataReaderListener {
     reader_ = subscriber_->create_datareader(p.topic(topic, type), qos, this);
     if (!reader_) throw DdsError("could not create a reader on '" + p.config().topic_name(topic) + "'");
   }
+  // On the samples of step `from` on, then those of the step given to pass_from() on.
+  Reader(Participant& p, const std::string& topic, const eprosima::fastdds::dds::DataReaderQos& qos,
+         std::int64_t from)
+      : subscriber_(p.subscriber()) {
+    eprosima::fastdds::dds::TypeSupport type(new PubSub());
+    filtered_ = p.steps_from(topic, type, from);
+    reader_ = subscriber_->create_datareader(filtered_, qos, this);
+    if (!reader_) throw DdsError("could not create a reader on '" + p.config().topic_name(topic) + "'");
+  }
   ~Reader() override { subscriber_->delete_datareader(reader_); }
+
+  // Moves a filtered reader's first step (the writers learn it through discovery, so older
+  // samples may still come for a while).
+  void pass_from(std::int64_t k) {
+    if (filtered_->set_expression_parameters({std::to_string(k)}) != eprosima::fastrtps::types::ReturnCode_t::RETCODE_OK) {
+      throw DdsError("could not move the filter of '" + filtered_->get_name() + "'");
+    }
+  }
   Reader(const Reader&) = delete;
   Reader& operator=(const Reader&) = delete;
 
@@ -186,6 +203,7 @@ class Reader : public eprosima::fastdds::dds::DataReaderListener {
  private:
   eprosima::fastdds::dds::Subscriber* subscriber_;
   eprosima::fastdds::dds::DataReader* reader_ = nullptr;
+  eprosima::fastdds::dds::ContentFilteredTopic* filtered_ = nullptr;  // with the step filter
   std::mutex mutex_;
   std::condition_variable cv_;
   std::deque<Msg> queue_;

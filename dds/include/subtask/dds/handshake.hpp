@@ -22,6 +22,11 @@ namespace subtask::dds {
 
 enum class Role { plant, controller, trajectory, recorder };
 
+// This process's name in the handshake as `role`: "controller_node[PID@HOST]".
+std::string node_name(Role role);
+// What a node of `role` announces about `config`'s experiment, as `node`.
+msg::NodeAnnounce announcement(const runtime::RunConfig& config, Role role, const std::string& node);
+
 class Handshake {
  public:
   // Takes part as `role` in `config`'s experiment (the node's own name is made here).

@@ -60,18 +60,51 @@ bool take_next(Reader& reader, Msg& out, const runtime::DdsConfig& dds, const st
   return w == Wait::ok;
 }
 
-// The sample of step k, as every step consumer takes it: older samples (duplicates, or steps a
-// realtime consumer skipped) are passed over, a newer one means samples were lost, and silence
-// is NodeError as in take_next(). False if a stop was requested.
-template <typename Reader, typename Msg>
-bool take_step(Reader& reader, std::int64_t k, Msg& out, const runtime::DdsConfig& dds,
-               const std::string& peer, const std::string& topic) {
+// The sample of step k, as every step consumer takes it: older samples (repeats, or steps a
+// realtime consumer skipped) are passed over, a newer one means samples were lost, and
+// dds.peer_timeout of silence is NodeError as in take_next(). `ask_again()` runs every
+// dds.resend_period while step k is missing (a lockstep peer whose best-effort sample was lost
+// answers it again). False if a stop was requested.
+template <typename Reader, typename Msg, typename Ask = void (*)()>
+bool take_step(Reader& reader, std::int64_t k, Msg& out, const runtime::DdsConfig& dds, const std::string& peer,
+               const std::string& topic, Ask ask_again = [] {}) {
+  const auto give_up = peer_deadline(dds);
+  const auto period = std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(dds.resend_period));
   for (;;) {
-    if (!take_next(reader, out, dds, peer, topic + " for step " + std::to_string(k))) return false;
-    if (out.k() == k) return true;
-    if (out.k() > k) {
-      throw NodeError(topic + " " + std::to_string(out.k()) + " arrived while step " + std::to_string(k) +
-                      " was expected: samples were lost");
+    const Wait w = reader.take(out, std::min(give_up, Clock::now() + period));
+    if (w == Wait::stopped) return false;
+    if (w == Wait::ok) {
+      if (out.k() == k) return true;
+      if (out.k() > k) {
+        throw NodeError(topic + " " + std::to_string(out.k()) + " arrived while step " + std::to_string(k) +
+                        " was expected: samples were lost");
+      }
+    } else if (Clock::now() >= give_up) {
+      throw NodeError(peer + " sent no " + topic + " for step " + std::to_string(k) + " within " +
+                      std::to_string(dds.peer_timeout) + " s");
+    } else {
+      ask_again();
+    }
+  }
+}
+
+// The next joint_state for a peer whose reader is best effort (lockstep_reader_qos()): as
+// take_next(), but once `has_all()` (the peer has every step it needs), a plant that has left
+// counts as the final state (k = final_k, last), which may have been lost on the way.
+template <typename Reader, typename Msg, typename HasAll>
+bool take_state(Reader& reader, Msg& out, std::int64_t final_k, const runtime::DdsConfig& dds, HasAll has_all) {
+  const auto give_up = peer_deadline(dds);
+  const auto period = std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(dds.resend_period));
+  for (;;) {
+    const Wait w = reader.take(out, std::min(give_up, Clock::now() + period));
+    if (w != Wait::timeout) return w == Wait::ok;
+    if (has_all() && reader.matched() == 0) {
+      out.k(final_k);
+      out.last(true);
+      return true;
+    }
+    if (Clock::now() >= give_up) {
+      throw NodeError("plant_node sent no joint_state within " + std::to_string(dds.peer_timeout) + " s");
     }
   }
 }

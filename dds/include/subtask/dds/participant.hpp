@@ -3,7 +3,9 @@
 // the run's topics.
 #pragma once
 
+#include <cstdint>
 #include <fastdds/dds/domain/DomainParticipant.hpp>
+#include <fastdds/dds/topic/ContentFilteredTopic.hpp>
 #include <fastdds/dds/publisher/Publisher.hpp>
 #include <fastdds/dds/subscriber/Subscriber.hpp>
 #include <fastdds/dds/topic/Topic.hpp>
@@ -33,6 +35,10 @@ class Participant {
   // The topic `prefix + name` of `type` (registered on first use; the first type support given
   // for a topic is the one it keeps).
   eprosima::fastdds::dds::Topic* topic(const std::string& name, eprosima::fastdds::dds::TypeSupport& type);
+  // A new view of step topic `name` passing the samples from step `from` on (step_filter.hpp).
+  eprosima::fastdds::dds::ContentFilteredTopic* steps_from(const std::string& name,
+                                                           eprosima::fastdds::dds::TypeSupport& type,
+                                                           std::int64_t from);
 
   eprosima::fastdds::dds::Publisher* publisher() { return publisher_; }
   eprosima::fastdds::dds::Subscriber* subscriber() { return subscriber_; }
@@ -44,6 +50,7 @@ class Participant {
   eprosima::fastdds::dds::Publisher* publisher_ = nullptr;
   eprosima::fastdds::dds::Subscriber* subscriber_ = nullptr;
   std::map<std::string, eprosima::fastdds::dds::Topic*> topics_;
+  int filtered_topics_ = 0;  // each needs a name of its own
 };
 
 }  // namespace subtask::dds

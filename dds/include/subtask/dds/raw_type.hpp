@@ -5,6 +5,7 @@
 
 #include <cstdint>
 #include <fastdds/dds/topic/TopicDataType.hpp>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -13,6 +14,13 @@ namespace subtask::dds {
 struct RawSample {
   std::vector<std::uint8_t> bytes;  // the CDR payload, encapsulation header included
 };
+
+// The step counter of a step topic's sample: every step type starts with `long long k`, the
+// first 8 bytes after the CDR encapsulation header. None if the bytes are not plain CDR.
+std::optional<std::int64_t> step_of(const std::uint8_t* cdr, std::size_t size);
+inline std::optional<std::int64_t> step_of(const RawSample& sample) {
+  return step_of(sample.bytes.data(), sample.bytes.size());
+}
 
 class RawType : public eprosima::fastdds::dds::TopicDataType {
  public:

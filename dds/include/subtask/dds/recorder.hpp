@@ -2,18 +2,27 @@
 // that matches the topic's type by name and never deserializes), one schema per type (the
 // project's IDL text, encoding "omgidl"), message encoding "cdr". Readers use the step topics'
 // reliable, deep QoS, so a lockstep run loses nothing; completed chunks reach the disk at least
-// every flush period, so a killed recorder leaves them readable.
+// every flush period, so a killed recorder leaves them readable. A step sample the lockstep's
+// repair sent again (lockstep_reader_qos()) is recorded once.
+//
+// A tap sees every recorded sample as well: `subtask run` collects its summary from the same
+// readers (one set of readers per process: each one more costs every writer a send per sample).
 #pragma once
 
 #include <atomic>
 #include <cstdint>
+#include <functional>
 #include <memory>
+#include <optional>
 #include <mutex>
 #include <string>
 #include <vector>
 
+#include "subtask/dds/endpoint.hpp"
 #include "subtask/dds/participant.hpp"
+#include "subtask/dds/raw_type.hpp"
 #include "subtask/dds/topics.hpp"
+#include "subtask/runtime/run_config.hpp"
 #include "subtask/recording/cdr_decoder.hpp"
 #include "subtask/recording/mcap_writer.hpp"
 
@@ -21,9 +30,19 @@ namespace subtask::dds {
 
 class Recorder {
  public:
-  // Records `topics` (names without prefix; all project topics if empty) to `path`.
-  Recorder(Participant& participant, const std::vector<std::string>& topics, const std::string& path);
+  // Called for each recorded sample, from the middleware's threads, one call at a time.
+  using Tap = std::function<void(const std::string& topic, const std::vector<std::uint8_t>& cdr)>;
+
+  // Records `topics` (names without prefix; all project topics if empty) to `path` (none: only
+  // to the tap).
+  Recorder(Participant& participant, const std::vector<std::string>& topics, const std::string& path,
+           Tap tap = nullptr);
   ~Recorder();
+
+  // Announces this recorder to the run's plant (the start handshake, handshake.hpp), through
+  // the recorder's own `announce` topic: this participant cannot hold a typed one beside it.
+  // Call once writers_matched(). Throws NodeError if it cannot publish.
+  void announce(const runtime::RunConfig& config);
 
   // Writes the open chunk to disk (call periodically).
   void flush();
@@ -47,10 +66,13 @@ class Recorder {
 
   Participant& participant_;
   mutable std::mutex mutex_;
-  recording::McapWriter writer_;
+  std::optional<recording::McapWriter> writer_;
+  Tap tap_;
+  std::uint64_t total_ = 0;
   recording::IdlStruct state_type_;  // to read joint_state's `last` flag
   std::size_t state_last_field_ = 0;
   std::vector<std::unique_ptr<Channel>> channels_;
+  std::optional<Writer<RawSample, RawType>> announcement_;  // kept: the plant may match late
   std::atomic<bool> saw_last_{false};
 };
 

@@ -70,6 +70,14 @@ int step_subscribers(const std::string& topic, const runtime::DdsConfig& dds);
 // A writer blocks at most dds.peer_timeout on a full history.
 eprosima::fastdds::dds::DataWriterQos step_writer_qos(const runtime::DdsConfig& dds);
 eprosima::fastdds::dds::DataReaderQos step_reader_qos(const runtime::DdsConfig& dds);
+// The lockstep loop's own readers (the controller's and the trajectory's joint_state, the
+// plant's joint_torque): step QoS but BEST_EFFORT. The reliable protocol cost 40-70 us of each
+// round trip (dds_bench's round trip variants); the step counters do its work instead: the
+// plant sends state k again when torque k is late (dds.resend_period), the controller answers
+// a repeated state with the same torque, and every reader passes over repeated steps.
+// Recorders keep reliable readers of the same (reliable) writers, so they still miss nothing
+// and slow the writers down rather than fall behind.
+eprosima::fastdds::dds::DataReaderQos lockstep_reader_qos(const runtime::DdsConfig& dds);
 eprosima::fastdds::dds::DataWriterQos event_writer_qos(const runtime::DdsConfig& dds);
 eprosima::fastdds::dds::DataReaderQos event_reader_qos();
 eprosima::fastdds::dds::DataWriterQos command_writer_qos();

@@ -18,6 +18,8 @@ struct DdsConfig {
     return prefix + (session.empty() ? "" : session + "/") + topic;
   }
   double peer_timeout = 10.0;        // [s] a peer silent this long ends the run
+  double resend_period = 0.02;       // [s] lockstep: the plant sends joint_state k again when
+                                     // joint_torque k is this late (a best-effort sample lost)
   int recorders = 0;                 // extra subscribers the plant waits for before step 0
   bool data_sharing = false;         // step topics through Fast DDS data sharing on one host
                                      // (off: no faster here, and its segments are world-readable)

@@ -10,7 +10,7 @@
 //     "trajectory": { "duration", "radius", "height" },
 //     "mode": "lockstep" | "realtime",
 //     "dds":        { "profiles_file", "profile", "domain", "prefix", "session",
-//                     "peer_timeout", "recorders" } }
+//                     "peer_timeout", "resend_period", "recorders", "data_sharing" } }
 //
 // Every key is optional (defaults are the paper's values; robot.urdf defaults to the project's
 // robots/lwa4d.urdf, and a relative path is taken from the config file's folder). Unknown keys,
