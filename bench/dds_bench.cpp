@@ -1,15 +1,19 @@
 // The DDS loop against its parts, and recording, measured in one run:
-//   - lockstep steps per second across the three node processes (default profile), without
-//     and with a `subtask record` process recording every topic,
-//   - the recorder's throughput: small samples per second it takes in without loss,
+//   - lockstep steps per second of the three node processes alone (default profile), and of
+//     `subtask run` without and with run.mcap (every topic recorded), medians of three,
+//   - the recorder's throughput: small samples per second it takes in from several writers
+//     that never wait on it, and how many were lost,
 //   - the bare round trip between two processes (joint_state out, joint_torque back, the
-//     nodes' QoS and reader/writer code),
+//     nodes' reader/writer code) with the nodes' QoS and with alternatives to it,
 //   - the operating system's floor for it: a blocking pipe ping-pong between two processes,
 //   - one plant step and one controller update, in process.
 // The loop's per-step cost should be within 1.3x of round trip + plant step + controller update.
-// Prints a table and one JSON line.  usage: dds_bench [--steps N]   (internal: dds_bench pong)
+// Prints a table and one JSON line.  usage: dds_bench [--steps N] [--round-trips]
+// (--round-trips: those alone; internal: dds_bench pong DOMAIN VARIANT)
 #include <algorithm>
 #include <csignal>
+#include <filesystem>
+#include <thread>
 #include <cstdio>
 #include <nlohmann/json.hpp>
 #include <regex>
@@ -37,18 +41,74 @@ runtime::RunConfig config(int domain) {
                                   {"dds.domain=" + std::to_string(domain), "dds.prefix=bench/"});
 }
 
-// Answers every joint_state with a joint_torque of the same k, until state.last.
-int pong(int domain) {
+// The round trip's variants: "project" (the nodes' own: reliable step writers, best-effort
+// lockstep readers), "reliable" (step QoS on both ends, as recorders read), alternatives to the
+// QoS, and "project_reply_in_listener": the project's QoS, pong answering from the middleware's
+// listener thread instead of waking a thread of its own (not done by the nodes: a write that
+// blocks on a full history there would hold up the acknowledgements that free it).
+const std::vector<std::string> kVariants{"project", "project_reply_in_listener", "project_data_sharing", "reliable",
+                                         "reliable_no_piggyback", "best_effort", "best_effort_data_sharing"};
+
+eprosima::fastdds::dds::DataWriterQos variant_writer_qos(const std::string& v, const runtime::DdsConfig& dds) {
+  using namespace eprosima::fastdds::dds;
+  DataWriterQos qos = step_writer_qos(dds);
+  if (v == "reliable_no_piggyback") qos.reliable_writer_qos().disable_heartbeat_piggyback = true;
+  if (v.rfind("best_effort", 0) == 0) qos.reliability().kind = BEST_EFFORT_RELIABILITY_QOS;
+  if (v.find("data_sharing") != std::string::npos) qos.data_sharing().automatic();
+  return qos;
+}
+
+// Answers each joint_state from the listener thread (the variant project_reply_in_listener).
+class ListenerPong : public eprosima::fastdds::dds::DataReaderListener {
+ public:
+  explicit ListenerPong(TorqueWriter& torques) : torques_(torques) { t_.tau(std::vector<double>(7, 0.0)); }
+  void on_data_available(eprosima::fastdds::dds::DataReader* reader) override {
+    msg::JointState s;
+    eprosima::fastdds::dds::SampleInfo info;
+    while (reader->take_next_sample(&s, &info) == eprosima::fastrtps::types::ReturnCode_t::RETCODE_OK) {
+      if (!info.valid_data) continue;
+      if (s.last()) {
+        done = true;
+        continue;
+      }
+      t_.k(s.k());
+      torques_.write(t_);
+    }
+  }
+  std::atomic<bool> done{false};
+
+ private:
+  TorqueWriter& torques_;
+  msg::JointTorque t_;
+};
+
+eprosima::fastdds::dds::DataReaderQos variant_reader_qos(const std::string& v, const runtime::DdsConfig& dds) {
+  using namespace eprosima::fastdds::dds;
+  DataReaderQos qos = v.rfind("reliable", 0) == 0 ? step_reader_qos(dds) : lockstep_reader_qos(dds);
+  if (v.find("data_sharing") != std::string::npos) qos.data_sharing().automatic();
+  return qos;
+}
+
+// Answers every joint_state with a joint_torque of the same k (k = -1 is ping's hello), until
+// state.last.
+int pong(int domain, const std::string& variant) {
   const runtime::RunConfig c = config(domain);
   Participant p(c.dds, "pong");
-  StateReader states(p, topic::kJointState, step_reader_qos(c.dds));
-  TorqueWriter torques(p, topic::kJointTorque, step_writer_qos(c.dds));
-  if (!wait_for_peers(torques, 1, c.dds, "ping") || !wait_for_peers(states, 1, c.dds, "ping")) return 1;
+  TorqueWriter torques(p, topic::kJointTorque, variant_writer_qos(variant, c.dds));
+  if (variant == "project_reply_in_listener") {
+    ListenerPong listener(torques);
+    eprosima::fastdds::dds::TypeSupport type(new msg::JointStatePubSubType());
+    auto* reader = p.subscriber()->create_datareader(p.topic(topic::kJointState, type),
+                                                     variant_reader_qos(variant, c.dds), &listener);
+    const auto give_up = peer_deadline(c.dds);
+    while (!listener.done && Clock::now() < give_up) std::this_thread::sleep_for(std::chrono::milliseconds(10));
+    p.subscriber()->delete_datareader(reader);
+    return 0;
+  }
+  StateReader states(p, topic::kJointState, variant_reader_qos(variant, c.dds));
   msg::JointState s;
   msg::JointTorque t;
   t.tau(std::vector<double>(7, 0.0));
-  t.k(-1);  // ready: both endpoints matched from this side (the handshake in small)
-  torques.write(t);
   while (states.take(s, peer_deadline(c.dds)) == Wait::ok && !s.last()) {
     t.k(s.k());
     torques.write(t);
@@ -67,35 +127,49 @@ double percentile(std::vector<double> v, double p) {
   return v[static_cast<std::size_t>(p * static_cast<double>(v.size() - 1))];
 }
 
-// Round trips [us] to a pong process.
-std::vector<double> round_trips(const char* self, int domain, int count) {
+// Round trips [us] to a pong process, with the QoS of `variant`. A best-effort sample may be
+// lost (the hello before pong's reader matched, rarely a step), so a state not answered within
+// kResend is written again; pong answers each copy, and answers to older copies are passed over.
+std::vector<double> round_trips(const char* self, int domain, int count, const std::string& variant) {
+  constexpr auto kResend = std::chrono::milliseconds(20);
   const pid_t child = fork();
   if (child == 0) {
-    execl(self, self, "pong", std::to_string(domain).c_str(), nullptr);
+    execl(self, self, "pong", std::to_string(domain).c_str(), variant.c_str(), nullptr);
     _exit(127);
   }
   const runtime::RunConfig c = config(domain);
   std::vector<double> us;
   {
     Participant p(c.dds, "ping");
-    StateWriter states(p, topic::kJointState, step_writer_qos(c.dds));
-    TorqueReader torques(p, topic::kJointTorque, step_reader_qos(c.dds));
+    StateWriter states(p, topic::kJointState, variant_writer_qos(variant, c.dds));
+    TorqueReader torques(p, topic::kJointTorque, variant_reader_qos(variant, c.dds));
     wait_for_peers(states, 1, c.dds, "pong");
     msg::JointState s;
     s.q(std::vector<double>(7, 0.1));
     s.qd(std::vector<double>(7, 0.0));
     msg::JointTorque t;
-    if (torques.take(t, peer_deadline(c.dds)) != Wait::ok || t.k() != -1) throw NodeError("pong did not get ready");
-    for (int k = 0; k < count + 100; ++k) {  // the first 100 warm up
+    const auto give_up = peer_deadline(c.dds);
+    const auto exchange = [&](long k) {
       s.k(k);
+      for (;;) {
+        states.write(s);
+        Wait w;
+        while ((w = torques.take(t, Clock::now() + kResend)) == Wait::ok && t.k() < k) {}
+        if (w == Wait::ok) return;
+        if (Clock::now() >= give_up) throw NodeError("pong did not answer state " + std::to_string(k));
+      }
+    };
+    exchange(-1);
+    for (int k = 0; k < count + 100; ++k) {  // the first 100 warm up
       const auto start = Clock::now();
-      states.write(s);
-      if (torques.take(t, peer_deadline(c.dds)) != Wait::ok) throw NodeError("pong did not answer");
+      exchange(k);
       if (k >= 100) us.push_back(std::chrono::duration<double, std::micro>(Clock::now() - start).count());
     }
-    s.last(true);
-    states.write(s);
-    states.wait_acknowledged(c.dds.peer_timeout);
+    s.last(true);  // written until pong has left
+    for (const auto end = peer_deadline(c.dds); torques.matched() > 0 && Clock::now() < end;) {
+      states.write(s);
+      torques.take(t, Clock::now() + kResend);
+    }
   }
   waitpid(child, nullptr, 0);
   return us;
@@ -149,36 +223,57 @@ double controller_us(int steps) {
   return std::chrono::duration<double, std::micro>(Clock::now() - start).count() / steps;
 }
 
-// Lockstep steps per second of the three node processes (plant_node reports it), optionally
-// with a recorder of every topic.
-double lockstep_steps_per_s(long steps, int domain, bool recorded) {
-  const std::string bin = SUBTASK_BIN_DIR;
-  const std::string sets = " --set duration=" + std::to_string(steps / 1000.0) + " --set dds.domain=" +
-                           std::to_string(domain) + (recorded ? " --set dds.recorders=1" : "");
-  const std::string cfg = " --config " SUBTASK_SOURCE_DIR "/configs/paper_sim1.json";
-  const std::string recorder = recorded ? bin + "/subtask record --until-end --out /tmp/dds_bench_lockstep.mcap" +
-                                              cfg + sets + " 2>/dev/null & "
-                                        : "";
-  const std::string cmd = "(" + recorder + bin + "/plant_node" + cfg + sets + " & " + bin + "/controller_node" + cfg +
-                          sets + " >/dev/null & " + bin + "/trajectory_node" + cfg + sets + " & wait) 2>&1";
+// The plant's "(N steps/s" from a lockstep run's output; throws with the output otherwise.
+double steps_per_s(const std::string& cmd) {
   FILE* out = popen(cmd.c_str(), "r");
   std::string text;
   char buf[512];
   while (fgets(buf, sizeof buf, out)) text += buf;
   pclose(out);
   std::smatch m;
-  if (!std::regex_search(text, m, std::regex(R"(\(([0-9.]+) steps/s\))"))) {
+  if (!std::regex_search(text, m, std::regex(R"(\(([0-9.]+) steps/s)"))) {
     throw std::runtime_error("the lockstep run failed:\n" + text);
   }
   return std::stod(m[1]);
 }
 
-// Small samples per second a `subtask record` process takes in, and how many reached the file.
-// The publisher's KEEP_ALL writer blocks while the recorder lags, so the rate is what the
-// recorder sustains without loss.
-std::pair<double, std::uint64_t> recorder_throughput(int domain, int count) {
+std::string run_sets(long steps, int domain) {
+  return " --set duration=" + std::to_string(steps / 1000.0) + " --set dds.domain=" + std::to_string(domain) +
+         " --set dds.prefix=bench/";
+}
+
+// Lockstep steps per second of the three node processes alone, started by hand.
+double nodes_steps_per_s(long steps, int domain) {
+  const std::string bin = SUBTASK_BIN_DIR;
+  const std::string args = " --config " SUBTASK_SOURCE_DIR "/configs/paper_sim1.json" + run_sets(steps, domain);
+  return steps_per_s("(" + bin + "/plant_node" + args + " & " + bin + "/controller_node" + args + " >/dev/null & " +
+                     bin + "/trajectory_node" + args + " & wait) 2>&1");
+}
+
+// Lockstep steps per second of `subtask run` (the main job's path: the nodes and the launcher,
+// which collects every step and, when `recorded`, writes every topic to run.mcap).
+double run_steps_per_s(long steps, int domain, bool recorded) {
+  const std::string out = "/tmp/dds_bench_run_" + std::to_string(getpid());
+  const double rate = steps_per_s(std::string(SUBTASK_BIN_DIR) + "/subtask run " SUBTASK_SOURCE_DIR
+                                  "/configs/paper_sim1.json --out " + out + (recorded ? "" : " --no-record") +
+                                  run_sets(steps, domain) + " 2>&1 >/dev/null");
+  std::filesystem::remove_all(out);
+  return rate;
+}
+
+struct Intake {
+  double recorder_per_s = 0.0;  // messages/s from the first write until the recorder had all
+  double writers_per_s = 0.0;   // messages/s the writers wrote them at (never waiting)
+  std::uint64_t recorded = 0;   // messages in the file
+};
+
+// What a `subtask record` process takes in from kWriters writers in parallel threads, each
+// writing its share as fast as it can into a history deep enough that it never waits on the
+// recorder (reliable, so a sample lost on the way is repaired): the recorder is the bottleneck.
+Intake recorder_throughput(int domain, int count) {
+  constexpr int kWriters = 4;
   const runtime::RunConfig c = config(domain);
-  const std::string file = "/tmp/dds_bench_throughput.mcap";
+  const std::string file = "/tmp/dds_bench_throughput_" + std::to_string(getpid()) + ".mcap";
   const pid_t child = fork();
   if (child == 0) {
     const std::string d = "dds.domain=" + std::to_string(domain);
@@ -186,26 +281,40 @@ std::pair<double, std::uint64_t> recorder_throughput(int domain, int count) {
           "--set", d.c_str(), "--set", "dds.prefix=bench/", "--topics", "joint_torque", "--out", file.c_str(), nullptr);
     _exit(127);
   }
-  double rate = 0.0;
+  Intake intake;
   {
     Participant p(c.dds, "throughput");
     auto qos = step_writer_qos(c.dds);
-    qos.history().kind = eprosima::fastdds::dds::KEEP_ALL_HISTORY_QOS;
-    TorqueWriter torques(p, topic::kJointTorque, qos);
-    wait_for_peers(torques, 1, c.dds, "the recorder");
-    msg::JointTorque t;
-    t.tau(std::vector<double>(7, 0.5));
-    const auto start = Clock::now();
-    for (int k = 0; k < count; ++k) {
-      t.k(k);
-      if (!torques.write(t)) throw NodeError("the recorder stopped taking samples");
+    const int share = count / kWriters;
+    qos.resource_limits().max_samples = qos.resource_limits().max_samples_per_instance = share;
+    qos.resource_limits().allocated_samples = share;
+    std::vector<std::unique_ptr<TorqueWriter>> writers;
+    for (int w = 0; w < kWriters; ++w) {
+      writers.push_back(std::make_unique<TorqueWriter>(p, topic::kJointTorque, qos));
+      wait_for_peers(*writers.back(), 1, c.dds, "the recorder");
     }
-    torques.wait_acknowledged(60.0);
-    rate = count / std::chrono::duration<double>(Clock::now() - start).count();
+    const auto start = Clock::now();
+    std::vector<std::thread> threads;
+    for (auto& writer : writers) {
+      threads.emplace_back([&writer, share] {
+        msg::JointTorque t;
+        t.tau(std::vector<double>(7, 0.5));
+        for (int k = 0; k < share; ++k) {
+          t.k(k);
+          if (!writer->write(t)) throw NodeError("a writer had to wait");
+        }
+      });
+    }
+    for (auto& t : threads) t.join();
+    intake.writers_per_s = share * kWriters / std::chrono::duration<double>(Clock::now() - start).count();
+    for (auto& writer : writers) writer->wait_acknowledged(120.0);
+    intake.recorder_per_s = share * kWriters / std::chrono::duration<double>(Clock::now() - start).count();
   }
   kill(child, SIGINT);
   waitpid(child, nullptr, 0);
-  return {rate, recording::read_mcap(file).messages.size()};
+  intake.recorded = recording::read_mcap(file).messages.size();
+  std::filesystem::remove(file);
+  return intake;
 }
 
 }  // namespace
@@ -213,39 +322,73 @@ std::pair<double, std::uint64_t> recorder_throughput(int domain, int count) {
 
 int main(int argc, char** argv) {
   using namespace subtask::bench;
-  if (argc == 3 && std::string(argv[1]) == "pong") return pong(std::stoi(argv[2]));
+  if (argc == 4 && std::string(argv[1]) == "pong") return pong(std::stoi(argv[2]), argv[3]);
   long steps = 12000;
-  if (argc == 3 && std::string(argv[1]) == "--steps") steps = std::stol(argv[2]);
+  bool round_trips_only = false;
+  for (int i = 1; i < argc; ++i) {
+    const std::string a = argv[i];
+    if (a == "--steps" && i + 1 < argc) {
+      steps = std::stol(argv[++i]);
+    } else if (a == "--round-trips") {
+      round_trips_only = true;
+    } else if (a == "--recorder") {
+      const Intake intake = recorder_throughput(75, 200000);
+      std::printf("recorder: %.0f messages/s (writers %.0f/s), %llu recorded\n", intake.recorder_per_s,
+                  intake.writers_per_s, static_cast<unsigned long long>(intake.recorded));
+      return 0;
+    } else {
+      std::fprintf(stderr, "usage: dds_bench [--steps N] [--round-trips | --recorder]\n");
+      return 2;
+    }
+  }
   try {
-    const std::vector<double> rtt = round_trips(argv[0], 71, 5000);
     const std::vector<double> pipe_rtt = pipe_round_trips(20000);
+    std::printf("pipe round trip (the OS floor): median %.1f us, p99 %.1f us\n", median(pipe_rtt),
+                percentile(pipe_rtt, 0.99));
+    nlohmann::json variants;
+    std::vector<double> rtt;  // the project's
+    for (const std::string& v : kVariants) {
+      const std::vector<double> r = round_trips(argv[0], 71, 5000, v);
+      variants[v] = {{"median_us", median(r)}, {"p99_us", percentile(r, 0.99)}};
+      std::printf("round trip %-26s median %6.1f us, p99 %6.1f us (%.1f x the pipe)\n", v.c_str(), median(r),
+                  percentile(r, 0.99), median(r) / median(pipe_rtt));
+      if (v == "project") rtt = r;
+    }
+    if (round_trips_only) return 0;
     const double plant = plant_step_us(2000);
     const double ctrl = controller_us(20000);
-    const double rate = lockstep_steps_per_s(steps, 72, false);
-    const double recorded_rate = lockstep_steps_per_s(steps, 73, true);
-    constexpr int kSamples = 100000;
-    const auto [throughput, recorded] = recorder_throughput(74, kSamples);
-    const double per_step = 1e6 / rate;
+    // Medians of three, taken in turn: the machine's speed drifts within a run of the bench.
+    std::vector<double> nodes_rates, run_rates, recorded_rates;
+    for (int i = 0; i < 3; ++i) {
+      nodes_rates.push_back(nodes_steps_per_s(steps, 72));
+      run_rates.push_back(run_steps_per_s(steps, 73, false));
+      recorded_rates.push_back(run_steps_per_s(steps, 74, true));
+    }
+    const double nodes_rate = median(nodes_rates), run_rate = median(run_rates), recorded_rate = median(recorded_rates);
+    constexpr int kSamples = 200000;
+    const Intake intake = recorder_throughput(75, kSamples);
+    const double per_step = 1e6 / nodes_rate;
     const double parts = median(rtt) + plant + ctrl;
-    nlohmann::json line{{"lockstep_steps_per_s", rate}, {"lockstep_step_us", per_step},
-                        {"lockstep_recorded_steps_per_s", recorded_rate},
-                        {"recording_slowdown", 1.0 - recorded_rate / rate},
-                        {"recorder_messages_per_s", throughput}, {"recorder_lost", kSamples - static_cast<long>(recorded)},
+    const long lost = kSamples - static_cast<long>(intake.recorded);
+    nlohmann::json line{{"nodes_steps_per_s", nodes_rate}, {"nodes_step_us", per_step},
+                        {"run_steps_per_s", run_rate}, {"run_recorded_steps_per_s", recorded_rate},
+                        {"recording_slowdown", 1.0 - recorded_rate / run_rate},
+                        {"recorder_messages_per_s", intake.recorder_per_s},
+                        {"recorder_writers_messages_per_s", intake.writers_per_s}, {"recorder_lost", lost},
                         {"round_trip_median_us", median(rtt)}, {"round_trip_p99_us", percentile(rtt, 0.99)},
                         {"pipe_round_trip_median_us", median(pipe_rtt)},
                         {"pipe_round_trip_p99_us", percentile(pipe_rtt, 0.99)},
                         {"round_trip_over_pipe", median(rtt) / median(pipe_rtt)},
                         {"plant_step_us", plant}, {"controller_update_us", ctrl},
-                        {"parts_sum_us", parts}, {"step_over_parts", per_step / parts}};
-    std::printf("lockstep: %.0f steps/s (%.1f us a step)\n", rate, per_step);
-    std::printf("round trip: median %.1f us, p99 %.1f us; plant step %.1f us; controller %.2f us\n",
-                median(rtt), percentile(rtt, 0.99), plant, ctrl);
-    std::printf("pipe round trip (the OS floor): median %.1f us, p99 %.1f us; DDS / pipe = %.1f\n", median(pipe_rtt),
-                percentile(pipe_rtt, 0.99), median(rtt) / median(pipe_rtt));
-    std::printf("step / (round trip + plant + controller) = %.2f\n", per_step / parts);
-    std::printf("recording every topic: %.0f steps/s (%.1f %% slower); recorder: %.0f messages/s, %ld of %d lost\n",
-                recorded_rate, 100.0 * (1.0 - recorded_rate / rate), throughput, kSamples - static_cast<long>(recorded),
-                kSamples);
+                        {"parts_sum_us", parts}, {"step_over_parts", per_step / parts},
+                        {"round_trip_variants", variants}};
+    std::printf("plant step %.1f us; controller update %.2f us\n", plant, ctrl);
+    std::printf("lockstep, the three nodes alone: %.0f steps/s (%.1f us a step, %.2f x round trip + plant + "
+                "controller)\n", nodes_rate, per_step, per_step / parts);
+    std::printf("subtask run: %.0f steps/s; every topic recorded: %.0f steps/s (%.1f %% slower)\n", run_rate,
+                recorded_rate, 100.0 * (1.0 - recorded_rate / run_rate));
+    std::printf("recorder: %.0f messages/s from 4 writers (which wrote %.0f/s), %ld of %d lost\n",
+                intake.recorder_per_s, intake.writers_per_s, lost, kSamples);
     std::printf("%s\n", line.dump().c_str());
   } catch (const std::exception& e) {
     std::fprintf(stderr, "dds_bench: %s\n", e.what());
