@@ -77,7 +77,7 @@ class PlantNode {
   // Joint_state k is sent again while joint_torque k is missing (lockstep_reader_qos()).
   bool wait_torque(long k, msg::JointTorque& m) {
     return take_step(torque_, k, m, config_.dds, "controller_node", topic::kJointTorque, [&] {
-      publish_state(false);
+      publish_state(false);  // the same state again
       ++states_resent_;
     });
   }

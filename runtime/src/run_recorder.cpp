@@ -1,5 +1,6 @@
 #include "subtask/runtime/run_recorder.hpp"
 
+#include <charconv>
 #include <cmath>
 #include <filesystem>
 
@@ -11,9 +12,18 @@ void columns(std::ofstream& out, const char* name, int n) {
   for (int i = 0; i < n; ++i) out << ',' << name << '_' << i;
 }
 
+// ",x": the shortest text that reads back as exactly x (std::to_chars; printf's %.17g spent
+// half the launcher's time at 4000 steps/s).
+void value(std::ofstream& out, double x) {
+  char text[32];
+  text[0] = ',';
+  const auto [end, error] = std::to_chars(text + 1, text + sizeof text, x);
+  out.write(text, end - text);
+}
+
 template <typename V>
 void values(std::ofstream& out, const V& v) {
-  for (int i = 0; i < v.size(); ++i) out << ',' << v[i];
+  for (int i = 0; i < v.size(); ++i) value(out, v[i]);
 }
 
 nlohmann::json to_json(const VectorN& v) { return std::vector<double>(v.data(), v.data() + v.size()); }
@@ -26,7 +36,6 @@ RunRecorder::RunRecorder(const RunConfig& config, const std::string& dir)
   std::filesystem::create_directories(dir_);
   csv_.open(dir_ + "/timeseries.csv");
   if (!csv_) throw std::runtime_error(dir_ + "/timeseries.csv: cannot write");
-  csv_.precision(17);
   const int n = config.model.dof;
   csv_ << "k,t";
   columns(csv_, "q", n);
@@ -67,7 +76,8 @@ void RunRecorder::add_step(const JointState& state, const Setpoint& sp, const Jo
   damped_steps_ += status.damped;
 
   if (!csv_.is_open()) return;
-  csv_ << state.k << ',' << state.t;
+  csv_ << state.k;
+  value(csv_, state.t);
   values(csv_, state.q);
   values(csv_, state.qd);
   values(csv_, torque.tau);
@@ -77,8 +87,12 @@ void RunRecorder::add_step(const JointState& state, const Setpoint& sp, const Jo
   values(csv_, sp.value.xdd);
   values(csv_, e);
   values(csv_, status.eN_dot);
-  csv_ << ',' << final_eN_ << ',' << status.manipulability << ',' << status.sigma_min << ','
-       << status.damped << ',' << qd_norm << ',' << ps.clamped << '\n';
+  value(csv_, final_eN_);
+  value(csv_, status.manipulability);
+  value(csv_, status.sigma_min);
+  csv_ << ',' << status.damped;
+  value(csv_, qd_norm);
+  csv_ << ',' << ps.clamped << '\n';
 }
 
 nlohmann::json RunRecorder::finish(double wall_s, const nlohmann::json& extra) {

@@ -202,8 +202,11 @@ with subtask.Participant(args.config, session=args.session, set=args.set) as p:
     for k in range(run["steps"]):
         states.write(k=k, t=k * dt, q=q, qd=qd)
         resend = lambda: states.write(k=k, t=k * dt, q=q, qd=qd)
-        tau = take_step(torques, k, "controller_node", timeout=run["peer_timeout"], ask_again=resend,
-                        resend_period=run["resend_period"])["tau"]
+        take = lambda: take_step(torques, k, "controller_node", timeout=run["peer_timeout"], ask_again=resend,
+                                 resend_period=run["resend_period"])["tau"]
+        tau = take()
+        if k == 50:  # as if torque 50 were lost: the controller answers the state sent again
+            tau = take()
         qdd = np.linalg.solve(model.mass_matrix(q), tau - model.gravity(q) - model.coriolis(q, qd))
         qd = qd + dt * qdd
         q = q + dt * qd
@@ -214,7 +217,8 @@ with subtask.Participant(args.config, session=args.session, set=args.set) as p:
 
 def test_python_plant_node_takes_the_plant_role(dds):
     """Any role: a Python plant (the model's dynamics, Euler) runs the C++ controller and
-    trajectory through the start handshake and a whole lockstep run."""
+    trajectory through the start handshake and a whole lockstep run. It ignores the first
+    torque 50 (as if lost): the C++ controller answers the repeated state 50 again."""
     overrides = {**dds, "duration": 1.0}
     code, summary, err, node = run_with(["-c", PYTHON_PLANT], config(3), "controller_node,trajectory_node",
                                         overrides, "plant")
