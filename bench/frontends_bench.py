@@ -88,7 +88,7 @@ def lockstep_rate(controller, session):
         run.kill()
     if run.returncode != 0:
         raise SystemExit(f"frontends_bench: the run failed: {err}")
-    return float(re.search(r"lockstep \d+ steps in [0-9.]+ s \(([0-9.]+) steps/s\)", err).group(1))
+    return float(re.search(r"lockstep \d+ steps in [0-9.]+ s \(([0-9.]+) steps/s", err).group(1))
 
 
 def main():

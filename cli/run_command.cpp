@@ -141,7 +141,7 @@ int supervise(const runtime::RunConfig& config, const std::string& config_path,
         recorder.announce(config);
         announced = true;
       }
-      done = collector.collect(now() + std::chrono::milliseconds(announced ? 100 : 10));
+      done = collector.collect(now() + std::chrono::milliseconds(10));
       recorder.flush();
       if (collector.steps_recorded() != recorded) {
         if (recorded == 0) first_step = now();

@@ -11,7 +11,7 @@
 namespace subtask::dds {
 namespace {
 
-constexpr std::int64_t kWindow = 256;  // < the step QoS's max_samples
+constexpr std::int64_t kWindow = 64;  // < the step QoS's max_samples
 
 int run(const runtime::RunConfig& c) {
   Participant participant(c.dds, "trajectory_node");

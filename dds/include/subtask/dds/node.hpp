@@ -60,6 +60,11 @@ bool take_next(Reader& reader, Msg& out, const runtime::DdsConfig& dds, const st
   return w == Wait::ok;
 }
 
+// dds.resend_period as a duration.
+inline Clock::duration resend_interval(const runtime::DdsConfig& dds) {
+  return std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(dds.resend_period));
+}
+
 // The sample of step k, as every step consumer takes it: older samples (repeats, or steps a
 // realtime consumer skipped) are passed over, a newer one means samples were lost, and
 // dds.peer_timeout of silence is NodeError as in take_next(). `ask_again()` runs every
@@ -69,7 +74,7 @@ template <typename Reader, typename Msg, typename Ask = void (*)()>
 bool take_step(Reader& reader, std::int64_t k, Msg& out, const runtime::DdsConfig& dds, const std::string& peer,
                const std::string& topic, Ask ask_again = [] {}) {
   const auto give_up = peer_deadline(dds);
-  const auto period = std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(dds.resend_period));
+  const Clock::duration period = resend_interval(dds);
   for (;;) {
     const Wait w = reader.take(out, std::min(give_up, Clock::now() + period));
     if (w == Wait::stopped) return false;
@@ -94,7 +99,7 @@ bool take_step(Reader& reader, std::int64_t k, Msg& out, const runtime::DdsConfi
 template <typename Reader, typename Msg, typename HasAll>
 bool take_state(Reader& reader, Msg& out, std::int64_t final_k, const runtime::DdsConfig& dds, HasAll has_all) {
   const auto give_up = peer_deadline(dds);
-  const auto period = std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(dds.resend_period));
+  const Clock::duration period = resend_interval(dds);
   for (;;) {
     const Wait w = reader.take(out, std::min(give_up, Clock::now() + period));
     if (w != Wait::timeout) return w == Wait::ok;
