@@ -21,7 +21,6 @@ constexpr const char* kUsage =
     "DDS settings; --session\n"
     "joins a run's session (the one `subtask run` prints; none: the hand-started nodes').\n";
 
-constexpr auto kFlushPeriod = std::chrono::milliseconds(250);  // at most this much is lost to a kill
 constexpr auto kMatchPoll = std::chrono::milliseconds(10);     // until the step topics match, and leave
 
 }  // namespace
@@ -57,7 +56,7 @@ int record_command(const Args& args) {
     dds::Recorder recorder(participant, topics, out);
     bool announced = false;  // as a recorder the plant counts
     while (!dds::stop_requested() && !(until_end && recorder.saw_last_state())) {
-      std::this_thread::sleep_for(announced ? kFlushPeriod : kMatchPoll);
+      std::this_thread::sleep_for(announced ? dds::Recorder::kFlushPeriod : kMatchPoll);
       if (!announced && recorder.writers_matched()) {
         recorder.announce(config);
         announced = true;

@@ -103,8 +103,8 @@ int supervise(const runtime::RunConfig& config, const std::string& config_path,
               const std::string& out_dir, bool record, bool& killed) {
   runtime::RunRecorder summary(config, out_dir);
   dds::StepCollector collector(config, summary);
-  // One set of readers for the collector and the MCAP file: a second reader process would cost
-  // every writer a send per sample (about a quarter of the lockstep rate here).
+  // One set of readers for the collector and the MCAP file: a second reader process costs
+  // every writer a send per sample (recorded runs went 1.5-1.7x faster without it).
   dds::Participant participant(config.dds, "subtask_run");
   dds::Recorder recorder(participant, {}, record ? out_dir + "/run.mcap" : "",
                          [&](const std::string& topic, const std::vector<std::uint8_t>& cdr) { collector.offer(topic, cdr); });
@@ -132,6 +132,7 @@ int supervise(const runtime::RunConfig& config, const std::string& config_path,
   };
   const auto now = [] { return dds::Clock::now(); };
   auto last_progress = now();
+  auto last_flush = now();
   double stall_limit = config.dds.peer_timeout + kStartupGrace;
   std::chrono::steady_clock::time_point first_step;
   long recorded = 0;
@@ -142,7 +143,10 @@ int supervise(const runtime::RunConfig& config, const std::string& config_path,
         announced = true;
       }
       done = collector.collect(now() + std::chrono::milliseconds(10));
-      recorder.flush();
+      if (now() - last_flush >= dds::Recorder::kFlushPeriod) {
+        recorder.flush();
+        last_flush = now();
+      }
       if (collector.steps_recorded() != recorded) {
         if (recorded == 0) first_step = now();
         recorded = collector.steps_recorded();

@@ -10,6 +10,7 @@
 #pragma once
 
 #include <atomic>
+#include <chrono>
 #include <cstdint>
 #include <functional>
 #include <memory>
@@ -30,6 +31,9 @@ namespace subtask::dds {
 
 class Recorder {
  public:
+  // How often the open chunk is written out (flush()): at most this much is lost to a kill.
+  static constexpr std::chrono::milliseconds kFlushPeriod{250};
+
   // Called for each recorded sample, from the middleware's threads, one call at a time.
   using Tap = std::function<void(const std::string& topic, const std::vector<std::uint8_t>& cdr)>;
 
