@@ -21,7 +21,7 @@ constexpr const char* kUsage =
     "DDS settings; --session\n"
     "joins a run's session (the one `subtask run` prints; none: the hand-started nodes').\n";
 
-constexpr auto kMatchPoll = std::chrono::milliseconds(10);     // until the step topics match, and leave
+constexpr auto kMatchPoll = std::chrono::milliseconds(10);  // until the step topics match
 
 }  // namespace
 
@@ -54,24 +54,13 @@ int record_command(const Args& args) {
   try {
     dds::Participant participant(config.dds, "subtask_record");
     dds::Recorder recorder(participant, topics, out);
-    bool announced = false;  // as a recorder the plant counts
     while (!dds::stop_requested() && !(until_end && recorder.saw_last_state())) {
+      const bool announced = recorder.announce_when_matched(config);  // a recorder the plant counts
       std::this_thread::sleep_for(announced ? dds::Recorder::kFlushPeriod : kMatchPoll);
-      if (!announced && recorder.writers_matched()) {
-        recorder.announce(config);
-        announced = true;
-      }
       recorder.flush();
     }
-    // The run has ended, or it is being stopped: its nodes may still be sending. Each waits for
-    // its samples' acknowledgements before it leaves, so once no step publisher is left,
-    // everything they sent is here (at most dds.peer_timeout).
-    const auto deadline = dds::peer_deadline(config.dds);
-    while (recorder.step_writers_present() && std::chrono::steady_clock::now() < deadline) {
-      std::this_thread::sleep_for(kMatchPoll);
-      recorder.flush();
-    }
-    recorder.close();
+    // The run has ended, or it is being stopped: its nodes may still be sending.
+    recorder.finish(dds::peer_deadline(config.dds));
     std::string counts;
     for (const auto& [topic, n] : recorder.counts()) counts += (counts.empty() ? "" : ", ") + topic + " " + std::to_string(n);
     std::fprintf(stderr, "subtask record: %s: %llu messages (%s)\n", out.c_str(),

@@ -2,7 +2,6 @@
 #include <cstdio>
 #include <algorithm>
 #include <iostream>
-#include <thread>
 #include <unistd.h>
 
 #include "child_processes.hpp"
@@ -108,26 +107,17 @@ int supervise(const runtime::RunConfig& config, const std::string& config_path,
   dds::Participant participant(config.dds, "subtask_run");
   dds::Recorder recorder(participant, {}, record ? out_dir + "/run.mcap" : "",
                          [&](const std::string& topic, const std::vector<std::uint8_t>& cdr) { collector.offer(topic, cdr); });
-  bool announced = false;  // as the recorder the plant counts
 
   ChildProcesses nodes;
   std::vector<std::string> node_args{"--config", config_path};
   for (const std::string& o : overrides) node_args.insert(node_args.end(), {"--set", o});
   for (const std::string& node : local) nodes.start(node, executable_dir() + "/" + node, node_args);
 
-  // Records until no step publisher is left (each leaves once its samples are acknowledged, so
-  // then everything it sent is here), at most dds.peer_timeout, and finishes the file.
-  const auto finish_recording = [&] {
-    for (const auto end = dds::peer_deadline(config.dds); recorder.step_writers_present() && dds::Clock::now() < end;) {
-      std::this_thread::sleep_for(std::chrono::milliseconds(10));
-    }
-    recorder.close();
-  };
   const auto fail = [&](const std::string& why) {
     std::fprintf(stderr, "subtask run: %s\n", why.c_str());
     killed |= nodes.stop_all(kStopGrace);
     for (const auto& c : nodes.children()) killed |= c.signal != 0;
-    finish_recording();
+    recorder.finish(dds::peer_deadline(config.dds));
     return 1;
   };
   const auto now = [] { return dds::Clock::now(); };
@@ -138,10 +128,7 @@ int supervise(const runtime::RunConfig& config, const std::string& config_path,
   long recorded = 0;
   try {
     for (bool done = false; !done;) {
-      if (!announced && recorder.writers_matched()) {
-        recorder.announce(config);
-        announced = true;
-      }
+      recorder.announce_when_matched(config);  // as the recorder the plant counts
       done = collector.collect(now() + std::chrono::milliseconds(10));
       if (now() - last_flush >= dds::Recorder::kFlushPeriod) {
         recorder.flush();
@@ -174,7 +161,7 @@ int supervise(const runtime::RunConfig& config, const std::string& config_path,
   for (const auto& c : nodes.children()) {
     if (c.failed()) return fail(c.describe());
   }
-  finish_recording();
+  recorder.finish(dds::peer_deadline(config.dds));
   nlohmann::json extra{{"mode", config.mode}, {"dds_profile", config.dds.profile}};
   if (config.mode == "realtime") extra["realtime"] = collector.realtime_summary();
   std::cout << summary.finish(wall, extra).dump(2) << "\n";

@@ -4,6 +4,7 @@
 #include <array>
 #include <chrono>
 #include <map>
+#include <thread>
 #include <fastdds/dds/subscriber/DataReader.hpp>
 #include <fastdds/dds/subscriber/DataReaderListener.hpp>
 #include <fastdds/dds/subscriber/SampleInfo.hpp>
@@ -114,14 +115,15 @@ void Recorder::write(Channel& channel, const std::vector<std::uint8_t>& bytes, s
   }
   if (tap_) tap_(channel.name, bytes);
   ++channel.count;
-  ++total_;
   if (channel.is_state) {
     const auto values = recording::decode_cdr(state_type_, bytes);
     if (std::get<bool>(values[state_last_field_])) saw_last_ = true;
   }
 }
 
-void Recorder::announce(const runtime::RunConfig& config) {
+bool Recorder::announce_when_matched(const runtime::RunConfig& config) {
+  if (announcement_) return true;
+  if (!writers_matched()) return false;
   msg::NodeAnnounce a = announcement(config, Role::recorder, node_name(Role::recorder));
   msg::NodeAnnouncePubSubType type;
   eprosima::fastrtps::rtps::SerializedPayload_t payload(type.getSerializedSizeProvider(&a)());
@@ -131,11 +133,20 @@ void Recorder::announce(const runtime::RunConfig& config) {
   announcement_.emplace(participant_, t.topic, eprosima::fastdds::dds::TypeSupport(new RawType(t.type, t.max_size)),
                         event_writer_qos(participant_.config()));
   if (!announcement_->write(sample)) throw NodeError("could not publish the recorder's announcement");
+  return true;
 }
 
 void Recorder::flush() {
   std::lock_guard<std::mutex> lock(mutex_);
   if (writer_) writer_->flush_chunk();
+}
+
+void Recorder::finish(Clock::time_point deadline) {
+  while (step_writers_present() && Clock::now() < deadline) {
+    std::this_thread::sleep_for(std::chrono::milliseconds(10));
+    flush();
+  }
+  close();
 }
 
 void Recorder::close() {
@@ -159,8 +170,9 @@ std::vector<std::pair<std::string, std::uint64_t>> Recorder::counts() const {
 }
 
 std::uint64_t Recorder::total() const {
-  std::lock_guard<std::mutex> lock(mutex_);
-  return total_;
+  std::uint64_t n = 0;
+  for (const auto& [topic, count] : counts()) n += count;
+  return n;
 }
 
 }  // namespace subtask::dds

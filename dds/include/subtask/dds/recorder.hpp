@@ -43,21 +43,21 @@ class Recorder {
            Tap tap = nullptr);
   ~Recorder();
 
-  // Announces this recorder to the run's plant (the start handshake, handshake.hpp), through
-  // the recorder's own `announce` topic: this participant cannot hold a typed one beside it.
-  // Call once writers_matched(). Throws NodeError if it cannot publish.
-  void announce(const runtime::RunConfig& config);
+  // Announces this recorder to the run's plant (the start handshake, handshake.hpp) once every
+  // recorded step topic has matched a publisher; call periodically. True once announced.
+  // Through the recorder's own `announce` topic: this participant cannot hold a typed one
+  // beside it. Throws NodeError if it cannot publish.
+  bool announce_when_matched(const runtime::RunConfig& config);
 
   // Writes the open chunk to disk (call periodically).
   void flush();
+  // Records until no recorded step topic has a publisher left (each node leaves once its
+  // samples are acknowledged, so then everything it sent is here) or until `deadline`, and
+  // finishes the file.
+  void finish(Clock::time_point deadline);
   // Finishes the file.
   void close();
 
-  // Whether every recorded step topic has matched a publisher (then it may announce, see
-  // handshake.hpp).
-  bool writers_matched() const;
-  // Whether any recorded step topic still has a publisher (a node that has not left yet).
-  bool step_writers_present() const;
   // Whether the final joint_state (last = true) has been recorded.
   bool saw_last_state() const { return saw_last_.load(); }
   // Messages recorded per topic (in project_topics() order of the recorded topics).
@@ -66,13 +66,14 @@ class Recorder {
 
  private:
   class Channel;
+  bool writers_matched() const;
+  bool step_writers_present() const;
   void write(Channel& channel, const std::vector<std::uint8_t>& bytes, std::int64_t source_ns);
 
   Participant& participant_;
   mutable std::mutex mutex_;
   std::optional<recording::McapWriter> writer_;
   Tap tap_;
-  std::uint64_t total_ = 0;
   recording::IdlStruct state_type_;  // to read joint_state's `last` flag
   std::size_t state_last_field_ = 0;
   std::vector<std::unique_ptr<Channel>> channels_;
