@@ -48,7 +48,7 @@ def take_step(reader, k, peer, timeout=None, on_older=None, ask_again=None, rese
             wait = max(0.0, min(wait, give_up - time.monotonic()))
         sample = reader.take(wait)
         if sample is None:
-            if ask_again and (give_up is None or time.monotonic() < give_up):
+            if ask_again and time.monotonic() < give_up:
                 ask_again()
                 continue
             raise PeerError(f"{peer} sent no {reader.topic} for step {k} in time")
