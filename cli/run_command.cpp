@@ -2,6 +2,7 @@
 #include <cstdio>
 #include <algorithm>
 #include <iostream>
+#include <optional>
 #include <unistd.h>
 
 #include "child_processes.hpp"
@@ -22,9 +23,10 @@ constexpr const char* kUsage =
     "only those named: the others run elsewhere, e.g. on another host), records every\n"
     "step over DDS, prints the summary as JSON and, with --out, writes DIR/summary.json and\n"
     "DIR/timeseries.csv (the same files as `subtask sim`) and DIR/run.mcap (every topic, recorded\n"
-    "as `subtask record` does; --no-record leaves it out). A node that fails, a run that makes no\n"
-    "progress for dds.peer_timeout, or Ctrl-C stops every node; the exit code is then non-zero\n"
-    "and the message names the node. Each run has a DDS session of its own (run-PID, printed on\n"
+    "as `subtask record` does; --no-record leaves it out). A run that makes no progress for\n"
+    "dds.peer_timeout, or Ctrl-C, stops every node (exit code 1 or 130); a node that fails is\n"
+    "named, and the run goes on until the plant has brought the arm to its safe state. A run that\n"
+    "ends in the safe state or leaves a joint limit exits 3, with the summary. Each run has a DDS session of its own (run-PID, printed on\n"
     "stderr), so runs side by side never see each other; --session NAME joins nodes started\n"
     "elsewhere with the same --session.\n";
 
@@ -126,6 +128,11 @@ int supervise(const runtime::RunConfig& config, const std::string& config_path,
   double stall_limit = config.dds.peer_timeout + kStartupGrace;
   std::chrono::steady_clock::time_point first_step;
   long recorded = 0;
+  // A controller or trajectory that fails does not end the run at once: the plant notices the
+  // silence and brings the arm to its safe state first (within dds.peer_timeout and
+  // kSafeStopTime), which is recorded.
+  std::optional<ChildProcesses::Child> failed;
+  dds::Clock::time_point safe_deadline;
   try {
     for (bool done = false; !done;) {
       recorder.announce_when_matched(config);  // as the recorder the plant counts
@@ -140,12 +147,19 @@ int supervise(const runtime::RunConfig& config, const std::string& config_path,
         last_progress = now();
         stall_limit = config.dds.peer_timeout;
       }
-      if (const auto failed = nodes.reap()) return fail(failed->describe());
+      if (const auto f = nodes.reap(); f && !failed && f->code != dds::kExitUnsafe) {
+        if (f->name == "plant_node") return fail(f->describe());  // nothing else can stop the arm
+        failed = f;
+        std::fprintf(stderr, "subtask run: %s; waiting for the plant's safe state\n", f->describe().c_str());
+        safe_deadline = now() + std::chrono::duration_cast<dds::Clock::duration>(std::chrono::duration<double>(
+                                    config.dds.peer_timeout + kSafeStopTime + kStartupGrace));
+      }
       if (done) break;
       if (dds::stop_requested()) {
         fail("interrupted");
         return dds::kExitInterrupted;
       }
+      if (failed && now() > safe_deadline) return fail(failed->describe());
       if (std::chrono::duration<double>(now() - last_progress).count() > stall_limit) {
         return fail("no step recorded for " + std::to_string(stall_limit) + " s (at step " +
                     std::to_string(recorded) + ")");
@@ -157,15 +171,20 @@ int supervise(const runtime::RunConfig& config, const std::string& config_path,
   }
   const double wall = std::chrono::duration<double>(now() - first_step).count();
   if (!nodes.wait_all(config.dds.peer_timeout + kStartupGrace)) return fail("the nodes did not exit after the run");
-  if (const auto failed = nodes.reap()) return fail(failed->describe());
+  nodes.reap();
+  const runtime::SafetyReport& safety = collector.safety();
   for (const auto& c : nodes.children()) {
-    if (c.failed()) return fail(c.describe());
+    if (!failed && c.failed() && !(c.code == dds::kExitUnsafe && !safety.ok())) failed = c;
   }
+  if (failed && safety.ok()) return fail(failed->describe());
   recorder.finish(dds::peer_deadline(config.dds));
   nlohmann::json extra{{"mode", config.mode}, {"dds_profile", config.dds.profile}};
   if (config.mode == "realtime") extra["realtime"] = collector.realtime_summary();
-  std::cout << summary.finish(wall, extra).dump(2) << "\n";
-  return 0;
+  std::cout << summary.finish(wall, safety, extra).dump(2) << "\n";
+  if (safety.ok()) return 0;
+  std::fprintf(stderr, "subtask run: %s%s\n", safety.describe().c_str(),
+               failed ? ("; " + failed->describe()).c_str() : "");
+  return dds::kExitUnsafe;
 }
 
 }  // namespace

@@ -6,6 +6,7 @@
 #include "subtask/simbody/simbody_plant.hpp"
 #include "arguments.hpp"
 #include "subtask/runtime/in_process_run.hpp"
+#include "subtask/runtime/run_recorder.hpp"
 
 namespace subtask::cli {
 namespace {
@@ -13,7 +14,8 @@ namespace {
 constexpr const char* kUsage =
     "usage: subtask sim CONFIG [--out DIR] [--set key.path=value]... [--quiet]\n"
     "Runs plant, controller and trajectory in one process, prints the summary as JSON and, with\n"
-    "--out, writes DIR/summary.json and DIR/timeseries.csv.\n";
+    "--out, writes DIR/summary.json and DIR/timeseries.csv. A run whose plant went to its safe\n"
+    "state, or that left a joint limit, exits 3 (the summary's \"safety\" says why).\n";
 
 }  // namespace
 
@@ -64,6 +66,11 @@ int sim_command(const Args& args) {
   try {
     const nlohmann::json summary = runtime::run_in_process(config, simbody::make_plant, out_dir, progress);
     std::cout << summary.dump(2) << "\n";
+    const nlohmann::json& safety = summary["safety"];
+    if (!safety["ok"].get<bool>()) {
+      std::fprintf(stderr, "subtask sim: %s: %s\n", config_path.c_str(), safety["message"].get<std::string>().c_str());
+      return runtime::kExitUnsafe;
+    }
   } catch (const runtime::RunError& e) {
     std::fprintf(stderr, "subtask sim: %s: %s\n", config_path.c_str(), e.what());
     return 1;

@@ -1,6 +1,9 @@
 // controller_node: the general subtask controller on DDS. For every joint_state it takes the
 // task_setpoint of the same step, applies due controller_commands (each also published on
-// applied_command), and answers with the joint_torque and controller_status of that step.
+// applied_command), and answers with the joint_torque and controller_status of that step. In
+// realtime mode a setpoint that has not come in time is not waited for: the controller holds
+// the last desired position at zero velocity for the rest of the run and exits 3.
+#include <deque>
 #include <set>
 #include <vector>
 
@@ -37,7 +40,12 @@ class ControllerNode {
         !handshake_.start()) {
       return kExitInterrupted;
     }
-    const int code = answer_states();
+    int code = answer_states();
+    if (code == kExitOk && setpoint_held_) {
+      std::fprintf(stderr, "controller_node: held the arm from step %lld on: trajectory_node's task_setpoint stopped coming\n",
+                   static_cast<long long>(held_from_));
+      code = kExitUnsafe;
+    }
     wait_acknowledged(exit_ack_timeout(config_.dds, code), torque_, status_, applied_);
     return code;
   }
@@ -121,11 +129,42 @@ class ControllerNode {
     next_state_ = s.k() + 1;
   }
 
+  // Lockstep (and the first realtime step): task_setpoint k, waited for. Realtime: setpoint k if
+  // it has come (the trajectory publishes ahead); once one is missing, the last desired position
+  // at zero velocity, from then on.
+  bool setpoint_for(std::int64_t k, runtime::Setpoint& sp) {
+    msg::TaskSetpoint m;
+    if (lockstep_ || k == 0) {
+      if (!take_step(setpoints_, k, m, config_.dds, "trajectory_node", topic::kTaskSetpoint)) return false;
+      sp = last_setpoint_ = from_msg(m);
+      return true;
+    }
+    if (setpoint_held_) {
+      while (setpoints_.try_take(m)) {  // late setpoints are not used: the reader is kept empty
+      }
+    } else {
+      while ((ahead_.empty() || ahead_.back().k() < k) && setpoints_.try_take(m)) ahead_.push_back(m);
+      while (!ahead_.empty() && ahead_.front().k() < k) ahead_.pop_front();
+      if (!ahead_.empty() && ahead_.front().k() == k) {
+        sp = last_setpoint_ = from_msg(ahead_.front());
+        return true;
+      }
+      setpoint_held_ = true;
+      held_from_ = k;
+      last_setpoint_.value.xd.setZero();
+      last_setpoint_.value.xdd.setZero();
+      std::fprintf(stderr, "controller_node: step %lld: no task_setpoint in time: holding the last desired position\n",
+                   static_cast<long long>(k));
+    }
+    sp = last_setpoint_;
+    sp.k = k;
+    return true;
+  }
+
   bool step(const msg::JointState& m) {
     const runtime::JointState state = from_msg(m);
-    msg::TaskSetpoint setpoint;
-    if (!take_step(setpoints_, state.k, setpoint, config_.dds, "trajectory_node", topic::kTaskSetpoint)) return false;
-    const runtime::Setpoint sp = from_msg(setpoint);
+    runtime::Setpoint sp;
+    if (!setpoint_for(state.k, sp)) return false;
     apply_commands(state.k);
     const auto start = Clock::now();
     runtime::JointTorque torque;
@@ -133,6 +172,7 @@ class ControllerNode {
     const double us = std::chrono::duration<double, std::micro>(Clock::now() - start).count();
     last_torque_ = to_msg(torque);
     msg::ControllerStatus status = to_msg(state.k, state.t, subtask_, command_id_, status_value_, !ok, us);
+    status.setpoint_held(setpoint_held_);
     if (!torque_.write(last_torque_)) throw NodeError("could not publish joint_torque " + std::to_string(state.k));
     if (!status_.write(status)) throw NodeError("could not publish controller_status " + std::to_string(state.k));
     if (!ok) throw NodeError("step " + std::to_string(state.k) + ": the joint_state was not finite");
@@ -159,6 +199,10 @@ class ControllerNode {
   long long command_id_ = 0;                      // the last applied
   std::int64_t next_state_ = 0;                   // the step of the joint_state due next
   msg::JointTorque last_torque_;                  // the answer to state next_state_ - 1
+  runtime::Setpoint last_setpoint_;               // the one used last
+  std::deque<msg::TaskSetpoint> ahead_;           // realtime: setpoints taken, not yet due
+  bool setpoint_held_ = false;                    // realtime: holding since step held_from_
+  std::int64_t held_from_ = -1;
 };
 
 }  // namespace

@@ -1,10 +1,12 @@
-# subtask::core — Eigen only: model, kinematics, dynamics, the subtask controller, subtasks, trajectory.
+# subtask::core — Eigen only: model, kinematics, dynamics, the subtask controller, subtasks,
+# trajectory, plant and its safety supervision.
 subtask_add_library(core
   src/kinematics.cpp
   src/manipulability.cpp
   src/dynamics.cpp
   src/plant.cpp
   src/pseudo_inverse.cpp
+  src/safety.cpp
   src/subtask.cpp
   src/subtask_controller.cpp
   src/trajectory.cpp)

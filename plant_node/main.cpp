@@ -1,6 +1,8 @@
 // plant_node: the simulated LWA 4D on DDS. It owns the clock: it publishes joint_state k and
 // applies the joint_torque of step k (lockstep), or steps on the wall clock and holds the last
-// torque (realtime), publishing plant_status for every step.
+// torque (realtime), publishing plant_status for every step. Its safety supervisor
+// (subtask/safety.hpp) takes over when the controller falls silent or a limit is left: the
+// plant then holds or brakes the arm, says so in plant_status and on stderr, and exits 3.
 #include <algorithm>
 #include <thread>
 #include <vector>
@@ -38,20 +40,35 @@ class PlantNode {
         !handshake_.start()) {
       return kExitInterrupted;
     }
-    const int code = config_.mode == "lockstep" ? lockstep() : realtime();
-    if (code == kExitOk) publish_state(true);
+    int code = config_.mode == "lockstep" ? lockstep() : realtime();
+    if (code == kExitOk) code = safety_verdict();
+    if (code != kExitInterrupted) publish_state(true);
     wait_acknowledged(exit_ack_timeout(config_.dds, code), state_, status_);
     return code;
   }
 
  private:
+  // kExitUnsafe, with the reason on stderr, if the supervisor tripped or a limit was left.
+  int safety_verdict() const {
+    const SafetySupervisor& s = plant_.safety();
+    if (s.state() != SafeState::none) {
+      std::fprintf(stderr, "plant_node: ended in its safe state (%s): %s\n", safe_state_name(s.state()), s.reason().c_str());
+      return kExitUnsafe;
+    }
+    if (!s.first_violation().empty()) {
+      std::fprintf(stderr, "plant_node: the arm left its limits (plant.enforce_limits is off): %s\n",
+                   s.first_violation().c_str());
+      return kExitUnsafe;
+    }
+    return kExitOk;
+  }
+
   void publish_state(bool last) {
     msg::JointState m = to_msg(plant_.state(), last);
     if (!state_.write(m)) throw NodeError("could not publish joint_state " + std::to_string(m.k()));
   }
 
-  // Applies one torque and fills in what happened (publish_status() sends it); throws on a
-  // plant fault.
+  // Applies one torque (or the safe state) and fills in what happened (publish_status() sends it).
   void apply(const runtime::JointTorque& torque, msg::PlantStatus& status) {
     const std::int64_t k = plant_.state().k;
     const PlantStepStatus ps = plant_.apply(torque);
@@ -60,51 +77,68 @@ class PlantNode {
     status.t(static_cast<double>(k) * config_.plant.dt);
     status.clamped(ps.clamped);
     status.outside_limits(ps.outside_limits);
+    status.over_speed(ps.over_speed);
     status.fault(ps.fault || ps.diverged);
     status.clamped_steps(clamped_steps_);
-    if (ps.fault) status.message("refused a non-finite torque");
-    if (ps.diverged) status.message("the integration diverged (friction too stiff for dt?)");
-    if (status.fault()) {
-      publish_status(status);
-      throw NodeError("step " + std::to_string(k) + ": " + status.message().to_string());
+    // The safe state and the message, once set, stay in every later status.
+    const SafetySupervisor& safety = plant_.safety();
+    if (safety.state() != SafeState::none && status.safe_state().size() == 0) {
+      status.safe_state(safe_state_name(safety.state()));
+      status.message(bounded(safety.reason()));
+      std::fprintf(stderr, "plant_node: safe state %s: %s\n", safe_state_name(safety.state()), safety.reason().c_str());
+    } else if (status.message().size() == 0 && !safety.first_violation().empty()) {
+      status.message(bounded(safety.first_violation()));
     }
   }
+
+  // `text` cut to plant_status.message's bound.
+  static std::string bounded(const std::string& text) { return text.substr(0, 128); }
 
   void publish_status(msg::PlantStatus& status) {
     if (!status_.write(status)) throw NodeError("could not publish plant_status " + std::to_string(status.k()));
   }
 
-  // Joint_state k is sent again while joint_torque k is missing (lockstep_reader_qos()).
+  // Joint_state k is sent again while joint_torque k is missing (lockstep_reader_qos()). A
+  // controller that stays silent for dds.peer_timeout or leaves is lost: the safe state.
   bool wait_torque(long k, msg::JointTorque& m) {
-    return take_step(torque_, k, m, config_.dds, "controller_node", topic::kJointTorque, [&] {
-      publish_state(false);  // the same state again
-      ++states_resent_;
-    });
+    try {
+      return take_step(torque_, k, m, config_.dds, "controller_node", topic::kJointTorque, [&] {
+        publish_state(false);  // the same state again
+        ++states_resent_;
+      });
+    } catch (const NodeError& e) {
+      plant_.command_lost(e.what());
+      return true;
+    }
   }
+
+  bool safe() const { return plant_.safety().state() != SafeState::none; }
 
   int lockstep() {
     msg::JointTorque m;
     msg::PlantStatus status;
     const auto start = Clock::now();
-    for (long k = 0; k < config_.steps(); ++k) {
+    long k = 0;
+    for (; k < config_.steps() && !plant_.safe_phase_over(); ++k) {
       publish_state(false);
       if (k > 0) publish_status(status);  // step k-1's, once step k is under way
-      if (!wait_torque(k, m)) return kExitInterrupted;
-      apply(from_msg(m), status);
+      if (!safe() && !wait_torque(k, m)) return kExitInterrupted;
+      apply(from_msg(m), status);  // in the safe state, the torque is not used
     }
-    if (config_.steps() > 0) publish_status(status);
+    if (k > 0) publish_status(status);
     const double wall = std::chrono::duration<double>(Clock::now() - start).count();
-    std::fprintf(stderr, "plant_node: lockstep %ld steps in %.3f s (%.0f steps/s; %llu states sent again)\n",
-                 config_.steps(), wall, static_cast<double>(config_.steps()) / wall,
-                 static_cast<unsigned long long>(states_resent_));
+    std::fprintf(stderr, "plant_node: lockstep %ld steps in %.3f s (%.0f steps/s; %llu states sent again)\n", k, wall,
+                 static_cast<double>(k) / wall, static_cast<unsigned long long>(states_resent_));
     return kExitOk;
   }
 
   // Steps every dt of wall time with the newest torque; a torque not computed from the latest
   // state is stale (counted) and the previous one is held, as a drive would. Like a drive, it
-  // starts its clock only once the controller has answered the first state.
+  // starts its clock only once the controller has answered the first state, and goes to its
+  // safe state when no new torque has come for plant.command_timeout.
   int realtime() {
     const auto dt = std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(config_.plant.dt));
+    const long patience = std::max(1L, std::lround(config_.safety.command_timeout / config_.plant.dt));
     runtime::JointTorque held;
     msg::JointTorque m;
     msg::PlantStatus status;
@@ -112,7 +146,8 @@ class PlantNode {
     std::vector<double> periods;
     periods.reserve(static_cast<std::size_t>(config_.steps()));
     Clock::time_point next, last_tick;
-    for (long k = 0; k < config_.steps(); ++k) {
+    long k = 0, last_new = 0;  // last_new: the tick of the newest torque
+    for (; k < config_.steps() && !plant_.safe_phase_over(); ++k) {
       if (stop_requested()) return kExitInterrupted;
       publish_state(false);
       bool fresh = true;
@@ -126,10 +161,18 @@ class PlantNode {
       const auto now = Clock::now();
       const double period_us = std::chrono::duration<double, std::micro>(now - last_tick).count();
       last_tick = now;
-      if (k > 0) {
+      if (k > 0 && !safe()) {
         std::size_t dropped = 0;
-        fresh = torque_.take_latest(m, dropped) && m.k() == k;
-        if (fresh) held = from_msg(m);
+        const bool got = torque_.take_latest(m, dropped) && m.k() > held.k;
+        if (got) {
+          held = from_msg(m);
+          last_new = k;
+        }
+        fresh = got && m.k() == k;
+        if (k - last_new >= patience) {
+          plant_.command_lost("controller_node sent no new joint_torque for " + std::to_string(k - last_new) +
+                              " ticks (plant.command_timeout " + std::to_string(config_.safety.command_timeout) + " s)");
+        }
       }
       stale += !fresh;
       periods.push_back(period_us);
@@ -142,7 +185,7 @@ class PlantNode {
     std::sort(periods.begin(), periods.end());
     const auto pct = [&](double p) { return periods[static_cast<std::size_t>(p * static_cast<double>(periods.size() - 1))]; };
     std::fprintf(stderr, "plant_node: realtime period p50 %.1f us, p99 %.1f us, max %.1f us; %llu stale commands of %ld\n",
-                 pct(0.5), pct(0.99), periods.back(), static_cast<unsigned long long>(stale), config_.steps());
+                 pct(0.5), pct(0.99), periods.back(), static_cast<unsigned long long>(stale), k);
     return kExitOk;
   }
 

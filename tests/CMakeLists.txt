@@ -29,6 +29,9 @@ target_link_libraries(controller_test PRIVATE subtask::urdf)
 subtask_test(reference_controller_test reference_controller_test.cpp reference_controller.cpp)
 target_link_libraries(reference_controller_test PRIVATE subtask::urdf subtask::simbody)
 
+subtask_test(safety_test safety_test.cpp)
+target_link_libraries(safety_test PRIVATE subtask::urdf subtask::simbody)
+
 subtask_test(simulation_test simulation_test.cpp)
 target_link_libraries(simulation_test PRIVATE subtask::runtime subtask::simbody)
 
@@ -97,18 +100,20 @@ set_tests_properties(cli_test PROPERTIES TIMEOUT 120)
 
 # The DDS system, process by process (tests/dds_test.sh); each case in its own DDS domain.
 set(dds_domain 40)
-foreach(case lockstep_matches_in_process transports_agree realtime node_killed subtask_switch two_hosts
-    nodes_by_hand concurrent_runs commands_in_order plant_memory_flat handshake start_race)
+foreach(case lockstep_matches_in_process transports_agree realtime watchdog_lockstep subtask_switch two_hosts
+    nodes_by_hand concurrent_runs commands_in_order plant_memory_flat handshake start_race watchdog_realtime
+    watchdog_by_hand)
   add_test(NAME dds_${case} COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/dds_test.sh ${case}
     ${CMAKE_BINARY_DIR}/bin ${PROJECT_SOURCE_DIR} ${dds_domain})
   set_tests_properties(dds_${case} PROPERTIES TIMEOUT 400 SKIP_RETURN_CODE 77)
   math(EXPR dds_domain "${dds_domain} + 1")
 endforeach()
 # Wall-clock timing, and a /dev/shm check: not beside other runs.
-set_tests_properties(dds_realtime dds_node_killed dds_nodes_by_hand PROPERTIES RUN_SERIAL TRUE)
+set_tests_properties(dds_realtime dds_watchdog_lockstep dds_watchdog_realtime dds_watchdog_by_hand dds_nodes_by_hand
+  PROPERTIES RUN_SERIAL TRUE)
 
 # Recordings (tests/recording_test.sh); each case in its own DDS domain.
-set(recording_domain 52)  # after the dds cases (40..51)
+set(recording_domain 80)  # after the dds cases (40..53) and the python, C and Rust ones (60..64)
 foreach(case counts_match_steps paused_recorder killed_recorder bad_input damaged_files foxglove_reader plot_report)
   add_test(NAME recording_${case} COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/recording_test.sh ${case}
     ${CMAKE_BINARY_DIR}/bin ${PROJECT_SOURCE_DIR} ${recording_domain} ${CMAKE_BINARY_DIR})

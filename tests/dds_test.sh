@@ -66,9 +66,11 @@ transports_agree)
   pass ;;
 
 realtime)
-  # 1 kHz on the wall clock: tracks within 1 mm and reports jitter and stale commands.
+  # 1 kHz on the wall clock: tracks within 1 mm and reports jitter and stale commands. A busy
+  # machine may miss 20 ticks in a row (the default plant.command_timeout): the watchdog has a
+  # case of its own.
   timeout 120 "$bin/subtask" run "$src/configs/paper_sim2.json" --set mode=realtime --set duration=5 \
-    "${dds[@]}" >"$tmp/rt.json" 2>"$tmp/rt.err" || fail "realtime run: $(cat "$tmp/rt.err")"
+    --set plant.command_timeout=1 "${dds[@]}" >"$tmp/rt.json" 2>"$tmp/rt.err" || fail "realtime run: $(cat "$tmp/rt.err")"
   /usr/bin/python3 - "$tmp/rt.json" <<'PY' || fail "realtime figures"
 import json, sys
 s = json.load(open(sys.argv[1]))
@@ -83,33 +85,92 @@ assert 900 < rt["period_p50_us"] < 1100, rt
 PY
   pass ;;
 
-node_killed)
-  # SIGKILL one node mid-run: the launcher names it, exits non-zero within seconds, and no
-  # process and no /dev/shm file is left behind.
+watchdog_lockstep|watchdog_realtime)
+  # SIGKILL, and SIGSTOP for 0.5 s, of each node mid-run. Lockstep: a paused node only pauses
+  # the run (the same state_sha256 as in-process); a killed controller or trajectory leaves the
+  # plant holding the arm (exit 3, the summary says why); a killed plant ends the run at once.
+  # Realtime: a silent controller makes the plant hold the arm within plant.command_timeout, a
+  # silent trajectory makes the controller hold it; the arm stays inside its velocity limits.
+  # Nothing is left behind, in the process table or in /dev/shm.
+  mode=${case_name#watchdog_}
+  cfg=$src/configs/paper_sim1.json
   segments_before=$(shm_segments)
-  for victim in controller_node plant_node trajectory_node; do
-    "$bin/subtask" run "$src/configs/paper_sim1.json" --set duration=600 "${dds[@]}" \
-      >"$tmp/out" 2>"$tmp/err" &
-    launcher=$!
-    children+=("$launcher")
-    for _ in $(seq 100); do
+  [ "$mode" = lockstep ] && ref=$(sim_hash "$cfg" --set duration=3)
+  for victim in controller_node trajectory_node plant_node; do
+    for sig in KILL STOP; do
+      [ "$victim/$sig/$mode" = "plant_node/STOP/realtime" ] && continue  # the plant's own clock
+      out=$tmp/$victim-$sig
+      duration=3
+      [ "$sig/$mode" = KILL/lockstep ] && duration=600  # killed long before its end
+      "$bin/subtask" run "$cfg" --set mode="$mode" --set duration=$duration "${dds[@]}" --out "$out" \
+        >"$out.json" 2>"$out.err" &
+      launcher=$!
+      children+=("$launcher")
+      # Mid-run: once the recording has a few hundred steps (it is flushed every 250 ms).
+      for _ in $(seq 600); do
+        [ "$(stat -c %s "$out/run.mcap" 2>/dev/null || echo 0)" -gt 300000 ] && break
+        kill -0 "$launcher" 2>/dev/null || fail "$victim/$sig: the run ended early: $(cat "$out.err")"
+        sleep 0.1
+      done
       pids=$(pgrep -P "$launcher" | tr '\n' ' ')
-      [ "$(echo $pids | wc -w)" -eq 3 ] && break
-      sleep 0.1
+      target=$(pgrep -P "$launcher" -f "$victim") || fail "$victim is not running"
+      kill -"$sig" "$target"
+      if [ "$sig" = STOP ]; then sleep 0.5; kill -CONT "$target"; fi
+      timeout 60 tail --pid="$launcher" -f /dev/null || fail "$victim/$sig: the launcher did not end within 60 s"
+      wait "$launcher"
+      code=$?
+      echo "$mode $victim SIG$sig: exit $code: $(tail -1 "$out.err")"
+      expect_code=3
+      case $victim/$sig/$mode in
+        */STOP/lockstep) expect_code=0 ;;
+        plant_node/KILL/*) expect_code=1 ;;
+      esac
+      [ "$code" -eq "$expect_code" ] || fail "$victim/$sig: exit $code, expected $expect_code: $(cat "$out.err")"
+      for p in $pids; do kill -0 "$p" 2>/dev/null && fail "$victim/$sig: process $p is left behind"; done
+      case $expect_code in
+        0) [ "$(field "$out.json" "['state_sha256']")" = "$ref" ] || fail "$victim/$sig: the paused run differs" ;;
+        1) grep -q "plant_node was killed by signal 9" "$out.err" || fail "$victim/$sig: $(cat "$out.err")" ;;
+        3) /usr/bin/python3 - "$out.json" "$victim" "$mode" <<'PY' || fail "$victim/$sig: summary: $(cat "$out.err")"
+import json, sys
+s, victim, mode = json.load(open(sys.argv[1])), sys.argv[2], sys.argv[3]
+safety = s["safety"]
+assert not safety["ok"], safety
+assert s["max_joint_speed_ratio"] < 1.0, s["max_joint_speed_ratio"]
+if mode == "realtime" and victim == "trajectory_node":
+    assert safety["setpoint_held_from_step"] > 0 and safety["safe_state"] == "", safety
+    assert max(s["max_abs_error_mm"]) < 1.0, s["max_abs_error_mm"]
+else:
+    assert safety["safe_state"] == "hold" and "controller_node" in safety["reason"], safety
+PY
+        ;;
+      esac
     done
-    sleep 1.5  # mid-run
-    target=$(pgrep -P "$launcher" -f "$victim") || fail "$victim is not running"
-    kill -9 "$target"
-    start=$(date +%s%N)
-    wait "$launcher"
-    code=$?
-    took_ms=$(( ($(date +%s%N) - start) / 1000000 ))
-    [ "$code" -ne 0 ] || fail "launcher exited 0 after $victim was killed"
-    grep -q "$victim was killed by signal 9" "$tmp/err" || fail "message: $(cat "$tmp/err")"
-    [ "$took_ms" -lt 5000 ] || fail "the launcher took $took_ms ms"
-    for p in $pids; do kill -0 "$p" 2>/dev/null && fail "process $p is left behind"; done
   done
   left=$(shm_left) && [ -z "$left" ] || fail "left in /dev/shm: $left"
+  pass ;;
+
+watchdog_by_hand)
+  # Nodes started by hand, realtime: SIGKILL the controller mid-run. The plant holds the arm,
+  # says why and exits 3 (it used to run on the last torque to 474x the velocity limit and exit 0).
+  cfg=$src/configs/paper_sim1.json
+  args=(--config "$cfg" --set mode=realtime --set duration=600 "${dds[@]}")
+  "$bin/plant_node" "${args[@]}" 2>"$tmp/p.err" & p=$!
+  "$bin/controller_node" "${args[@]}" 2>"$tmp/c.err" & c=$!
+  "$bin/trajectory_node" "${args[@]}" 2>"$tmp/t.err" & t=$!
+  children+=("$p" "$c" "$t")
+  # The controller answers from the handshake on: wait for its first torque (its CPU time).
+  for _ in $(seq 300); do
+    [ "$(awk '{print $14 + $15}' /proc/$c/stat 2>/dev/null || echo 0)" -gt 20 ] && break
+    sleep 0.1
+  done
+  kill -9 "$c"
+  timeout 60 tail --pid="$p" -f /dev/null || fail "the plant did not end within 60 s"
+  wait "$p"
+  code=$?
+  [ "$code" -eq 3 ] || fail "plant exit $code: $(cat "$tmp/p.err")"
+  grep -q "ended in its safe state (hold): step [0-9]*: controller_node sent no new joint_torque" "$tmp/p.err" \
+    || fail "plant: $(cat "$tmp/p.err")"
+  timeout 60 tail --pid="$t" -f /dev/null || fail "the trajectory did not end"
   pass ;;
 
 nodes_by_hand)
@@ -238,7 +299,8 @@ PY
 plant_memory_flat)
   # Nothing subscribes to a topic it does not consume: plant_node's resident memory over a
   # 120 s lockstep run stays within 2 MB of its value a twelfth of the way in (about 10 s).
-  "$bin/subtask" run "$src/configs/paper_sim1.json" --set duration=120 --no-record "${dds[@]}" \
+  # Simulation 2: simulation 1's free self-motion takes joint 7 out of its range after 31 s.
+  "$bin/subtask" run "$src/configs/paper_sim2.json" --set duration=120 --no-record "${dds[@]}" \
     >/dev/null 2>"$tmp/run.err" &
   launcher=$!
   children+=("$launcher")

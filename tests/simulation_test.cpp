@@ -112,12 +112,15 @@ TEST(InProcessRun, SameConfigTwiceGivesTheSameStateHash) {
 }
 
 // The paper's own rate. Measured per axis [mm]: sim 1 0.221 / 0.297 / 0.247, sim 2 0.064 / 0.028 /
-// 0.071; bounds 1.5x, and the paper's 0.5 mm.
+// 0.071; bounds 1.5x, and the paper's 0.5 mm. The paper does not model velocity limits: at
+// 100 Hz simulation 1 takes joint 4 to 1.42x its limit from step 1073 on (at 1 kHz 0.93x), so the
+// limits are reported here, not enforced.
 TEST(InProcessRun, TracksAtThePapersHundredHertz) {
   const std::map<int, Vector3> measured{{1, {0.221, 0.297, 0.247}}, {2, {0.064, 0.028, 0.071}}};
   for (const auto& [sim, bound] : measured) {
-    const nlohmann::json s = simulate(paper_config(sim, {"plant.dt=0.01"}), "");
+    const nlohmann::json s = simulate(paper_config(sim, {"plant.dt=0.01", "plant.enforce_limits=false"}), "");
     EXPECT_EQ(s["steps"], 1200);
+    EXPECT_EQ(s["safety"]["ok"], sim != 1) << s["safety"];
     for (int axis = 0; axis < 3; ++axis) {
       const double e = s["max_abs_error_mm"][axis].get<double>();
       EXPECT_LT(e, std::min(0.5, 1.5 * bound[axis])) << "sim " << sim << " axis " << axis;
@@ -275,7 +278,8 @@ TEST_P(PlantEngines, CoreAndSimbodyAgreeOnThePapersRunsWithin1e8Rad) {
 
 INSTANTIATE_TEST_SUITE_P(Paper, PlantEngines, ::testing::Values(1, 2, 3));
 
-TEST(Plant, RefusesANonFiniteTorqueAndKeepsItsState) {
+// The torque is never integrated: the safe state (hold) takes the step instead.
+TEST(Plant, RefusesANonFiniteTorqueAndHoldsTheArm) {
   const RunConfig config = paper_config(1);
   PlantComponent plant(config, simbody::make_plant);
   const JointState before = plant.state();
@@ -283,8 +287,10 @@ TEST(Plant, RefusesANonFiniteTorqueAndKeepsItsState) {
   bad.tau[2] = std::numeric_limits<double>::infinity();
   EXPECT_TRUE(plant.apply(bad).fault);
   const JointState after = plant.state();
-  EXPECT_EQ(after.k, before.k);
-  EXPECT_EQ(after.q, before.q);
+  EXPECT_EQ(after.k, before.k + 1);
+  EXPECT_LT((after.q - before.q).cwiseAbs().maxCoeff(), 1e-9);
+  EXPECT_EQ(plant.safety().state(), SafeState::hold);
+  EXPECT_EQ(plant.safety().reason(), "step 0: refused a torque that was not finite");
 }
 
 TEST(Plant, ReportsADivergedStepAndUndoesIt) {

@@ -1,8 +1,12 @@
-// trajectory_node: streams the desired end-effector motion. It keeps task_setpoint up to
-// kWindow steps ahead of the newest joint_state, so the controller never waits for it, and
+// trajectory_node: streams the desired end-effector motion. It keeps task_setpoint up to a
+// window of steps ahead of the newest joint_state, so the controller never waits for it, and
 // refills half the window at a time, so the controller takes setpoints in bursts rather than
-// one wake-up per step. It reads joint_state through the step filter (step_filter.hpp) from
+// one wake-up per step. In realtime mode the window spans kRealtimeLead of wall time: a
+// realtime controller that finds no setpoint holds the arm for the rest of the run. It reads joint_state through the step filter (step_filter.hpp) from
 // the step that calls for the next refill on, so the plant sends it one state per refill.
+#include <algorithm>
+#include <cmath>
+
 #include "subtask/dds/convert.hpp"
 #include "subtask/dds/handshake.hpp"
 #include "subtask/dds/node.hpp"
@@ -11,7 +15,9 @@
 namespace subtask::dds {
 namespace {
 
-constexpr std::int64_t kWindow = 64;  // < the step QoS's max_samples
+constexpr std::int64_t kWindow = 64;       // lockstep [steps]
+constexpr double kRealtimeLead = 0.25;     // [s]; a process descheduled this long still keeps up
+constexpr std::int64_t kMaxWindow = 512;   // < the step QoS's max_samples
 
 int run(const runtime::RunConfig& c) {
   Participant participant(c.dds, "trajectory_node");
@@ -21,6 +27,8 @@ int run(const runtime::RunConfig& c) {
                                                                    step_writer_qos(c.dds));
   Handshake handshake(participant, c, Role::trajectory);
   const runtime::TrajectoryComponent trajectory(c);
+  const std::int64_t window =
+      c.mode == "lockstep" ? kWindow : std::clamp<std::int64_t>(std::lround(kRealtimeLead / c.plant.dt), kWindow, kMaxWindow);
   if (!wait_for_peers(states, 1, c.dds, "a plant_node (publisher of joint_state)") ||
       !wait_for_peers(setpoints, step_subscribers(topic::kTaskSetpoint, c.dds), c.dds,
                       "the subscribers of task_setpoint (controller_node and recorders)") ||
@@ -34,9 +42,9 @@ int run(const runtime::RunConfig& c) {
       if (!setpoints.write(m)) throw NodeError("could not publish task_setpoint " + std::to_string(next));
     }
     // The state that calls for the next refill, or once all are out, the final one.
-    states.pass_from(next < c.steps() ? next - kWindow / 2 : c.steps());
+    states.pass_from(next < c.steps() ? next - window / 2 : c.steps());
   };
-  publish_until(kWindow);
+  publish_until(window);
   msg::JointState state;
   int code = kExitOk;
   for (;;) {
@@ -45,7 +53,7 @@ int run(const runtime::RunConfig& c) {
       break;
     }
     if (state.last()) break;
-    if (next <= state.k() + kWindow / 2) publish_until(state.k() + kWindow);
+    if (next <= state.k() + window / 2) publish_until(state.k() + window);
   }
   wait_acknowledged(exit_ack_timeout(c.dds, code), setpoints);
   return code;

@@ -103,11 +103,25 @@ PlantStepStatus FixedStepPlant::step(const VectorN& tau) {
     return status;
   }
   ++k_;
+  check_state_limits(status);
+  return status;
+}
+
+PlantStepStatus FixedStepPlant::step_braked() {
+  qd_.setZero();
+  tau_applied_.setZero();
+  ++k_;
+  PlantStepStatus status;
+  check_state_limits(status);
+  return status;
+}
+
+void FixedStepPlant::check_state_limits(PlantStepStatus& status) const {
   for (int i = 0; i < model_.dof; ++i) {
     const JointLimits& l = model_.joint(i).limits;
     status.outside_limits |= q_[i] < l.lower || q_[i] > l.upper;
+    status.over_speed |= std::abs(qd_[i]) > l.velocity;
   }
-  return status;
 }
 
 CorePlant::CorePlant(const RobotModel& model, PlantParams params) : FixedStepPlant(model, std::move(params)) {}

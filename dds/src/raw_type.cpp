@@ -17,6 +17,11 @@ std::optional<std::int64_t> step_of(const std::uint8_t* b, std::size_t size) {
   return static_cast<std::int64_t>(u);
 }
 
+bool is_final_state(const std::uint8_t* b, std::size_t size) {
+  constexpr std::size_t kLast = 4 + 8 + 8;  // header, k, t
+  return step_of(b, size) && size > kLast && b[kLast] != 0;
+}
+
 RawType::RawType(const std::string& name, std::uint32_t max_size) {
   setName(name.c_str());
   m_typeSize = max_size;

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <thread>
+#include <type_traits>
 
 #include "subtask/dds/convert.hpp"
 #include "subtask/dds/node.hpp"
@@ -48,10 +49,29 @@ Msg decode_as(const std::vector<std::uint8_t>& cdr, const char* topic) {
   return m;
 }
 
+// A zero sample of the type, for a step before its first: zero setpoint, torque and errors.
+template <typename Msg>
+Msg placeholder(int n) {
+  Msg m;
+  const auto zeros = [](int size) { return std::vector<double>(static_cast<std::size_t>(size), 0.0); };
+  if constexpr (std::is_same_v<Msg, msg::JointTorque>) m.tau(zeros(n));
+  if constexpr (std::is_same_v<Msg, msg::ControllerStatus>) {
+    m.e(zeros(3));
+    m.ed(zeros(3));
+    m.eN_dot(zeros(n));
+  }
+  if constexpr (std::is_same_v<Msg, msg::TaskSetpoint>) {
+    m.x(zeros(3));
+    m.xd(zeros(3));
+    m.xdd(zeros(3));
+  }
+  return m;
+}
+
 }  // namespace
 
 StepCollector::StepCollector(const runtime::RunConfig& config, runtime::RunRecorder& recorder)
-    : config_(config), recorder_(recorder) {}
+    : config_(config), recorder_(recorder), realtime_(config.mode == "realtime") {}
 
 void StepCollector::offer(const std::string& topic, const std::vector<std::uint8_t>& cdr) {
   const int q = queue_of(topic);
@@ -78,17 +98,28 @@ void StepCollector::decode() {
   }
   for (auto& [q, cdr] : arrived) {
     switch (q) {
-      case kState: state_q_.push_back(decode_as<msg::JointStatePubSubType, msg::JointState>(cdr, topic::kJointState)); break;
+      case kState:
+        state_q_.push_back(decode_as<msg::JointStatePubSubType, msg::JointState>(cdr, topic::kJointState));
+        final_seen_ |= state_q_.back().last();
+        break;
       case kSetpoint: setpoint_q_.push_back(decode_as<msg::TaskSetpointPubSubType, msg::TaskSetpoint>(cdr, topic::kTaskSetpoint)); break;
       case kTorque: torque_q_.push_back(decode_as<msg::JointTorquePubSubType, msg::JointTorque>(cdr, topic::kJointTorque)); break;
       case kControllerStatus: cstatus_q_.push_back(decode_as<msg::ControllerStatusPubSubType, msg::ControllerStatus>(cdr, topic::kControllerStatus)); break;
-      default: pstatus_q_.push_back(decode_as<msg::PlantStatusPubSubType, msg::PlantStatus>(cdr, topic::kPlantStatus)); break;
+      default:
+        pstatus_q_.push_back(decode_as<msg::PlantStatusPubSubType, msg::PlantStatus>(cdr, topic::kPlantStatus));
+        tripped_seen_ |= pstatus_q_.back().safe_state().size() != 0;
+        break;
     }
   }
 }
 
 void StepCollector::record_ready() {
-  while (!done_ && front_is(state_q_, next_k_, "joint_state")) {
+  while (!done_ && !state_q_.empty()) {
+    if (realtime_ && state_q_.front().k() > next_k_) {  // states lost on the way: counted
+      gaps_ += state_q_.front().k() - next_k_;
+      next_k_ = state_q_.front().k();
+    }
+    if (!front_is(state_q_, next_k_, "joint_state")) return;
     const msg::JointState& s = state_q_.front();
     if (s.last()) {
       recorder_.add_state(from_msg(s));
@@ -96,65 +127,88 @@ void StepCollector::record_ready() {
       done_ = true;
       return;
     }
+    if (realtime_) {
+      while (!pstatus_q_.empty() && pstatus_q_.front().k() < next_k_) pstatus_q_.pop_front();
+      if (!pstatus_q_.empty() && pstatus_q_.front().k() > next_k_) {  // this step's status was lost
+        ++gaps_;
+        state_q_.pop_front();
+        ++next_k_;
+        continue;
+      }
+    }
+    if (!front_is(pstatus_q_, next_k_, "plant_status")) return;  // the rest of step k is on its way
+    const msg::PlantStatus& ps = pstatus_q_.front();
+    // A lockstep step has all of its samples; realtime and safe-state steps take the newest, as
+    // do the last steps of a run that ended in the safe state (a node that died before it may
+    // have taken samples with it).
+    const bool newest = realtime_ || ps.safe_state().size() != 0 || (final_seen_ && tripped_seen_);
+    msg::TaskSetpoint setpoint;
     msg::JointTorque torque;
     msg::ControllerStatus cstatus;
-    if (!front_is(setpoint_q_, next_k_, "task_setpoint") || !front_is(pstatus_q_, next_k_, "plant_status") ||
-        !take_step_data(next_k_, torque, cstatus)) {
+    // A realtime plant waits for the controller's first answer before its clock starts.
+    const bool first_answer_due = realtime_ && ps.safe_state().size() == 0;
+    if (!newest && !(front_is(setpoint_q_, next_k_, "task_setpoint") && front_is(torque_q_, next_k_, "joint_torque") &&
+                     front_is(cstatus_q_, next_k_, "controller_status"))) {
       return;  // the rest of step k is on its way
     }
-    const runtime::JointState state = from_msg(s);
-    const msg::PlantStatus& ps = pstatus_q_.front();
+    if (!take(setpoint_q_, last_setpoint_, next_k_, newest, false, setpoint) ||
+        !take(torque_q_, last_torque_, next_k_, newest, false, torque) ||
+        !take(cstatus_q_, last_status_, next_k_, newest, first_answer_due, cstatus)) {
+      return;
+    }
+    note_safety(ps, cstatus);
     PlantStepStatus plant_status;
     plant_status.clamped = ps.clamped();
     plant_status.outside_limits = ps.outside_limits();
+    plant_status.over_speed = ps.over_speed();
     plant_status.fault = ps.fault();
-    if (config_.mode == "realtime") {
+    if (realtime_) {
       periods_us_.push_back(ps.period_us());
       stale_ = ps.stale_commands();
     }
+    const runtime::JointState state = from_msg(s);
     recorder_.add_state(state);
-    recorder_.add_step(state, from_msg(setpoint_q_.front()), from_msg(torque), from_msg(cstatus),
-                       plant_status);
+    recorder_.add_step(state, from_msg(setpoint), from_msg(torque), from_msg(cstatus), plant_status);
     state_q_.pop_front();
-    setpoint_q_.pop_front();
     pstatus_q_.pop_front();
     ++next_k_;
   }
 }
 
-bool StepCollector::take_step_data(long k, msg::JointTorque& torque, msg::ControllerStatus& status) {
-  if (config_.mode == "lockstep") {
-    if (!front_is(torque_q_, k, "joint_torque") || !front_is(cstatus_q_, k, "controller_status")) return false;
-    torque = std::move(torque_q_.front());
-    status = std::move(cstatus_q_.front());
-    torque_q_.pop_front();
-    cstatus_q_.pop_front();
-    return true;
-  }
-  while (!torque_q_.empty() && torque_q_.front().k() <= k) {
-    last_torque_ = std::move(torque_q_.front());
-    torque_q_.pop_front();
-  }
-  while (!cstatus_q_.empty() && cstatus_q_.front().k() <= k) {
-    last_status_ = std::move(cstatus_q_.front());
-    cstatus_q_.pop_front();
-  }
-  if (!last_status_ && cstatus_q_.empty()) return false;  // the controller has not answered yet
-  // Before the controller's first answer the plant holds zero torque and nothing is measured.
-  const auto n = static_cast<std::size_t>(config_.model.dof);
-  if (last_torque_) {
-    torque = *last_torque_;
+template <typename Msg>
+bool StepCollector::take(std::deque<Msg>& queue, std::optional<Msg>& last, long k, bool newest, bool wait_first,
+                         Msg& out) {
+  if (!newest) {  // at the front (record_ready() checked)
+    last = std::move(queue.front());
+    queue.pop_front();
   } else {
-    torque.tau(std::vector<double>(n, 0.0));
+    while (!queue.empty() && queue.front().k() <= k) {
+      last = std::move(queue.front());
+      queue.pop_front();
+    }
+    if (!last) {  // nothing at or before step k: zeros (the plant held zero torque)
+      if (wait_first && queue.empty()) return false;
+      out = placeholder<Msg>(config_.model.dof);
+      return true;
+    }
   }
-  if (last_status_) {
-    status = *last_status_;
-  } else {
-    status.e(std::vector<double>(3, 0.0));
-    status.ed(std::vector<double>(3, 0.0));
-    status.eN_dot(std::vector<double>(n, 0.0));
-  }
+  out = *last;
   return true;
+}
+
+void StepCollector::note_safety(const msg::PlantStatus& ps, const msg::ControllerStatus& cs) {
+  const std::string message = ps.message().to_string();
+  if (safety_.safe_state.empty() && ps.safe_state().size() != 0) {
+    safety_.safe_state = ps.safe_state().to_string();
+    safety_.reason = message;
+    safety_.tripped_at = static_cast<long>(ps.k());
+    if (safety_.first_violation.empty() && (ps.clamped() || ps.outside_limits() || ps.over_speed())) {
+      safety_.first_violation = message;
+    }
+  } else if (safety_.safe_state.empty() && safety_.first_violation.empty() && !message.empty()) {
+    safety_.first_violation = message;
+  }
+  if (safety_.setpoint_held_from < 0 && cs.setpoint_held()) safety_.setpoint_held_from = static_cast<long>(cs.k());
 }
 
 nlohmann::json StepCollector::realtime_summary() const {
@@ -163,7 +217,7 @@ nlohmann::json StepCollector::realtime_summary() const {
   std::sort(sorted.begin(), sorted.end());
   const auto pct = [&](double p) { return sorted[static_cast<std::size_t>(p * static_cast<double>(sorted.size() - 1))]; };
   return {{"period_p50_us", pct(0.5)}, {"period_p99_us", pct(0.99)}, {"period_max_us", sorted.back()},
-          {"stale_commands", stale_}, {"ticks", sorted.size()}};
+          {"stale_commands", stale_}, {"ticks", sorted.size()}, {"gaps", gaps_}};
 }
 
 }  // namespace subtask::dds

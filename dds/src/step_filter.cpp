@@ -5,6 +5,7 @@
 #include <cstring>
 
 #include "subtask/dds/raw_type.hpp"
+#include "subtask/msg/subtaskPubSubTypes.h"
 
 namespace subtask::dds {
 namespace {
@@ -16,9 +17,11 @@ class StepFilter final : public IContentFilter {
  public:
   bool evaluate(const SerializedPayload& payload, const FilterSampleInfo&, const GUID_t&) const override {
     const std::optional<std::int64_t> k = step_of(payload.data, payload.length);
-    return !k || *k >= from.load();  // what is not a step sample is the reader's to judge
+    // What is not a step sample is the reader's to judge; a run may end before step `from`.
+    return !k || *k >= from.load() || (joint_state && is_final_state(payload.data, payload.length));
   }
   std::atomic<std::int64_t> from{0};
+  bool joint_state = false;
 };
 
 }  // namespace
@@ -29,7 +32,7 @@ StepFilterFactory& StepFilterFactory::instance() {
 }
 
 ReturnCode_t StepFilterFactory::create_content_filter(const char* filter_class_name, const char*,
-                                                      const eprosima::fastdds::dds::TopicDataType*,
+                                                      const eprosima::fastdds::dds::TopicDataType* data_type,
                                                       const char* filter_expression,
                                                       const ParameterSeq& filter_parameters,
                                                       IContentFilter*& filter_instance) {
@@ -45,7 +48,10 @@ ReturnCode_t StepFilterFactory::create_content_filter(const char* filter_class_n
   const auto [last, error] = std::from_chars(text, end, from);
   if (error != std::errc() || last != end) return ReturnCode_t::RETCODE_BAD_PARAMETER;
   if (!filter_instance) filter_instance = new StepFilter();
-  static_cast<StepFilter*>(filter_instance)->from = from;
+  auto* filter = static_cast<StepFilter*>(filter_instance);
+  filter->from = from;
+  static const std::string joint_state = msg::JointStatePubSubType().getName();
+  filter->joint_state = data_type && joint_state == data_type->getName();
   return ReturnCode_t::RETCODE_OK;
 }
 

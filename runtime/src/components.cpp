@@ -49,7 +49,7 @@ void ControllerComponent::set_subtask(const std::string& name) {
 }
 
 PlantComponent::PlantComponent(const RunConfig& config, const PlantFactory& make_plant)
-    : plant_(make_plant(config.model, config.plant)) {
+    : plant_(make_plant(config.model, config.plant)), safety_(config.model, config.safety, config.plant.dt) {
   plant_->reset(config.q0, VectorN::Zero(config.model.dof));
 }
 
@@ -57,6 +57,10 @@ JointState PlantComponent::state() const {
   return JointState{plant_->step_index(), plant_->time(), plant_->q(), plant_->qd()};
 }
 
-PlantStepStatus PlantComponent::apply(const JointTorque& torque) { return plant_->step(torque.tau); }
+PlantStepStatus PlantComponent::apply(const JointTorque& torque) { return safety_.step(*plant_, torque.tau); }
+
+void PlantComponent::command_lost(const std::string& reason) {
+  safety_.trip(plant_->step_index(), "step " + std::to_string(plant_->step_index()) + ": " + reason);
+}
 
 }  // namespace subtask::runtime

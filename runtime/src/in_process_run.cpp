@@ -20,7 +20,8 @@ nlohmann::json run_in_process(const RunConfig& config, const PlantFactory& make_
   JointTorque torque;
   ControllerStatus status;
   const auto start = std::chrono::steady_clock::now();
-  for (long k = 0; k < steps; ++k) {
+  // A run the supervisor tripped ends once its safe phase is over.
+  for (long k = 0; k < steps && !plant.safe_phase_over(); ++k) {
     const JointState state = plant.state();
     recorder.add_state(state);
     const Setpoint setpoint = trajectory.at(state.k);
@@ -28,11 +29,6 @@ nlohmann::json run_in_process(const RunConfig& config, const PlantFactory& make_
       throw RunError("step " + std::to_string(k) + ": the controller got a non-finite input");
     }
     const PlantStepStatus ps = plant.apply(torque);
-    if (ps.fault) throw RunError("step " + std::to_string(k) + ": the plant refused a non-finite torque");
-    if (ps.diverged) {
-      throw RunError("step " + std::to_string(k) +
-                     ": the plant's integration diverged (friction too stiff for dt?)");
-    }
     recorder.add_step(state, setpoint, torque, status, ps);
     if (observer) observer(state, setpoint, torque, status, ps);
     if (progress && (k % report_every == 0)) {
@@ -42,7 +38,7 @@ nlohmann::json run_in_process(const RunConfig& config, const PlantFactory& make_
   recorder.add_state(plant.state());
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   if (progress) progress(1.0, status.e.norm());
-  return recorder.finish(wall);
+  return recorder.finish(wall, safety_report(plant.safety()));
 }
 
 }  // namespace subtask::runtime

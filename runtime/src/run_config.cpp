@@ -45,7 +45,7 @@ RobotModel read_robot(ObjectReader robot, const std::string& base_dir, std::stri
   return model;
 }
 
-void read_plant(ObjectReader plant, int n, PlantParams& p) {
+void read_plant(ObjectReader plant, int n, PlantParams& p, SafetyParams& safety) {
   p.engine = plant.choice("engine", p.engine, {"simbody", "core"});
   p.dt = plant.number("dt", p.dt, 1e-6, 0.1);
   p.integrator = plant.choice("integrator", p.integrator, {"rk4", "euler"});
@@ -54,6 +54,10 @@ void read_plant(ObjectReader plant, int n, PlantParams& p) {
   p.coulomb_velocity = plant.number("coulomb_velocity", p.coulomb_velocity, 1e-6, 10.0);
   p.disturbance = plant.per_joint("disturbance", n, kNone, 0.0, 1e4);
   p.seed = static_cast<unsigned>(plant.integer("seed", p.seed, 0, 4294967295L));
+  safety.command_timeout = plant.number("command_timeout", safety.command_timeout, 1e-4, 60.0);
+  const std::string on_loss = plant.choice("on_command_loss", safe_state_name(safety.on_command_loss), {"hold", "brake"});
+  safety.on_command_loss = on_loss == "brake" ? SafeState::brake : SafeState::hold;
+  safety.enforce_limits = plant.boolean("enforce_limits", safety.enforce_limits);
   plant.finish();
 }
 
@@ -127,7 +131,7 @@ RunConfig parse_run_config(const nlohmann::json& root_json, const std::string& s
     }
   }
   c.duration = root.number("duration", c.duration, 1e-3, 3600.0);
-  read_plant(root.object("plant"), n, c.plant);
+  read_plant(root.object("plant"), n, c.plant, c.safety);
   read_controller(root.object("controller"), n, c.controller);
   read_trajectory(root.object("trajectory"), c.trajectory);
   c.mode = root.choice("mode", c.mode, {"lockstep", "realtime"});

@@ -30,6 +30,22 @@ nlohmann::json to_json(const VectorN& v) { return std::vector<double>(v.data(), 
 
 }  // namespace
 
+SafetyReport safety_report(const SafetySupervisor& supervisor) {
+  return {safe_state_name(supervisor.state()), supervisor.reason(), supervisor.tripped_at(),
+          supervisor.first_violation()};
+}
+
+std::string SafetyReport::describe() const {
+  std::string text;
+  if (!safe_state.empty()) text = "the plant went to its safe state (" + safe_state + "): " + reason;
+  if (safe_state.empty() && !first_violation.empty()) text = "the arm left its limits: " + first_violation;
+  if (setpoint_held_from >= 0) {
+    text += (text.empty() ? "" : "; ") + std::string("the controller held the arm from step ") +
+            std::to_string(setpoint_held_from) + " on (no task_setpoint in time)";
+  }
+  return text;
+}
+
 RunRecorder::RunRecorder(const RunConfig& config, const std::string& dir)
     : config_(config), dir_(dir), max_abs_torque_(VectorN::Zero(config.model.dof)) {
   if (dir_.empty()) return;
@@ -73,6 +89,7 @@ void RunRecorder::add_step(const JointState& state, const Setpoint& sp, const Jo
   max_abs_torque_ = max_abs_torque_.cwiseMax(torque.tau.cwiseAbs());
   clamped_steps_ += ps.clamped;
   outside_limit_steps_ += ps.outside_limits;
+  over_speed_steps_ += ps.over_speed;
   damped_steps_ += status.damped;
 
   if (!csv_.is_open()) return;
@@ -95,7 +112,7 @@ void RunRecorder::add_step(const JointState& state, const Setpoint& sp, const Jo
   csv_ << ',' << ps.clamped << '\n';
 }
 
-nlohmann::json RunRecorder::finish(double wall_s, const nlohmann::json& extra) {
+nlohmann::json RunRecorder::finish(double wall_s, const SafetyReport& safety, const nlohmann::json& extra) {
   const double steps = static_cast<double>(std::max(steps_, 1L));
   const double simulated = static_cast<double>(steps_) * config_.plant.dt;
   nlohmann::json s;
@@ -122,6 +139,14 @@ nlohmann::json RunRecorder::finish(double wall_s, const nlohmann::json& extra) {
   s["effort_limits"] = to_json(effort);
   s["clamped_steps"] = clamped_steps_;
   s["outside_limit_steps"] = outside_limit_steps_;
+  s["over_speed_steps"] = over_speed_steps_;
+  s["safety"] = {{"ok", safety.ok()},
+                 {"message", safety.describe()},
+                 {"safe_state", safety.safe_state},
+                 {"reason", safety.reason},
+                 {"tripped_at_step", safety.tripped_at},
+                 {"first_limit_violation", safety.first_violation},
+                 {"setpoint_held_from_step", safety.setpoint_held_from}};
   s["damped_steps"] = damped_steps_;
   s["wall_s"] = wall_s;
   s["real_time_factor"] = wall_s > 0.0 ? simulated / wall_s : 0.0;

@@ -140,12 +140,15 @@ def test_a_node_that_counts_other_recorders_is_refused_by_name(dds):
 
 
 def test_a_python_node_that_dies_ends_the_run_naming_its_role(dds):
+    """The controller names the silent trajectory; the plant, left without torques, holds the
+    arm, and the run exits 3 (the safe state)."""
     overrides = {**dds, "dds.peer_timeout": 3.0}
     code, _, err, node = run_with(["-c", DYING_TRAJECTORY], config(1), "plant_node,controller_node", overrides,
                                   "dies")
     assert node.returncode == 0, node.stderr
-    assert code == 1, err
-    assert "trajectory_node sent no task_setpoint for step 200" in err, err
+    assert code == 3, err
+    assert "trajectory_node" in err and "task_setpoint for step 200" in err, err
+    assert "the plant went to its safe state (hold)" in err, err
 
 
 def test_participant_refuses_bad_input(dds):

@@ -5,7 +5,7 @@
 // A step holds the torque over dt (zero-order hold, like a drive, as the paper's fixed-step
 // Simulink model does), clamps it to the effort limits, adds optional friction (evaluated at
 // every integrator stage) and a seeded disturbance (drawn once per step), reports joints outside
-// their position range (no hard stops), refuses a non-finite torque and undoes a diverged step.
+// their position range (no hard stops) or beyond their velocity limit, refuses a non-finite torque and undoes a diverged step.
 #pragma once
 
 #include <memory>
@@ -36,6 +36,7 @@ struct PlantStepStatus {
   bool diverged = false;        // the step produced a non-finite state: it was undone
   bool clamped = false;         // some joint torque exceeded its effort limit and was clamped
   bool outside_limits = false;  // after the step some joint is outside its position range
+  bool over_speed = false;      // after the step some joint is faster than its velocity limit
 };
 
 class Plant {
@@ -45,6 +46,8 @@ class Plant {
   virtual void reset(const VectorN& q, const VectorN& qd) = 0;
   // One step of dt under tau [N m].
   virtual PlantStepStatus step(const VectorN& tau) = 0;
+  // One step of dt with every joint locked by its brake: q stays, qd = 0, no torque.
+  virtual PlantStepStatus step_braked() = 0;
   virtual long step_index() const = 0;
   virtual double time() const = 0;                   // [s], exactly step_index * dt
   virtual const VectorN& q() const = 0;              // [rad]
@@ -59,6 +62,7 @@ class FixedStepPlant : public Plant {
 
   void reset(const VectorN& q, const VectorN& qd) override;
   PlantStepStatus step(const VectorN& tau) override;
+  PlantStepStatus step_braked() override;
   long step_index() const override { return k_; }
   double time() const override { return static_cast<double>(k_) * params_.dt; }
   const VectorN& q() const override { return q_; }
@@ -74,6 +78,7 @@ class FixedStepPlant : public Plant {
  private:
   void acceleration(const VectorN& q, const VectorN& qd, VectorN& qdd);  // held torque + friction
   void integrate();
+  void check_state_limits(PlantStepStatus& status) const;  // outside_limits, over_speed
 
   PlantParams params_;
   std::mt19937 rng_;

@@ -10,6 +10,7 @@
 
 #include "subtask/dds/endpoint.hpp"
 #include "subtask/runtime/run_config.hpp"
+#include "subtask/runtime/run_recorder.hpp"
 
 namespace subtask::dds {
 
@@ -23,6 +24,7 @@ class NodeError : public std::runtime_error {
 inline constexpr int kExitOk = 0;
 inline constexpr int kExitFailure = 1;
 inline constexpr int kExitUsage = 2;
+inline constexpr int kExitUnsafe = runtime::kExitUnsafe;  // the safe state, or a limit left
 inline constexpr int kExitInterrupted = 130;
 
 // Parses the node's arguments, loads the config, installs the stop handlers and runs `body`,
@@ -67,9 +69,10 @@ inline Clock::duration resend_interval(const runtime::DdsConfig& dds) {
 
 // The sample of step k, as every step consumer takes it: older samples (repeats, or steps a
 // realtime consumer skipped) are passed over, a newer one means samples were lost, and
-// dds.peer_timeout of silence is NodeError as in take_next(). `ask_again()` runs every
-// dds.resend_period while step k is missing (a lockstep peer whose best-effort sample was lost
-// answers it again). False if a stop was requested.
+// dds.peer_timeout of silence, or the peer leaving (its participant gone, or its lease over),
+// is NodeError as in take_next(). `ask_again()` runs every dds.resend_period while step k is
+// missing (a lockstep peer whose best-effort sample was lost answers it again). False if a
+// stop was requested.
 template <typename Reader, typename Msg, typename Ask = void (*)()>
 bool take_step(Reader& reader, std::int64_t k, Msg& out, const runtime::DdsConfig& dds, const std::string& peer,
                const std::string& topic, Ask ask_again = [] {}) {
@@ -87,6 +90,8 @@ bool take_step(Reader& reader, std::int64_t k, Msg& out, const runtime::DdsConfi
     } else if (Clock::now() >= give_up) {
       throw NodeError(peer + " sent no " + topic + " for step " + std::to_string(k) + " within " +
                       std::to_string(dds.peer_timeout) + " s");
+    } else if (reader.matched() == 0) {
+      throw NodeError(peer + " left before it sent " + topic + " for step " + std::to_string(k));
     } else {
       ask_again();
     }
@@ -95,7 +100,8 @@ bool take_step(Reader& reader, std::int64_t k, Msg& out, const runtime::DdsConfi
 
 // The next joint_state for a peer whose reader is best effort (lockstep_reader_qos()): as
 // take_next(), but once `has_all()` (the peer has every step it needs), a plant that has left
-// counts as the final state (k = final_k, last), which may have been lost on the way.
+// counts as the final state (k = final_k, last), which may have been lost on the way; a plant
+// that leaves before is NodeError at once.
 template <typename Reader, typename Msg, typename HasAll>
 bool take_state(Reader& reader, Msg& out, std::int64_t final_k, const runtime::DdsConfig& dds, HasAll has_all) {
   const auto give_up = peer_deadline(dds);
@@ -103,7 +109,8 @@ bool take_state(Reader& reader, Msg& out, std::int64_t final_k, const runtime::D
   for (;;) {
     const Wait w = reader.take(out, std::min(give_up, Clock::now() + period));
     if (w != Wait::timeout) return w == Wait::ok;
-    if (has_all() && reader.matched() == 0) {
+    if (reader.matched() == 0) {
+      if (!has_all()) throw NodeError("plant_node left before the run's final state");
       out.k(final_k);
       out.last(true);
       return true;

@@ -1,7 +1,10 @@
 // Hands each complete step of a run (state, setpoint, torque, controller status, plant status
 // of the same k) to a RunRecorder, checking the step counters: in lockstep a gap is a lost
 // sample and ends the run. In realtime mode the controller answers only the newest state, so a
-// step is recorded with the newest torque and controller status computed at or before it.
+// step is recorded with the newest setpoint, torque and controller status at or before it, and
+// states lost on the way are counted (a realtime plant never waits for a reader). Steps in the
+// plant's safe state are recorded the same way: the controller may be gone. What the safety
+// supervisor did is read off plant_status and controller_status (safety()).
 // Samples come as CDR bytes from a Recorder's tap (recorder.hpp), which has passed over
 // repeated steps already.
 #pragma once
@@ -31,13 +34,18 @@ class StepCollector {
   bool collect(Clock::time_point until);
 
   long steps_recorded() const { return next_k_; }
-  // Real-time figures from plant_status: p50/p99/max period [us], stale commands.
+  const runtime::SafetyReport& safety() const { return safety_; }
+  // Real-time figures from plant_status: p50/p99/max period [us], stale commands, gaps.
   nlohmann::json realtime_summary() const;
 
  private:
   void decode();
   void record_ready();
-  bool take_step_data(long k, msg::JointTorque& torque, msg::ControllerStatus& status);
+  // Step k's sample of a queue: the front, which is step k, or (`newest`) the newest at or
+  // before k (zeros before the first, unless `wait_first`). False while it has not come.
+  template <typename Msg>
+  bool take(std::deque<Msg>& queue, std::optional<Msg>& last, long k, bool newest, bool wait_first, Msg& out);
+  void note_safety(const msg::PlantStatus& ps, const msg::ControllerStatus& cs);
 
   const runtime::RunConfig& config_;
   runtime::RunRecorder& recorder_;
@@ -49,12 +57,18 @@ class StepCollector {
   std::deque<msg::ControllerStatus> cstatus_q_;
   std::deque<msg::PlantStatus> pstatus_q_;
 
+  const bool realtime_;
   long next_k_ = 0;
+  std::optional<msg::TaskSetpoint> last_setpoint_;
   std::optional<msg::JointTorque> last_torque_;
   std::optional<msg::ControllerStatus> last_status_;
+  runtime::SafetyReport safety_;
+  bool final_seen_ = false;    // the plant's final state has arrived
+  bool tripped_seen_ = false;  // a plant_status in the safe state has arrived
   bool done_ = false;
   std::vector<double> periods_us_;
   std::uint64_t stale_ = 0;
+  long gaps_ = 0;  // realtime: steps not recorded (samples lost on the way)
 };
 
 }  // namespace subtask::dds

@@ -1,5 +1,5 @@
-// A content filter for step topics: a reader on it gets the samples from step `from` on, and
-// can move `from` while it runs. Every Participant registers it, so a writer of this project
+// A content filter for step topics: a reader on it gets the samples from step `from` on (and
+// joint_state's final state, whatever its step), and can move `from` while it runs. Every Participant registers it, so a writer of this project
 // evaluates it and never sends a sample the reader would drop: the trajectory needs the
 // plant's progress once per refill, not once per step (a wake-up of its process per state).
 // A writer without it (another DDS, another front end) sends every sample; the reader then

@@ -63,15 +63,23 @@ class ControllerComponent {
 // interface; subtask::simbody's make_plant() is the factory with every engine.
 using PlantFactory = std::function<std::unique_ptr<Plant>(const RobotModel& model, const PlantParams& params)>;
 
-// Owns the arm and its clock; starts it at the config's q0, at rest.
+// Owns the arm and its clock, under its safety supervisor (subtask/safety.hpp); starts it at
+// the config's q0, at rest.
 class PlantComponent {
  public:
   PlantComponent(const RunConfig& config, const PlantFactory& make_plant);
   JointState state() const;
+  // One step under `torque`, or in the safe state once a fault has tripped it.
   PlantStepStatus apply(const JointTorque& torque);
+  // The command was lost (`reason` names who fell silent): the safe state from this step on.
+  void command_lost(const std::string& reason);
+  const SafetySupervisor& safety() const { return safety_; }
+  // In the safe state and done with it: the run ends (kExitUnsafe).
+  bool safe_phase_over() const { return safety_.safe_phase_over(*plant_); }
 
  private:
   std::unique_ptr<Plant> plant_;
+  SafetySupervisor safety_;
 };
 
 }  // namespace subtask::runtime

@@ -4,7 +4,8 @@
 //   { "robot":      { "urdf", "base_link", "tip_link", "tool_offset" },
 //     "initial_q_deg": [7 numbers],         "duration": s,
 //     "plant":      { "engine", "dt", "integrator", "viscous", "coulomb", "coulomb_velocity",
-//                     "disturbance", "seed" },
+//                     "disturbance", "seed", "command_timeout", "on_command_loss",
+//                     "enforce_limits" },
 //     "controller": { "subtask", "kp", "kv", "K_N", "k", "joint_limit_gain",
 //                     "coriolis_compensation", "sigma_threshold", "lambda_max" },
 //     "trajectory": { "duration", "radius", "height" },
@@ -23,6 +24,7 @@
 #include <vector>
 
 #include "subtask/plant.hpp"
+#include "subtask/safety.hpp"
 #include "subtask/runtime/dds_config.hpp"
 #include "subtask/runtime/config_reader.hpp"
 #include "subtask/subtask_controller.hpp"
@@ -45,6 +47,7 @@ struct RunConfig {
   VectorN q0;              // initial joint positions [rad], at rest
   double duration = 12.0;  // simulated time [s]
   PlantParams plant;
+  SafetyParams safety;     // the plant's supervision (read from "plant")
   ControllerConfig controller;
   ClosedCurveParams trajectory;
   std::string mode = "lockstep";  // "lockstep": the plant waits for each torque;

@@ -11,6 +11,22 @@
 
 namespace subtask::runtime {
 
+// The exit code of a run (sim, run, the nodes) that tripped its safe state or left a limit.
+inline constexpr int kExitUnsafe = 3;
+
+// What the plant's safety supervisor (subtask/safety.hpp) did in a run.
+struct SafetyReport {
+  std::string safe_state;       // "" (never tripped), "hold" or "brake"
+  std::string reason;           // why it tripped
+  long tripped_at = -1;         // the step that tripped it
+  std::string first_violation;  // the first limit left, also when only reported
+  long setpoint_held_from = -1;  // realtime: the controller held the arm from this step (no setpoint)
+  // Neither tripped nor outside a limit nor held; otherwise the run exits kExitUnsafe (3).
+  bool ok() const { return safe_state.empty() && first_violation.empty() && setpoint_held_from < 0; }
+  std::string describe() const;  // one line for a person; "" when ok()
+};
+SafetyReport safety_report(const SafetySupervisor& supervisor);
+
 class RunRecorder {
  public:
   // Writes `dir`/timeseries.csv as it goes (dir is created); an empty dir records no files.
@@ -24,7 +40,8 @@ class RunRecorder {
 
   // The summary (and dir/summary.json); `wall_s` is the run's wall-clock time, `extra` fields
   // are added to it.
-  nlohmann::json finish(double wall_s, const nlohmann::json& extra = nlohmann::json::object());
+  nlohmann::json finish(double wall_s, const SafetyReport& safety,
+                        const nlohmann::json& extra = nlohmann::json::object());
 
  private:
   const RunConfig& config_;
@@ -39,7 +56,7 @@ class RunRecorder {
   double final_eN_ = 0.0, max_eN_ = 0.0;
   double max_speed_ratio_ = 0.0;  // max over steps and joints of |qd_i| / velocity limit
   VectorN max_abs_torque_;
-  long clamped_steps_ = 0, outside_limit_steps_ = 0, damped_steps_ = 0;
+  long clamped_steps_ = 0, outside_limit_steps_ = 0, over_speed_steps_ = 0, damped_steps_ = 0;
 };
 
 }  // namespace subtask::runtime
