@@ -51,7 +51,7 @@ class PlantNode {
   // kExitUnsafe, with the reason on stderr, if the supervisor tripped or a limit was left.
   int safety_verdict() const {
     const SafetySupervisor& s = plant_.safety();
-    if (s.state() != SafeState::none) {
+    if (s.tripped()) {
       std::fprintf(stderr, "plant_node: ended in its safe state (%s): %s\n", safe_state_name(s.state()), s.reason().c_str());
       return kExitUnsafe;
     }
@@ -82,7 +82,7 @@ class PlantNode {
     status.clamped_steps(clamped_steps_);
     // The safe state and the message, once set, stay in every later status.
     const SafetySupervisor& safety = plant_.safety();
-    if (safety.state() != SafeState::none && status.safe_state().size() == 0) {
+    if (safety.tripped() && status.safe_state().size() == 0) {
       status.safe_state(safe_state_name(safety.state()));
       status.message(bounded(safety.reason()));
       std::fprintf(stderr, "plant_node: safe state %s: %s\n", safe_state_name(safety.state()), safety.reason().c_str());
@@ -112,8 +112,6 @@ class PlantNode {
     }
   }
 
-  bool safe() const { return plant_.safety().state() != SafeState::none; }
-
   int lockstep() {
     msg::JointTorque m;
     msg::PlantStatus status;
@@ -122,7 +120,7 @@ class PlantNode {
     for (; k < config_.steps() && !plant_.safe_phase_over(); ++k) {
       publish_state(false);
       if (k > 0) publish_status(status);  // step k-1's, once step k is under way
-      if (!safe() && !wait_torque(k, m)) return kExitInterrupted;
+      if (!plant_.safety().tripped() && !wait_torque(k, m)) return kExitInterrupted;
       apply(from_msg(m), status);  // in the safe state, the torque is not used
     }
     if (k > 0) publish_status(status);
@@ -161,7 +159,7 @@ class PlantNode {
       const auto now = Clock::now();
       const double period_us = std::chrono::duration<double, std::micro>(now - last_tick).count();
       last_tick = now;
-      if (k > 0 && !safe()) {
+      if (k > 0 && !plant_.safety().tripped()) {
         std::size_t dropped = 0;
         const bool got = torque_.take_latest(m, dropped) && m.k() > held.k;
         if (got) {

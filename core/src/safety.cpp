@@ -51,14 +51,14 @@ SafetySupervisor::SafetySupervisor(const RobotModel& model, const SafetyParams& 
     : model_(model), params_(params), dt_(dt), hold_(model, dt) {}
 
 void SafetySupervisor::trip(long k, const std::string& reason) {
-  if (state_ != SafeState::none) return;
+  if (tripped()) return;
   state_ = params_.on_command_loss;
   reason_ = reason;
   tripped_at_ = k;
 }
 
 PlantStepStatus SafetySupervisor::step(Plant& plant, const VectorN& tau) {
-  if (state_ != SafeState::none) return safe_step(plant);
+  if (tripped()) return safe_step(plant);
   const long k = plant.step_index();
   const PlantStepStatus s = plant.step(tau);
   if (s.fault || s.diverged) {  // nothing was integrated: the safe state takes this step
@@ -88,7 +88,7 @@ PlantStepStatus SafetySupervisor::safe_step(Plant& plant) {
 }
 
 bool SafetySupervisor::safe_phase_over(const Plant& plant) const {
-  if (state_ == SafeState::none) return false;
+  if (!tripped()) return false;
   const bool at_rest = (plant.qd().array().abs() <= kRestSpeed).all();
   return at_rest || static_cast<double>(plant.step_index() - tripped_at_) * dt_ >= kSafeStopTime;
 }

@@ -37,6 +37,7 @@ while IFS=$'\t' read -r id file from to scope; do
   else
     filter=(-E 'dds_|recording_')
     [ "$scope" = recording ] && filter=(-R 'recording_|config_|RunConfig|cli_')
+    [ "$scope" = dds ] && filter=(-R 'dds_watchdog')
     if ctest --test-dir "$build" "${filter[@]}" -j"$(nproc)" --timeout 300 --stop-on-failure >"$build/mutant_$id.log" 2>&1; then
       echo "SURVIVED  $id ($file)"
       survived=$((survived + 1))

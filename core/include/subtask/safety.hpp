@@ -71,6 +71,7 @@ class SafetySupervisor {
   void trip(long k, const std::string& reason);
 
   SafeState state() const { return state_; }  // none until tripped
+  bool tripped() const { return state_ != SafeState::none; }
   const std::string& reason() const { return reason_; }
   long tripped_at() const { return tripped_at_; }  // the step that tripped it; -1: none
   // The first limit left (also when only reported); "" if none.
