@@ -4,7 +4,7 @@ set -euo pipefail
 
 packages=(
   cmake g++ make
-  libeigen3-dev liburdfdom-dev nlohmann-json3-dev
+  libeigen3-dev liburdfdom-dev libtinyxml2-dev nlohmann-json3-dev
   libsimbody-dev
   libfastrtps-dev libfastcdr-dev fastddsgen fastdds-tools
   libgtest-dev libbenchmark-dev liborocos-kdl-dev

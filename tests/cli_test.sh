@@ -35,7 +35,7 @@ PY
 check "model refuses a missing URDF" 2 'nowhere.urdf: cannot open the URDF file' -- \
   "$subtask" model "$tmp/nowhere.urdf"
 echo '<robot name="x"><link' >"$tmp/bad.urdf"
-check "model refuses malformed XML" 2 'bad.urdf: not a valid URDF' -- "$subtask" model "$tmp/bad.urdf"
+check "model refuses malformed XML" 2 'bad.urdf: not valid XML' -- "$subtask" model "$tmp/bad.urdf"
 check "model refuses a wrong joint count" 2 '--q has 2 values; the chain has 7 joints' -- \
   "$subtask" model "$src/robots/lwa4d.urdf" --q 1,2
 check "unknown command" 2 "unknown command 'fly'" -- "$subtask" fly

@@ -86,6 +86,12 @@ TEST(RunConfig, RefusesMalformedJsonAndMissingFiles) {
   } catch (const ConfigError& e) {
     EXPECT_STREQ(e.what(), "/nonexistent.json: cannot open the config file");
   }
+  try {
+    load_run_config("/dev/zero");
+    FAIL();
+  } catch (const ConfigError& e) {
+    EXPECT_STREQ(e.what(), "/dev/zero: more than 1 MiB: not a config file");
+  }
 }
 
 TEST(RunConfig, OverridesSetNestedKeys) {

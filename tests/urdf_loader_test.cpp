@@ -103,7 +103,7 @@ TEST(UrdfLoader, RefusesAMissingFile) {
 }
 
 TEST(UrdfLoader, RefusesMalformedXml) {
-  EXPECT_EQ(error_of("<robot name='x'><link name='a'>").rfind("arm.urdf: not a valid URDF", 0), 0u);
+  EXPECT_EQ(error_of("<robot name='x'><link name='a'>").rfind("arm.urdf: not valid XML", 0), 0u);
 }
 
 TEST(UrdfLoader, RefusesAnUnknownLink) {
@@ -159,6 +159,38 @@ TEST(UrdfLoader, RefusesAPhysicallyInvalidInertia) {
   EXPECT_EQ(message.rfind("arm.urdf: link 'l1' has a physically invalid inertia", 0), 0u) << message;
   const std::string negative = replace(kArm, R"(ixx="0.01" ixy="0")", R"(ixx="-0.01" ixy="0")");
   EXPECT_NE(error_of(negative).find("physically invalid inertia"), std::string::npos);
+}
+
+// urdfdom would drop an <inertial> whose numbers do not parse, and read the arm without it.
+TEST(UrdfLoader, RefusesANumberThatIsNotFiniteNamingWhere) {
+  for (const char* value : {"abc", "nan", "", "inf", "1e400", "0.005 1"}) {
+    EXPECT_EQ(error_of(replace(kArm, R"(izz="0.005")", std::string("izz=\"") + value + "\"")),
+              std::string("arm.urdf: link 'l1': <inertia izz=\"") + value + "\">: not a finite number");
+  }
+  EXPECT_EQ(error_of(replace(kArm, R"(<origin xyz="0 0 0.2")", R"(<origin xyz="0 0")")),
+            R"(arm.urdf: joint 'j2': <origin xyz="0 0">: not 3 finite numbers)");
+  EXPECT_EQ(error_of(replace(kArm, R"(velocity="2")", R"(velocity="fast")")),
+            R"(arm.urdf: joint 'j2': <limit velocity="fast">: not a finite number)");
+}
+
+// TinyXML, under urdfdom, recursed until the stack overflowed at 40,000 levels.
+TEST(UrdfLoader, RefusesDeepNesting) {
+  std::string deep = "<robot name=\"arm\">";
+  for (int i = 0; i < 40000; ++i) deep += "<a>";
+  for (int i = 0; i < 40000; ++i) deep += "</a>";
+  deep += "</robot>";
+  const std::string message = error_of(deep);
+  EXPECT_EQ(message.rfind("arm.urdf: not valid XML", 0), 0u) << message;
+  EXPECT_NE(message.find("nesting is too deep"), std::string::npos) << message;
+}
+
+TEST(UrdfLoader, RefusesAFileOver16MiB) {
+  try {
+    load_urdf("/dev/zero");
+    FAIL();
+  } catch (const ModelError& e) {
+    EXPECT_STREQ(e.what(), "/dev/zero: more than 16 MiB: not a URDF file");
+  }
 }
 
 TEST(UrdfLoader, RefusesMissingLimits) {

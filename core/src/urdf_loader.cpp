@@ -2,11 +2,18 @@
 
 #include <Eigen/Eigenvalues>
 #include <Eigen/Geometry>
+#include <cctype>
+#include <charconv>
+#include <cmath>
+#include <cstring>
 #include <console_bridge/console.h>
-#include <fstream>
+#include <map>
 #include <sstream>
+#include <tinyxml2.h>
 #include <urdf_parser/urdf_parser.h>
 #include <vector>
+
+#include "subtask/bounded_read.hpp"
 
 namespace subtask {
 namespace {
@@ -28,6 +35,70 @@ class CapturedLog : public console_bridge::OutputHandler {
  private:
   std::string errors_;
 };
+
+constexpr std::size_t kMaxUrdfBytes = std::size_t{16} << 20;  // a URDF of a few arms is well under 1 MiB
+
+// The numeric attributes urdfdom reads the chain from, with how many numbers each holds.
+const std::map<std::string, std::map<std::string, int>>& numeric_attributes() {
+  static const std::map<std::string, std::map<std::string, int>> table{
+      {"origin", {{"xyz", 3}, {"rpy", 3}}},
+      {"axis", {{"xyz", 3}}},
+      {"mass", {{"value", 1}}},
+      {"inertia", {{"ixx", 1}, {"ixy", 1}, {"ixz", 1}, {"iyy", 1}, {"iyz", 1}, {"izz", 1}}},
+      {"limit", {{"lower", 1}, {"upper", 1}, {"effort", 1}, {"velocity", 1}}}};
+  return table;
+}
+
+// Whether `text` is exactly `count` finite numbers separated by spaces.
+bool finite_numbers(const char* text, int count) {
+  const char* p = text;
+  const char* end = text + std::strlen(text);
+  for (int i = 0; i < count; ++i) {
+    while (p < end && std::isspace(static_cast<unsigned char>(*p))) ++p;
+    double x = 0.0;
+    const auto [next, error] = std::from_chars(p, end, x);
+    if (error != std::errc() || !std::isfinite(x)) return false;
+    p = next;
+  }
+  while (p < end && std::isspace(static_cast<unsigned char>(*p))) ++p;
+  return p == end;
+}
+
+// The link or joint an element belongs to, for a message: "link 'arm_3_link'".
+std::string owner_of(const tinyxml2::XMLElement* e) {
+  for (; e; e = e->Parent() ? e->Parent()->ToElement() : nullptr) {
+    const std::string name = e->Name();
+    if ((name == "link" || name == "joint") && e->Attribute("name")) return name + " '" + e->Attribute("name") + "'";
+  }
+  return "the robot";
+}
+
+// Checks what urdfdom would accept silently: tinyxml2 refuses nesting deeper than
+// TINYXML2_MAX_ELEMENT_DEPTH (urdfdom's TinyXML recurses until the stack overflows), and every
+// number must parse and be finite (urdfdom drops an <inertial> it cannot read).
+void check_xml(const std::string& xml, const std::string& source) {
+  tinyxml2::XMLDocument doc;
+  if (doc.Parse(xml.data(), xml.size()) != tinyxml2::XML_SUCCESS) {
+    throw ModelError(source + ": not valid XML (" + doc.ErrorStr() + ")");
+  }
+  std::vector<const tinyxml2::XMLElement*> todo{doc.RootElement()};
+  while (!todo.empty()) {
+    const tinyxml2::XMLElement* e = todo.back();
+    todo.pop_back();
+    if (!e) continue;
+    const auto attributes = numeric_attributes().find(e->Name());
+    if (attributes != numeric_attributes().end()) {
+      for (const auto& [attribute, count] : attributes->second) {
+        const char* value = e->Attribute(attribute.c_str());
+        if (value && !finite_numbers(value, count)) {
+          throw ModelError(source + ": " + owner_of(e) + ": <" + e->Name() + " " + attribute + "=\"" + value +
+                           "\">: not " + (count == 1 ? "a finite number" : std::to_string(count) + " finite numbers"));
+        }
+      }
+    }
+    for (const tinyxml2::XMLElement* c = e->FirstChildElement(); c; c = c->NextSiblingElement()) todo.push_back(c);
+  }
+}
 
 struct Transform {
   Matrix3 R = Matrix3::Identity();
@@ -218,6 +289,7 @@ class ChainBuilder {
 
 RobotModel parse_urdf(const std::string& xml, const std::string& source,
                       const UrdfChainOptions& options) {
+  check_xml(xml, source);
   urdf::ModelInterfaceSharedPtr urdf;
   {
     const CapturedLog log;
@@ -230,12 +302,16 @@ RobotModel parse_urdf(const std::string& xml, const std::string& source,
   return ChainBuilder(*urdf, source).build(options);
 }
 
+std::string read_urdf_file(const std::string& path) {
+  try {
+    return read_bounded_file(path, kMaxUrdfBytes, "URDF");
+  } catch (const std::runtime_error& e) {
+    throw ModelError(e.what());
+  }
+}
+
 RobotModel load_urdf(const std::string& path, const UrdfChainOptions& options) {
-  std::ifstream file(path);
-  if (!file) throw ModelError(path + ": cannot open the URDF file");
-  std::ostringstream text;
-  text << file.rdbuf();
-  return parse_urdf(text.str(), path, options);
+  return parse_urdf(read_urdf_file(path), path, options);
 }
 
 }  // namespace subtask

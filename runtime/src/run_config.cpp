@@ -4,11 +4,11 @@
 #include <cctype>
 #include <cmath>
 #include <filesystem>
-#include <fstream>
 #include <iomanip>
 #include <limits>
 #include <sstream>
 
+#include "subtask/bounded_read.hpp"
 #include "subtask/runtime/sha256.hpp"
 #include "subtask/urdf_loader.hpp"
 
@@ -35,11 +35,11 @@ RobotModel read_robot(ObjectReader robot, const std::string& base_dir, std::stri
   options.tip_link = robot.string("tip_link", "");
   options.p_TE = robot.numbers("tool_offset", 3, Vector3::Zero(), -10.0, 10.0);
   robot.finish();
-  RobotModel model = load_urdf(urdf_path, options);
-  std::ifstream file(urdf_path);
+  const std::string urdf_text = read_urdf_file(urdf_path);
+  RobotModel model = parse_urdf(urdf_text, urdf_path, options);
   std::ostringstream text;
   // The digest the start handshake compares (docs/topics.md says how to compute it).
-  text << file.rdbuf() << '\n' << options.base_link << '\n' << options.tip_link << '\n' << std::setprecision(17)
+  text << urdf_text << '\n' << options.base_link << '\n' << options.tip_link << '\n' << std::setprecision(17)
        << options.p_TE.x() << ' ' << options.p_TE.y() << ' ' << options.p_TE.z();
   digest = hex_sha256(text.str());
   return model;
@@ -103,6 +103,8 @@ void read_dds(ObjectReader dds, const std::string& base_dir, DdsConfig& d) {
 
 }  // namespace
 
+constexpr std::size_t kMaxConfigBytes = std::size_t{1} << 20;
+
 long RunConfig::steps() const { return std::lround(duration / plant.dt); }
 
 RunConfig parse_run_config(const nlohmann::json& root_json, const std::string& source,
@@ -155,11 +157,13 @@ const KeyInfo& config_key(const std::string& key_path) {
 }
 
 RunConfig load_run_config(const std::string& path, const std::vector<std::string>& overrides) {
-  std::ifstream file(path);
-  if (!file) throw ConfigError(path + ": cannot open the config file");
-  std::ostringstream text;
-  text << file.rdbuf();
-  nlohmann::json root = parse_json(text.str(), path);
+  std::string text;
+  try {
+    text = read_bounded_file(path, kMaxConfigBytes, "config");
+  } catch (const std::runtime_error& e) {
+    throw ConfigError(e.what());
+  }
+  nlohmann::json root = parse_json(text, path);
   for (const std::string& o : overrides) apply_override(root, o);
   return parse_run_config(root, path, std::filesystem::path(path).parent_path().string());
 }

@@ -14,10 +14,15 @@ struct UrdfChainOptions {
   Vector3 p_TE = Vector3::Zero();      // [m]
 };
 
-// Throws ModelError naming the file and the problem: missing file, malformed XML, unknown link,
-// no chain between the links, an unsupported joint type, missing limits, non-positive mass,
-// physically invalid inertia, more than kMaxJoints joints.
+// Throws ModelError naming the file and the problem: missing file, a file over 16 MiB,
+// malformed XML or XML nested deeper than 100 elements, a number that does not parse or is not
+// finite (naming the link or joint and the attribute), unknown link, no chain between the
+// links, an unsupported joint type, missing limits, non-positive mass, physically invalid
+// inertia, more than kMaxJoints joints.
 RobotModel load_urdf(const std::string& path, const UrdfChainOptions& options = {});
+
+// The URDF file's text (ModelError if it cannot be read or is over 16 MiB).
+std::string read_urdf_file(const std::string& path);
 
 // The same from URDF text; `source` names it in error messages.
 RobotModel parse_urdf(const std::string& xml, const std::string& source,
