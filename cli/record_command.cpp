@@ -54,13 +54,22 @@ int record_command(const Args& args) {
   try {
     dds::Participant participant(config.dds, "subtask_record");
     dds::Recorder recorder(participant, topics, out);
-    while (!dds::stop_requested() && !(until_end && recorder.saw_last_state())) {
+    while (!dds::stop_requested() && !(until_end && recorder.saw_last_state()) && recorder.error().empty()) {
       const bool announced = recorder.announce_when_matched(config);  // a recorder the plant counts
       std::this_thread::sleep_for(announced ? dds::Recorder::kFlushPeriod : kMatchPoll);
       recorder.flush();
     }
-    // The run has ended, or it is being stopped: its nodes may still be sending.
-    recorder.finish(dds::peer_deadline(config.dds));
+    // The run has ended, or it is being stopped (its nodes may still be sending), or the file
+    // cannot take more.
+    if (recorder.error().empty()) {
+      recorder.finish(dds::peer_deadline(config.dds));
+    } else {
+      recorder.close();
+    }
+    if (const std::string error = recorder.error(); !error.empty()) {
+      std::fprintf(stderr, "subtask record: %s\n", error.c_str());
+      return 1;
+    }
     std::string counts;
     for (const auto& [topic, n] : recorder.counts()) counts += (counts.empty() ? "" : ", ") + topic + " " + std::to_string(n);
     std::fprintf(stderr, "subtask record: %s: %llu messages (%s)\n", out.c_str(),

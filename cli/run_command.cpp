@@ -140,6 +140,7 @@ int supervise(const runtime::RunConfig& config, const std::string& config_path,
       if (now() - last_flush >= dds::Recorder::kFlushPeriod) {
         recorder.flush();
         last_flush = now();
+        if (const std::string error = recorder.error(); !error.empty()) return fail("run.mcap: " + error);
       }
       if (collector.steps_recorded() != recorded) {
         if (recorded == 0) first_step = now();
@@ -178,6 +179,7 @@ int supervise(const runtime::RunConfig& config, const std::string& config_path,
   }
   if (failed && safety.ok()) return fail(failed->describe());
   recorder.finish(dds::peer_deadline(config.dds));
+  if (const std::string error = recorder.error(); !error.empty()) return fail("run.mcap: " + error);
   nlohmann::json extra{{"mode", config.mode}, {"dds_profile", config.dds.profile}};
   if (config.mode == "realtime") extra["realtime"] = collector.realtime_summary();
   std::cout << summary.finish(wall, safety, extra).dump(2) << "\n";

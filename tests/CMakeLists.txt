@@ -114,7 +114,8 @@ set_tests_properties(dds_realtime dds_watchdog_lockstep dds_watchdog_realtime dd
 
 # Recordings (tests/recording_test.sh); each case in its own DDS domain.
 set(recording_domain 80)  # after the dds cases (40..53) and the python, C and Rust ones (60..64)
-foreach(case counts_match_steps paused_recorder killed_recorder bad_input damaged_files foxglove_reader plot_report)
+foreach(case counts_match_steps paused_recorder killed_recorder bad_input damaged_files foxglove_reader plot_report
+    disk_full)
   add_test(NAME recording_${case} COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/recording_test.sh ${case}
     ${CMAKE_BINARY_DIR}/bin ${PROJECT_SOURCE_DIR} ${recording_domain} ${CMAKE_BINARY_DIR})
   set_tests_properties(recording_${case} PROPERTIES TIMEOUT 600)

@@ -38,6 +38,26 @@ print("recorded", info["messages"], "messages in", info["chunks"], "chunks")
 PY
   pass ;;
 
+disk_full)
+  # A recording that fills its disk (a 3 MiB tmpfs, in mount and network namespaces of the
+  # test's own) stops with exit 1 and a message saying so, and the file keeps every chunk
+  # written before, with its summary: `subtask info` reads it whole.
+  mkdir "$tmp/disk"
+  unshare -rnm bash -c '
+    ip link set lo up && mount -t tmpfs -o size=3m tmpfs "$1/disk" || exit 77
+    "$2" run "$3" --set duration=3 --out "$1/disk/run" "${@:4}" >/dev/null 2>"$1/err"
+    echo $? >"$1/code"
+    "$2" info "$1/disk/run/run.mcap" >"$1/info.json" 2>>"$1/err"' _ "$tmp" "$bin/subtask" "$cfg" "${dds[@]}"
+  [ $? -eq 77 ] && { echo "no mount namespace here"; exit 77; }
+  code=$(cat "$tmp/code")
+  [ "$code" -eq 1 ] || fail "exit $code: $(cat "$tmp/err")"
+  grep -q "run.mcap: .*No space left on device) (.* messages not recorded; the file keeps every chunk written before)" \
+    "$tmp/err" || fail "message: $(cat "$tmp/err")"
+  messages=$(json "$tmp/info.json" 'd["messages"]') || fail "info: $(cat "$tmp/err")"
+  [ "$messages" -gt 1000 ] || fail "only $messages messages kept"
+  echo "kept $messages messages in $(json "$tmp/info.json" 'd["chunks"]') chunks"
+  pass ;;
+
 paused_recorder)
   # A recorder that stops taking samples for 1.5 s (SIGSTOP, shorter than the 3 s lease) makes
   # the plant wait instead of losing samples: once it goes on, every step is in the file once.

@@ -110,8 +110,11 @@ Recorder::~Recorder() {
 void Recorder::write(Channel& channel, const std::vector<std::uint8_t>& bytes, std::int64_t source_ns) {
   std::lock_guard<std::mutex> lock(mutex_);
   if (writer_) {
-    writer_->write(channel.id, now_ns(), static_cast<std::uint64_t>(std::max<std::int64_t>(source_ns, 0)),
-                   bytes.data(), bytes.size());
+    try {  // in the middleware's thread: an error is kept for error(), never thrown here
+      writer_->write(channel.id, now_ns(), static_cast<std::uint64_t>(std::max<std::int64_t>(source_ns, 0)),
+                     bytes.data(), bytes.size());
+    } catch (const std::runtime_error&) {  // writer_->error() has it
+    }
   }
   if (tap_) tap_(channel.name, bytes);
   ++channel.count;
@@ -138,7 +141,18 @@ bool Recorder::announce_when_matched(const runtime::RunConfig& config) {
 
 void Recorder::flush() {
   std::lock_guard<std::mutex> lock(mutex_);
-  if (writer_) writer_->flush_chunk();
+  if (!writer_) return;
+  try {
+    writer_->flush_chunk();
+  } catch (const std::runtime_error&) {  // writer_->error() has it
+  }
+}
+
+std::string Recorder::error() const {
+  std::lock_guard<std::mutex> lock(mutex_);
+  if (!writer_ || writer_->error().empty()) return "";
+  return writer_->error() + " (" + std::to_string(writer_->dropped()) +
+         " messages not recorded; the file keeps every chunk written before)";
 }
 
 void Recorder::finish(Clock::time_point deadline) {
@@ -151,7 +165,11 @@ void Recorder::finish(Clock::time_point deadline) {
 
 void Recorder::close() {
   std::lock_guard<std::mutex> lock(mutex_);
-  if (writer_) writer_->close();
+  if (!writer_) return;
+  try {
+    writer_->close();
+  } catch (const std::runtime_error&) {  // writer_->error() has it
+  }
 }
 
 bool Recorder::writers_matched() const {

@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cerrno>
 #include <cstring>
+#include <fcntl.h>
+#include <unistd.h>
 #include <stdexcept>
 
 #include "mcap_format.hpp"
@@ -44,6 +46,9 @@ McapWriter::McapWriter(const std::string& path, std::size_t chunk_bytes)
     : path_(path), chunk_bytes_(chunk_bytes) {
   file_ = std::fopen(path.c_str(), "wb");
   if (!file_) throw std::runtime_error(path + ": cannot write (" + std::strerror(errno) + ")");
+  // Unbuffered: a failed write is seen at once, and roll_back() knows what is on disk. Chunks
+  // are written whole, so this costs no extra system calls where it matters.
+  std::setvbuf(file_, nullptr, _IONBF, 0);
   Out magic;
   magic.raw(mcap::kMagic, sizeof mcap::kMagic);
   emit(magic.bytes);
@@ -85,8 +90,32 @@ std::uint16_t McapWriter::add_channel(std::uint16_t schema_id, const std::string
   return c.id;
 }
 
+void McapWriter::reserve_summary(std::size_t chunks) {
+  std::uint64_t bytes = 4096 + 64 * chunks * (1 + channels_.size());
+  for (const McapSchema& schema : schemas_) bytes += 64 + schema.name.size() + schema.data.size();
+  for (const McapChannel& channel : channels_) bytes += 256 + channel.topic.size();
+  // Blocks past the end of the file, so that the summary fits when the disk fills up.
+  const int r = ::fallocate(fileno(file_), FALLOC_FL_KEEP_SIZE, static_cast<off_t>(offset_), static_cast<off_t>(bytes));
+  if (r != 0 && errno == ENOSPC) throw std::runtime_error(path_ + ": write failed (" + std::strerror(errno) + ")");
+}  // other errors: a file system without fallocate() gets no reservation
+
+void McapWriter::roll_back(std::uint64_t offset, std::uint32_t crc) {
+  if (::ftruncate(fileno(file_), static_cast<off_t>(offset)) != 0 ||
+      fseeko(file_, static_cast<off_t>(offset), SEEK_SET) != 0) {
+    throw std::runtime_error(path_ + ": could not cut the file back to its last complete chunk (" +
+                             std::strerror(errno) + ")");
+  }
+  std::clearerr(file_);
+  offset_ = offset;
+  data_crc_ = crc;
+}
+
 void McapWriter::write(std::uint16_t channel_id, std::uint64_t log_time, std::uint64_t publish_time,
                        const std::uint8_t* data, std::size_t size) {
+  if (!error_.empty()) {  // a chunk could not be written: nothing more is
+    ++dropped_;
+    return;
+  }
   if (chunk_.empty()) {
     chunk_start_ = log_time;
     chunk_end_ = log_time;
@@ -102,16 +131,40 @@ void McapWriter::write(std::uint16_t channel_id, std::uint64_t log_time, std::ui
   m.raw(data, size);
   const std::vector<std::uint8_t> rec = Out::record(mcap::kMessage, m);
   chunk_.insert(chunk_.end(), rec.begin(), rec.end());
-  ++channel_counts_[channel_id];
-  if (message_count_ == 0) start_time_ = end_time_ = log_time;
-  start_time_ = std::min(start_time_, log_time);
-  end_time_ = std::max(end_time_, log_time);
-  ++message_count_;
   if (chunk_.size() >= chunk_bytes_) flush_chunk();
 }
 
 void McapWriter::flush_chunk() {
   if (!file_ || chunk_.empty()) return;
+  const std::uint64_t start = offset_;
+  const std::uint32_t crc = data_crc_;
+  try {
+    write_chunk();
+  } catch (const std::runtime_error& e) {
+    // The disk is full, or failing: the file ends after its last complete chunk again, this
+    // chunk's messages are lost, and the file is finished at once, while the space the cut
+    // chunk freed is there for its summary.
+    dropped_ += count_messages();
+    chunk_.clear();
+    chunk_index_.clear();
+    error_ = e.what();
+    roll_back(start, crc);
+    try {
+      reserve_summary(chunks_.size());  // the cut gave back the blocks past its end
+    } catch (const std::runtime_error&) {  // close() may still find room
+    }
+    close();
+    throw;
+  }
+}
+
+std::uint64_t McapWriter::count_messages() const {
+  std::uint64_t n = 0;
+  for (const auto& [channel, entries] : chunk_index_) n += entries.size();
+  return n;
+}
+
+void McapWriter::write_chunk() {
   Out c;
   c.put(chunk_start_);
   c.put(chunk_end_);
@@ -136,15 +189,47 @@ void McapWriter::flush_chunk() {
     emit(Out::record(mcap::kMessageIndex, mi));
   }
   index.index_length = offset_ - indexes_start;
+  if (std::fflush(file_) != 0) throw std::runtime_error(path_ + ": flush failed (" + std::strerror(errno) + ")");
+  reserve_summary(chunks_.size() + 1);
+  // On disk: the chunk's messages count from now on.
+  for (const auto& [channel, entries] : chunk_index_) channel_counts_[channel] += entries.size();
+  if (message_count_ == 0) start_time_ = chunk_start_, end_time_ = chunk_end_;
+  start_time_ = std::min(start_time_, chunk_start_);
+  end_time_ = std::max(end_time_, chunk_end_);
+  message_count_ += count_messages();
   chunks_.push_back(index);
   chunk_.clear();
   chunk_index_.clear();
-  if (std::fflush(file_) != 0) throw std::runtime_error(path_ + ": flush failed");
 }
 
 void McapWriter::close() {
   if (!file_) return;
-  flush_chunk();
+  if (error_.empty()) {
+    try {
+      flush_chunk();  // closes the file itself if it fails
+      if (!file_) return;
+    } catch (const std::runtime_error&) {  // error() has it
+      return;
+    }
+  }
+  const std::uint64_t data_end_at = offset_;
+  try {
+    write_summary();
+  } catch (const std::runtime_error& e) {
+    roll_back(data_end_at, data_crc_);
+    std::fclose(file_);
+    file_ = nullptr;
+    const std::string what = std::string(e.what()) + "; " + path_ +
+                             " ends after its last complete chunk, without its summary (`subtask recover` reads it)";
+    if (error_.empty()) error_ = what;
+    throw std::runtime_error(what);
+  }
+  const bool ok = std::fclose(file_) == 0;
+  file_ = nullptr;
+  if (!ok) throw std::runtime_error(path_ + ": close failed");
+}
+
+void McapWriter::write_summary() {
   Out data_end;
   data_end.put(data_crc_);
   emit(Out::record(mcap::kDataEnd, data_end));
@@ -225,9 +310,6 @@ void McapWriter::close() {
   Out magic;
   magic.raw(mcap::kMagic, sizeof mcap::kMagic);
   emit(magic.bytes);
-  const bool ok = std::fclose(file_) == 0;
-  file_ = nullptr;
-  if (!ok) throw std::runtime_error(path_ + ": close failed");
 }
 
 }  // namespace subtask::recording

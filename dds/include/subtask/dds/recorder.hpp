@@ -51,11 +51,14 @@ class Recorder {
 
   // Writes the open chunk to disk (call periodically).
   void flush();
+  // The file's first write error, such as a full disk, and what it cost ("" if none). The
+  // recording stops there; finish() still closes a valid file with every chunk written before.
+  std::string error() const;
   // Records until no recorded step topic has a publisher left (each node leaves once its
   // samples are acknowledged, so then everything it sent is here) or until `deadline`, and
   // finishes the file.
   void finish(Clock::time_point deadline);
-  // Finishes the file.
+  // Finishes the file (an error is kept for error()).
   void close();
 
   // Whether the final joint_state (last = true) has been recorded.

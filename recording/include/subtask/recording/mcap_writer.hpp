@@ -1,7 +1,10 @@
 // Writes MCAP files (https://mcap.dev/spec): uncompressed chunks, each followed by its message
 // indexes, then a summary section (schemas, channels, statistics, chunk indexes, summary
 // offsets) and the footer. Every finished chunk is on disk as soon as it is written, so a file
-// cut short by a crash keeps all its completed chunks (see McapReader's recover mode).
+// cut short by a crash keeps all its completed chunks (see McapReader's recover mode). Room for
+// the summary stays allocated past the end of the file, so a full disk is met one chunk early:
+// that chunk is cut off again and the file finished at once; later messages are dropped
+// (counted).
 #pragma once
 
 #include <cstdint>
@@ -41,12 +44,17 @@ class McapWriter {
   // Times in ns. The message joins the open chunk, which is written once it holds chunk_bytes.
   void write(std::uint16_t channel_id, std::uint64_t log_time, std::uint64_t publish_time,
              const std::uint8_t* data, std::size_t size);
-  // Writes the open chunk and its message indexes, and flushes them to the OS.
+  // Writes the open chunk and its message indexes, and flushes them to the OS. Throws
+  // std::runtime_error (and error() tells it from then on) if they cannot be written, after
+  // finishing the file without them.
   void flush_chunk();
-  // Finishes the file: last chunk, data end, summary, footer, magic.
+  // Finishes the file: last chunk, data end, summary, footer, magic. Throws if the summary
+  // cannot be written; the file then ends after its last complete chunk.
   void close();
 
-  std::uint64_t message_count() const { return message_count_; }
+  // The first write error ("" if none): from then on messages are dropped.
+  const std::string& error() const { return error_; }
+  std::uint64_t dropped() const { return dropped_; }  // messages not written because of it
 
  private:
   struct ChunkIndex {
@@ -56,6 +64,14 @@ class McapWriter {
   };
 
   void emit(const std::vector<std::uint8_t>& bytes);  // to the file, counted in the data CRC
+  void write_chunk();
+  void write_summary();
+  std::uint64_t count_messages() const;  // in the open chunk
+  // Allocates room past the end of the file for a summary of `chunks` chunks; throws if the
+  // disk is full.
+  void reserve_summary(std::size_t chunks);
+  // Cuts the file back to `offset` (the end of the last complete record), whose data CRC was `crc`.
+  void roll_back(std::uint64_t offset, std::uint32_t crc);
 
   std::FILE* file_ = nullptr;
   std::string path_;
@@ -71,7 +87,9 @@ class McapWriter {
   std::map<std::uint16_t, std::vector<std::pair<std::uint64_t, std::uint64_t>>> chunk_index_;
   std::uint64_t chunk_start_ = 0, chunk_end_ = 0;
   std::vector<ChunkIndex> chunks_;
-  std::uint64_t message_count_ = 0, start_time_ = 0, end_time_ = 0;
+  std::uint64_t message_count_ = 0, start_time_ = 0, end_time_ = 0;  // of the chunks on disk
+  std::string error_;
+  std::uint64_t dropped_ = 0;
 };
 
 }  // namespace subtask::recording
