@@ -10,6 +10,7 @@ endif()
 
 option(SUBTASK_WERROR "Treat compiler warnings as errors (CI turns this on)" OFF)
 option(SUBTASK_SANITIZE "Build with AddressSanitizer and UBSan" OFF)
+option(SUBTASK_FUZZ "Build the libFuzzer targets in fuzz/ (clang; scripts/fuzz.sh)" OFF)
 option(SUBTASK_BUILD_TESTS "Build the test suite" ON)
 option(SUBTASK_BUILD_BENCH "Build the benchmark program (needs Google Benchmark and Orocos KDL)" ON)
 
@@ -18,8 +19,15 @@ add_library(subtask_warnings INTERFACE)
 target_compile_options(subtask_warnings INTERFACE -Wall -Wextra -Wpedantic -Wshadow
   $<$<BOOL:${SUBTASK_WERROR}>:-Werror>)
 if(SUBTASK_SANITIZE)
-  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer)
+  # Any undefined behaviour ends the program, so a test sees it.
+  add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer)
   add_link_options(-fsanitize=address,undefined)
+endif()
+if(SUBTASK_FUZZ)
+  if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+    message(FATAL_ERROR "SUBTASK_FUZZ needs clang (libFuzzer): CXX=clang++ CC=clang")
+  endif()
+  add_compile_options(-fsanitize=fuzzer-no-link)  # coverage for the libraries the targets call
 endif()
 
 # subtask_add_library(NAME source...): the library subtask_NAME, aliased subtask::NAME, with
@@ -62,4 +70,7 @@ if(SUBTASK_BUILD_TESTS)
 endif()
 if(SUBTASK_BUILD_BENCH)
   add_subdirectory(bench)
+endif()
+if(SUBTASK_FUZZ)
+  add_subdirectory(fuzz)
 endif()

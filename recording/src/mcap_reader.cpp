@@ -282,7 +282,11 @@ McapContents read_mcap(const std::string& path, ReadMode mode) {
     block = kBlock;
   }
   if (file.bad()) throw McapError(path + ": cannot read");
-  return Parser(path, mode).parse(bytes);
+  return parse_mcap(bytes, path, mode);
+}
+
+McapContents parse_mcap(const std::vector<std::uint8_t>& bytes, const std::string& source, ReadMode mode) {
+  return Parser(source, mode).parse(bytes);
 }
 
 }  // namespace subtask::recording

@@ -40,5 +40,8 @@ enum class ReadMode {
 };
 
 McapContents read_mcap(const std::string& path, ReadMode mode = ReadMode::strict);
+// The same from the file's bytes; `source` names it in messages.
+McapContents parse_mcap(const std::vector<std::uint8_t>& bytes, const std::string& source,
+                        ReadMode mode = ReadMode::strict);
 
 }  // namespace subtask::recording

@@ -1,0 +1,14 @@
+# libFuzzer targets (clang, SUBTASK_FUZZ=ON; scripts/fuzz.sh builds and runs them). Every input
+# must end in the reader's own error, never in a crash, a hang or a sanitizer report. Seed
+# corpora: corpus/<target>/.
+foreach(target urdf config mcap cdr)
+  add_executable(fuzz_${target} fuzz_${target}.cpp)
+  target_compile_options(fuzz_${target} PRIVATE -fsanitize=fuzzer)
+  target_link_options(fuzz_${target} PRIVATE -fsanitize=fuzzer)
+  target_link_libraries(fuzz_${target} PRIVATE subtask_warnings)
+endforeach()
+target_link_libraries(fuzz_urdf PRIVATE subtask::urdf)
+target_link_libraries(fuzz_config PRIVATE subtask::runtime)
+target_compile_definitions(fuzz_config PRIVATE SUBTASK_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+target_link_libraries(fuzz_mcap PRIVATE subtask::recording)
+target_link_libraries(fuzz_cdr PRIVATE subtask::recording subtask::idl)
