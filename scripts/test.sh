@@ -1,5 +1,6 @@
 #!/usr/bin/env bash
-# The test command: installs what is missing, builds (warnings are errors under CI), runs ctest.
+# The test command: installs what is missing, builds (warnings are errors under CI), runs ctest,
+# then the sanitizers and the fuzzers (scripts/fuzz.sh).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 bash scripts/install-deps.sh
@@ -7,3 +8,5 @@ werror=OFF
 [ "${CI:-}" = "true" ] && werror=ON
 bash scripts/build.sh -DSUBTASK_WERROR="$werror"
 ctest --test-dir build --output-on-failure -j"$(nproc)" --timeout 600
+# The same C++ tests under AddressSanitizer and UBSan, then every fuzzer for 20 s.
+bash scripts/fuzz.sh 20

@@ -18,9 +18,12 @@ target_link_libraries(kinematics_test PRIVATE subtask::urdf)
 subtask_test(dynamics_test dynamics_test.cpp)
 target_link_libraries(dynamics_test PRIVATE subtask::urdf subtask::simbody)
 
-# Replaces malloc for the whole process, so it gets an executable of its own.
-subtask_test(no_allocation_test no_allocation_test.cpp)
-target_link_libraries(no_allocation_test PRIVATE subtask::urdf subtask::c)
+# Replaces malloc for the whole process, so it gets an executable of its own (and none under
+# AddressSanitizer, which replaces malloc itself).
+if(NOT SUBTASK_SANITIZE)
+  subtask_test(no_allocation_test no_allocation_test.cpp)
+  target_link_libraries(no_allocation_test PRIVATE subtask::urdf subtask::c)
+endif()
 
 subtask_test(controller_test controller_test.cpp)
 target_link_libraries(controller_test PRIVATE subtask::urdf)
@@ -61,6 +64,9 @@ set_tests_properties(c_header_test PROPERTIES ENVIRONMENT "ASAN_OPTIONS=new_dele
 add_executable(c_controller_step ${PROJECT_SOURCE_DIR}/examples/c/controller_step.c)
 target_link_libraries(c_controller_step PRIVATE subtask::c)
 set_target_properties(c_controller_step PROPERTIES C_STANDARD 99 C_EXTENSIONS OFF)
+if(SUBTASK_SANITIZE)  # the C++ library's UBSan checks need the C++ runtime of UBSan
+  set_target_properties(c_header_test c_controller_step PROPERTIES LINKER_LANGUAGE CXX)
+endif()
 add_test(NAME c_example COMMAND c_controller_step ${PROJECT_SOURCE_DIR}/robots/lwa4d.urdf)
 # The installed library (cmake --install --component c): the example builds with pkg-config
 # against it, outside the build tree, and runs.

@@ -52,7 +52,10 @@ TEST(PseudoInverse, SatisfiesThePenroseConditionsAndTheProjectorIdentities) {
     ASSERT_TRUE(close((J * Jp * J).eval(), J, 1e-10, 1e-12));               // Eq. 6
     ASSERT_TRUE(close((Jp * J * Jp).eval(), Jp, 1e-10, 1e-12));
     ASSERT_TRUE(close((Jp * J).transpose().eval(), (Jp * J).eval(), 0, 1e-12));
-    ASSERT_TRUE(close((J * Jp).eval(), MatrixM::Identity(3, 3).eval(), 0, 1e-12));  // Eq. 7
+    // Eq. 7, to roundoff relative to the factors (as product_vanishes(); clang's contractions
+    // give 1.1e-12 where g++ gives less)
+    const double roundoff = 1e-12 * std::max(1.0, J.cwiseAbs().maxCoeff() * Jp.cwiseAbs().maxCoeff());
+    ASSERT_TRUE(close((J * Jp).eval(), MatrixM::Identity(3, 3).eval(), 0, roundoff));
     ASSERT_TRUE(product_vanishes(J, P));                                            // Eq. 15
     ASSERT_TRUE(close(P.transpose().eval(), P, 0, 1e-12));                          // Eq. 23
     ASSERT_TRUE(close((P * P).eval(), P, 0, 1e-12));                                // Eq. 24

@@ -54,7 +54,7 @@ Counts compare(const std::string& name, const reference::Gains& gains, unsigned 
   for (int s = 0; s < kStates; ++s) {
     const VectorN q = states.q();
     const VectorN qd = states.qd(0.5);
-    const Vector3 x_d = ref.position(q) + 0.02 * Vector3(states.qd()).head<3>();
+    const Vector3 x_d = ref.position(q) + 0.02 * Vector3(states.qd().head<3>());
     const Vector3 xd_d = 0.1 * Vector3(states.qd().head<3>());
     const Vector3 xdd_d = 0.5 * Vector3(states.qd().head<3>());
 

@@ -22,7 +22,7 @@ class Column {
     auto* owned = new std::vector<double>(std::move(data_));
     py::capsule free(owned, [](void* p) { delete static_cast<std::vector<double>*>(p); });
     const auto rows = static_cast<py::ssize_t>(owned->size() / static_cast<std::size_t>(width_));
-    if (as_vector) return py::array_t<double>({rows}, owned->data(), free);
+    if (as_vector) return py::array_t<double>(rows, owned->data(), free);
     return py::array_t<double>({rows, static_cast<py::ssize_t>(width_)}, owned->data(), free);
   }
 
