@@ -26,9 +26,9 @@ constexpr const char* kUsage =
     "as `subtask record` does; --no-record leaves it out). A run that makes no progress for\n"
     "dds.peer_timeout, or Ctrl-C, stops every node (exit code 1 or 130); a node that fails is\n"
     "named, and the run goes on until the plant has brought the arm to its safe state. A run that\n"
-    "ends in the safe state or leaves a joint limit exits 3, with the summary. Each run has a DDS session of its own (run-PID, printed on\n"
-    "stderr), so runs side by side never see each other; --session NAME joins nodes started\n"
-    "elsewhere with the same --session.\n";
+    "ends in the safe state or leaves a joint limit exits 3, with the summary. Each run has a DDS\n"
+    "session of its own (run-PID, printed on stderr), so runs side by side never see each other;\n"
+    "--session NAME joins nodes started elsewhere with the same --session.\n";
 
 constexpr double kStartupGrace = 5.0;  // [s] process start and discovery, on top of peer_timeout
 constexpr double kStopGrace = 2.0;     // [s] between SIGTERM and SIGKILL
