@@ -1,6 +1,7 @@
 // The DDS loop against its parts, and recording, measured in one run:
 //   - lockstep steps per second of the three node processes alone (default profile), and of
-//     `subtask run` without and with run.mcap (every topic recorded), medians of three,
+//     `subtask run` without and with run.mcap (every topic recorded), and with DDS Security
+//     (authentication, access control, encryption; not recorded), medians of three,
 //   - the recorder's throughput: small samples per second it takes in from several writers
 //     that never wait on it, and how many were lost,
 //   - the bare round trip between two processes (joint_state out, joint_torque back, the
@@ -12,6 +13,7 @@
 // (--round-trips: those alone; internal: dds_bench pong DOMAIN VARIANT)
 #include <algorithm>
 #include <csignal>
+#include <cstdlib>
 #include <filesystem>
 #include <thread>
 #include <cstdio>
@@ -251,11 +253,13 @@ double nodes_steps_per_s(long steps, int domain) {
 }
 
 // Lockstep steps per second of `subtask run` (the main job's path: the nodes and the launcher,
-// which collects every step and, when `recorded`, writes every topic to run.mcap).
-double run_steps_per_s(long steps, int domain, bool recorded) {
+// which collects every step and, when `recorded`, writes every topic to run.mcap), with
+// DDS Security when `security` names the folder of `subtask security init`.
+double run_steps_per_s(long steps, int domain, bool recorded, const std::string& security = "") {
   const std::string out = "/tmp/dds_bench_run_" + std::to_string(getpid());
   const double rate = steps_per_s(std::string(SUBTASK_BIN_DIR) + "/subtask run " SUBTASK_SOURCE_DIR
                                   "/configs/paper_sim1.json --out " + out + (recorded ? "" : " --no-record") +
+                                  (security.empty() ? "" : " --set dds.security=" + security) +
                                   run_sets(steps, domain) + " 2>&1 >/dev/null");
   std::filesystem::remove_all(out);
   return rate;
@@ -358,13 +362,20 @@ int main(int argc, char** argv) {
     const double plant = plant_step_us(2000);
     const double ctrl = controller_us(20000);
     // Medians of three, taken in turn: the machine's speed drifts within a run of the bench.
-    std::vector<double> nodes_rates, run_rates, recorded_rates;
+    const std::string security = "/tmp/dds_bench_security_" + std::to_string(getpid());
+    if (std::system((std::string(SUBTASK_BIN_DIR) + "/subtask security init " + security + " 2>/dev/null").c_str()) != 0) {
+      throw std::runtime_error("subtask security init failed");
+    }
+    std::vector<double> nodes_rates, run_rates, recorded_rates, secure_rates;
     for (int i = 0; i < 3; ++i) {
       nodes_rates.push_back(nodes_steps_per_s(steps, 72));
       run_rates.push_back(run_steps_per_s(steps, 73, false));
       recorded_rates.push_back(run_steps_per_s(steps, 74, true));
+      secure_rates.push_back(run_steps_per_s(steps, 76, false, security));
     }
+    std::filesystem::remove_all(security);
     const double nodes_rate = median(nodes_rates), run_rate = median(run_rates), recorded_rate = median(recorded_rates);
+    const double secure_rate = median(secure_rates);
     constexpr int kSamples = 200000;
     const Intake intake = recorder_throughput(75, kSamples);
     const double per_step = 1e6 / nodes_rate;
@@ -373,6 +384,7 @@ int main(int argc, char** argv) {
     nlohmann::json line{{"nodes_steps_per_s", nodes_rate}, {"nodes_step_us", per_step},
                         {"run_steps_per_s", run_rate}, {"run_recorded_steps_per_s", recorded_rate},
                         {"recording_slowdown", 1.0 - recorded_rate / run_rate},
+                        {"run_secure_steps_per_s", secure_rate}, {"secure_over_plain", secure_rate / run_rate},
                         {"recorder_messages_per_s", intake.recorder_per_s},
                         {"recorder_writers_messages_per_s", intake.writers_per_s}, {"recorder_lost", lost},
                         {"round_trip_median_us", median(rtt)}, {"round_trip_p99_us", percentile(rtt, 0.99)},
@@ -387,6 +399,8 @@ int main(int argc, char** argv) {
                 "controller)\n", nodes_rate, per_step, per_step / parts);
     std::printf("subtask run: %.0f steps/s; every topic recorded: %.0f steps/s (%.1f %% slower)\n", run_rate,
                 recorded_rate, 100.0 * (1.0 - recorded_rate / run_rate));
+    std::printf("subtask run with DDS Security (authenticated, access-controlled, encrypted): %.0f steps/s "
+                "(%.2f x plain)\n", secure_rate, secure_rate / run_rate);
     std::printf("recorder: %.0f messages/s from 4 writers (which wrote %.0f/s), %ld of %d lost\n",
                 intake.recorder_per_s, intake.writers_per_s, lost, kSamples);
     std::printf("%s\n", line.dump().c_str());

@@ -19,5 +19,6 @@ int export_command(const Args& args);
 int recover_command(const Args& args);
 int plot_command(const Args& args);
 int clean_shm_command(const Args& args);
+int security_command(const Args& args);
 
 }  // namespace subtask::cli

@@ -25,6 +25,7 @@ const std::map<std::string, Command>& commands() {
       {"recover", {subtask::cli::recover_command, "rescue the complete chunks of a recording cut short"}},
       {"plot", {subtask::cli::plot_command, "the paper's figures and a report from recorded runs"}},
       {"clean-shm", {subtask::cli::clean_shm_command, "remove what killed DDS participants left in /dev/shm"}},
+      {"security", {subtask::cli::security_command, "make the CA, identities and permissions of a secure run"}},
   };
   return table;
 }

@@ -12,6 +12,7 @@ packages=(
   zlib1g-dev
   cargo rustc        # the Rust crates (rust/), offline
   pkgconf            # the C ABI's install test
+  openssl            # subtask security init
   clang libclang-rt-14-dev  # scripts/fuzz.sh: libFuzzer, AddressSanitizer, UBSan
   iproute2 procps    # the tests: network namespaces, pgrep
 )

@@ -108,7 +108,7 @@ set_tests_properties(cli_test PROPERTIES TIMEOUT 120)
 set(dds_domain 40)
 foreach(case lockstep_matches_in_process transports_agree realtime watchdog_lockstep subtask_switch two_hosts
     nodes_by_hand concurrent_runs commands_in_order plant_memory_flat handshake start_race watchdog_realtime
-    watchdog_by_hand)
+    watchdog_by_hand secure)
   add_test(NAME dds_${case} COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/dds_test.sh ${case}
     ${CMAKE_BINARY_DIR}/bin ${PROJECT_SOURCE_DIR} ${dds_domain})
   set_tests_properties(dds_${case} PROPERTIES TIMEOUT 400 SKIP_RETURN_CODE 77)
@@ -119,7 +119,7 @@ set_tests_properties(dds_realtime dds_watchdog_lockstep dds_watchdog_realtime dd
   PROPERTIES RUN_SERIAL TRUE)
 
 # Recordings (tests/recording_test.sh); each case in its own DDS domain.
-set(recording_domain 80)  # after the dds cases (40..53) and the python, C and Rust ones (60..64)
+set(recording_domain 80)  # after the dds cases (40..54) and the python, C and Rust ones (60..64)
 foreach(case counts_match_steps paused_recorder killed_recorder bad_input damaged_files foxglove_reader plot_report
     disk_full)
   add_test(NAME recording_${case} COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/recording_test.sh ${case}

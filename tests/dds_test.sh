@@ -102,8 +102,12 @@ watchdog_lockstep|watchdog_realtime)
       out=$tmp/$victim-$sig
       duration=3
       [ "$sig/$mode" = KILL/lockstep ] && duration=600  # killed long before its end
-      "$bin/subtask" run "$cfg" --set mode="$mode" --set duration=$duration "${dds[@]}" --out "$out" \
-        >"$out.json" 2>"$out.err" &
+      # The controller's hold is what a lost trajectory must cause: the plant's watchdog gets a
+      # timeout a busy machine cannot reach (the controller itself may miss 20 ticks there).
+      timeout=0.02
+      [ "$victim/$mode" = trajectory_node/realtime ] && timeout=1
+      "$bin/subtask" run "$cfg" --set mode="$mode" --set duration=$duration --set plant.command_timeout=$timeout \
+        "${dds[@]}" --out "$out" >"$out.json" 2>"$out.err" &
       launcher=$!
       children+=("$launcher")
       # Mid-run: once the recording has a few hundred steps (it is flushed every 250 ms).
@@ -171,6 +175,49 @@ watchdog_by_hand)
   grep -q "ended in its safe state (hold): step [0-9]*: controller_node sent no new joint_torque" "$tmp/p.err" \
     || fail "plant: $(cat "$tmp/p.err")"
   timeout 60 tail --pid="$t" -f /dev/null || fail "the trajectory did not end"
+  pass ;;
+
+secure)
+  # DDS Security (subtask security init): a secure lockstep run gives the in-process
+  # state_sha256. Beside it, in the same session: a recorder without an identity receives
+  # nothing; a controller with the trajectory's identity, and one with a recorder's (which may
+  # read everything but publish no joint_torque), are refused by name; a controller with no
+  # identity never matches; and the run is unchanged.
+  cfg=$src/configs/paper_sim1.json
+  "$bin/subtask" security init "$tmp/sec" 2>"$tmp/init.err" || fail "security init: $(cat "$tmp/init.err")"
+  for f in ca.pem governance.p7s plant.cert.pem plant.key.pem plant.permissions.p7s recorder.permissions.p7s; do
+    [ -s "$tmp/sec/$f" ] || fail "security init made no $f"
+  done
+  [ "$(stat -c %a "$tmp/sec/plant.key.pem")" = 600 ] || fail "plant.key.pem is readable by others"
+  ref=$(sim_hash "$cfg" --set duration=2)
+  secure=(--set dds.security="$tmp/sec" --session secure)
+  "$bin/subtask" run "$cfg" --set duration=2 "${secure[@]}" "${dds[@]}" >"$tmp/run.json" 2>"$tmp/run.err" &
+  launcher=$!
+  "$bin/subtask" record --session secure "${dds[@]}" --out "$tmp/eavesdrop.mcap" 2>"$tmp/eavesdrop.err" &
+  eavesdropper=$!
+  forged=(--config "$cfg" --set dds.peer_timeout=5 "${dds[@]}")
+  "$bin/controller_node" "${forged[@]}" "${secure[@]}" --set dds.identity=trajectory 2>"$tmp/as_trajectory.err" &
+  as_trajectory=$!
+  "$bin/controller_node" "${forged[@]}" "${secure[@]}" --set dds.identity=recorder 2>"$tmp/as_recorder.err" &
+  as_recorder=$!
+  "$bin/controller_node" "${forged[@]}" --session secure 2>"$tmp/anonymous.err" &
+  anonymous=$!
+  children+=("$launcher" "$eavesdropper" "$as_trajectory" "$as_recorder" "$anonymous")
+  wait "$launcher" || fail "secure run: $(cat "$tmp/run.err")"
+  [ "$(field "$tmp/run.json" "['state_sha256']")" = "$ref" ] || fail "the secure run differs from the in-process one"
+  wait "$as_trajectory"
+  [ $? -eq 1 ] && grep -q "could not create a reader on '.*task_setpoint' (DDS Security: not permitted to identity 'trajectory')" \
+    "$tmp/as_trajectory.err" || fail "as the trajectory: $(cat "$tmp/as_trajectory.err")"
+  wait "$as_recorder"
+  [ $? -eq 1 ] && grep -q "could not create a writer on '.*joint_torque' (DDS Security: not permitted to identity 'recorder')" \
+    "$tmp/as_recorder.err" || fail "as a recorder: $(cat "$tmp/as_recorder.err")"
+  wait "$anonymous"
+  [ $? -eq 1 ] && grep -q "timed out .* waiting for a plant_node" "$tmp/anonymous.err" \
+    || fail "without an identity: $(cat "$tmp/anonymous.err")"
+  kill -INT "$eavesdropper"
+  wait "$eavesdropper"
+  "$bin/subtask" info "$tmp/eavesdrop.mcap" >"$tmp/eavesdrop.json" || fail "eavesdropper's file"
+  [ "$(field "$tmp/eavesdrop.json" "['messages']")" = 0 ] || fail "a recorder without an identity received: $(cat "$tmp/eavesdrop.json")"
   pass ;;
 
 nodes_by_hand)

@@ -10,6 +10,42 @@ namespace subtask::dds {
 using eprosima::fastdds::dds::DomainParticipantFactory;
 using eprosima::fastrtps::types::ReturnCode_t;
 
+namespace {
+
+// The identity a participant of `name` takes (subtask security init makes one per role).
+std::string identity_of(const std::string& name) {
+  for (const char* role : {"plant", "controller", "trajectory"}) {
+    if (name == std::string(role) + "_node") return role;
+  }
+  if (name == "subtask_run" || name == "subtask_record") return "recorder";
+  return "operator";
+}
+
+// DDS Security's built-in plugins with `identity`'s files in `dir`: PKI-DH authentication,
+// access control by the signed governance and permissions documents, AES-GCM-GMAC encryption.
+void secure(eprosima::fastdds::dds::DomainParticipantQos& qos, const std::string& dir, const std::string& identity) {
+  const auto file = [&](const std::string& name) {
+    const std::filesystem::path path = std::filesystem::path(dir) / name;
+    if (!std::filesystem::exists(path)) {
+      throw DdsError(path.string() + ": missing (dds.security names a folder `subtask security init` made)");
+    }
+    return "file://" + std::filesystem::absolute(path).string();
+  };
+  auto& p = qos.properties().properties();
+  const std::string auth = "dds.sec.auth.builtin.PKI-DH.", access = "dds.sec.access.builtin.Access-Permissions.";
+  p.emplace_back("dds.sec.auth.plugin", "builtin.PKI-DH");
+  p.emplace_back(auth + "identity_ca", file("ca.pem"));
+  p.emplace_back(auth + "identity_certificate", file(identity + ".cert.pem"));
+  p.emplace_back(auth + "private_key", file(identity + ".key.pem"));
+  p.emplace_back("dds.sec.access.plugin", "builtin.Access-Permissions");
+  p.emplace_back(access + "permissions_ca", file("ca.pem"));
+  p.emplace_back(access + "governance", file("governance.p7s"));
+  p.emplace_back(access + "permissions", file(identity + ".permissions.p7s"));
+  p.emplace_back("dds.sec.crypto.plugin", "builtin.AES-GCM-GMAC");
+}
+
+}  // namespace
+
 Participant::Participant(const runtime::DdsConfig& config, const std::string& name)
     : config_(config) {
   DomainParticipantFactory* factory = DomainParticipantFactory::get_instance();
@@ -25,6 +61,10 @@ Participant::Participant(const runtime::DdsConfig& config, const std::string& na
     throw DdsError(config.profiles_file + ": no participant profile named '" + config.profile + "'");
   }
   qos.name(name);
+  if (!config.security.empty()) {
+    identity_ = config.identity.empty() ? identity_of(name) : config.identity;
+    secure(qos, config.security, identity_);
+  }
   participant_ = factory->create_participant(static_cast<eprosima::fastdds::dds::DomainId_t>(config.domain), qos);
   if (!participant_) throw DdsError("could not create the DDS participant '" + name + "'");
   if (participant_->register_content_filter_factory(kStepFilterClass, &StepFilterFactory::instance()) !=
@@ -34,6 +74,10 @@ Participant::Participant(const runtime::DdsConfig& config, const std::string& na
   publisher_ = participant_->create_publisher(eprosima::fastdds::dds::PUBLISHER_QOS_DEFAULT);
   subscriber_ = participant_->create_subscriber(eprosima::fastdds::dds::SUBSCRIBER_QOS_DEFAULT);
   if (!publisher_ || !subscriber_) throw DdsError("could not create a DDS publisher or subscriber");
+}
+
+std::string Participant::refusal_hint() const {
+  return identity_.empty() ? "" : " (DDS Security: not permitted to identity '" + identity_ + "')";
 }
 
 Participant::~Participant() {

@@ -98,6 +98,11 @@ void read_dds(ObjectReader dds, const std::string& base_dir, DdsConfig& d) {
   d.resend_period = dds.number("resend_period", d.resend_period, 0.001, 1.0);
   d.recorders = static_cast<int>(dds.integer("recorders", d.recorders, 0, 16));
   d.data_sharing = dds.boolean("data_sharing", d.data_sharing);
+  d.security = dds.string("security", d.security);
+  if (!d.security.empty() && std::filesystem::path(d.security).is_relative()) {
+    d.security = (std::filesystem::path(base_dir) / d.security).lexically_normal().string();
+  }
+  d.identity = dds.choice("identity", d.identity, {"", "plant", "controller", "trajectory", "recorder", "operator"});
   dds.finish();
 }
 

@@ -73,7 +73,7 @@ class Writer : public eprosima::fastdds::dds::DataWriterListener {
          const eprosima::fastdds::dds::DataWriterQos& qos)
       : publisher_(p.publisher()) {
     writer_ = publisher_->create_datawriter(p.topic(topic, type), qos, this);
-    if (!writer_) throw DdsError("could not create a writer on '" + p.config().topic_name(topic) + "'");
+    if (!writer_) throw DdsError("could not create a writer on '" + p.config().topic_name(topic) + "'" + p.refusal_hint());
     blocking_ = std::chrono::duration_cast<Clock::duration>(
         std::chrono::nanoseconds(qos.reliability().max_blocking_time.to_ns()));
   }
@@ -129,7 +129,7 @@ class Reader : public eprosima::fastdds::dds::DataReaderListener {
          const eprosima::fastdds::dds::DataReaderQos& qos)
       : subscriber_(p.subscriber()) {
     reader_ = subscriber_->create_datareader(p.topic(topic, type), qos, this);
-    if (!reader_) throw DdsError("could not create a reader on '" + p.config().topic_name(topic) + "'");
+    if (!reader_) throw DdsError("could not create a reader on '" + p.config().topic_name(topic) + "'" + p.refusal_hint());
   }
   // On the samples of step `from` on, then those of the step given to pass_from() on.
   Reader(Participant& p, const std::string& topic, const eprosima::fastdds::dds::DataReaderQos& qos,
@@ -138,7 +138,7 @@ class Reader : public eprosima::fastdds::dds::DataReaderListener {
     eprosima::fastdds::dds::TypeSupport type(new PubSub());
     filtered_ = p.steps_from(topic, type, from);
     reader_ = subscriber_->create_datareader(filtered_, qos, this);
-    if (!reader_) throw DdsError("could not create a reader on '" + p.config().topic_name(topic) + "'");
+    if (!reader_) throw DdsError("could not create a reader on '" + p.config().topic_name(topic) + "'" + p.refusal_hint());
   }
   ~Reader() override { subscriber_->delete_datareader(reader_); }
 

@@ -43,9 +43,13 @@ class Participant {
   eprosima::fastdds::dds::Publisher* publisher() { return publisher_; }
   eprosima::fastdds::dds::Subscriber* subscriber() { return subscriber_; }
   const runtime::DdsConfig& config() const { return config_; }
+  // Why an endpoint may not be made, for its error message: under DDS Security, the identity's
+  // permissions (" (DDS Security: not permitted to identity 'trajectory')"); else "".
+  std::string refusal_hint() const;
 
  private:
   runtime::DdsConfig config_;
+  std::string identity_;  // its DDS Security identity ("" without security)
   eprosima::fastdds::dds::DomainParticipant* participant_ = nullptr;
   eprosima::fastdds::dds::Publisher* publisher_ = nullptr;
   eprosima::fastdds::dds::Subscriber* subscriber_ = nullptr;

@@ -23,6 +23,10 @@ struct DdsConfig {
   int recorders = 0;                 // extra subscribers the plant waits for before step 0
   bool data_sharing = false;         // step topics through Fast DDS data sharing on one host
                                      // (off: no faster here, and its segments are world-readable)
+  std::string security;              // DDS Security: the folder `subtask security init` made
+                                     // ("" off); relative to the config file's folder
+  std::string identity;              // whose identity a participant takes there: "" = its role's
+                                     // (plant_node: plant, ...; recorders: recorder; tools: operator)
 };
 
 }  // namespace subtask::runtime
