@@ -182,7 +182,7 @@ secure)
   # state_sha256. Beside it, in the same session: a recorder without an identity receives
   # nothing; a controller with the trajectory's identity, and one with a recorder's (which may
   # read everything but publish no joint_torque), are refused by name; a controller with no
-  # identity never matches; and the run is unchanged.
+  # identity never matches and is reported by the run's nodes; and the run is unchanged.
   cfg=$src/configs/paper_sim1.json
   "$bin/subtask" security init "$tmp/sec" 2>"$tmp/init.err" || fail "security init: $(cat "$tmp/init.err")"
   for f in ca.pem governance.p7s plant.cert.pem plant.key.pem plant.permissions.p7s recorder.permissions.p7s; do
@@ -205,6 +205,8 @@ secure)
   children+=("$launcher" "$eavesdropper" "$as_trajectory" "$as_recorder" "$anonymous")
   wait "$launcher" || fail "secure run: $(cat "$tmp/run.err")"
   [ "$(field "$tmp/run.json" "['state_sha256']")" = "$ref" ] || fail "the secure run differs from the in-process one"
+  grep -q "plant_node: refused participant .*: not authenticated (DDS Security)" "$tmp/run.err" \
+    || fail "the participants without an identity were not reported: $(cat "$tmp/run.err")"
   wait "$as_trajectory"
   [ $? -eq 1 ] && grep -q "could not create a reader on '.*task_setpoint' (DDS Security: not permitted to identity 'trajectory')" \
     "$tmp/as_trajectory.err" || fail "as the trajectory: $(cat "$tmp/as_trajectory.err")"

@@ -1,7 +1,9 @@
 #include "subtask/dds/participant.hpp"
 
 #include <fastdds/dds/domain/DomainParticipantFactory.hpp>
+#include <cstdio>
 #include <filesystem>
+#include <sstream>
 
 #include "subtask/dds/step_filter.hpp"
 
@@ -44,6 +46,24 @@ void secure(eprosima::fastdds::dds::DomainParticipantQos& qos, const std::string
   p.emplace_back("dds.sec.crypto.plugin", "builtin.AES-GCM-GMAC");
 }
 
+// Says on stderr when a participant that is not authenticated tries to join a secure run: it
+// gets nothing and can change nothing, but someone is trying.
+class AuthenticationReport : public eprosima::fastdds::dds::DomainParticipantListener {
+ public:
+  explicit AuthenticationReport(std::string name) : name_(std::move(name)) {}
+  void onParticipantAuthentication(eprosima::fastdds::dds::DomainParticipant*,
+                                   eprosima::fastrtps::rtps::ParticipantAuthenticationInfo&& info) override {
+    if (info.status != eprosima::fastrtps::rtps::ParticipantAuthenticationInfo::UNAUTHORIZED_PARTICIPANT) return;
+    std::ostringstream guid;
+    guid << info.guid.guidPrefix;
+    std::fprintf(stderr, "%s: refused participant %s: not authenticated (DDS Security)\n", name_.c_str(),
+                 guid.str().c_str());
+  }
+
+ private:
+  std::string name_;
+};
+
 }  // namespace
 
 Participant::Participant(const runtime::DdsConfig& config, const std::string& name)
@@ -65,7 +85,9 @@ Participant::Participant(const runtime::DdsConfig& config, const std::string& na
     identity_ = config.identity.empty() ? identity_of(name) : config.identity;
     secure(qos, config.security, identity_);
   }
-  participant_ = factory->create_participant(static_cast<eprosima::fastdds::dds::DomainId_t>(config.domain), qos);
+  if (!identity_.empty()) authentication_report_ = std::make_unique<AuthenticationReport>(name);
+  participant_ = factory->create_participant(static_cast<eprosima::fastdds::dds::DomainId_t>(config.domain), qos,
+                                             authentication_report_.get(), eprosima::fastdds::dds::StatusMask::none());
   if (!participant_) throw DdsError("could not create the DDS participant '" + name + "'");
   if (participant_->register_content_filter_factory(kStepFilterClass, &StepFilterFactory::instance()) !=
       ReturnCode_t::RETCODE_OK) {

@@ -5,12 +5,14 @@
 
 #include <cstdint>
 #include <fastdds/dds/domain/DomainParticipant.hpp>
+#include <fastdds/dds/domain/DomainParticipantListener.hpp>
 #include <fastdds/dds/topic/ContentFilteredTopic.hpp>
 #include <fastdds/dds/publisher/Publisher.hpp>
 #include <fastdds/dds/subscriber/Subscriber.hpp>
 #include <fastdds/dds/topic/Topic.hpp>
 #include <fastdds/dds/topic/TypeSupport.hpp>
 #include <map>
+#include <memory>
 #include <stdexcept>
 #include <string>
 
@@ -50,6 +52,7 @@ class Participant {
  private:
   runtime::DdsConfig config_;
   std::string identity_;  // its DDS Security identity ("" without security)
+  std::unique_ptr<eprosima::fastdds::dds::DomainParticipantListener> authentication_report_;
   eprosima::fastdds::dds::DomainParticipant* participant_ = nullptr;
   eprosima::fastdds::dds::Publisher* publisher_ = nullptr;
   eprosima::fastdds::dds::Subscriber* subscriber_ = nullptr;
