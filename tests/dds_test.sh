@@ -157,14 +157,16 @@ watchdog_by_hand)
   # Nodes started by hand, realtime: SIGKILL the controller mid-run. The plant holds the arm,
   # says why and exits 3 (it used to run on the last torque to 474x the velocity limit and exit 0).
   cfg=$src/configs/paper_sim1.json
-  args=(--config "$cfg" --set mode=realtime --set duration=600 "${dds[@]}")
+  args=(--config "$cfg" --set mode=realtime --set duration=600 --set dds.recorders=1 "${dds[@]}")
   "$bin/plant_node" "${args[@]}" 2>"$tmp/p.err" & p=$!
   "$bin/controller_node" "${args[@]}" 2>"$tmp/c.err" & c=$!
   "$bin/trajectory_node" "${args[@]}" 2>"$tmp/t.err" & t=$!
-  children+=("$p" "$c" "$t")
-  # The controller answers from the handshake on: wait for its first torque (its CPU time).
-  for _ in $(seq 300); do
-    [ "$(awk '{print $14 + $15}' /proc/$c/stat 2>/dev/null || echo 0)" -gt 20 ] && break
+  # A recorder, whose file shows the run under way (it is flushed every 250 ms).
+  "$bin/subtask" record "${args[@]}" --out "$tmp/run.mcap" 2>"$tmp/r.err" & r=$!
+  children+=("$p" "$c" "$t" "$r")
+  for _ in $(seq 600); do
+    [ "$(stat -c %s "$tmp/run.mcap" 2>/dev/null || echo 0)" -gt 300000 ] && break
+    kill -0 "$p" 2>/dev/null || fail "the plant ended early: $(cat "$tmp/p.err")"
     sleep 0.1
   done
   kill -9 "$c"
@@ -175,6 +177,8 @@ watchdog_by_hand)
   grep -q "ended in its safe state (hold): step [0-9]*: controller_node sent no new joint_torque" "$tmp/p.err" \
     || fail "plant: $(cat "$tmp/p.err")"
   timeout 60 tail --pid="$t" -f /dev/null || fail "the trajectory did not end"
+  kill -INT "$r"
+  wait "$r"
   pass ;;
 
 secure)
