@@ -197,18 +197,20 @@ bool StepCollector::take(std::deque<Msg>& queue, std::optional<Msg>& last, long 
 }
 
 void StepCollector::note_safety(const msg::PlantStatus& ps, const msg::ControllerStatus& cs) {
+  if (cs.setpoint_held() && safety_.setpoint_held_from < 0) safety_.setpoint_held_from = static_cast<long>(cs.k());
+  // Only the first safe state and the first limit left are kept: nothing to read after them.
+  if (!safety_.safe_state.empty() || ps.message().size() == 0) return;
   const std::string message = ps.message().to_string();
-  if (safety_.safe_state.empty() && ps.safe_state().size() != 0) {
+  if (ps.safe_state().size() != 0) {
     safety_.safe_state = ps.safe_state().to_string();
     safety_.reason = message;
     safety_.tripped_at = static_cast<long>(ps.k());
     if (safety_.first_violation.empty() && (ps.clamped() || ps.outside_limits() || ps.over_speed())) {
       safety_.first_violation = message;
     }
-  } else if (safety_.safe_state.empty() && safety_.first_violation.empty() && !message.empty()) {
+  } else if (safety_.first_violation.empty()) {
     safety_.first_violation = message;
   }
-  if (safety_.setpoint_held_from < 0 && cs.setpoint_held()) safety_.setpoint_held_from = static_cast<long>(cs.k());
 }
 
 nlohmann::json StepCollector::realtime_summary() const {
