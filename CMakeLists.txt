@@ -22,12 +22,25 @@ if(SUBTASK_SANITIZE)
   # Any undefined behaviour ends the program, so a test sees it.
   add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer)
   add_link_options(-fsanitize=address,undefined)
+  # One shared runtime for every program and library (GCC's default; clang links a static one
+  # into each executable unless told): programs built without the sanitizers (Python, the Rust
+  # tests, the installed C example) then load the sanitized libraries with that runtime
+  # preloaded (tests/CMakeLists.txt), and their children share it.
+  if(CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+    set(runtime libclang_rt.asan-${CMAKE_SYSTEM_PROCESSOR}.so)
+    add_link_options(-shared-libsan)
+  else()
+    set(runtime libasan.so)
+  endif()
+  execute_process(COMMAND ${CMAKE_CXX_COMPILER} -print-file-name=${runtime}
+    OUTPUT_VARIABLE SUBTASK_SANITIZER_RUNTIME OUTPUT_STRIP_TRAILING_WHITESPACE)
+  get_filename_component(runtime_dir ${SUBTASK_SANITIZER_RUNTIME} DIRECTORY)
+  add_link_options(-Wl,-rpath,${runtime_dir})
 endif()
 if(SUBTASK_FUZZ)
   if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
     message(FATAL_ERROR "SUBTASK_FUZZ needs clang (libFuzzer): CXX=clang++ CC=clang")
   endif()
-  add_compile_options(-fsanitize=fuzzer-no-link)  # coverage for the libraries the targets call
 endif()
 
 # subtask_add_library(NAME source...): the library subtask_NAME, aliased subtask::NAME, with

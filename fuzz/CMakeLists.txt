@@ -1,6 +1,15 @@
 # libFuzzer targets (clang, SUBTASK_FUZZ=ON; scripts/fuzz.sh builds and runs them). Every input
 # must end in the reader's own error, never in a crash, a hang or a sanitizer report. Seed
 # corpora: corpus/<target>/.
+
+# Coverage for the readers the targets call, and only for them: the whole project instrumented
+# made the sanitized test suite 3.5 times slower (a paper simulation took 7.2 s, not 2.0 s).
+set_source_files_properties(src/urdf_loader.cpp src/bounded_read.cpp DIRECTORY ${PROJECT_SOURCE_DIR}/core
+  PROPERTIES COMPILE_OPTIONS -fsanitize=fuzzer-no-link)
+set_source_files_properties(src/config_reader.cpp src/run_config.cpp DIRECTORY ${PROJECT_SOURCE_DIR}/runtime
+  PROPERTIES COMPILE_OPTIONS -fsanitize=fuzzer-no-link)
+set_source_files_properties(src/mcap_format.cpp src/mcap_reader.cpp src/cdr_decoder.cpp
+  DIRECTORY ${PROJECT_SOURCE_DIR}/recording PROPERTIES COMPILE_OPTIONS -fsanitize=fuzzer-no-link)
 foreach(target urdf config mcap cdr)
   add_executable(fuzz_${target} fuzz_${target}.cpp)
   target_compile_options(fuzz_${target} PRIVATE -fsanitize=fuzzer)

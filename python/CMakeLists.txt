@@ -1,10 +1,6 @@
 # The Python front end: the extension module subtask._core and the package `subtask` around it,
 # laid out in build/python/subtask (PYTHONPATH=build/python). Built only where pybind11 and
 # Debian's Python (/usr/bin/python3, the interpreter with numpy) are found.
-if(SUBTASK_SANITIZE)  # Python would load it into an interpreter built without the sanitizers
-  message(STATUS "SUBTASK_SANITIZE: the Python module is not built")
-  return()
-endif()
 set(PYBIND11_FINDPYTHON ON)
 if(EXISTS /usr/bin/python3 AND NOT Python_EXECUTABLE)
   set(Python_EXECUTABLE /usr/bin/python3)

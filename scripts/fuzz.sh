@@ -1,12 +1,13 @@
 #!/usr/bin/env bash
 # The sanitizers and the fuzzers: builds the project with clang, AddressSanitizer and UBSan into
-# build-sanitize/, runs its C++ tests there, then each libFuzzer target of fuzz/ for SECONDS
-# (default 20) from its seed corpus (fuzz/corpus/TARGET and the project's own files of that
-# kind). A finding stops it, with the input saved as build-sanitize/crash-*.
+# build-sanitize/, runs the whole test suite there, then each libFuzzer target of fuzz/ for
+# SECONDS (default 60; one per core at a time) from its seed corpus (fuzz/corpus/TARGET and the
+# project's own files of that kind). A finding fails it, with the input saved as
+# build-sanitize/crash-*.
 # usage: scripts/fuzz.sh [SECONDS]
 set -euo pipefail
 cd "$(dirname "$0")/.."
-seconds=${1:-20}
+seconds=${1:-60}
 build=build-sanitize
 # -O1 with line tables: what the sanitizers' reports need, at half the build time of -O2 -g;
 # without NDEBUG, so Eigen checks every size and index too.
@@ -18,18 +19,34 @@ cmake --build "$build" -j"$(nproc)"
 # at exit: inside libfastrtps, not here.
 export ASAN_OPTIONS=new_delete_type_mismatch=0:detect_leaks=0
 export UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1
-# Python and Rust load the libraries into programs built without the sanitizers. The dds_ cases
-# time processes on the wall clock (1 kHz realtime, 20 ms watchdogs), which the sanitizers slow
-# three times: the nodes run under them in the recording_ and cli cases instead.
-ctest --test-dir "$build" -E '^(python_|rust_|c_install|dds_)' --output-on-failure -j"$(nproc)" --timeout 900
+ctest --test-dir "$build" --output-on-failure -j"$(nproc)" --timeout 900
 export ASAN_OPTIONS=detect_leaks=1 LSAN_OPTIONS=suppressions=$PWD/fuzz/lsan.supp
+# libFuzzer's own runtime comes first in a target's libraries: the shared sanitizer runtime the
+# build links everything with (CMakeLists.txt) is preloaded ahead of it.
+runtime=$(clang++ -print-file-name=libclang_rt.asan-x86_64.so)
 declare -A seeds=([urdf]="robots" [config]="configs" [mcap]="" [cdr]="")
-for target in urdf config mcap cdr; do
+# fuzz_one TARGET: runs it, its report in $build/fuzz_TARGET.log, its exit code in .code
+fuzz_one() {
+  local target=$1 work code=0
   work=$(mktemp -d)
   # The first directory collects what the run finds; the seeds are only read.
-  (cd "$build" && "bin/fuzz_$target" -max_total_time="$seconds" -timeout=10 -rss_limit_mb=2048 -print_final_stats=1 \
-    "$work" "$OLDPWD/fuzz/corpus/$target" ${seeds[$target]:+"$OLDPWD/${seeds[$target]}"} 2>&1 | tail -12) \
-    || { rm -rf "$work"; echo "fuzz_$target: a finding (see above)"; exit 1; }
+  (cd "$build" && LD_PRELOAD=$runtime "bin/fuzz_$target" -max_total_time="$seconds" -timeout=10 -rss_limit_mb=2048 -print_final_stats=1 \
+    "$work" "$OLDPWD/fuzz/corpus/$target" ${seeds[$target]:+"$OLDPWD/${seeds[$target]}"}) >"$build/fuzz_$target.log" 2>&1 \
+    || code=$?
   rm -rf "$work"
+  echo "$code" >"$build/fuzz_$target.code"
+}
+targets=(urdf config mcap cdr)
+for target in "${targets[@]}"; do  # one target per core at a time
+  while [ "$(jobs -rp | wc -l)" -ge "$(nproc)" ]; do wait -n; done
+  fuzz_one "$target" &
 done
+wait
+found=()
+for target in "${targets[@]}"; do
+  echo "== fuzz_$target"
+  tail -12 "$build/fuzz_$target.log"
+  [ "$(cat "$build/fuzz_$target.code")" = 0 ] || found+=("fuzz_$target")
+done
+[ ${#found[@]} -eq 0 ] || { echo "a finding in ${found[*]} (see above)"; exit 1; }
 echo "fuzz: every target ran $seconds s without a finding"

@@ -8,5 +8,5 @@ werror=OFF
 [ "${CI:-}" = "true" ] && werror=ON
 bash scripts/build.sh -DSUBTASK_WERROR="$werror"
 ctest --test-dir build --output-on-failure -j"$(nproc)" --timeout 600
-# The same C++ tests under AddressSanitizer and UBSan, then every fuzzer for 20 s.
-bash scripts/fuzz.sh 20
+# The whole suite again under AddressSanitizer and UBSan, then every fuzzer for 60 s.
+bash scripts/fuzz.sh 60

@@ -1,5 +1,13 @@
 find_package(GTest REQUIRED)
 include(GoogleTest)
+# Under the sanitizers, programs built without them (Python, a C compiler's, cargo's test
+# programs: cargo runs them through its runner) get their runtime preloaded to load the
+# sanitized libraries (CMakeLists.txt). Not cargo and rustc themselves: rustc frees with free()
+# what it allocated with new.
+if(SUBTASK_SANITIZE)
+  set(preload "LD_PRELOAD=${SUBTASK_SANITIZER_RUNTIME}")
+  set(cargo_runner "CARGO_TARGET_X86_64_UNKNOWN_LINUX_GNU_RUNNER=env ${preload}")
+endif()
 
 # One executable per layer; `ctest` runs them all.
 function(subtask_test name)
@@ -72,7 +80,7 @@ add_test(NAME c_example COMMAND c_controller_step ${PROJECT_SOURCE_DIR}/robots/l
 # against it, outside the build tree, and runs.
 add_test(NAME c_install COMMAND bash -c
   "set -e; d=$(mktemp -d); trap 'rm -rf $d' EXIT; ${CMAKE_COMMAND} --install ${CMAKE_BINARY_DIR} --component c --prefix $d >/dev/null; export PKG_CONFIG_PATH=$(dirname $(find $d -name subtask.pc)); cc -std=c99 ${PROJECT_SOURCE_DIR}/examples/c/controller_step.c $(pkg-config --cflags --libs subtask) -o $d/step; LD_LIBRARY_PATH=$(pkg-config --variable=libdir subtask) $d/step ${PROJECT_SOURCE_DIR}/robots/lwa4d.urdf")
-set_tests_properties(c_install PROPERTIES PASS_REGULAR_EXPRESSION "7 joints")
+set_tests_properties(c_install PROPERTIES PASS_REGULAR_EXPRESSION "7 joints" ENVIRONMENT "${preload}")
 # Seven torques, and no error at its own position (CMake's regular expressions have no {7}).
 string(REPEAT " -?[0-9]+[.][0-9]+" 7 seven_torques)
 set_tests_properties(c_example PROPERTIES PASS_REGULAR_EXPRESSION "tau \\[N m\\]:${seven_torques}\ne = \\(0, 0, 0\\) m")
@@ -85,11 +93,12 @@ target_compile_definitions(subtask_reference PRIVATE SUBTASK_SOURCE_DIR="${PROJE
 if(EXISTS /usr/bin/cargo AND EXISTS /usr/bin/rustc AND EXISTS /usr/bin/rustdoc)
   add_test(NAME rust_crates COMMAND /usr/bin/cargo test --offline --manifest-path ${PROJECT_SOURCE_DIR}/rust/Cargo.toml)
   set_tests_properties(rust_crates PROPERTIES TIMEOUT 600 ENVIRONMENT
-    "RUSTC=/usr/bin/rustc;RUSTDOC=/usr/bin/rustdoc;CARGO_TARGET_DIR=${CMAKE_BINARY_DIR}/rust-target;SUBTASK_BUILD_DIR=${CMAKE_BINARY_DIR}")
+    "RUSTC=/usr/bin/rustc;RUSTDOC=/usr/bin/rustdoc;CARGO_TARGET_DIR=${CMAKE_BINARY_DIR}/rust-target;SUBTASK_BUILD_DIR=${CMAKE_BINARY_DIR};${cargo_runner}")
   add_test(NAME rust_controller_node COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/rust_test.sh ${CMAKE_BINARY_DIR}
     ${PROJECT_SOURCE_DIR} 64)
   # Both build in rust-target: one after the other.
-  set_tests_properties(rust_controller_node PROPERTIES TIMEOUT 600 DEPENDS rust_crates RESOURCE_LOCK rust_target)
+  set_tests_properties(rust_controller_node PROPERTIES TIMEOUT 600 DEPENDS rust_crates RESOURCE_LOCK rust_target
+    ENVIRONMENT "${cargo_runner}")
   set_tests_properties(rust_crates PROPERTIES RESOURCE_LOCK rust_target)
 endif()
 
@@ -117,6 +126,9 @@ endforeach()
 # Wall-clock timing, and a /dev/shm check: not beside other runs.
 set_tests_properties(dds_realtime dds_watchdog_lockstep dds_watchdog_realtime dds_watchdog_by_hand dds_nodes_by_hand
   PROPERTIES RUN_SERIAL TRUE)
+if(SUBTASK_SANITIZE)  # AddressSanitizer holds freed memory in quarantine: resident size tells nothing
+  set_tests_properties(dds_plant_memory_flat PROPERTIES DISABLED TRUE)
+endif()
 
 # Recordings (tests/recording_test.sh); each case in its own DDS domain.
 set(recording_domain 80)  # after the dds cases (40..54) and the python, C and Rust ones (60..64)
@@ -136,10 +148,11 @@ if(TARGET subtask_python)
     add_test(NAME python_${part} COMMAND ${SUBTASK_PYTHON} -m pytest -q -p no:cacheprovider
       ${CMAKE_CURRENT_SOURCE_DIR}/python/test_${part}.py)
     set_tests_properties(python_${part} PROPERTIES TIMEOUT 900 ENVIRONMENT
-      "PYTHONPATH=${CMAKE_BINARY_DIR}/python;SUBTASK_SOURCE_DIR=${PROJECT_SOURCE_DIR};SUBTASK_BIN_DIR=${CMAKE_BINARY_DIR}/bin;SUBTASK_TEST_DDS_DOMAIN=${python_domain}")
+      "PYTHONPATH=${CMAKE_BINARY_DIR}/python;SUBTASK_SOURCE_DIR=${PROJECT_SOURCE_DIR};SUBTASK_BIN_DIR=${CMAKE_BINARY_DIR}/bin;SUBTASK_TEST_DDS_DOMAIN=${python_domain};${preload}")
     math(EXPR python_domain "${python_domain} + 1")
   endforeach()
   # The installed package (cmake --install) imports and runs outside the build tree.
   add_test(NAME python_install COMMAND bash -c
     "set -e; d=$(mktemp -d); trap 'rm -rf $d' EXIT; ${CMAKE_COMMAND} --install ${CMAKE_BINARY_DIR} --component python --prefix $d >/dev/null; cd $d; PYTHONPATH=$d/${SUBTASK_PYTHON_INSTALL_DIR} ${SUBTASK_PYTHON} -c \"import subtask, sys; assert subtask.__file__.startswith('$d'), subtask.__file__; r = subtask.simulate('${PROJECT_SOURCE_DIR}/configs/paper_sim1.json', set={'duration': 0.01}); assert r.q.shape == (10, 7); help(subtask)\" >/dev/null")
+  set_tests_properties(python_install PROPERTIES ENVIRONMENT "${preload}")
 endif()

@@ -15,6 +15,7 @@ export RUSTC=/usr/bin/rustc RUSTDOC=/usr/bin/rustdoc CARGO_TARGET_DIR=$build/rus
 /usr/bin/cargo build --offline --release --example controller_node --manifest-path "$src/rust/Cargo.toml" \
   2>"$tmp/cargo.err" || fail "cargo build: $(cat "$tmp/cargo.err")"
 node=$build/rust-target/release/examples/controller_node
+runner=${CARGO_TARGET_X86_64_UNKNOWN_LINUX_GNU_RUNNER:-}  # cargo's convention (tests/CMakeLists.txt)
 suite=$(echo "$build" | md5sum | cut -c1-8)
 dds=(--set "dds.domain=$domain" --set "dds.prefix=test_${suite}_rust/")
 field() { /usr/bin/python3 -c "import json,sys; print(json.load(open(sys.argv[1]))$2)" "$1"; }
@@ -25,7 +26,7 @@ for n in 2 3; do
   timeout 300 "$build/bin/subtask" run "$cfg" --set duration=4 --local plant_node,trajectory_node --session "rust$n" \
     "${dds[@]}" >"$tmp/run.json" 2>"$tmp/run.err" &
   run_pid=$!
-  timeout 300 "$node" "$cfg" --session "rust$n" --set duration=4 --set dds.recorders=1 "${dds[@]}" 2>"$tmp/node.err" \
+  timeout 300 $runner "$node" "$cfg" --session "rust$n" --set duration=4 --set dds.recorders=1 "${dds[@]}" 2>"$tmp/node.err" \
     || fail "simulation $n: the Rust node: $(cat "$tmp/node.err") / $(cat "$tmp/run.err")"
   wait "$run_pid" || fail "simulation $n: subtask run: $(cat "$tmp/run.err")"
   run_pid=""
