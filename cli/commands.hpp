@@ -1,24 +1,25 @@
-// Subcommands of the `subtask` program. Each takes the arguments after its name and returns the
-// process exit code (0 success, 1 runtime failure, 2 bad usage or input).
+// Subcommands of the `subtask` program. Each declares its arguments on `app`, its CLI11
+// subcommand, and returns what runs it once they are parsed; that returns the exit code
+// (subtask/runtime/exit_codes.hpp: 0 success, 1 failure, 2 bad usage or input, 3 unsafe).
 #pragma once
 
-#include <string>
-#include <vector>
+#include <CLI/CLI.hpp>
+#include <functional>
 
 namespace subtask::cli {
 
-using Args = std::vector<std::string>;
+using Run = std::function<int()>;
 
-int model_command(const Args& args);
-int sim_command(const Args& args);
-int run_command(const Args& args);
-int set_subtask_command(const Args& args);
-int record_command(const Args& args);
-int info_command(const Args& args);
-int export_command(const Args& args);
-int recover_command(const Args& args);
-int plot_command(const Args& args);
-int clean_shm_command(const Args& args);
-int security_command(const Args& args);
+Run model_command(CLI::App& app);
+Run sim_command(CLI::App& app);
+Run run_command(CLI::App& app);
+Run set_subtask_command(CLI::App& app);
+Run record_command(CLI::App& app);
+Run info_command(CLI::App& app);
+Run export_command(CLI::App& app);
+Run recover_command(CLI::App& app);
+Run plot_command(CLI::App& app);
+Run clean_shm_command(CLI::App& app);
+Run security_command(CLI::App& app);
 
 }  // namespace subtask::cli

@@ -2,97 +2,42 @@
 #include <cmath>
 #include <cstdio>
 #include <iostream>
+#include <memory>
 #include <nlohmann/json.hpp>
-#include <sstream>
 
 #include "commands.hpp"
 #include "subtask/kinematics.hpp"
 #include "subtask/manipulability.hpp"
+#include "subtask/runtime/exit_codes.hpp"
 #include "subtask/urdf_loader.hpp"
 
 namespace subtask::cli {
 namespace {
 
-constexpr const char* kUsage =
-    "usage: subtask model URDF [--q a,b,c,...] [--deg] [--base LINK] [--tip LINK]\n"
-    "Prints the chain's joints, limits, end-effector pose (base frame, metres) and position\n"
-    "manipulability sqrt(det(Jp Jp^T)) at q (default zeros; radians, or degrees with --deg).\n";
-
-std::vector<double> parse_list(const std::string& text) {
-  std::vector<double> values;
-  std::stringstream in(text);
-  for (std::string item; std::getline(in, item, ',');) {
-    std::size_t used = 0;
-    double v = 0.0;
-    try {
-      v = std::stod(item, &used);
-    } catch (const std::exception&) {
-      used = 0;
-    }
-    if (used != item.size() || !std::isfinite(v)) {
-      throw std::invalid_argument("--q: '" + item + "' is not a number");
-    }
-    values.push_back(v);
-  }
-  return values;
-}
-
-}  // namespace
-
-int model_command(const Args& args) {
+struct ModelOptions {
   std::string path;
-  std::string q_text;
+  std::vector<double> q;  // [rad], or [deg] with `degrees`
   bool degrees = false;
-  UrdfChainOptions options;
-  for (std::size_t i = 0; i < args.size(); ++i) {
-    const std::string& a = args[i];
-    const auto value = [&]() -> const std::string& {
-      if (i + 1 >= args.size()) throw std::invalid_argument(a + " needs a value");
-      return args[++i];
-    };
-    if (a == "--help" || a == "-h") {
-      std::fputs(kUsage, stdout);
-      return 0;
-    } else if (a == "--q") {
-      q_text = value();
-    } else if (a == "--deg") {
-      degrees = true;
-    } else if (a == "--base") {
-      options.base_link = value();
-    } else if (a == "--tip") {
-      options.tip_link = value();
-    } else if (path.empty() && a.rfind("--", 0) != 0) {
-      path = a;
-    } else {
-      std::fprintf(stderr, "subtask model: unexpected argument '%s'\n%s", a.c_str(), kUsage);
-      return 2;
-    }
-  }
-  if (path.empty()) {
-    std::fputs(kUsage, stderr);
-    return 2;
-  }
+  UrdfChainOptions chain;
+};
 
+int print_model(const ModelOptions& o) {
   RobotModel model;
   VectorN q;
   try {
-    model = load_urdf(path, options);
+    model = load_urdf(o.path, o.chain);
     q.setZero(model.dof);
-    if (!q_text.empty()) {
-      const std::vector<double> values = parse_list(q_text);
-      if (static_cast<int>(values.size()) != model.dof) {
-        throw std::invalid_argument("--q has " + std::to_string(values.size()) +
-                                    " values; the chain has " + std::to_string(model.dof) +
-                                    " joints");
-      }
-      for (int i = 0; i < model.dof; ++i) {
-        q[i] = degrees ? values[static_cast<std::size_t>(i)] * M_PI / 180.0
-                       : values[static_cast<std::size_t>(i)];
-      }
+    if (!o.q.empty() && static_cast<int>(o.q.size()) != model.dof) {
+      throw std::invalid_argument("--q has " + std::to_string(o.q.size()) + " values; the chain has " +
+                                  std::to_string(model.dof) + " joints");
+    }
+    for (std::size_t i = 0; i < o.q.size(); ++i) {
+      if (!std::isfinite(o.q[i])) throw std::invalid_argument("--q: value " + std::to_string(i + 1) + " is not finite");
+      q[static_cast<int>(i)] = o.degrees ? o.q[i] * M_PI / 180.0 : o.q[i];
     }
   } catch (const std::exception& e) {
     std::fprintf(stderr, "subtask model: %s\n", e.what());
-    return 2;
+    return runtime::kExitUsage;
   }
 
   Kinematics kin;
@@ -121,7 +66,21 @@ int model_command(const Args& args) {
     for (int c = 0; c < 3; ++c) out["ee_rotation"].push_back(kin.R_BE(r, c));
   out["manipulability"] = manip.measure;
   std::cout << out.dump(2) << "\n";
-  return 0;
+  return runtime::kExitOk;
+}
+
+}  // namespace
+
+Run model_command(CLI::App& app) {
+  auto o = std::make_shared<ModelOptions>();
+  app.footer("Prints the chain's joints, limits, end-effector pose (base frame, metres) and position\n"
+                  "manipulability sqrt(det(Jp Jp^T)) at q (default zeros; radians, or degrees with --deg).");
+  app.add_option("URDF", o->path, "the robot description")->required();
+  app.add_option("--q", o->q, "joint positions, one per joint")->delimiter(',')->type_name("Q1,Q2,...");
+  app.add_flag("--deg", o->degrees, "--q is in degrees");
+  app.add_option("--base", o->chain.base_link, "the chain's first link (default: the URDF's root)")->type_name("LINK");
+  app.add_option("--tip", o->chain.tip_link, "the chain's last link (default: its only leaf)")->type_name("LINK");
+  return [o] { return print_model(*o); };
 }
 
 }  // namespace subtask::cli

@@ -3,66 +3,54 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <memory>
 #include <nlohmann/json.hpp>
 #include <spawn.h>
+#include <stdlib.h>
 #include <sys/wait.h>
 
 #include "commands.hpp"
 #include "subtask/recording/csv_export.hpp"
+#include "subtask/runtime/exit_codes.hpp"
 
 extern char** environ;
 
 namespace subtask::cli {
 namespace {
 
-constexpr const char* kUsage =
-    "usage: subtask plot RUN_DIR... [--out DIR]\n"
+constexpr const char* kDescription =
     "Draws the paper's figures (trajectory, errors, joint velocities, torques, |qd|,\n"
     "manipulability, |eN_dot|) as PNG files and writes DIR/report.md with a table comparing the\n"
-    "runs. Each RUN_DIR is one `subtask run --out RUN_DIR` (run.mcap and summary.json).\n"
-    "Default DIR: figures. Needs /usr/bin/python3 with numpy and matplotlib.\n";
+    "runs. Each RUN_DIR is one `subtask run --out RUN_DIR` (run.mcap and summary.json). Needs\n"
+    "/usr/bin/python3 with numpy and matplotlib.";
+
+struct PlotOptions {
+  std::vector<std::string> runs;
+  std::string out = "figures";
+  bool keep_csv = false;
+};
 
 constexpr const char* kPython = "/usr/bin/python3";
 
-}  // namespace
-
-int plot_command(const Args& args) {
-  std::vector<std::string> runs;
-  std::string out = "figures";
-  for (std::size_t i = 0; i < args.size(); ++i) {
-    if (args[i] == "--help" || args[i] == "-h") {
-      std::fputs(kUsage, stdout);
-      return 0;
-    } else if (args[i] == "--out" && i + 1 < args.size()) {
-      out = args[++i];
-    } else if (args[i].rfind("--", 0) != 0) {
-      runs.push_back(args[i]);
-    } else {
-      std::fprintf(stderr, "subtask plot: unexpected argument '%s'\n%s", args[i].c_str(), kUsage);
-      return 2;
-    }
-  }
-  if (runs.empty()) {
-    std::fputs(kUsage, stderr);
-    return 2;
-  }
+// Exports each run's recording to CSV (in `csv_root`), then runs the plotting script.
+int plot(const PlotOptions& o, const std::string& csv_root) {
   std::vector<std::string> pairs;
   try {
-    for (const std::string& run : runs) {
+    for (const std::string& run : o.runs) {
       const std::string summary = run + "/summary.json";
       std::ifstream in(summary);
       if (!in) throw std::runtime_error(summary + ": cannot open (is " + run + " a `subtask run --out` folder?)");
       if (!nlohmann::json::accept(in)) throw std::runtime_error(summary + ": not valid JSON");
-      const std::string csv = out + "/csv/" + std::filesystem::path(run).lexically_normal().filename().string();
+      const std::string csv = csv_root + "/" + std::filesystem::path(run).lexically_normal().filename().string();
       recording::export_csv(recording::read_mcap(run + "/run.mcap"), csv);
       pairs.push_back(run + ":" + csv);
     }
   } catch (const std::exception& e) {
     std::fprintf(stderr, "subtask plot: %s\n", e.what());
-    return 2;
+    return runtime::kExitUsage;
   }
   const std::string script = SUBTASK_PLOT_SCRIPT;
-  std::vector<std::string> argv_s{kPython, script, out};
+  std::vector<std::string> argv_s{kPython, script, o.out};
   argv_s.insert(argv_s.end(), pairs.begin(), pairs.end());
   std::vector<char*> argv;
   for (auto& a : argv_s) argv.push_back(a.data());
@@ -70,15 +58,33 @@ int plot_command(const Args& args) {
   pid_t pid = -1;
   if (posix_spawn(&pid, kPython, nullptr, nullptr, argv.data(), environ) != 0) {
     std::fprintf(stderr, "subtask plot: cannot run %s\n", kPython);
-    return 1;
+    return runtime::kExitFailure;
   }
   int status = 0;
   waitpid(pid, &status, 0);
   if (!WIFEXITED(status) || WEXITSTATUS(status) != 0) {
     std::fprintf(stderr, "subtask plot: %s failed\n", script.c_str());
-    return 1;
+    return runtime::kExitFailure;
   }
-  return 0;
+  return runtime::kExitOk;
+}
+
+}  // namespace
+
+Run plot_command(CLI::App& app) {
+  auto o = std::make_shared<PlotOptions>();
+  app.footer(kDescription);
+  app.add_option("RUN_DIR", o->runs, "`subtask run --out` folders")->required();
+  app.add_option("--out", o->out, "where the figures and report.md go (default: figures)")->type_name("DIR");
+  app.add_flag("--keep-csv", o->keep_csv, "keep each run's recording as CSV, in DIR/csv/RUN (tens of MB)");
+  return [o] {
+    if (o->keep_csv) return plot(*o, o->out + "/csv");
+    std::string scratch = (std::filesystem::temp_directory_path() / "subtask-plot-XXXXXX").string();
+    if (!mkdtemp(scratch.data())) throw std::runtime_error("cannot make a scratch folder in " + scratch);
+    const int code = plot(*o, scratch);
+    std::filesystem::remove_all(scratch);
+    return code;
+  };
 }
 
 }  // namespace subtask::cli

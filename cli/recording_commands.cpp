@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cstdio>
 #include <iostream>
+#include <memory>
 #include <nlohmann/json.hpp>
 
 #include "commands.hpp"
@@ -10,6 +11,7 @@
 #include "subtask/recording/csv_export.hpp"
 #include "subtask/recording/mcap_reader.hpp"
 #include "subtask/recording/step_counter.hpp"
+#include "subtask/runtime/exit_codes.hpp"
 
 namespace subtask::cli {
 namespace {
@@ -18,19 +20,12 @@ using namespace subtask::recording;
 
 int usage_error(const char* command, const std::string& message) {
   std::fprintf(stderr, "subtask %s: %s\n", command, message.c_str());
-  return 2;
+  return runtime::kExitUsage;
 }
 
-}  // namespace
-
-int info_command(const Args& args) {
-  if (args.size() != 1 || args[0].rfind("--", 0) == 0) {
-    std::fputs("usage: subtask info FILE.mcap\nPrints topics, types, message counts, time span and gaps in the step counter as JSON.\n",
-               args.size() == 1 && args[0] == "--help" ? stdout : stderr);
-    return args.size() == 1 && args[0] == "--help" ? 0 : 2;
-  }
+int print_info(const std::string& path) {
   try {
-    const McapContents file = read_mcap(args[0]);
+    const McapContents file = read_mcap(path);
     const ChannelTypes types(file);
     struct Stats {
       std::uint64_t count = 0, first = 0, last = 0;  // log times [ns]
@@ -46,7 +41,7 @@ int info_command(const Args& args) {
       if (!type || type->fields.empty() || type->fields[0].name != "k") continue;
       s.steps.add(std::get<std::int64_t>(decode_cdr(*type, m.data)[0]));
     }
-    nlohmann::json out{{"file", args[0]}, {"messages", file.messages.size()}, {"chunks", file.chunks}};
+    nlohmann::json out{{"file", path}, {"messages", file.messages.size()}, {"chunks", file.chunks}};
     for (const auto& [id, channel] : file.channels) {
       const Stats& s = stats[id];
       nlohmann::json t{{"topic", channel.topic},
@@ -63,32 +58,22 @@ int info_command(const Args& args) {
   } catch (const std::exception& e) {
     return usage_error("info", e.what());
   }
-  return 0;
+  return runtime::kExitOk;
 }
 
-int export_command(const Args& args) {
-  if (args.size() != 3 || args[1] != "--csv") {
-    std::fputs("usage: subtask export FILE.mcap --csv DIR\nWrites DIR/<topic>.csv: one row per message, one column per field\n"
-               "(sequences as name_0, name_1, ...).\n", stderr);
-    return 2;
-  }
+int export_to(const std::string& path, const std::string& dir) {
   try {
-    export_csv(read_mcap(args[0]), args[2]);
+    export_csv(read_mcap(path), dir);
   } catch (const std::exception& e) {
     return usage_error("export", e.what());
   }
-  return 0;
+  return runtime::kExitOk;
 }
 
-int recover_command(const Args& args) {
-  if (args.size() != 2) {
-    std::fputs("usage: subtask recover IN.mcap OUT.mcap\nWrites the complete chunks of a recording cut short (e.g. by a killed\n"
-               "recorder) as a complete file.\n", stderr);
-    return 2;
-  }
+int recover(const std::string& in_path, const std::string& out_path) {
   try {
-    const McapContents in = read_mcap(args[0], ReadMode::recover);
-    McapWriter out(args[1]);
+    const McapContents in = read_mcap(in_path, ReadMode::recover);
+    McapWriter out(out_path);
     std::map<std::uint16_t, std::uint16_t> schema_ids, channel_ids;
     for (const auto& [id, s] : in.schemas) schema_ids[id] = out.add_schema(s.name, s.encoding, s.data);
     for (const auto& [id, c] : in.channels) {
@@ -105,7 +90,34 @@ int recover_command(const Args& args) {
   } catch (const std::exception& e) {
     return usage_error("recover", e.what());
   }
-  return 0;
+  return runtime::kExitOk;
+}
+
+}  // namespace
+
+Run info_command(CLI::App& app) {
+  auto path = std::make_shared<std::string>();
+  app.footer("Prints topics, types, message counts, time span and gaps in the step counter as JSON.");
+  app.add_option("FILE", *path, "a recording (.mcap)")->required();
+  return [path] { return print_info(*path); };
+}
+
+Run export_command(CLI::App& app) {
+  auto paths = std::make_shared<std::pair<std::string, std::string>>();
+  app.footer("Writes DIR/<topic>.csv: one row per message, one column per field (sequences as name_0,\n"
+                  "name_1, ...).");
+  app.add_option("FILE", paths->first, "a recording (.mcap)")->required();
+  app.add_option("--csv", paths->second, "the folder to write")->required()->type_name("DIR");
+  return [paths] { return export_to(paths->first, paths->second); };
+}
+
+Run recover_command(CLI::App& app) {
+  auto paths = std::make_shared<std::pair<std::string, std::string>>();
+  app.footer("Writes the complete chunks of a recording cut short (e.g. by a killed recorder) as a\n"
+                  "complete file.");
+  app.add_option("IN", paths->first, "the damaged recording")->required();
+  app.add_option("OUT", paths->second, "the file to write")->required();
+  return [paths] { return recover(paths->first, paths->second); };
 }
 
 }  // namespace subtask::cli

@@ -2,6 +2,7 @@
 #include <cstdio>
 #include <algorithm>
 #include <iostream>
+#include <memory>
 #include <optional>
 #include <unistd.h>
 
@@ -16,108 +17,105 @@
 namespace subtask::cli {
 namespace {
 
-constexpr const char* kUsage =
-    "usage: subtask run CONFIG [--out DIR] [--session NAME] [--set key.path=value]... [--local NODE,...]\n"
-    "                   [--no-record]\n"
+constexpr const char* kDescription =
     "Starts plant_node, controller_node and trajectory_node as separate processes (with --local,\n"
-    "only those named: the others run elsewhere, e.g. on another host), records every\n"
-    "step over DDS, prints the summary as JSON and, with --out, writes DIR/summary.json and\n"
+    "only those named: the others run elsewhere, e.g. on another host), records every step over\n"
+    "DDS, prints the summary as JSON and, with --out, writes DIR/summary.json and\n"
     "DIR/timeseries.csv (the same files as `subtask sim`) and DIR/run.mcap (every topic, recorded\n"
     "as `subtask record` does; --no-record leaves it out). A run that makes no progress for\n"
     "dds.peer_timeout, or Ctrl-C, stops every node (exit code 1 or 130); a node that fails is\n"
     "named, and the run goes on until the plant has brought the arm to its safe state. A run that\n"
     "ends in the safe state or leaves a joint limit exits 3, with the summary. Each run has a DDS\n"
     "session of its own (run-PID, printed on stderr), so runs side by side never see each other;\n"
-    "--session NAME joins nodes started elsewhere with the same --session.\n";
+    "--session NAME joins nodes started elsewhere with the same --session.";
 
-constexpr double kStartupGrace = 5.0;  // [s] process start and discovery, on top of peer_timeout
-constexpr double kStopGrace = 2.0;     // [s] between SIGTERM and SIGKILL
-
-// Starts the local nodes, records the run and watches it; sets `killed` if a node died of a
-// signal (its shared memory is then left behind).
-int supervise(const runtime::RunConfig& config, const std::string& config_path,
-              const std::vector<std::string>& overrides, const std::vector<std::string>& local,
-              const std::string& out_dir, bool record, bool& killed);
-
-}  // namespace
-
-int run_command(const Args& args) {
-  std::string config_path, out_dir, local_list;
+struct RunOptions {
+  std::string config_path, out_dir;
   std::vector<std::string> overrides;
   std::vector<std::string> local{"plant_node", "controller_node", "trajectory_node"};
   bool record = true;
-  try {
-    for (Arguments a(args); a.next();) {
-      if (a.flag("--help") || a.flag("-h")) {
-        std::fputs(kUsage, stdout);
-        return 0;
-      }
-      if (a.flag("--no-record")) {
-        record = false;
-      } else if (!a.option("--out", out_dir) && !a.option("--set", overrides) && !a.session(overrides) && !a.option("--local", local_list) &&
-                 !a.positional(config_path)) {
-        a.unexpected();
-      }
-    }
-    if (config_path.empty()) throw UsageError("CONFIG is missing");
-    if (!local_list.empty()) {
-      const std::vector<std::string> names = split_list(local_list);
-      for (const std::string& n : names) {
-        if (std::find(local.begin(), local.end(), n) == local.end()) {
-          throw UsageError("--local: '" + n + "' is not one of plant_node, controller_node, trajectory_node");
-        }
-      }
-      local = names;
-    }
-  } catch (const UsageError& e) {
-    std::fprintf(stderr, "subtask run: %s\n%s", e.what(), kUsage);
-    return 2;
+  bool quiet = false;
+};
+
+constexpr double kStartupGrace = 5.0;  // [s] process start and discovery, on top of peer_timeout
+// [s] between SIGTERM and SIGKILL, beyond dds.peer_timeout (a stopped node's wait for its
+// readers' acknowledgements)
+constexpr double kStopGrace = 2.0;
+
+// Starts the local nodes, records the run and watches it; sets `killed` if a node died of a
+// signal (its shared memory is then left behind).
+// "step 3000 of 12000, 2950 steps/s, 3 s to go", redrawn on a terminal twice a second.
+class ProgressLine {
+ public:
+  ProgressLine(long total, bool on) : total_(total), on_(on) {}
+  void show(long step, dds::Clock::time_point first_step) {
+    const auto now = dds::Clock::now();
+    if (!on_ || step == 0 || now - shown_ < std::chrono::milliseconds(500)) return;
+    shown_ = now;
+    const double rate = static_cast<double>(step) / std::max(1e-3, std::chrono::duration<double>(now - first_step).count());
+    std::fprintf(stderr, "\rsubtask run: step %ld of %ld, %.0f steps/s, %.0f s to go ", step, total_, rate,
+                 static_cast<double>(total_ - step) / std::max(rate, 1e-9));
+    drawn_ = true;
   }
-  record = record && !out_dir.empty();
+  // Ends the line before anything else goes to stderr.
+  void end() {
+    if (drawn_) std::fputc('\n', stderr);
+    drawn_ = false;
+  }
+
+ private:
+  long total_;
+  bool on_;
+  bool drawn_ = false;
+  dds::Clock::time_point shown_{};
+};
+
+int supervise(const runtime::RunConfig& config, const RunOptions& o, bool& killed);
+
+int launch(RunOptions o) {
+  o.record = o.record && !o.out_dir.empty();
   // The launcher's readers (its step collector and MCAP recorder share them); first, so that a
   // user's --set dds.recorders=N (counting recorders of their own) wins.
-  overrides.insert(overrides.begin(), "dds.recorders=1");
+  o.overrides.insert(o.overrides.begin(), "dds.recorders=1");
   runtime::RunConfig config;
   try {
-    config = runtime::load_run_config(config_path, overrides);
+    config = runtime::load_run_config(o.config_path, o.overrides);
   } catch (const std::exception& e) {
     std::fprintf(stderr, "subtask run: %s\n", e.what());
-    return 2;
+    return runtime::kExitUsage;
   }
   if (config.dds.session.empty()) {  // a session of its own, unless told to join one
     config.dds.session = "run-" + std::to_string(getpid());
-    overrides.push_back("dds.session=" + config.dds.session);
+    o.overrides.push_back("dds.session=" + config.dds.session);
   }
   std::fprintf(stderr, "subtask run: session %s (a node started elsewhere joins with --session %s --set dds.recorders=%d)\n",
                config.dds.session.c_str(), config.dds.session.c_str(), config.dds.recorders);
   dds::install_stop_handlers();
   bool killed = false;
-  const int code = supervise(config, config_path, overrides, local, out_dir, record, killed);
+  const int code = supervise(config, o, killed);
   if (killed) clean_shared_memory(config.dds.domain);
   return code;
 }
 
-namespace {
-
-int supervise(const runtime::RunConfig& config, const std::string& config_path,
-              const std::vector<std::string>& overrides, const std::vector<std::string>& local,
-              const std::string& out_dir, bool record, bool& killed) {
-  runtime::RunRecorder summary(config, out_dir);
+int supervise(const runtime::RunConfig& config, const RunOptions& o, bool& killed) {
+  runtime::RunRecorder summary(config, o.out_dir);
   dds::StepCollector collector(config, summary);
   // One set of readers for the collector and the MCAP file: a second reader process costs
   // every writer a send per sample (recorded runs went 1.5-1.7x faster without it).
   dds::Participant participant(config.dds, "subtask_run");
-  dds::Recorder recorder(participant, {}, record ? out_dir + "/run.mcap" : "",
+  dds::Recorder recorder(participant, {}, o.record ? o.out_dir + "/run.mcap" : "",
                          [&](const std::string& topic, const std::vector<std::uint8_t>& cdr) { collector.offer(topic, cdr); });
 
   ChildProcesses nodes;
-  std::vector<std::string> node_args{"--config", config_path};
-  for (const std::string& o : overrides) node_args.insert(node_args.end(), {"--set", o});
-  for (const std::string& node : local) nodes.start(node, executable_dir() + "/" + node, node_args);
+  std::vector<std::string> node_args{"--config", o.config_path};
+  for (const std::string& override : o.overrides) node_args.insert(node_args.end(), {"--set", override});
+  for (const std::string& node : o.local) nodes.start(node, executable_dir() + "/" + node, node_args);
 
+  ProgressLine progress(config.steps(), !o.quiet && isatty(STDERR_FILENO));
   const auto fail = [&](const std::string& why) {
+    progress.end();
     std::fprintf(stderr, "subtask run: %s\n", why.c_str());
-    killed |= nodes.stop_all(kStopGrace);
+    killed |= nodes.stop_all(config.dds.peer_timeout + kStopGrace);
     for (const auto& c : nodes.children()) killed |= c.signal != 0;
     recorder.finish(dds::peer_deadline(config.dds));
     return 1;
@@ -147,10 +145,12 @@ int supervise(const runtime::RunConfig& config, const std::string& config_path,
         recorded = collector.steps_recorded();
         last_progress = now();
         stall_limit = config.dds.peer_timeout;
+        progress.show(recorded, first_step);
       }
       if (const auto f = nodes.reap(); f && !failed && f->code != dds::kExitUnsafe) {
         if (f->name == "plant_node") return fail(f->describe());  // nothing else can stop the arm
         failed = f;
+        progress.end();
         std::fprintf(stderr, "subtask run: %s; waiting for the plant's safe state\n", f->describe().c_str());
         safe_deadline = now() + std::chrono::duration_cast<dds::Clock::duration>(std::chrono::duration<double>(
                                     config.dds.peer_timeout + kSafeStopTime + kStartupGrace));
@@ -171,6 +171,7 @@ int supervise(const runtime::RunConfig& config, const std::string& config_path,
     return fail(e.what());
   }
   const double wall = std::chrono::duration<double>(now() - first_step).count();
+  progress.end();
   if (!nodes.wait_all(config.dds.peer_timeout + kStartupGrace)) return fail("the nodes did not exit after the run");
   nodes.reap();
   const runtime::SafetyReport& safety = collector.safety();
@@ -190,4 +191,20 @@ int supervise(const runtime::RunConfig& config, const std::string& config_path,
 }
 
 }  // namespace
+
+Run run_command(CLI::App& app) {
+  auto o = std::make_shared<RunOptions>();
+  app.footer(kDescription);
+  app.add_option("CONFIG", o->config_path, "the run config (JSON; configs/README.md lists every key)")->required();
+  app.add_option("--out", o->out_dir, "write summary.json, timeseries.csv and run.mcap here")->type_name("DIR");
+  runtime::add_config_overrides(app, o->overrides);
+  app.add_option("--local", o->local, "start only these nodes here (default: all three)")
+      ->delimiter(',')
+      ->type_name("NODE,...")
+      ->check(CLI::IsMember({"plant_node", "controller_node", "trajectory_node"}));
+  app.add_flag("--no-record", [o](std::int64_t) { o->record = false; }, "no run.mcap in DIR");
+  app.add_flag("--quiet", o->quiet, "no progress on stderr (there is none when stderr is not a terminal)");
+  return [o] { return launch(*o); };
+}
+
 }  // namespace subtask::cli

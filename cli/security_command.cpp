@@ -5,6 +5,7 @@
 #include <fcntl.h>
 #include <filesystem>
 #include <fstream>
+#include <memory>
 #include <spawn.h>
 #include <stdexcept>
 #include <sys/stat.h>
@@ -19,12 +20,11 @@ extern char** environ;
 namespace subtask::cli {
 namespace {
 
-constexpr const char* kUsage =
-    "usage: subtask security init DIR\n"
+constexpr const char* kDescription =
     "Makes DIR/ca.pem (and its key), DIR/ROLE.cert.pem and DIR/ROLE.key.pem for the roles plant,\n"
     "controller, trajectory, recorder and operator, DIR/governance.p7s and DIR/ROLE.permissions.p7s,\n"
     "signed by the CA. A run with --set dds.security=DIR authenticates every participant,\n"
-    "encrypts every topic and lets each role publish only its own topics (docs/safety.md).\n";
+    "encrypts every topic and lets each role publish only its own topics (docs/safety.md).";
 
 // Who may publish and subscribe what: the topic contract's publishers (docs/topics.md). Every
 // role announces itself and reads the start (the handshake); a recorder reads everything.
@@ -151,23 +151,22 @@ void init(const std::filesystem::path& dir) {
 
 }  // namespace
 
-int security_command(const Args& args) {
-  if (args.size() == 1 && (args[0] == "--help" || args[0] == "-h")) {
-    std::fputs(kUsage, stdout);
+Run security_command(CLI::App& app) {
+  auto dir = std::make_shared<std::string>();
+  app.require_subcommand(1);
+  CLI::App* init_command = app.add_subcommand("init", "make a CA, the identities and the signed documents");
+  init_command->footer(kDescription);
+  init_command->add_option("DIR", *dir, "the folder to make them in")->required();
+  return [dir] {
+    try {
+      init(*dir);
+    } catch (const std::exception& e) {
+      std::fprintf(stderr, "subtask security init: %s\n", e.what());
+      return 1;
+    }
+    std::fprintf(stderr, "subtask security init: %s: a CA, 5 identities, governance and permissions\n", dir->c_str());
     return 0;
-  }
-  if (args.size() != 2 || args[0] != "init") {
-    std::fprintf(stderr, "subtask security: expected 'init DIR'\n%s", kUsage);
-    return 2;
-  }
-  try {
-    init(args[1]);
-  } catch (const std::exception& e) {
-    std::fprintf(stderr, "subtask security init: %s\n", e.what());
-    return 1;
-  }
-  std::fprintf(stderr, "subtask security init: %s: a CA, 5 identities, governance and permissions\n", args[1].c_str());
-  return 0;
+  };
 }
 
 }  // namespace subtask::cli

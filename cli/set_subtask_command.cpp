@@ -12,64 +12,45 @@
 namespace subtask::cli {
 namespace {
 
-constexpr const char* kUsage =
-    "usage: subtask set-subtask NAME [--config CONFIG] [--session NAME] [--set key.path=value]... [--at-step K]\n"
-    "                           [--kp X] [--kv X]\n"
+constexpr const char* kDescription =
     "Tells the running controller_node to switch to subtask NAME (and gains), at step K or at\n"
     "once, and waits until its controller_status shows the command applied (exit 1 if not within\n"
     "dds.peer_timeout; 2 for gains outside the config's ranges). CONFIG supplies the DDS\n"
     "settings (profile, domain, topic prefix) of the run; --session joins a run's session (the one\n"
-    "`subtask run` prints; none: the hand-started nodes').\n";
+    "`subtask run` prints; none: the hand-started nodes').";
+
+struct CommandOptions {
+  std::string name, config_path;
+  std::vector<std::string> overrides;
+  long long at_step = -1;  // -1: at once
+  double kp = -1.0, kv = -1.0;  // < 0: unchanged
+};
 
 // A command reaches the controller within milliseconds; this many steps past the one it was
 // due at (the status of any step before it was taken may still be queued), it was refused.
 constexpr long long kApplyWithinSteps = 100000;
 
-// The usage, then every subtask NAME can be, from the registry.
-void print_usage(std::FILE* out) {
-  std::fputs(kUsage, out);
-  std::fputs("subtasks:\n", out);
-  for (const SubtaskEntry& e : subtask_registry()) std::fprintf(out, "  %-15s %s\n", e.name, e.description);
+// Every subtask NAME can be, from the registry.
+std::string subtask_list() {
+  std::string text = "Subtasks:\n";
+  for (const SubtaskEntry& e : subtask_registry()) {
+    char line[256];
+    std::snprintf(line, sizeof line, "  %-15s %s\n", e.name, e.description);
+    text += line;
+  }
+  return text;
 }
 
-double number(const std::string& option, const std::string& text) {
-  std::size_t used = 0;
-  const double v = std::stod(text, &used);
-  if (used != text.size()) throw UsageError(option + ": '" + text + "' is not a number");
-  return v;
-}
-
-}  // namespace
-
-int set_subtask_command(const Args& args) {
-  std::string name, config_path, at_step_text, kp_text, kv_text;
-  std::vector<std::string> overrides;
-  long long at_step = -1;
-  double kp = -1.0, kv = -1.0;
+int send_command(const CommandOptions& o) {
   runtime::RunConfig config;
+  double kp = o.kp, kv = o.kv;
   try {
-    for (Arguments a(args); a.next();) {
-      if (a.flag("--help") || a.flag("-h")) {
-        print_usage(stdout);
-        return 0;
-      }
-      if (!a.option("--config", config_path) && !a.option("--set", overrides) && !a.session(overrides) && !a.option("--at-step", at_step_text) &&
-          !a.option("--kp", kp_text) && !a.option("--kv", kv_text) && !a.positional(name)) {
-        a.unexpected();
-      }
-    }
-    if (name.empty()) throw UsageError("the subtask NAME is missing");
-    if (!make_subtask(name, {})) {
-      throw UsageError("unknown subtask '" + name + "' (known: " + subtask_name_list() + ")");
-    }
-    if (!at_step_text.empty()) at_step = static_cast<long long>(number("--at-step", at_step_text));
-    if (!kp_text.empty()) runtime::config_key("controller.kp").check(kp = number("--kp", kp_text));
-    if (!kv_text.empty()) runtime::config_key("controller.kv").check(kv = number("--kv", kv_text));
-    config = load_config_or_defaults(config_path, overrides);
+    if (kp >= 0) runtime::config_key("controller.kp").check(kp);
+    if (kv >= 0) runtime::config_key("controller.kv").check(kv);
+    config = load_config_or_defaults(o.config_path, o.overrides);
   } catch (const std::exception& e) {
     std::fprintf(stderr, "subtask set-subtask: %s\n", e.what());
-    print_usage(stderr);
-    return 2;
+    return runtime::kExitUsage;
   }
   dds::install_stop_handlers();
   try {
@@ -92,27 +73,43 @@ int set_subtask_command(const Args& args) {
     if (!next_status("(is a controller_node running in this session?)")) return dds::kExitInterrupted;
     msg::ControllerCommand cmd;
     cmd.id(static_cast<long long>(std::chrono::system_clock::now().time_since_epoch().count()));
-    cmd.apply_at_k(at_step);
-    cmd.subtask(name);
+    cmd.apply_at_k(o.at_step);
+    cmd.subtask(o.name);
     cmd.kp(kp);
     cmd.kv(kv);
     if (!commands.write(cmd)) throw dds::NodeError("could not publish the command");
     // Applied once the controller echoes its id; the writer keeps it for late readers till then.
     while (s.command_id() != cmd.id()) {
-      if (s.k() > std::max<long long>(at_step, 0) + kApplyWithinSteps) {
+      if (s.k() > std::max<long long>(o.at_step, 0) + kApplyWithinSteps) {
         throw dds::NodeError("controller_status passed step " + std::to_string(s.k()) + " without command " +
                              std::to_string(cmd.id()) + " applied (refused? see the controller_node's messages)");
       }
       if (!next_status("showing command " + std::to_string(cmd.id()) + " applied")) return dds::kExitInterrupted;
     }
     dds::wait_acknowledged(config.dds.peer_timeout, commands);  // recorders of controller_command too
-    std::printf("controller_node runs subtask %s since step %lld (command %lld)\n", name.c_str(),
+    std::printf("controller_node runs subtask %s since step %lld (command %lld)\n", o.name.c_str(),
                 static_cast<long long>(s.k()), static_cast<long long>(cmd.id()));
   } catch (const std::exception& e) {
     std::fprintf(stderr, "subtask set-subtask: %s\n", e.what());
     return 1;
   }
-  return 0;
+  return runtime::kExitOk;
+}
+
+}  // namespace
+
+Run set_subtask_command(CLI::App& app) {
+  auto o = std::make_shared<CommandOptions>();
+  app.footer(std::string(kDescription) + "\n\n" + subtask_list());
+  std::vector<std::string> names;
+  for (const SubtaskEntry& e : subtask_registry()) names.emplace_back(e.name);
+  app.add_option("NAME", o->name, "the subtask to switch to")->required()->check(CLI::IsMember(names));
+  app.add_option("--config", o->config_path, "the run's config, for its DDS settings")->type_name("CONFIG");
+  runtime::add_config_overrides(app, o->overrides);
+  app.add_option("--at-step", o->at_step, "apply at this step (default: at once)")->type_name("K")->check(CLI::NonNegativeNumber);
+  app.add_option("--kp", o->kp, "the new position gain [1/s^2]")->type_name("X");
+  app.add_option("--kv", o->kv, "the new velocity gain [1/s]")->type_name("X");
+  return [o] { return send_command(*o); };
 }
 
 }  // namespace subtask::cli

@@ -6,6 +6,7 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <memory>
 #include <regex>
 #include <set>
 #include <string>
@@ -58,23 +59,15 @@ int clean_shared_memory(int domain) {
   return removed;
 }
 
-int clean_shm_command(const Args& args) {
-  int domain = 0;
-  if (args.size() == 2 && args[0] == "--domain") {
-    try {
-      domain = std::stoi(args[1]);
-    } catch (const std::exception&) {
-      domain = -1;
-    }
-  }
-  if (!(args.empty() || (args.size() == 2 && domain >= 0 && domain <= 232))) {
-    std::fputs("usage: subtask clean-shm [--domain N]\nRemoves the /dev/shm files Fast DDS participants killed with SIGKILL left\n"
-               "behind (for domain N, default 0); files still in use are kept.\n",
-               args.size() == 1 && args[0] == "--help" ? stdout : stderr);
-    return args.size() == 1 && args[0] == "--help" ? 0 : 2;
-  }
-  std::printf("removed %d files\n", clean_shared_memory(domain));
-  return 0;
+Run clean_shm_command(CLI::App& app) {
+  auto domain = std::make_shared<int>(0);
+  app.footer("Removes the /dev/shm files Fast DDS participants killed with SIGKILL left behind (for\n"
+                  "domain N, default 0); files still in use are kept.");
+  app.add_option("--domain", *domain, "the DDS domain")->type_name("N")->check(CLI::Range(0, 232));
+  return [domain] {
+    std::printf("removed %d files\n", clean_shared_memory(*domain));
+    return 0;
+  };
 }
 
 }  // namespace subtask::cli

@@ -1,6 +1,7 @@
 // `subtask sim CONFIG [--out DIR] [--set key=value]... [--quiet]`
 #include <cstdio>
 #include <iostream>
+#include <memory>
 #include <unistd.h>
 
 #include "subtask/simbody/simbody_plant.hpp"
@@ -11,48 +12,24 @@
 namespace subtask::cli {
 namespace {
 
-constexpr const char* kUsage =
-    "usage: subtask sim CONFIG [--out DIR] [--set key.path=value]... [--quiet]\n"
-    "Runs plant, controller and trajectory in one process, prints the summary as JSON and, with\n"
-    "--out, writes DIR/summary.json and DIR/timeseries.csv. A run whose plant went to its safe\n"
-    "state, or that left a joint limit, exits 3 (the summary's \"safety\" says why).\n";
-
-}  // namespace
-
-int sim_command(const Args& args) {
+struct SimOptions {
   std::string config_path, out_dir;
   std::vector<std::string> overrides;
   bool quiet = false;
-  try {
-    for (Arguments a(args); a.next();) {
-      if (a.flag("--help") || a.flag("-h")) {
-        std::fputs(kUsage, stdout);
-        return 0;
-      }
-      if (a.flag("--quiet")) {
-        quiet = true;
-      } else if (!a.option("--out", out_dir) && !a.option("--set", overrides) && !a.positional(config_path)) {
-        a.unexpected();
-      }
-    }
-    if (config_path.empty()) throw UsageError("CONFIG is missing");
-  } catch (const UsageError& e) {
-    std::fprintf(stderr, "subtask sim: %s\n%s", e.what(), kUsage);
-    return 2;
-  }
+};
 
+int simulate(const SimOptions& o) {
   runtime::RunConfig config;
   try {
-    config = runtime::load_run_config(config_path, overrides);
+    config = runtime::load_run_config(o.config_path, o.overrides);
   } catch (const std::exception& e) {  // ConfigError, ModelError, plant parameter errors
     std::fprintf(stderr, "subtask sim: %s\n", e.what());
-    return 2;
+    return runtime::kExitUsage;
   }
-
   const bool tty = isatty(STDERR_FILENO) != 0;
   int last_decile = -1;
   const runtime::Progress progress = [&](double fraction, double error) {
-    if (quiet) return;
+    if (o.quiet) return;
     if (tty) {
       std::fprintf(stderr, "\r[sim %s] %5.1f %%  |e| = %.4f mm ", config.controller.subtask.c_str(),
                    100.0 * fraction, 1e3 * error);
@@ -64,18 +41,32 @@ int sim_command(const Args& args) {
     }
   };
   try {
-    const nlohmann::json summary = runtime::run_in_process(config, simbody::make_plant, out_dir, progress);
+    const nlohmann::json summary = runtime::run_in_process(config, simbody::make_plant, o.out_dir, progress);
     std::cout << summary.dump(2) << "\n";
     const nlohmann::json& safety = summary["safety"];
     if (!safety["ok"].get<bool>()) {
-      std::fprintf(stderr, "subtask sim: %s: %s\n", config_path.c_str(), safety["message"].get<std::string>().c_str());
+      std::fprintf(stderr, "subtask sim: %s: %s\n", o.config_path.c_str(), safety["message"].get<std::string>().c_str());
       return runtime::kExitUnsafe;
     }
   } catch (const runtime::RunError& e) {
-    std::fprintf(stderr, "subtask sim: %s: %s\n", config_path.c_str(), e.what());
-    return 1;
+    std::fprintf(stderr, "subtask sim: %s: %s\n", o.config_path.c_str(), e.what());
+    return runtime::kExitFailure;
   }
-  return 0;
+  return runtime::kExitOk;
+}
+
+}  // namespace
+
+Run sim_command(CLI::App& app) {
+  auto o = std::make_shared<SimOptions>();
+  app.footer("Runs plant, controller and trajectory in one process, prints the summary as JSON and,\n"
+                  "with --out, writes DIR/summary.json and DIR/timeseries.csv. A run whose plant went to its\n"
+                  "safe state, or that left a joint limit, exits 3 (the summary's \"safety\" says why).");
+  app.add_option("CONFIG", o->config_path, "the run config (JSON; configs/README.md lists every key)")->required();
+  app.add_option("--out", o->out_dir, "write summary.json and timeseries.csv here")->type_name("DIR");
+  runtime::add_set_option(app, o->overrides);
+  app.add_flag("--quiet", o->quiet, "no progress on stderr");
+  return [o] { return simulate(*o); };
 }
 
 }  // namespace subtask::cli

@@ -46,7 +46,7 @@ class ControllerNode {
                    static_cast<long long>(held_from_));
       code = kExitUnsafe;
     }
-    wait_acknowledged(exit_ack_timeout(config_.dds, code), torque_, status_, applied_);
+    wait_acknowledged(config_.dds.peer_timeout, torque_, status_, applied_);
     return code;
   }
 

@@ -43,7 +43,7 @@ class PlantNode {
     int code = config_.mode == "lockstep" ? lockstep() : realtime();
     if (code == kExitOk) code = safety_verdict();
     if (code != kExitInterrupted) publish_state(true);
-    wait_acknowledged(exit_ack_timeout(config_.dds, code), state_, status_);
+    wait_acknowledged(config_.dds.peer_timeout, state_, status_);
     return code;
   }
 

@@ -4,12 +4,12 @@ set -euo pipefail
 
 packages=(
   cmake g++ make
-  libeigen3-dev liburdfdom-dev libtinyxml2-dev nlohmann-json3-dev
+  libeigen3-dev liburdfdom-dev libtinyxml2-dev nlohmann-json3-dev libcli11-dev
   libsimbody-dev
   libfastrtps-dev libfastcdr-dev fastddsgen fastdds-tools
   libgtest-dev libbenchmark-dev liborocos-kdl-dev
   pybind11-dev python3-dev python3-numpy python3-matplotlib python3-pytest
-  zlib1g-dev
+  zlib1g-dev libssl-dev  # CRC-32, SHA-256
   cargo rustc        # the Rust crates (rust/), offline
   pkgconf            # the C ABI's install test
   openssl            # subtask security init

@@ -39,9 +39,50 @@ check "model refuses malformed XML" 2 'bad.urdf: not valid XML' -- "$subtask" mo
 check "model refuses a wrong joint count" 2 '--q has 2 values; the chain has 7 joints' -- \
   "$subtask" model "$src/robots/lwa4d.urdf" --q 1,2
 check "unknown command" 2 "unknown command 'fly'" -- "$subtask" fly
-for command in clean-shm export info model plot record recover run set-subtask sim; do
+for command in clean-shm export info model plot record recover run security set-subtask sim; do
   check "help lists $command" 0 "^  $command  " -- "$subtask" --help
 done
+
+# streams NAME EXPECTED_EXIT STDOUT_PATTERN STDERR_PATTERN -- COMMAND...: as check, with each
+# stream matched on its own ('^$': must be empty).
+streams() {
+  local name=$1 want=$2 out_pattern=$3 err_pattern=$4
+  shift 5
+  "$@" >"$tmp/out" 2>"$tmp/err"
+  local got=$?
+  if [ "$got" -ne "$want" ] || ! grep -qE -- "$out_pattern" <(cat "$tmp/out"; [ -s "$tmp/out" ] || echo) ||
+     ! grep -qE -- "$err_pattern" <(cat "$tmp/err"; [ -s "$tmp/err" ] || echo) ||
+     { [ "$out_pattern" = '^$' ] && [ -s "$tmp/out" ]; } || { [ "$err_pattern" = '^$' ] && [ -s "$tmp/err" ]; }; then
+    echo "FAIL: $name (exit $got, wanted $want; stdout /$out_pattern/, stderr /$err_pattern/):"
+    sed 's/^/    out: /' "$tmp/out" | head -10
+    sed 's/^/    err: /' "$tmp/err" | head -10
+    failures=$((failures + 1))
+  else
+    passed=$((passed + 1))
+  fi
+}
+# One parser for every command and node: --help on stdout with exit 0; a usage error on stderr
+# with exit 2 and a one-line hint.
+bin=$(dirname "$subtask")
+for command in clean-shm export info model plot record recover run "security init" set-subtask sim; do
+  streams "$command --help" 0 "^Usage: subtask $command" '^$' -- "$subtask" $command --help
+  streams "help $command" 0 "^Usage: subtask $command" '^$' -- "$subtask" help $command
+  streams "$command with a wrong option" 2 '^$' "^Run 'subtask $command --help' for its usage[.]$" -- \
+    "$subtask" $command --no-such-option
+done
+for node in plant_node controller_node trajectory_node; do
+  streams "$node --help" 0 "^Usage: $node" '^$' -- "$bin/$node" --help
+  streams "$node --version" 0 "^$node [0-9]+[.][0-9]+[.][0-9]+" '^$' -- "$bin/$node" --version
+  streams "$node without a config" 2 '^$' "^$node: --config is required" -- "$bin/$node"
+done
+streams "--version" 0 '^subtask [0-9]+[.][0-9]+[.][0-9]+( [(]git [0-9a-f]+.*[)])?$' '^$' -- "$subtask" --version
+streams "no command" 2 '^$' "A subcommand is required" -- "$subtask"
+streams "help for a command that is none" 2 '^$' "'subtask' has no command 'fly'" -- "$subtask" help fly
+streams "a number that is none" 2 '^$' "--kp = abc" -- "$subtask" set-subtask none --kp abc
+streams "an unknown subtask" 2 '^$' "NAME: fly not in" -- "$subtask" set-subtask fly
+streams "record refuses an unknown topic before it makes a file" 2 '^$' "--topics: joint_stat not in" -- \
+  "$subtask" record --topics joint_stat --out "$tmp/never.mcap"
+[ ! -e "$tmp/never.mcap" ] || { echo "FAIL: record left a file behind"; failures=$((failures + 1)); }
 
 echo '{"controller": {"gain": 3}}' >"$tmp/unknown.json"
 check "sim refuses an unknown key" 2 'controller.gain: unknown key' -- "$subtask" sim "$tmp/unknown.json"

@@ -61,7 +61,7 @@ disk_full)
 paused_recorder)
   # A recorder that stops taking samples for 1.5 s (SIGSTOP, shorter than the 3 s lease) makes
   # the plant wait instead of losing samples: once it goes on, every step is in the file once.
-  "$bin/subtask" record --config "$cfg" --session pause "${dds[@]}" --out "$tmp/p.mcap" --until-end 2>"$tmp/rec.err" &
+  "$bin/subtask" record --config "$cfg" --session pause "${dds[@]}" --out "$tmp/p.mcap" 2>"$tmp/rec.err" &
   recorder=$!
   children+=("$recorder")
   timeout 300 "$bin/subtask" run "$cfg" --set duration=8 --no-record --set dds.recorders=2 --session pause \
@@ -206,7 +206,7 @@ foxglove_reader)
 
 plot_report)
   # `subtask plot` on three short recorded runs: every figure a valid PNG, and a report whose
-  # table matches each run's summary.json.
+  # table matches each run's summary.json; the CSVs it reads stay only with --keep-csv.
   for n in 1 2 3; do
     timeout 300 "$bin/subtask" run "$src/configs/paper_sim$n.json" --set duration=1 --out "$tmp/sim$n" "${dds[@]}" \
       >/dev/null 2>&1 || fail "run $n"
@@ -238,6 +238,9 @@ for n in (1, 2, 3):
     assert float(row[6]) == round(s["mean_qd_norm"], 4) and row[11] == f"`{s['state_sha256'][:12]}`", row
 print("8 figures and the report check out")
 PY
+  [ ! -e "$tmp/figures/csv" ] || fail "plot kept its CSVs unasked"
+  "$bin/subtask" plot "$tmp/sim1" --out "$tmp/kept" --keep-csv >/dev/null 2>"$tmp/err" || fail "plot --keep-csv: $(cat "$tmp/err")"
+  ls "$tmp/kept/csv/sim1/"*joint_state.csv >/dev/null || fail "plot --keep-csv kept no CSV"
   pass ;;
 
 *) fail "unknown case $case_name" ;;

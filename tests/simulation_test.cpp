@@ -65,6 +65,18 @@ TEST_P(PaperSimulation, KeepsJointsInsideTheirSpeedAndPositionLimitsWithoutClamp
   EXPECT_EQ(s["damped_steps"], 0);
 }
 
+// The reproduction, bit for bit: each paper run's state stream (x86-64 doubles, no fused
+// multiply-add, as Debian 12's compilers build by default; GCC -O2 and the sanitizers' clang -O1
+// give the same). A change to any number a run produces shows here; a deliberate one updates
+// these and says why.
+TEST_P(PaperSimulation, StateStreamHasTheReproductionsDigest) {
+  const std::map<int, std::string> pinned{
+      {1, "6e5c3d9af46fa3277cbc123d3a4b7d8bd680e362158415f8ff5e0f23a0c7987c"},
+      {2, "20b428d9203dfcc15879b08dc712263087c44e99f0e315999171c934122ac1ad"},
+      {3, "cf4d85924d8688e04b255a6cfe3c0128df8a685317c86e348ef28f1358956bb3"}};
+  EXPECT_EQ(paper_summary(GetParam())["state_sha256"], pinned.at(GetParam()));
+}
+
 INSTANTIATE_TEST_SUITE_P(Paper, PaperSimulation, ::testing::Values(1, 2, 3));
 
 // Measured: mean |qd| 0.238 rad/s without a subtask, 0.125 with min_motion (ratio 0.53).

@@ -55,7 +55,7 @@ int run(const runtime::RunConfig& c) {
     if (state.last()) break;
     if (next <= state.k() + window / 2) publish_until(state.k() + window);
   }
-  wait_acknowledged(exit_ack_timeout(c.dds, code), setpoints);
+  wait_acknowledged(c.dds.peer_timeout, setpoints);
   return code;
 }
 

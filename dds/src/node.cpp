@@ -5,6 +5,7 @@
 
 #include "subtask/dds/stop.hpp"
 #include "subtask/robot_model.hpp"
+#include "subtask/runtime/command_line.hpp"
 
 namespace subtask::dds {
 
@@ -15,32 +16,15 @@ Clock::time_point peer_deadline(const runtime::DdsConfig& dds) {
 
 int run_node(int argc, char** argv, const std::string& name, const std::string& description,
              const std::function<int(const runtime::RunConfig&)>& body) {
-  const std::string usage = "usage: " + name +
-                            " --config FILE [--session NAME] [--set key.path=value]...\n" + description +
-                            "\nRuns until the run ends or SIGINT/SIGTERM. Exit codes: 0 done, 1 "
-                            "failed, 2 bad usage or config, 130 interrupted.\n";
+  CLI::App app(description, name);
+  app.footer("Runs until the run ends or SIGINT/SIGTERM. Exit codes: 0 done, 1 failed, 2 bad usage or config,\n"
+             "3 ended in the plant's safe state, 130 interrupted.");
+  app.set_version_flag("--version", runtime::version_text(name));
   std::string config_path;
   std::vector<std::string> overrides;
-  for (int i = 1; i < argc; ++i) {
-    const std::string a = argv[i];
-    if (a == "--help" || a == "-h") {
-      std::fputs(usage.c_str(), stdout);
-      return kExitOk;
-    } else if (a == "--config" && i + 1 < argc) {
-      config_path = argv[++i];
-    } else if (a == "--set" && i + 1 < argc) {
-      overrides.emplace_back(argv[++i]);
-    } else if (a == "--session" && i + 1 < argc) {
-      overrides.emplace_back(std::string("dds.session=") + argv[++i]);
-    } else {
-      std::fprintf(stderr, "%s: unexpected argument '%s'\n%s", name.c_str(), a.c_str(), usage.c_str());
-      return kExitUsage;
-    }
-  }
-  if (config_path.empty()) {
-    std::fprintf(stderr, "%s: --config is required\n%s", name.c_str(), usage.c_str());
-    return kExitUsage;
-  }
+  app.add_option("--config", config_path, "the run config (JSON)")->required()->type_name("FILE");
+  runtime::add_config_overrides(app, overrides);
+  if (const auto code = runtime::parse_command_line(app, argc, argv)) return *code;
   runtime::RunConfig config;
   try {
     config = runtime::load_run_config(config_path, overrides);

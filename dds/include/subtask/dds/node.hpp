@@ -10,6 +10,7 @@
 
 #include "subtask/dds/endpoint.hpp"
 #include "subtask/runtime/run_config.hpp"
+#include "subtask/runtime/exit_codes.hpp"
 #include "subtask/runtime/run_recorder.hpp"
 
 namespace subtask::dds {
@@ -20,12 +21,11 @@ class NodeError : public std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
-// Exit codes of the nodes (and of `subtask run`).
-inline constexpr int kExitOk = 0;
-inline constexpr int kExitFailure = 1;
-inline constexpr int kExitUsage = 2;
-inline constexpr int kExitUnsafe = runtime::kExitUnsafe;  // the safe state, or a limit left
-inline constexpr int kExitInterrupted = 130;
+using runtime::kExitFailure;
+using runtime::kExitInterrupted;
+using runtime::kExitOk;
+using runtime::kExitUnsafe;
+using runtime::kExitUsage;
 
 // Parses the node's arguments, loads the config, installs the stop handlers and runs `body`,
 // turning exceptions into a message "NAME: ..." on stderr and an exit code.
@@ -121,15 +121,6 @@ bool take_state(Reader& reader, Msg& out, std::int64_t final_k, const runtime::D
   }
 }
 
-// How long a node waits for its readers' last acknowledgements before it exits: a finished run
-// waits up to dds.peer_timeout in all (a reader that lags, a recorder on a busy machine, still
-// gets every sample, and one that died stops counting when its lease, 3 s, ends); a stopped
-// one (exit code kExitInterrupted) 1 s, within the 2 s `subtask run` gives between its SIGTERM
-// and its SIGKILL.
-inline double exit_ack_timeout(const runtime::DdsConfig& dds, int exit_code) {
-  return exit_code == kExitInterrupted ? 1.0 : dds.peer_timeout;
-}
-
 // One writer's wait; a writer held in an optional (a role without it) has nothing to wait for.
 template <typename Writer>
 bool acknowledged_within(Writer& writer, double timeout_s) {
@@ -141,7 +132,10 @@ bool acknowledged_within(std::optional<Writer>& writer, double timeout_s) {
 }
 
 // Waits until every matched reader has acknowledged everything `writers` wrote, within
-// timeout_s in all. False if some sample was still unacknowledged at the deadline.
+// timeout_s in all. False if some sample was still unacknowledged at the deadline. Every node
+// waits dds.peer_timeout before it exits, stopped or finished: a recorder that lags on a busy
+// machine still gets the run's last samples, and one that died stops counting when its lease
+// ends.
 template <typename... Writers>
 bool wait_acknowledged(double timeout_s, Writers&... writers) {
   const auto deadline = Clock::now() + std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(timeout_s));

@@ -7,12 +7,10 @@
 #include <string>
 
 #include "subtask/runtime/components.hpp"
+#include "subtask/runtime/exit_codes.hpp"
 #include "subtask/runtime/sha256.hpp"
 
 namespace subtask::runtime {
-
-// The exit code of a run (sim, run, the nodes) that tripped its safe state or left a limit.
-inline constexpr int kExitUnsafe = 3;
 
 // What the plant's safety supervisor (subtask/safety.hpp) did in a run.
 struct SafetyReport {

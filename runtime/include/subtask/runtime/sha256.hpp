@@ -1,10 +1,9 @@
-// SHA-256 (FIPS 180-4), incremental: hashes the exact bytes of a run's state stream so that two
-// runs can be compared bit for bit.
+// SHA-256 (FIPS 180-4), incremental, by OpenSSL: hashes the exact bytes of a run's state stream
+// so that two runs can be compared bit for bit.
 #pragma once
 
-#include <array>
 #include <cstddef>
-#include <cstdint>
+#include <memory>
 #include <string>
 
 namespace subtask::runtime {
@@ -17,12 +16,10 @@ class Sha256 {
   std::string hex_digest();
 
  private:
-  void compress(const std::uint8_t* block);
-
-  std::array<std::uint32_t, 8> h_;
-  std::array<std::uint8_t, 64> buffer_{};
-  std::size_t buffered_ = 0;
-  std::uint64_t length_ = 0;  // bytes hashed
+  struct Free {
+    void operator()(void* context) const;
+  };
+  std::unique_ptr<void, Free> context_;  // OpenSSL's EVP_MD_CTX (kept out of this header)
 };
 
 }  // namespace subtask::runtime
