@@ -77,6 +77,8 @@ add_subdirectory(cli)
 add_subdirectory(python)
 add_subdirectory(c)
 
+include(cmake/install.cmake)
+
 if(SUBTASK_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)

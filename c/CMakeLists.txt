@@ -14,6 +14,5 @@ include(GNUInstallDirs)
 # Relocatable: the prefix is found from the .pc file's own place (cmake --install --prefix DIR).
 file(RELATIVE_PATH pc_to_prefix "${CMAKE_INSTALL_FULL_LIBDIR}/pkgconfig" "${CMAKE_INSTALL_PREFIX}")
 configure_file(subtask.pc.in ${CMAKE_CURRENT_BINARY_DIR}/subtask.pc @ONLY)
-install(TARGETS subtask_c LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR} COMPONENT c)
 install(FILES include/subtask.h DESTINATION ${CMAKE_INSTALL_INCLUDEDIR} COMPONENT c)
 install(FILES ${CMAKE_CURRENT_BINARY_DIR}/subtask.pc DESTINATION ${CMAKE_INSTALL_LIBDIR}/pkgconfig COMPONENT c)

@@ -5,4 +5,3 @@ target_link_libraries(subtask PRIVATE subtask::urdf subtask::runtime subtask::si
   subtask_warnings)
 # `subtask run` starts the nodes from beside itself.
 add_dependencies(subtask plant_node controller_node trajectory_node)
-target_compile_definitions(subtask PRIVATE SUBTASK_PLOT_SCRIPT="${PROJECT_SOURCE_DIR}/python/subtask_plot.py")

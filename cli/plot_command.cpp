@@ -11,6 +11,7 @@
 
 #include "commands.hpp"
 #include "subtask/recording/csv_export.hpp"
+#include "subtask/runtime/data_files.hpp"
 #include "subtask/runtime/exit_codes.hpp"
 
 extern char** environ;
@@ -49,7 +50,7 @@ int plot(const PlotOptions& o, const std::string& csv_root) {
     std::fprintf(stderr, "subtask plot: %s\n", e.what());
     return runtime::kExitUsage;
   }
-  const std::string script = SUBTASK_PLOT_SCRIPT;
+  const std::string script = runtime::data_file("python/subtask_plot.py");
   std::vector<std::string> argv_s{kPython, script, o.out};
   argv_s.insert(argv_s.end(), pairs.begin(), pairs.end());
   std::vector<char*> argv;

@@ -42,8 +42,6 @@ constexpr double kStartupGrace = 5.0;  // [s] process start and discovery, on to
 // readers' acknowledgements)
 constexpr double kStopGrace = 2.0;
 
-// Starts the local nodes, records the run and watches it; sets `killed` if a node died of a
-// signal (its shared memory is then left behind).
 // "step 3000 of 12000, 2950 steps/s, 3 s to go", redrawn on a terminal twice a second.
 class ProgressLine {
  public:
@@ -70,33 +68,8 @@ class ProgressLine {
   dds::Clock::time_point shown_{};
 };
 
-int supervise(const runtime::RunConfig& config, const RunOptions& o, bool& killed);
-
-int launch(RunOptions o) {
-  o.record = o.record && !o.out_dir.empty();
-  // The launcher's readers (its step collector and MCAP recorder share them); first, so that a
-  // user's --set dds.recorders=N (counting recorders of their own) wins.
-  o.overrides.insert(o.overrides.begin(), "dds.recorders=1");
-  runtime::RunConfig config;
-  try {
-    config = runtime::load_run_config(o.config_path, o.overrides);
-  } catch (const std::exception& e) {
-    std::fprintf(stderr, "subtask run: %s\n", e.what());
-    return runtime::kExitUsage;
-  }
-  if (config.dds.session.empty()) {  // a session of its own, unless told to join one
-    config.dds.session = "run-" + std::to_string(getpid());
-    o.overrides.push_back("dds.session=" + config.dds.session);
-  }
-  std::fprintf(stderr, "subtask run: session %s (a node started elsewhere joins with --session %s --set dds.recorders=%d)\n",
-               config.dds.session.c_str(), config.dds.session.c_str(), config.dds.recorders);
-  dds::install_stop_handlers();
-  bool killed = false;
-  const int code = supervise(config, o, killed);
-  if (killed) clean_shared_memory(config.dds.domain);
-  return code;
-}
-
+// Starts the local nodes, records the run and watches it; sets `killed` if a node died of a
+// signal (its shared memory is then left behind).
 int supervise(const runtime::RunConfig& config, const RunOptions& o, bool& killed) {
   runtime::RunRecorder summary(config, o.out_dir);
   dds::StepCollector collector(config, summary);
@@ -188,6 +161,31 @@ int supervise(const runtime::RunConfig& config, const RunOptions& o, bool& kille
   std::fprintf(stderr, "subtask run: %s%s\n", safety.describe().c_str(),
                failed ? ("; " + failed->describe()).c_str() : "");
   return dds::kExitUnsafe;
+}
+
+int launch(RunOptions o) {
+  o.record = o.record && !o.out_dir.empty();
+  // The launcher's readers (its step collector and MCAP recorder share them); first, so that a
+  // user's --set dds.recorders=N (counting recorders of their own) wins.
+  o.overrides.insert(o.overrides.begin(), "dds.recorders=1");
+  runtime::RunConfig config;
+  try {
+    config = runtime::load_run_config(o.config_path, o.overrides);
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "subtask run: %s\n", e.what());
+    return runtime::kExitUsage;
+  }
+  if (config.dds.session.empty()) {  // a session of its own, unless told to join one
+    config.dds.session = "run-" + std::to_string(getpid());
+    o.overrides.push_back("dds.session=" + config.dds.session);
+  }
+  std::fprintf(stderr, "subtask run: session %s (a node started elsewhere joins with --session %s --set dds.recorders=%d)\n",
+               config.dds.session.c_str(), config.dds.session.c_str(), config.dds.recorders);
+  dds::install_stop_handlers();
+  bool killed = false;
+  const int code = supervise(config, o, killed);
+  if (killed) clean_shared_memory(config.dds.domain);
+  return code;
 }
 
 }  // namespace

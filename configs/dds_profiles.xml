@@ -78,7 +78,7 @@
     </participant>
 
     <!-- Several hosts on a private subnet, found by unicast initial peers. The addresses are
-         those of the project's two-namespace test (tests/netns_test.sh); edit them for your
+         those of the project's two-namespace test (tests/dds_test.sh two_hosts); edit them for your
          network. Use it only where every interface of the host is on that network. -->
     <participant profile_name="subnet">
       <rtps>

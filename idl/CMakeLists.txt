@@ -15,7 +15,7 @@ add_custom_command(
   VERBATIM)
 add_library(subtask_idl ${msg_dir}/subtask.cxx ${msg_dir}/subtaskPubSubTypes.cxx)
 add_library(subtask::idl ALIAS subtask_idl)
-target_include_directories(subtask_idl SYSTEM PUBLIC ${generated})
+target_include_directories(subtask_idl SYSTEM PUBLIC $<BUILD_INTERFACE:${generated}> $<INSTALL_INTERFACE:include>)
 target_link_libraries(subtask_idl PUBLIC fastrtps fastcdr)
 set_target_properties(subtask_idl PROPERTIES POSITION_INDEPENDENT_CODE ON)
 # The IDL text itself, for recorders (regenerated when the IDL changes).

@@ -2,6 +2,7 @@
 # Shared by the CLI and the DDS nodes; no DDS and no Simbody here (a plant comes from the caller).
 subtask_add_library(runtime
   src/command_line.cpp
+  src/data_files.cpp
   src/sha256.cpp
   src/config_reader.cpp
   src/run_config.cpp
@@ -11,7 +12,7 @@ subtask_add_library(runtime
 find_package(OpenSSL REQUIRED)  # SHA-256
 find_package(CLI11 2 REQUIRED)  # every program's command line
 target_link_libraries(subtask_runtime PUBLIC subtask::core nlohmann_json::nlohmann_json CLI11::CLI11
-  PRIVATE subtask::urdf OpenSSL::Crypto)
+  PRIVATE subtask::urdf OpenSSL::Crypto ${CMAKE_DL_LIBS})
 
 # --version: the project's version and, in a git checkout, its revision (at configure time).
 set(SUBTASK_GIT_REVISION "")
@@ -22,7 +23,3 @@ if(GIT_FOUND AND EXISTS ${PROJECT_SOURCE_DIR}/.git)
 endif()
 configure_file(src/version.hpp.in ${CMAKE_CURRENT_BINARY_DIR}/generated/version.hpp @ONLY)
 target_include_directories(subtask_runtime PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/generated)
-# A config that names no robot gets the project's LWA 4D.
-target_compile_definitions(subtask_runtime PRIVATE
-  SUBTASK_DEFAULT_URDF="${PROJECT_SOURCE_DIR}/robots/lwa4d.urdf"
-  SUBTASK_DEFAULT_DDS_PROFILES="${PROJECT_SOURCE_DIR}/configs/dds_profiles.xml")

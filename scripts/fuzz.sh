@@ -3,10 +3,13 @@
 # build-sanitize/, runs the whole test suite there, then each libFuzzer target of fuzz/ for
 # SECONDS (default 60; one per core at a time) from its seed corpus (fuzz/corpus/TARGET and the
 # project's own files of that kind). A finding fails it, with the input saved as
-# build-sanitize/crash-*.
-# usage: scripts/fuzz.sh [SECONDS]
+# build-sanitize/crash-*. With --build-only it only builds (scripts/test.sh runs that beside
+# the Release suite).
+# usage: scripts/fuzz.sh [--build-only] [SECONDS]
 set -euo pipefail
 cd "$(dirname "$0")/.."
+build_only=false
+[ "${1:-}" = "--build-only" ] && { build_only=true; shift; }
 seconds=${1:-60}
 build=build-sanitize
 # -O1 with line tables: what the sanitizers' reports need, at half the build time of -O2 -g;
@@ -15,6 +18,7 @@ CC=clang CXX=clang++ cmake -S . -B "$build" -DCMAKE_BUILD_TYPE=RelWithDebInfo \
   -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O1 -gline-tables-only" -DCMAKE_C_FLAGS_RELWITHDEBINFO="-O1 -gline-tables-only" \
   -DSUBTASK_SANITIZE=ON -DSUBTASK_FUZZ=ON -DSUBTASK_BUILD_BENCH=OFF >/dev/null
 cmake --build "$build" -j"$(nproc)"
+$build_only && exit 0
 # Fast DDS 2.9 deletes its statistics readers through the base class of another size, and leaks
 # at exit: inside libfastrtps, not here.
 export ASAN_OPTIONS=new_delete_type_mismatch=0:detect_leaks=0

@@ -85,6 +85,15 @@ set_tests_properties(c_install PROPERTIES PASS_REGULAR_EXPRESSION "7 joints" ENV
 string(REPEAT " -?[0-9]+[.][0-9]+" 7 seven_torques)
 set_tests_properties(c_example PROPERTIES PASS_REGULAR_EXPRESSION "tau \\[N m\\]:${seven_torques}\ne = \\(0, 0, 0\\) m")
 
+# The whole package (cmake --install): relocatable, and a CMake project builds against it.
+add_test(NAME cmake_package COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/package_test.sh ${CMAKE_BINARY_DIR}
+  ${PROJECT_SOURCE_DIR} 65)
+set_tests_properties(cmake_package PROPERTIES TIMEOUT 600)
+if(SUBTASK_SANITIZE)  # the example links the sanitized libraries (CMake takes CXX and LDFLAGS)
+  set_tests_properties(cmake_package PROPERTIES ENVIRONMENT
+    "CXX=${CMAKE_CXX_COMPILER};LDFLAGS=-fsanitize=address,undefined -shared-libsan -Wl,-rpath,${runtime_dir}")
+endif()
+
 # The core's answers for the Rust crate's tests (rust/subtask/tests/against_cpp.rs).
 add_executable(subtask_reference c/reference_dump.cpp)
 target_link_libraries(subtask_reference PRIVATE subtask::urdf subtask_warnings)
@@ -128,10 +137,11 @@ set_tests_properties(dds_realtime dds_watchdog_lockstep dds_watchdog_realtime dd
   PROPERTIES RUN_SERIAL TRUE)
 if(SUBTASK_SANITIZE)  # AddressSanitizer holds freed memory in quarantine: resident size tells nothing
   set_tests_properties(dds_plant_memory_flat PROPERTIES DISABLED TRUE)
+  set_tests_properties(dds_lockstep_matches_in_process PROPERTIES ENVIRONMENT SUBTASK_TEST_SANITIZED=1)
 endif()
 
 # Recordings (tests/recording_test.sh); each case in its own DDS domain.
-set(recording_domain 80)  # after the dds cases (40..54) and the python, C and Rust ones (60..64)
+set(recording_domain 80)  # after the dds cases (40..54) and the python, C and Rust ones (60..64), the package (65)
 foreach(case counts_match_steps paused_recorder killed_recorder bad_input damaged_files foxglove_reader plot_report
     disk_full)
   add_test(NAME recording_${case} COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/recording_test.sh ${case}

@@ -46,13 +46,17 @@ run_hash() {  # the same over DDS
 
 case $case_name in
 lockstep_matches_in_process)
-  # Bit-identical state streams: three processes over DDS versus one process, every paper run.
+  # Bit-identical state streams: three processes over DDS versus one process, every paper run
+  # (under the sanitizers their first 3 s: that pass looks for memory errors, and runs three
+  # times slower; the Release suite runs the paper's full length).
+  length=() steps=12000
+  [ -n "${SUBTASK_TEST_SANITIZED:-}" ] && length=(--set duration=3) steps=3000
   for n in 1 2 3; do
     cfg=$src/configs/paper_sim$n.json
-    a=$(sim_hash "$cfg") || fail "sim $n"
-    b=$(run_hash "$cfg")
+    a=$(sim_hash "$cfg" "${length[@]}") || fail "sim $n"
+    b=$(run_hash "$cfg" "${length[@]}")
     [ "$a" = "$b" ] || fail "simulation $n: in-process $a, DDS $b"
-    [ "$(field "$tmp/run.json" "['steps']")" = 12000 ] || fail "simulation $n: steps"
+    [ "$(field "$tmp/run.json" "['steps']")" = "$steps" ] || fail "simulation $n: steps"
   done
   pass ;;
 

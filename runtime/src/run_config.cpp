@@ -9,6 +9,7 @@
 #include <sstream>
 
 #include "subtask/bounded_read.hpp"
+#include "subtask/runtime/data_files.hpp"
 #include "subtask/runtime/sha256.hpp"
 #include "subtask/urdf_loader.hpp"
 
@@ -26,7 +27,7 @@ std::string hex_sha256(const std::string& text) {
 
 RobotModel read_robot(ObjectReader robot, const std::string& base_dir, std::string& urdf_path,
                       std::string& digest) {
-  urdf_path = robot.string("urdf", SUBTASK_DEFAULT_URDF);
+  urdf_path = robot.string("urdf", data_file("robots/lwa4d.urdf"));
   if (std::filesystem::path(urdf_path).is_relative()) {
     urdf_path = (std::filesystem::path(base_dir) / urdf_path).lexically_normal().string();
   }
@@ -82,7 +83,7 @@ void read_trajectory(ObjectReader traj, ClosedCurveParams& t) {
 }
 
 void read_dds(ObjectReader dds, const std::string& base_dir, DdsConfig& d) {
-  d.profiles_file = dds.string("profiles_file", SUBTASK_DEFAULT_DDS_PROFILES);
+  d.profiles_file = dds.string("profiles_file", data_file("configs/dds_profiles.xml"));
   if (std::filesystem::path(d.profiles_file).is_relative()) {
     d.profiles_file = (std::filesystem::path(base_dir) / d.profiles_file).lexically_normal().string();
   }

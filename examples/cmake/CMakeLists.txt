@@ -1,0 +1,10 @@
+# A program of your own on the installed libraries:
+#   cmake --install build --prefix P
+#   cmake -S examples/cmake -B /tmp/example -DCMAKE_PREFIX_PATH=P && cmake --build /tmp/example
+#   /tmp/example/paper_run P/share/subtask/configs/paper_sim3.json
+cmake_minimum_required(VERSION 3.22)
+project(subtask_example LANGUAGES CXX)
+set(CMAKE_CXX_STANDARD 17)
+find_package(subtask 0.1 REQUIRED)
+add_executable(paper_run paper_run.cpp)
+target_link_libraries(paper_run PRIVATE subtask::runtime subtask::simbody)
