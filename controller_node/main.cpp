@@ -51,8 +51,9 @@ class ControllerNode {
   }
 
  private:
-  // Answers every joint_state until the last one (kExitOk) or a stop request. In lockstep, the
-  // state answered last may come again (the plant's torque was lost): it gets the same torque.
+  // Answers every joint_state until the last one (kExitOk) or a stop request. The state answered
+  // last may come again (the plant's torque was late or lost; in realtime only state 0, which
+  // the plant repeats until its clock starts): it gets the same torque.
   int answer_states() {
     msg::JointState state;
     for (;;) {
@@ -64,7 +65,7 @@ class ControllerNode {
         msg::JointState newer;
         if (!state.last() && states_.take_latest(newer, skipped)) state = newer;
       }
-      if (lockstep_ && next_state_ > 0 && state.k() == next_state_ - 1) {
+      if (next_state_ > 0 && state.k() == next_state_ - 1) {
         if (!torque_.write(last_torque_)) throw NodeError("could not publish joint_torque " + std::to_string(state.k()));
         continue;
       }
