@@ -13,6 +13,7 @@
 #include <vector>
 
 #include "commands.hpp"
+#include "subtask/runtime/exit_codes.hpp"
 #include "subtask/dds/topics.hpp"
 
 extern char** environ;
@@ -162,10 +163,10 @@ Run security_command(CLI::App& app) {
       init(*dir);
     } catch (const std::exception& e) {
       std::fprintf(stderr, "subtask security init: %s\n", e.what());
-      return 1;
+      return runtime::kExitFailure;
     }
     std::fprintf(stderr, "subtask security init: %s: a CA, 5 identities, governance and permissions\n", dir->c_str());
-    return 0;
+    return runtime::kExitOk;
   };
 }
 

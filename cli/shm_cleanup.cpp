@@ -1,6 +1,7 @@
 #include "shm_cleanup.hpp"
 
 #include "commands.hpp"
+#include "subtask/runtime/exit_codes.hpp"
 
 #include <cstdio>
 #include <cstdlib>
@@ -66,7 +67,7 @@ Run clean_shm_command(CLI::App& app) {
   app.add_option("--domain", *domain, "the DDS domain")->type_name("N")->check(CLI::Range(0, 232));
   return [domain] {
     std::printf("removed %d files\n", clean_shared_memory(*domain));
-    return 0;
+    return runtime::kExitOk;
   };
 }
 

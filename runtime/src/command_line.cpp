@@ -48,13 +48,13 @@ std::optional<int> parse_command_line(CLI::App& app, int argc, const char* const
   } catch (const CLI::CallForAllHelp&) {
     std::fputs(app.help("", CLI::AppFormatMode::All).c_str(), stdout);
   } catch (const CLI::CallForVersion&) {
-    std::printf("%s\n", version_text(app.get_name()).c_str());
+    std::printf("%s\n", app.version().c_str());  // what set_version_flag was given
   } catch (const CLI::ParseError& e) {
     const std::string path = command_path(app);
     std::fprintf(stderr, "%s: %s\nRun '%s --help' for its usage.\n", path.c_str(), e.what(), path.c_str());
     return kExitUsage;
   }
-  return 0;
+  return kExitOk;
 }
 
 }  // namespace subtask::runtime
