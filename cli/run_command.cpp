@@ -41,6 +41,10 @@ constexpr double kStartupGrace = 5.0;  // [s] process start and discovery, on to
 // [s] between SIGTERM and SIGKILL, beyond dds.peer_timeout (a stopped node's wait for its
 // readers' acknowledgements)
 constexpr double kStopGrace = 2.0;
+// [s] beyond dds.peer_timeout before a silent run counts as stalled: the plant's own watchdog
+// waits peer_timeout for a torque, then publishes its safe state, which must win the race (the
+// stall check is the backstop for a plant that stopped publishing).
+constexpr double kStallGrace = 2.0;
 
 // "step 3000 of 12000, 2950 steps/s, 3 s to go", redrawn on a terminal twice a second.
 class ProgressLine {
@@ -117,7 +121,7 @@ int supervise(const runtime::RunConfig& config, const RunOptions& o, bool& kille
         if (recorded == 0) first_step = now();
         recorded = collector.steps_recorded();
         last_progress = now();
-        stall_limit = config.dds.peer_timeout;
+        stall_limit = config.dds.peer_timeout + kStallGrace;
         progress.show(recorded, first_step);
       }
       if (const auto f = nodes.reap(); f && !failed && f->code != dds::kExitUnsafe) {
