@@ -1,5 +1,6 @@
 // `subtask plot RUN_DIR... [--out DIR]`: the paper's figures and a comparison report from
-// recorded runs (each RUN_DIR as `subtask run --out` writes it: run.mcap and summary.json).
+// recorded runs (each RUN_DIR as `subtask run --out` or `subtask sim --out` writes it: run.mcap
+// and summary.json).
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -22,8 +23,8 @@ namespace {
 constexpr const char* kDescription =
     "Draws the paper's figures (trajectory, errors, joint velocities, torques, |qd|,\n"
     "manipulability, |eN_dot|) as PNG files and writes DIR/report.md with a table comparing the\n"
-    "runs. Each RUN_DIR is one `subtask run --out RUN_DIR` (run.mcap and summary.json). Needs\n"
-    "/usr/bin/python3 with numpy and matplotlib.";
+    "runs. Each RUN_DIR is what `subtask run` or `subtask sim` wrote with --out RUN_DIR\n"
+    "(run.mcap and summary.json). Needs /usr/bin/python3 with numpy and matplotlib.";
 
 struct PlotOptions {
   std::vector<std::string> runs;
@@ -40,7 +41,7 @@ int plot(const PlotOptions& o, const std::string& csv_root) {
     for (const std::string& run : o.runs) {
       const std::string summary = run + "/summary.json";
       std::ifstream in(summary);
-      if (!in) throw std::runtime_error(summary + ": cannot open (is " + run + " a `subtask run --out` folder?)");
+      if (!in) throw std::runtime_error(summary + ": cannot open (is " + run + " a `subtask run --out` or `sim --out` folder?)");
       if (!nlohmann::json::accept(in)) throw std::runtime_error(summary + ": not valid JSON");
       const std::string csv = csv_root + "/" + std::filesystem::path(run).lexically_normal().filename().string();
       recording::export_csv(recording::read_mcap(run + "/run.mcap"), csv);
@@ -75,7 +76,7 @@ int plot(const PlotOptions& o, const std::string& csv_root) {
 Run plot_command(CLI::App& app) {
   auto o = std::make_shared<PlotOptions>();
   app.footer(kDescription);
-  app.add_option("RUN_DIR", o->runs, "`subtask run --out` folders")->required();
+  app.add_option("RUN_DIR", o->runs, "`subtask run --out` or `subtask sim --out` folders")->required();
   app.add_option("--out", o->out, "where the figures and report.md go (default: figures)")->type_name("DIR");
   app.add_flag("--keep-csv", o->keep_csv, "keep each run's recording as CSV, in DIR/csv/RUN (tens of MB)");
   return [o] {

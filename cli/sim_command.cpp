@@ -1,9 +1,13 @@
-// `subtask sim CONFIG [--out DIR] [--set key=value]... [--quiet]`
+// `subtask sim CONFIG [--out DIR] [--set key=value]... [--no-record] [--quiet]`
 #include <cstdio>
+#include <filesystem>
 #include <iostream>
 #include <memory>
 #include <unistd.h>
 
+#include <optional>
+
+#include "subtask/dds/in_process_recorder.hpp"
 #include "subtask/simbody/simbody_plant.hpp"
 #include "arguments.hpp"
 #include "subtask/runtime/in_process_run.hpp"
@@ -16,6 +20,7 @@ struct SimOptions {
   std::string config_path, out_dir;
   std::vector<std::string> overrides;
   bool quiet = false;
+  bool record = true;
 };
 
 int simulate(const SimOptions& o) {
@@ -41,14 +46,24 @@ int simulate(const SimOptions& o) {
     }
   };
   try {
-    const nlohmann::json summary = runtime::run_in_process(config, simbody::make_plant, o.out_dir, progress);
+    std::optional<dds::InProcessRecorder> recording;
+    if (o.record && !o.out_dir.empty()) {
+      std::filesystem::create_directories(o.out_dir);
+      recording.emplace(config, o.out_dir + "/run.mcap");
+    }
+    const nlohmann::json summary = runtime::run_in_process(config, simbody::make_plant, o.out_dir, progress,
+                                                           recording ? &*recording : nullptr);
     std::cout << summary.dump(2) << "\n";
+    if (recording && !recording->error().empty()) {
+      std::fprintf(stderr, "subtask sim: %s/run.mcap: %s\n", o.out_dir.c_str(), recording->error().c_str());
+      return runtime::kExitFailure;
+    }
     const nlohmann::json& safety = summary["safety"];
     if (!safety["ok"].get<bool>()) {
       std::fprintf(stderr, "subtask sim: %s: %s\n", o.config_path.c_str(), safety["message"].get<std::string>().c_str());
       return runtime::kExitUnsafe;
     }
-  } catch (const runtime::RunError& e) {
+  } catch (const std::runtime_error& e) {  // RunError, or run.mcap could not be made
     std::fprintf(stderr, "subtask sim: %s: %s\n", o.config_path.c_str(), e.what());
     return runtime::kExitFailure;
   }
@@ -60,11 +75,13 @@ int simulate(const SimOptions& o) {
 Run sim_command(CLI::App& app) {
   auto o = std::make_shared<SimOptions>();
   app.footer("Runs plant, controller and trajectory in one process, prints the summary as JSON and,\n"
-                  "with --out, writes DIR/summary.json and DIR/timeseries.csv. A run whose plant went to its\n"
+                  "with --out, writes DIR/summary.json, DIR/timeseries.csv and DIR/run.mcap (the topics\n"
+                  "`subtask run` records, log times in simulated time). A run whose plant went to its\n"
                   "safe state, or that left a joint limit, exits 3 (the summary's \"safety\" says why).");
   app.add_option("CONFIG", o->config_path, "the run config (JSON; configs/README.md lists every key)")->required();
-  app.add_option("--out", o->out_dir, "write summary.json and timeseries.csv here")->type_name("DIR");
+  app.add_option("--out", o->out_dir, "write summary.json, timeseries.csv and run.mcap here")->type_name("DIR");
   runtime::add_set_option(app, o->overrides);
+  app.add_flag("--no-record", [o](std::int64_t) { o->record = false; }, "no run.mcap in DIR");
   app.add_flag("--quiet", o->quiet, "no progress on stderr");
   return [o] { return simulate(*o); };
 }

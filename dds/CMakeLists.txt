@@ -10,5 +10,6 @@ subtask_add_library(dds
   src/node.cpp
   src/handshake.cpp
   src/step_collector.cpp
-  src/recorder.cpp)
+  src/recorder.cpp
+  src/in_process_recorder.cpp)
 target_link_libraries(subtask_dds PUBLIC subtask::idl subtask::runtime subtask::recording)

@@ -73,26 +73,11 @@ class PlantNode {
     const std::int64_t k = plant_.state().k;
     const PlantStepStatus ps = plant_.apply(torque);
     clamped_steps_ += ps.clamped;
-    status.k(k);
-    status.t(static_cast<double>(k) * config_.plant.dt);
-    status.clamped(ps.clamped);
-    status.outside_limits(ps.outside_limits);
-    status.over_speed(ps.over_speed);
-    status.fault(ps.fault || ps.diverged);
-    status.clamped_steps(clamped_steps_);
-    // The safe state and the message, once set, stay in every later status.
     const SafetySupervisor& safety = plant_.safety();
-    if (safety.tripped() && status.safe_state().size() == 0) {
-      status.safe_state(safe_state_name(safety.state()));
-      status.message(bounded(safety.reason()));
+    if (update_plant_status(k, static_cast<double>(k) * config_.plant.dt, ps, safety, clamped_steps_, status)) {
       std::fprintf(stderr, "plant_node: safe state %s: %s\n", safe_state_name(safety.state()), safety.reason().c_str());
-    } else if (status.message().size() == 0 && !safety.first_violation().empty()) {
-      status.message(bounded(safety.first_violation()));
     }
   }
-
-  // `text` cut to plant_status.message's bound.
-  static std::string bounded(const std::string& text) { return text.substr(0, 128); }
 
   void publish_status(msg::PlantStatus& status) {
     if (!status_.write(status)) throw NodeError("could not publish plant_status " + std::to_string(status.k()));

@@ -94,6 +94,16 @@ if(SUBTASK_SANITIZE)  # the example links the sanitized libraries (CMake takes C
     "CXX=${CMAKE_CXX_COMPILER};LDFLAGS=-fsanitize=address,undefined -shared-libsan -Wl,-rpath,${runtime_dir}")
 endif()
 
+# Every `sh` block of README.md in order, in namespaces of its own (tests/readme_test.sh). Not
+# under the sanitizers: the README's C program, cargo's and Python would need their runtime
+# preloaded, which no reader of the README does.
+add_test(NAME readme_commands COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/readme_test.sh ${CMAKE_BINARY_DIR}
+  ${PROJECT_SOURCE_DIR})
+set_tests_properties(readme_commands PROPERTIES TIMEOUT 900 SKIP_RETURN_CODE 77)
+if(SUBTASK_SANITIZE)
+  set_tests_properties(readme_commands PROPERTIES DISABLED TRUE)
+endif()
+
 # The core's answers for the Rust crate's tests (rust/subtask/tests/against_cpp.rs).
 add_executable(subtask_reference c/reference_dump.cpp)
 target_link_libraries(subtask_reference PRIVATE subtask::urdf subtask_warnings)
@@ -143,7 +153,7 @@ endif()
 # Recordings (tests/recording_test.sh); each case in its own DDS domain.
 set(recording_domain 80)  # after the dds cases (40..54) and the python, C and Rust ones (60..64), the package (65)
 foreach(case counts_match_steps paused_recorder killed_recorder bad_input damaged_files foxglove_reader plot_report
-    disk_full)
+    disk_full sim_matches_run)
   add_test(NAME recording_${case} COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/recording_test.sh ${case}
     ${CMAKE_BINARY_DIR}/bin ${PROJECT_SOURCE_DIR} ${recording_domain} ${CMAKE_BINARY_DIR})
   set_tests_properties(recording_${case} PROPERTIES TIMEOUT 600)

@@ -58,6 +58,39 @@ disk_full)
   echo "kept $messages messages in $(json "$tmp/info.json" 'd["chunks"]') chunks"
   pass ;;
 
+sim_matches_run)
+  # `subtask sim --out` records what `subtask run --out` records: the same channels and, value
+  # for value, the same samples (all but the update's wall time and the log times, which are
+  # the simulated time in a sim); info, export and plot read its folder like a run's.
+  "$bin/subtask" sim "$cfg" --set duration=1 --out "$tmp/sim" --quiet >/dev/null 2>"$tmp/err" || fail "sim: $(cat "$tmp/err")"
+  timeout 300 "$bin/subtask" run "$cfg" --set duration=1 --out "$tmp/run" --quiet "${dds[@]}" >/dev/null 2>"$tmp/err" \
+    || fail "run: $(cat "$tmp/err")"
+  "$bin/subtask" info "$tmp/sim/run.mcap" >"$tmp/info.json" || fail "info on the sim's recording"
+  for r in sim run; do "$bin/subtask" export "$tmp/$r/run.mcap" --csv "$tmp/csv_$r" >/dev/null || fail "export $r"; done
+  /usr/bin/python3 - "$tmp" <<'PY' || fail "the sim's recording differs from the run's"
+import csv, glob, json, os, sys
+tmp = sys.argv[1]
+info = json.load(open(f"{tmp}/info.json"))
+assert all(t["step_counter"]["missing"] == 0 and t["step_counter"]["repeated"] == 0 for t in info["topics"]), info
+step_topics = ("joint_state", "joint_torque", "task_setpoint", "controller_status", "plant_status")
+def tables(folder):  # step topic (without prefix and session) -> rows
+    files = glob.glob(f"{tmp}/{folder}/*.csv")
+    return {t: list(csv.DictReader(open(f))) for f in files for t in step_topics if f.endswith(f"_{t}.csv")}
+sim, run = tables("csv_sim"), tables("csv_run")
+assert len(glob.glob(f"{tmp}/csv_sim/*.csv")) == len(sim) == len(step_topics), sorted(sim)
+for topic in step_topics:
+    assert len(sim[topic]) == len(run[topic]) >= 1000, (topic, len(sim[topic]), len(run[topic]))
+    for a, b in zip(sim[topic], run[topic]):
+        assert a.keys() == b.keys(), topic
+        for key in a.keys() - {"log_time_ns", "publish_time_ns", "compute_us"}:
+            assert a[key] == b[key], (topic, a["k"], key, a[key], b[key])
+        assert int(a["log_time_ns"]) == round(float(a["t"]) * 1e9), (topic, a)
+print("equal:", {t: len(sim[t]) for t in step_topics})
+PY
+  "$bin/subtask" plot "$tmp/sim" --out "$tmp/figures" >/dev/null 2>"$tmp/err" || fail "plot on the sim: $(cat "$tmp/err")"
+  [ -s "$tmp/figures/report.md" ] || fail "plot wrote no report"
+  pass ;;
+
 paused_recorder)
   # A recorder that stops taking samples for 1.5 s (SIGSTOP, shorter than the 3 s lease) makes
   # the plant wait instead of losing samples: once it goes on, every step is in the file once.

@@ -63,6 +63,25 @@ msg::ControllerStatus to_msg(std::int64_t k, double t, const std::string& subtas
   return m;
 }
 
+bool update_plant_status(std::int64_t k, double t, const PlantStepStatus& ps, const SafetySupervisor& safety,
+                         std::uint64_t clamped_steps, msg::PlantStatus& status) {
+  const auto bounded = [](const std::string& text) { return text.substr(0, 128); };  // message's bound
+  status.k(k);
+  status.t(t);
+  status.clamped(ps.clamped);
+  status.outside_limits(ps.outside_limits);
+  status.over_speed(ps.over_speed);
+  status.fault(ps.fault || ps.diverged);
+  status.clamped_steps(clamped_steps);
+  if (safety.tripped() && status.safe_state().size() == 0) {
+    status.safe_state(safe_state_name(safety.state()));
+    status.message(bounded(safety.reason()));
+    return true;
+  }
+  if (status.message().size() == 0 && !safety.first_violation().empty()) status.message(bounded(safety.first_violation()));
+  return false;
+}
+
 runtime::JointState from_msg(const msg::JointState& m) {
   return runtime::JointState{m.k(), m.t(), vec<VectorN>(m.q()), vec<VectorN>(m.qd())};
 }

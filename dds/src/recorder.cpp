@@ -89,17 +89,17 @@ Recorder::Recorder(Participant& participant, const std::vector<std::string>& top
       std::find_if(fields.begin(), fields.end(), [](const auto& f) { return f.name == "last"; }) - fields.begin());
   for (const std::string& t : topics) find_topic(t);  // DdsError for a name that is none
   if (!path.empty()) writer_.emplace(path);
-  std::map<std::string, std::uint16_t> schemas;
+  RecordingChannels ids;
   for (const TopicInfo& t : project_topics()) {
     if (!topics.empty() && std::find(topics.begin(), topics.end(), t.topic) == topics.end()) continue;
-    std::uint16_t id = 0;
-    if (writer_) {
-      if (!schemas.count(t.type)) schemas[t.type] = writer_->add_schema(t.type, "omgidl", msg::kIdlText);
-      id = writer_->add_channel(schemas[t.type], participant.config().topic_name(t.topic), "cdr",
-                                {{"dds_type", t.type}});
-    }
-    channels_.push_back(std::make_unique<Channel>(*this, t, id));
+    channels_.push_back(std::make_unique<Channel>(*this, t, writer_ ? ids.add(*writer_, participant.config(), t) : 0));
   }
+}
+
+std::uint16_t RecordingChannels::add(recording::McapWriter& writer, const runtime::DdsConfig& dds, const TopicInfo& t) {
+  auto schema = schemas_.find(t.type);
+  if (schema == schemas_.end()) schema = schemas_.emplace(t.type, writer.add_schema(t.type, "omgidl", msg::kIdlText)).first;
+  return writer.add_channel(schema->second, dds.topic_name(t.topic), "cdr", {{"dds_type", t.type}});
 }
 
 Recorder::~Recorder() {
@@ -128,10 +128,7 @@ bool Recorder::announce_when_matched(const runtime::RunConfig& config) {
   if (announcement_) return true;
   if (!writers_matched()) return false;
   msg::NodeAnnounce a = announcement(config, Role::recorder, node_name(Role::recorder));
-  msg::NodeAnnouncePubSubType type;
-  eprosima::fastrtps::rtps::SerializedPayload_t payload(type.getSerializedSizeProvider(&a)());
-  if (!type.serialize(&a, &payload)) throw NodeError("could not encode the recorder's announcement");
-  RawSample sample{std::vector<std::uint8_t>(payload.data, payload.data + payload.length)};
+  RawSample sample{serialize_as<msg::NodeAnnouncePubSubType>(a)};
   const TopicInfo& t = find_topic(topic::kAnnounce);
   announcement_.emplace(participant_, t.topic, eprosima::fastdds::dds::TypeSupport(new RawType(t.type, t.max_size)),
                         event_writer_qos(participant_.config()));

@@ -39,30 +39,32 @@ struct Series {
 py::object simulate(const std::string& config_path, const py::dict& set) {
   const runtime::RunConfig config = load_config(config_path, set);
   Series s(config.model.dof);
-  const runtime::StepObserver keep = [&s](const runtime::JointState& state, const runtime::Setpoint& sp,
-                                          const runtime::JointTorque& torque, const ControllerStatus& status,
-                                          const PlantStepStatus& ps) {
-    s.k.add(static_cast<double>(state.k));
-    s.t.add(state.t);
-    s.q.add(state.q);
-    s.qd.add(state.qd);
-    s.tau.add(torque.tau);
-    s.x.add((sp.value.x - status.e).eval());
-    s.x_d.add(sp.value.x);
-    s.xd_d.add(sp.value.xd);
-    s.xdd_d.add(sp.value.xdd);
-    s.e.add(status.e);
-    s.ed.add(status.ed);
-    s.eN_dot.add(status.eN_dot);
-    s.manipulability.add(status.manipulability);
-    s.sigma_min.add(status.sigma_min);
-    s.damped.add(status.damped ? 1.0 : 0.0);
-    s.clamped.add(ps.clamped ? 1.0 : 0.0);
-  };
+  struct Keep : runtime::RunObserver {
+    explicit Keep(Series& series) : s(series) {}
+    void step(const runtime::StepRecord& r) override {
+      s.k.add(static_cast<double>(r.state.k));
+      s.t.add(r.state.t);
+      s.q.add(r.state.q);
+      s.qd.add(r.state.qd);
+      s.tau.add(r.torque.tau);
+      s.x.add((r.setpoint.value.x - r.status.e).eval());
+      s.x_d.add(r.setpoint.value.x);
+      s.xd_d.add(r.setpoint.value.xd);
+      s.xdd_d.add(r.setpoint.value.xdd);
+      s.e.add(r.status.e);
+      s.ed.add(r.status.ed);
+      s.eN_dot.add(r.status.eN_dot);
+      s.manipulability.add(r.status.manipulability);
+      s.sigma_min.add(r.status.sigma_min);
+      s.damped.add(r.status.damped ? 1.0 : 0.0);
+      s.clamped.add(r.plant_status.clamped ? 1.0 : 0.0);
+    }
+    Series& s;
+  } keep(s);
   nlohmann::json summary;
   {
     py::gil_scoped_release unlocked;
-    summary = runtime::run_in_process(config, simbody::make_plant, "", {}, keep);
+    summary = runtime::run_in_process(config, simbody::make_plant, "", {}, &keep);
   }
   py::object result = py::module_::import("types").attr("SimpleNamespace")();
   result.attr("summary") = py::module_::import("json").attr("loads")(summary.dump());

@@ -9,7 +9,7 @@ namespace subtask::runtime {
 
 nlohmann::json run_in_process(const RunConfig& config, const PlantFactory& make_plant,
                               const std::string& out_dir, const Progress& progress,
-                              const StepObserver& observer) {
+                              RunObserver* observer) {
   TrajectoryComponent trajectory(config);
   ControllerComponent controller(config);
   PlantComponent plant(config, make_plant);
@@ -25,17 +25,22 @@ nlohmann::json run_in_process(const RunConfig& config, const PlantFactory& make_
     const JointState state = plant.state();
     recorder.add_state(state);
     const Setpoint setpoint = trajectory.at(state.k);
+    const auto update_start = std::chrono::steady_clock::now();
     if (!controller.compute(state, setpoint, torque, status)) {
       throw RunError("step " + std::to_string(k) + ": the controller got a non-finite input");
     }
+    const double compute_us =
+        std::chrono::duration<double, std::micro>(std::chrono::steady_clock::now() - update_start).count();
     const PlantStepStatus ps = plant.apply(torque);
     recorder.add_step(state, setpoint, torque, status, ps);
-    if (observer) observer(state, setpoint, torque, status, ps);
+    if (observer) observer->step({state, setpoint, torque, status, compute_us, ps, plant.safety()});
     if (progress && (k % report_every == 0)) {
       progress(static_cast<double>(k) / static_cast<double>(steps), status.e.norm());
     }
   }
-  recorder.add_state(plant.state());
+  const JointState final_state = plant.state();
+  recorder.add_state(final_state);
+  if (observer) observer->end(final_state);
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   if (progress) progress(1.0, status.e.norm());
   return recorder.finish(wall, safety_report(plant.safety()));

@@ -11,6 +11,11 @@ msg::JointTorque to_msg(const runtime::JointTorque& t);
 msg::TaskSetpoint to_msg(const runtime::Setpoint& s);
 msg::ControllerStatus to_msg(std::int64_t k, double t, const std::string& subtask, std::int64_t command_id,
                              const ControllerStatus& s, bool fault, double compute_us);
+// Makes `status` step k's plant_status: what the step did, the supervisor after it, the steps
+// clamped so far. Keep one status across steps: the safe state and its message, once set, stay
+// (the realtime fields are the caller's). True if the safe state tripped at this step.
+bool update_plant_status(std::int64_t k, double t, const PlantStepStatus& ps, const SafetySupervisor& safety,
+                         std::uint64_t clamped_steps, msg::PlantStatus& status);
 
 runtime::JointState from_msg(const msg::JointState& m);
 runtime::JointTorque from_msg(const msg::JointTorque& m);

@@ -6,6 +6,7 @@
 #include <cstdint>
 #include <fastdds/dds/topic/TopicDataType.hpp>
 #include <optional>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -24,6 +25,16 @@ inline std::optional<std::int64_t> step_of(const RawSample& sample) {
 // Whether a joint_state sample is the run's final state: JointState's `last`, the byte after k
 // and t. False if the bytes are too short.
 bool is_final_state(const std::uint8_t* cdr, std::size_t size);
+
+// The CDR bytes of `m` as the IDL's generated type support (Fast DDS's serializer) writes
+// them: what a DDS reader receives.
+template <typename PubSub, typename Msg>
+std::vector<std::uint8_t> serialize_as(Msg& m) {
+  PubSub type;
+  eprosima::fastrtps::rtps::SerializedPayload_t payload(type.getSerializedSizeProvider(&m)());
+  if (!type.serialize(&m, &payload)) throw std::runtime_error(std::string("could not encode a ") + type.getName());
+  return std::vector<std::uint8_t>(payload.data, payload.data + payload.length);
+}
 
 class RawType : public eprosima::fastdds::dds::TopicDataType {
  public:

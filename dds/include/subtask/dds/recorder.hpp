@@ -13,6 +13,7 @@
 #include <chrono>
 #include <cstdint>
 #include <functional>
+#include <map>
 #include <memory>
 #include <optional>
 #include <mutex>
@@ -28,6 +29,16 @@
 #include "subtask/recording/mcap_writer.hpp"
 
 namespace subtask::dds {
+
+// The channels of a recording, as every recording has them: the topic's DDS name (prefixed),
+// one schema per type (the project's IDL text, encoding "omgidl"), message encoding "cdr".
+class RecordingChannels {
+ public:
+  std::uint16_t add(recording::McapWriter& writer, const runtime::DdsConfig& dds, const TopicInfo& topic);
+
+ private:
+  std::map<std::string, std::uint16_t> schemas_;  // type name -> schema id
+};
 
 class Recorder {
  public:

@@ -1,0 +1,59 @@
+#!/usr/bin/env bash
+# Every `sh` block of README.md, in order, as a user would type them, so the README cannot drift:
+# any command that fails (a background one included, at its block's `wait`) fails the test. The
+# two set-up commands (a `sh setup` block) are what CI itself runs, so they are not run here.
+# The blocks run in a fresh folder holding copies of the repository's small folders and the
+# build, in namespaces of the test's own: a loopback-only network, and its own /dev/shm and /opt
+# (the README installs to /opt/subtask), so the README's default DDS domain meets no other run.
+#   usage: readme_test.sh BUILD_DIR SOURCE_DIR
+set -uo pipefail
+build=$1
+src=$2
+tmp=$(mktemp -d)
+trap 'rm -rf "$tmp"' EXIT
+fail() { echo "FAIL: $*"; echo "0 passed, 1 failed"; exit 1; }
+
+work=$tmp/work
+mkdir -p "$work/blocks"
+for d in configs robots examples c; do cp -r "$src/$d" "$work/"; done
+mkdir "$work/rust" && (cd "$src/rust" && tar cf - --exclude=target .) | (cd "$work/rust" && tar xf -)
+ln -s "$build" "$work/build"
+
+# Each block as a script: it stops at the first failing command; `wait` waits for every
+# background job of the block and fails if one did (bash's own forgets the exit codes).
+/usr/bin/python3 - "$src/README.md" "$work/blocks" <<'PY' || fail "README.md has no sh blocks"
+import sys
+lines, out = open(sys.argv[1]).read().split("\n"), sys.argv[2]
+preamble = """pids=()
+trap '[ -n "${!:-}" ] && pids+=("$!")' DEBUG
+wait() { local failed=0 p; for p in $(printf '%s\\n' "${pids[@]}" | sort -u); do builtin wait "$p" || failed=1; done; return $failed; }
+set -e
+"""
+n, block = 0, None
+for number, line in enumerate(lines, 1):
+    if block is None and line.strip() == "```sh":
+        block, start = [], number
+    elif block is not None and line.startswith("```"):
+        n += 1
+        with open(f"{out}/{n:02d}.sh", "w") as f:
+            f.write(f"# README.md line {start}\n{preamble}" + "\n".join(block) + "\nwait\n")
+        block = None
+    elif block is not None:
+        block.append(line)
+assert n > 0 and block is None
+print(n, "blocks")
+PY
+
+unshare -rnm bash -c '
+  ip link set lo up && mount -t tmpfs tmpfs /dev/shm && mount -t tmpfs tmpfs /opt || exit 77
+  cd "$1" || exit 1
+  for b in blocks/*.sh; do
+    echo "== $(head -1 "$b")"
+    start=$(date +%s)
+    bash "$b" >"$b.out" 2>&1 || { tail -40 "$b.out"; echo "FAILED: $(head -1 "$b")"; exit 1; }
+    echo "   ok in $(( $(date +%s) - start )) s"
+  done' _ "$work"
+code=$?
+[ $code -eq 77 ] && { echo "no network or mount namespace here"; exit 77; }
+[ $code -eq 0 ] || fail "a README command failed"
+echo "1 passed, 0 failed"
