@@ -10,6 +10,7 @@
 #include <stdlib.h>
 #include <sys/wait.h>
 
+#include "arm_frames.hpp"
 #include "commands.hpp"
 #include "subtask/recording/csv_export.hpp"
 #include "subtask/runtime/data_files.hpp"
@@ -22,9 +23,10 @@ namespace {
 
 constexpr const char* kDescription =
     "Draws the paper's figures (trajectory, errors, joint velocities, torques, |qd|,\n"
-    "manipulability, |eN_dot|) as PNG files and writes DIR/report.md with a table comparing the\n"
-    "runs. Each RUN_DIR is what `subtask run` or `subtask sim` wrote with --out RUN_DIR\n"
-    "(run.mcap and summary.json). Needs /usr/bin/python3 with numpy and matplotlib.";
+    "manipulability, |eN_dot|) and the arm itself at six instants of each run as PNG files, and\n"
+    "writes DIR/report.md with a table comparing the runs. Each RUN_DIR is what `subtask run` or\n"
+    "`subtask sim` wrote with --out RUN_DIR (run.mcap and summary.json). Needs /usr/bin/python3\n"
+    "with numpy and matplotlib.";
 
 struct PlotOptions {
   std::vector<std::string> runs;
@@ -33,6 +35,7 @@ struct PlotOptions {
 };
 
 constexpr const char* kPython = "/usr/bin/python3";
+constexpr int kArmInstants = 6;  // arm poses drawn per run
 
 // Exports each run's recording to CSV (in `csv_root`), then runs the plotting script.
 int plot(const PlotOptions& o, const std::string& csv_root) {
@@ -44,7 +47,11 @@ int plot(const PlotOptions& o, const std::string& csv_root) {
       if (!in) throw std::runtime_error(summary + ": cannot open (is " + run + " a `subtask run --out` or `sim --out` folder?)");
       if (!nlohmann::json::accept(in)) throw std::runtime_error(summary + ": not valid JSON");
       const std::string csv = csv_root + "/" + std::filesystem::path(run).lexically_normal().filename().string();
-      recording::export_csv(recording::read_mcap(run + "/run.mcap"), csv);
+      const recording::McapContents recording = recording::read_mcap(run + "/run.mcap");
+      recording::export_csv(recording, csv);
+      if (!write_arm_frames(recording, csv + "/arm_frames.csv", kArmInstants)) {
+        std::fprintf(stderr, "subtask plot: %s/run.mcap describes no robot: no arm figure for it\n", run.c_str());
+      }
       pairs.push_back(run + ":" + csv);
     }
   } catch (const std::exception& e) {

@@ -41,6 +41,7 @@ int record(const RecordOptions& o) {
   try {
     dds::Participant participant(config.dds, "subtask_record");
     dds::Recorder recorder(participant, o.topics, o.out);
+    if (!o.config_path.empty()) recorder.describe_robot(config);  // the defaults may not be the run's arm
     while (!dds::stop_requested() && !(!o.follow && recorder.saw_last_state()) && recorder.error().empty()) {
       const bool announced = recorder.announce_when_matched(config);  // a recorder the plant counts
       std::this_thread::sleep_for(announced ? dds::Recorder::kFlushPeriod : kMatchPoll);
@@ -73,7 +74,8 @@ int record(const RecordOptions& o) {
 Run record_command(CLI::App& app) {
   auto o = std::make_shared<RecordOptions>();
   app.footer(kDescription);
-  app.add_option("--config", o->config_path, "the run's config, for its DDS settings")->type_name("CONFIG");
+  app.add_option("--config", o->config_path, "the run's config: its DDS settings, and the arm the file describes")
+      ->type_name("CONFIG");
   runtime::add_config_overrides(app, o->overrides);
   app.add_option("--out", o->out, "the MCAP file to write")->required()->type_name("FILE.mcap");
   std::vector<std::string> names;

@@ -54,6 +54,14 @@ int print_info(const std::string& path) {
       }
       out["topics"].push_back(t);
     }
+    for (const McapAttachment& a : file.attachments) {
+      out["attachments"].push_back({{"name", a.name}, {"media_type", a.media_type}, {"bytes", a.data.size()}});
+    }
+    for (const McapMetadata& m : file.metadata) {
+      nlohmann::json keys = nlohmann::json::array();
+      for (const auto& [key, value] : m.entries) keys.push_back(key);
+      out["metadata"].push_back({{"name", m.name}, {"keys", keys}});
+    }
     std::cout << out.dump(2) << "\n";
   } catch (const std::exception& e) {
     return usage_error("info", e.what());
@@ -80,6 +88,8 @@ int recover(const std::string& in_path, const std::string& out_path) {
       channel_ids[id] = out.add_channel(schema_ids.count(c.schema_id) ? schema_ids[c.schema_id] : 0, c.topic,
                                         c.message_encoding, c.metadata);
     }
+    for (const McapAttachment& a : in.attachments) out.add_attachment(a);
+    for (const McapMetadata& m : in.metadata) out.add_metadata(m);
     for (const McapMessage& m : in.messages) {
       out.write(channel_ids.at(m.channel_id), m.log_time, m.publish_time, m.data.data(), m.data.size());
     }
@@ -97,7 +107,8 @@ int recover(const std::string& in_path, const std::string& out_path) {
 
 Run info_command(CLI::App& app) {
   auto path = std::make_shared<std::string>();
-  app.footer("Prints topics, types, message counts, time span and gaps in the step counter as JSON.");
+  app.footer("Prints topics, types, message counts, time span and gaps in the step counter as JSON,\n"
+             "and the attachments and metadata records the file holds.");
   app.add_option("FILE", *path, "a recording (.mcap)")->required();
   return [path] { return print_info(*path); };
 }

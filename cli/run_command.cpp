@@ -82,6 +82,7 @@ int supervise(const runtime::RunConfig& config, const RunOptions& o, bool& kille
   dds::Participant participant(config.dds, "subtask_run");
   dds::Recorder recorder(participant, {}, o.record ? o.out_dir + "/run.mcap" : "",
                          [&](const std::string& topic, const std::vector<std::uint8_t>& cdr) { collector.offer(topic, cdr); });
+  recorder.describe_robot(config);
 
   ChildProcesses nodes;
   std::vector<std::string> node_args{"--config", o.config_path};

@@ -44,6 +44,13 @@ class Run:
                 return data
         raise KeyError(f"{self.name}: the recording has no {name} topic")
 
+    def arm(self):
+        """The arm's poses (`subtask plot` writes arm_frames.csv), or None: {t: points (n+2, 3)}."""
+        data = self.topics.get("arm_frames")
+        if data is None:
+            return None
+        return {t: np.column_stack([data[a][data["t"] == t] for a in "xyz"]) for t in np.unique(data["t"])}
+
     def columns(self, topic, field, count):
         data = self.topic(topic)
         return np.column_stack([data[f"{field}_{i}"] for i in range(count)])
@@ -138,6 +145,33 @@ def en_norm(run):
     return cs["t"], np.linalg.norm(run.columns("controller_status", "eN_dot", len(run.summary["velocity_limits"])), axis=1)
 
 
+def fig_arm(runs, out):
+    """The kinematic chain (base, joint origins, end effector) at a few instants of each run, over
+    the desired path: what the self-motion does with the joints the task leaves free."""
+    drawn = [run for run in runs if run.arm() is not None]
+    if not drawn:
+        return None
+    fig = plt.figure(figsize=(4.2 * len(drawn), 4.4))
+    for i, run in enumerate(drawn):
+        ax = fig.add_subplot(1, len(drawn), i + 1, projection="3d")
+        poses = run.arm()
+        shades = plt.cm.viridis(np.linspace(0.0, 0.9, len(poses)))
+        for (t, points), shade in zip(sorted(poses.items()), shades):
+            ax.plot(points[:, 0], points[:, 1], points[:, 2], "-o", color=shade, ms=2.5, lw=1.5, label=f"t = {t:.1f} s")
+        x = run.columns("task_setpoint", "x", 3)
+        ax.plot(x[:, 0], x[:, 1], x[:, 2], "k", lw=0.8, label="desired path")
+        every = np.vstack([x, *poses.values()])  # equal scales on all axes: the arm's true shape
+        center, half = (every.max(0) + every.min(0)) / 2, (every.max(0) - every.min(0)).max() / 2
+        ax.set_xlim(center[0] - half, center[0] + half), ax.set_ylim(center[1] - half, center[1] + half)
+        ax.set_zlim(center[2] - half, center[2] + half), ax.set_box_aspect((1, 1, 1))
+        ax.set_xlabel("x [m]"), ax.set_ylabel("y [m]"), ax.set_zlabel("z [m]")
+        ax.set_title(run.label, fontsize=9)
+        if i == 0:
+            ax.legend(fontsize=6, loc="upper left")
+    fig.suptitle("The arm at six instants (base frame B)")
+    return save(fig, out, "fig10_arm.png")
+
+
 def report(runs, figures, out):
     rows = ["| run | subtask | dt [s] | steps | max abs error x / y / z [mm] | rms error [mm] | mean \\|qd\\| [rad/s] "
             "| max \\|qd\\| [rad/s] | mean / min manipulability | final \\|eN_dot\\| | clamped steps | state_sha256 |",
@@ -152,7 +186,7 @@ def report(runs, figures, out):
     lines = ["# subtask: the paper's figures", "",
              "Runs compared (from each run's `summary.json`):", "", *rows, ""]
     for title, name in figures:
-        lines += [f"## {title}", "", f"![{title}]({name})" if name else "(needs runs with the subtasks it compares)", ""]
+        lines += [f"## {title}", "", f"![{title}]({name})" if name else "(not drawn: none of the runs has what it needs)", ""]
     with open(os.path.join(out, "report.md"), "w") as f:
         f.write("\n".join(lines))
 
@@ -179,6 +213,7 @@ def main(argv):
                                                     ("min_motion",), en_norm, "[rad/s]")),
         ("Fig. 9: |eN_dot|, simulation 3", compare(runs, out, "fig9_eN_manipulability.png", "|eN_dot|: simulation 3",
                                                     ("manipulability",), en_norm, "[rad/s]")),
+        ("The arm at six instants of each run", fig_arm(runs, out)),
     ]
     report(runs, figures, out)
     print(os.path.join(out, "report.md"))

@@ -6,6 +6,7 @@ subtask_add_library(recording
   src/mcap_reader.cpp
   src/cdr_decoder.cpp
   src/cdr_encoder.cpp
-  src/csv_export.cpp)
+  src/csv_export.cpp
+  src/robot_description.cpp)
 find_package(ZLIB REQUIRED)  # CRC-32
 target_link_libraries(subtask_recording PRIVATE ZLIB::ZLIB)

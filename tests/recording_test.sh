@@ -124,8 +124,11 @@ PY
 
 killed_recorder)
   # A recorder killed with SIGKILL mid-run leaves its completed chunks: info says the file is
-  # cut short, recover rescues them, and the rescued step counters have no gaps.
-  "$bin/subtask" record --config "$cfg" --session cut "${dds[@]}" --out "$tmp/cut.mcap" 2>/dev/null &
+  # cut short, recover rescues them, and the rescued step counters have no gaps. The recorder
+  # talks UDP only: over shared memory, a process killed while it writes into a peer's port can
+  # leave that port locked (Fast DDS 2.9), the peer then hears nothing more and the plant's
+  # watchdog ends the run in its safe state (1 run in 4 here with other tests beside it).
+  "$bin/subtask" record --config "$cfg" --session cut "${dds[@]}" --set dds.profile=udp_loopback --out "$tmp/cut.mcap" 2>/dev/null &
   recorder=$!
   children+=("$recorder")
   "$bin/subtask" run "$cfg" --set duration=20 --no-record --set dds.recorders=2 --session cut "${dds[@]}" \
@@ -227,14 +230,15 @@ PY
 
 foxglove_reader)
   # The reference MCAP library and Foxglove's OMG IDL deserializer (from the npm registry)
-  # read the recording, and every decoded value equals the CSV export.
+  # read the recording: every decoded value equals the CSV export, and the robot description
+  # it carries is the URDF byte for byte.
   timeout 300 "$bin/subtask" run "$cfg" --set duration=1 --out "$tmp/run" "${dds[@]}" >/dev/null 2>&1 || fail "run"
   "$bin/subtask" export "$tmp/run/run.mcap" --csv "$tmp/csv" || fail "export"
   js=$build/foxglove-check
   mkdir -p "$js"
   cp "$src/tests/foxglove/package.json" "$src/tests/foxglove/package-lock.json" "$src/tests/foxglove/check_recording.mjs" "$js/"
   (cd "$js" && timeout 600 npm ci --no-audit --no-fund --loglevel=error >/dev/null) || fail "npm ci (@mcap/core, @foxglove/omgidl-*)"
-  node "$js/check_recording.mjs" "$tmp/run/run.mcap" "$tmp/csv" || fail "the Foxglove reader disagrees"
+  node "$js/check_recording.mjs" "$tmp/run/run.mcap" "$tmp/csv" "$src/robots/lwa4d.urdf" || fail "the Foxglove reader disagrees"
   pass ;;
 
 plot_report)
@@ -250,7 +254,7 @@ plot_report)
 import json, os, struct, sys, zlib
 tmp = sys.argv[1]
 figures = ["fig2_trajectory", "fig3_errors", "fig4_joint_velocities", "fig5_torques", "fig6_qd_norm",
-           "fig7_manipulability", "fig8_eN_min_motion", "fig9_eN_manipulability"]
+           "fig7_manipulability", "fig8_eN_min_motion", "fig9_eN_manipulability", "fig10_arm"]
 for name in figures:
     data = open(f"{tmp}/figures/{name}.png", "rb").read()
     assert data[:8] == b"\x89PNG\r\n\x1a\n", name
@@ -269,11 +273,33 @@ for n in (1, 2, 3):
     assert row[1] == s["subtask"] and int(row[3]) == s["steps"], row
     assert row[4] == " / ".join(f"{v:.4f}" for v in s["max_abs_error_mm"]), (row[4], s["max_abs_error_mm"])
     assert float(row[6]) == round(s["mean_qd_norm"], 4) and row[11] == f"`{s['state_sha256'][:12]}`", row
-print("8 figures and the report check out")
+print("9 figures and the report check out")
 PY
   [ ! -e "$tmp/figures/csv" ] || fail "plot kept its CSVs unasked"
   "$bin/subtask" plot "$tmp/sim1" --out "$tmp/kept" --keep-csv >/dev/null 2>"$tmp/err" || fail "plot --keep-csv: $(cat "$tmp/err")"
   ls "$tmp/kept/csv/sim1/"*joint_state.csv >/dev/null || fail "plot --keep-csv kept no CSV"
+  # The arm figure's poses come from the recording's own URDF and the core's FK: its end
+  # effector is where the controller measured it (x = x_d - e) at the same steps.
+  /usr/bin/python3 - "$tmp/kept/csv/sim1" <<'PY' || fail "the arm figure's poses"
+import csv, glob, sys
+folder = sys.argv[1]
+arm = list(csv.DictReader(open(f"{folder}/arm_frames.csv")))
+table = lambda topic: {int(r["k"]): r for r in csv.DictReader(open(glob.glob(f"{folder}/*_{topic}.csv")[0]))}
+setpoints, status = table("task_setpoint"), table("controller_status")
+ends = [r for r in arm if int(r["point"]) == 8]  # base, 7 joint origins, then E
+assert len(ends) == 6 and {int(r["point"]) for r in arm} == set(range(9)), len(arm)
+checked = 0
+for r in ends:
+    k = int(r["k"])
+    if k not in status:
+        continue  # the final state: no controller update
+    for i, axis in enumerate("xyz"):
+        measured = float(setpoints[k][f"x_{i}"]) - float(status[k][f"e_{i}"])
+        assert abs(float(r[axis]) - measured) < 1e-9, (k, axis, r[axis], measured)
+    checked += 1
+assert checked == 5, checked
+print("arm poses: the end effector equals the controller's x at", checked, "steps")
+PY
   pass ;;
 
 *) fail "unknown case $case_name" ;;

@@ -19,6 +19,7 @@ InProcessRecorder::InProcessRecorder(const runtime::RunConfig& config, const std
   setpoint_ = add(topic::kTaskSetpoint);
   controller_status_ = add(topic::kControllerStatus);
   plant_status_ = add(topic::kPlantStatus);
+  recording::add_robot_description(writer_, robot_description(config));
 }
 
 template <typename PubSub, typename Msg>

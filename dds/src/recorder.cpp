@@ -136,6 +136,16 @@ bool Recorder::announce_when_matched(const runtime::RunConfig& config) {
   return true;
 }
 
+recording::RobotDescription robot_description(const runtime::RunConfig& config) {
+  const Vector3& p = config.tool_offset;
+  return {config.urdf_text, config.model.base_link, config.model.tip_link, {p.x(), p.y(), p.z()}};
+}
+
+void Recorder::describe_robot(const runtime::RunConfig& config) {
+  std::lock_guard<std::mutex> lock(mutex_);
+  if (writer_) recording::add_robot_description(*writer_, robot_description(config));
+}
+
 void Recorder::flush() {
   std::lock_guard<std::mutex> lock(mutex_);
   if (!writer_) return;

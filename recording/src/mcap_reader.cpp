@@ -61,18 +61,47 @@ McapSchema parse_schema(In in) {
   return s;
 }
 
+std::map<std::string, std::string> parse_map(In& in) {
+  std::map<std::string, std::string> entries;
+  In map = in.sub(in.get<std::uint32_t>());
+  while (!map.empty()) {
+    std::string k = map.string();
+    entries[k] = map.string();
+  }
+  return entries;
+}
+
 McapChannel parse_channel(In in) {
   McapChannel c;
   c.id = in.get<std::uint16_t>();
   c.schema_id = in.get<std::uint16_t>();
   c.topic = in.string();
   c.message_encoding = in.string();
-  In map = in.sub(in.get<std::uint32_t>());
-  while (!map.empty()) {
-    std::string k = map.string();
-    c.metadata[k] = map.string();
-  }
+  c.metadata = parse_map(in);
   return c;
+}
+
+McapMetadata parse_metadata(In in) {
+  McapMetadata m;
+  m.name = in.string();
+  m.entries = parse_map(in);
+  return m;
+}
+
+// `crc_ok`: the record's CRC (of every field before it) matches, or is 0 (not computed).
+McapAttachment parse_attachment(In in, bool& crc_ok) {
+  const std::uint8_t* start = in.pos();
+  McapAttachment a;
+  a.log_time = in.get<std::uint64_t>();
+  a.create_time = in.get<std::uint64_t>();
+  a.name = in.string();
+  a.media_type = in.string();
+  const std::vector<std::uint8_t> data = in.sub(in.get<std::uint64_t>()).rest();
+  a.data.assign(data.begin(), data.end());
+  const auto covered = static_cast<std::size_t>(in.pos() - start);
+  const auto crc = in.get<std::uint32_t>();
+  crc_ok = crc == 0 || mcap::crc32(0, start, covered) == crc;
+  return a;
 }
 
 McapMessage parse_message(In in) {
@@ -121,6 +150,17 @@ class Parser {
             break;
           }
           case mcap::kMessage: add(parse_message(body)); break;
+          case mcap::kAttachment: {
+            bool crc_ok = false;
+            McapAttachment a = parse_attachment(body, crc_ok);
+            if (crc_ok) {
+              out_.attachments.push_back(std::move(a));
+            } else {
+              damage(path_ + ": attachment '" + a.name + "' at byte " + std::to_string(at) + " fails its CRC");
+            }
+            break;
+          }
+          case mcap::kMetadata: out_.metadata.push_back(parse_metadata(body)); break;
           case mcap::kChunk: chunk(body, at); break;
           case mcap::kDataEnd: {
             // The data section's CRC covers every byte before this record, magic included.

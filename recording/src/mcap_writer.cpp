@@ -30,13 +30,14 @@ Out channel_content(const McapChannel& c) {
   o.put(c.schema_id);
   o.string(c.topic);
   o.string(c.message_encoding);
-  Out map;
-  for (const auto& [k, v] : c.metadata) {
-    map.string(k);
-    map.string(v);
-  }
-  o.put<std::uint32_t>(static_cast<std::uint32_t>(map.bytes.size()));
-  o.raw(map.bytes.data(), map.bytes.size());
+  o.map(c.metadata);
+  return o;
+}
+
+Out metadata_content(const McapMetadata& m) {
+  Out o;
+  o.string(m.name);
+  o.map(m.entries);
   return o;
 }
 
@@ -90,10 +91,36 @@ std::uint16_t McapWriter::add_channel(std::uint16_t schema_id, const std::string
   return c.id;
 }
 
+void McapWriter::add_attachment(const McapAttachment& a) {
+  if (!error_.empty()) return;
+  if (!chunk_.empty()) flush_chunk();
+  Out o;
+  o.put(a.log_time);
+  o.put(a.create_time);
+  o.string(a.name);
+  o.string(a.media_type);
+  o.put<std::uint64_t>(a.data.size());
+  o.raw(a.data.data(), a.data.size());
+  o.put(mcap::crc32(0, o.bytes.data(), o.bytes.size()));
+  const std::uint64_t at = offset_;
+  emit(Out::record(mcap::kAttachment, o));
+  attachments_.push_back({at, offset_ - at, a.log_time, a.create_time, a.data.size(), a.name, a.media_type});
+}
+
+void McapWriter::add_metadata(const McapMetadata& m) {
+  if (!error_.empty()) return;
+  if (!chunk_.empty()) flush_chunk();
+  const std::uint64_t at = offset_;
+  emit(Out::record(mcap::kMetadata, metadata_content(m)));
+  metadata_.push_back({at, offset_ - at, m.name});
+}
+
 void McapWriter::reserve_summary(std::size_t chunks) {
   std::uint64_t bytes = 4096 + 64 * chunks * (1 + channels_.size());
   for (const McapSchema& schema : schemas_) bytes += 64 + schema.name.size() + schema.data.size();
   for (const McapChannel& channel : channels_) bytes += 256 + channel.topic.size();
+  for (const AttachmentIndex& a : attachments_) bytes += 128 + a.name.size() + a.media_type.size();
+  for (const MetadataIndex& m : metadata_) bytes += 64 + m.name.size();
   // Blocks past the end of the file, so that the summary fits when the disk fills up.
   const int r = ::fallocate(fileno(file_), FALLOC_FL_KEEP_SIZE, static_cast<off_t>(offset_), static_cast<off_t>(bytes));
   if (r != 0 && errno == ENOSPC) throw std::runtime_error(path_ + ": write failed (" + std::strerror(errno) + ")");
@@ -252,15 +279,15 @@ void McapWriter::write_summary() {
     so.put<std::uint64_t>(offset_ - start);
     offsets.push_back(Out::record(mcap::kSummaryOffset, so));
   };
-  std::vector<Out> schemas, channels, stats(1), chunk_indexes;
+  std::vector<Out> schemas, channels, stats(1), chunk_indexes, attachment_indexes, metadata_indexes;
   for (const auto& s : schemas_) schemas.push_back(schema_content(s));
   for (const auto& c : channels_) channels.push_back(channel_content(c));
   Out& st = stats.front();
   st.put(message_count_);
   st.put<std::uint16_t>(static_cast<std::uint16_t>(schemas_.size()));
   st.put<std::uint32_t>(static_cast<std::uint32_t>(channels_.size()));
-  st.put<std::uint32_t>(0);  // attachments
-  st.put<std::uint32_t>(0);  // metadata
+  st.put<std::uint32_t>(static_cast<std::uint32_t>(attachments_.size()));
+  st.put<std::uint32_t>(static_cast<std::uint32_t>(metadata_.size()));
   st.put<std::uint32_t>(static_cast<std::uint32_t>(chunks_.size()));
   st.put(start_time_);
   st.put(end_time_);
@@ -286,10 +313,30 @@ void McapWriter::write_summary() {
     o.put(ci.size);
     chunk_indexes.push_back(o);
   }
+  for (const AttachmentIndex& a : attachments_) {
+    Out o;
+    o.put(a.offset);
+    o.put(a.length);
+    o.put(a.log_time);
+    o.put(a.create_time);
+    o.put(a.data_size);
+    o.string(a.name);
+    o.string(a.media_type);
+    attachment_indexes.push_back(o);
+  }
+  for (const MetadataIndex& m : metadata_) {
+    Out o;
+    o.put(m.offset);
+    o.put(m.length);
+    o.string(m.name);
+    metadata_indexes.push_back(o);
+  }
   group(mcap::kSchema, schemas);
   group(mcap::kChannel, channels);
   group(mcap::kStatistics, stats);
   group(mcap::kChunkIndex, chunk_indexes);
+  group(mcap::kAttachmentIndex, attachment_indexes);
+  group(mcap::kMetadataIndex, metadata_indexes);
   const std::uint64_t summary_offset_start = offset_;
   for (const auto& rec : offsets) {
     summary_crc = mcap::crc32(summary_crc, rec.data(), rec.size());

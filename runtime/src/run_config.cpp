@@ -25,25 +25,25 @@ std::string hex_sha256(const std::string& text) {
   return h.hex_digest();
 }
 
-RobotModel read_robot(ObjectReader robot, const std::string& base_dir, std::string& urdf_path,
-                      std::string& digest) {
-  urdf_path = robot.string("urdf", data_file("robots/lwa4d.urdf"));
-  if (std::filesystem::path(urdf_path).is_relative()) {
-    urdf_path = (std::filesystem::path(base_dir) / urdf_path).lexically_normal().string();
+// The "robot" section: c.model, c.urdf_path, c.urdf_text, c.tool_offset and c.robot_digest.
+void read_robot(ObjectReader robot, const std::string& base_dir, RunConfig& c) {
+  c.urdf_path = robot.string("urdf", data_file("robots/lwa4d.urdf"));
+  if (std::filesystem::path(c.urdf_path).is_relative()) {
+    c.urdf_path = (std::filesystem::path(base_dir) / c.urdf_path).lexically_normal().string();
   }
   UrdfChainOptions options;
   options.base_link = robot.string("base_link", "");
   options.tip_link = robot.string("tip_link", "");
   options.p_TE = robot.numbers("tool_offset", 3, Vector3::Zero(), -10.0, 10.0);
   robot.finish();
-  const std::string urdf_text = read_urdf_file(urdf_path);
-  RobotModel model = parse_urdf(urdf_text, urdf_path, options);
+  c.tool_offset = options.p_TE;
+  c.urdf_text = read_urdf_file(c.urdf_path);
+  c.model = parse_urdf(c.urdf_text, c.urdf_path, options);
   std::ostringstream text;
   // The digest the start handshake compares (docs/topics.md says how to compute it).
-  text << urdf_text << '\n' << options.base_link << '\n' << options.tip_link << '\n' << std::setprecision(17)
+  text << c.urdf_text << '\n' << options.base_link << '\n' << options.tip_link << '\n' << std::setprecision(17)
        << options.p_TE.x() << ' ' << options.p_TE.y() << ' ' << options.p_TE.z();
-  digest = hex_sha256(text.str());
-  return model;
+  c.robot_digest = hex_sha256(text.str());
 }
 
 void read_plant(ObjectReader plant, int n, PlantParams& p, SafetyParams& safety) {
@@ -120,7 +120,7 @@ RunConfig parse_run_config(const nlohmann::json& root_json, const std::string& s
   c.config_digest = hex_sha256(root_json.dump());
   ObjectReader root(root_json, source, "", log);
   try {
-    c.model = read_robot(root.object("robot"), base_dir, c.urdf_path, c.robot_digest);
+    read_robot(root.object("robot"), base_dir, c);
   } catch (const ModelError& e) {
     throw ConfigError(source + ": robot: " + e.what());
   }

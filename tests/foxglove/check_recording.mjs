@@ -1,13 +1,15 @@
 // Reads a subtask recording with the reference MCAP library (@mcap/core) and decodes every
 // message with Foxglove's own OMG IDL deserializer, then compares each value with the CSV
-// files of `subtask export`.  usage: node check_recording.mjs FILE.mcap CSV_DIR
+// files of `subtask export`, and the robot description it carries (attachment and metadata,
+// through the summary's indexes) with the URDF file.
+//   usage: node check_recording.mjs FILE.mcap CSV_DIR URDF
 import { McapIndexedReader, McapStreamReader } from "@mcap/core";
 import { parseIDL } from "@foxglove/omgidl-parser";
 import { MessageReader } from "@foxglove/omgidl-serialization";
 import fs from "node:fs";
 import path from "node:path";
 
-const [file, csvDir] = process.argv.slice(2);
+const [file, csvDir, urdfPath] = process.argv.slice(2);
 const bytes = new Uint8Array(fs.readFileSync(file));
 let passed = 0;
 let failed = 0;
@@ -76,6 +78,19 @@ for (const [topic, values] of decoded) {
   });
   check(mismatches === 0, `${topic}: ${mismatches} values differ from the CSV export`);
 }
+// 4. The robot description: the URDF byte for byte, as an attachment (its CRC validated) and
+// in the metadata, both found through the summary's indexes.
+const urdf = new Uint8Array(fs.readFileSync(urdfPath));
+const sameBytes = (a, b) => a.length === b.length && a.every((v, i) => v === b[i]);
+const attachments = [];
+for await (const a of reader.readAttachments({ name: "robot.urdf", validateCrcs: true })) attachments.push(a);
+check(attachments.length === 1 && attachments[0].mediaType === "application/xml" && sameBytes(attachments[0].data, urdf),
+      `one robot.urdf attachment equal to ${urdfPath} (${attachments.length} found)`);
+const metadata = [];
+for await (const m of reader.readMetadata({ name: "robot_description" })) metadata.push(m);
+check(metadata.length === 1 && sameBytes(new TextEncoder().encode(metadata[0].metadata.get("urdf")), urdf) &&
+      metadata[0].metadata.get("tip_link") !== undefined,
+      `one robot_description metadata record with the URDF (${metadata.length} found)`);
 console.log(`decoded ${total} messages on ${decoded.size} topics`);
 console.log(`${passed} passed, ${failed} failed`);
 process.exit(failed === 0 ? 0 : 1);

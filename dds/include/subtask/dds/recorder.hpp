@@ -27,6 +27,7 @@
 #include "subtask/runtime/run_config.hpp"
 #include "subtask/recording/cdr_decoder.hpp"
 #include "subtask/recording/mcap_writer.hpp"
+#include "subtask/recording/robot_description.hpp"
 
 namespace subtask::dds {
 
@@ -39,6 +40,9 @@ class RecordingChannels {
  private:
   std::map<std::string, std::uint16_t> schemas_;  // type name -> schema id
 };
+
+// The run's arm as a recording carries it (recording/robot_description.hpp).
+recording::RobotDescription robot_description(const runtime::RunConfig& config);
 
 class Recorder {
  public:
@@ -60,6 +64,8 @@ class Recorder {
   // beside it. Throws NodeError if it cannot publish.
   bool announce_when_matched(const runtime::RunConfig& config);
 
+  // Adds the run's arm to the file (attachment and metadata), so readers can rebuild it.
+  void describe_robot(const runtime::RunConfig& config);
   // Writes the open chunk to disk (call periodically).
   void flush();
   // The file's first write error, such as a full disk, and what it cost ("" if none). The

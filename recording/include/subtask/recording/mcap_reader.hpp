@@ -1,5 +1,5 @@
-// Reads MCAP files written by McapWriter (and any uncompressed MCAP file): schemas, channels
-// and every message, in file order.
+// Reads MCAP files written by McapWriter (and any uncompressed MCAP file): schemas, channels,
+// every message, attachment and metadata record, in file order.
 #pragma once
 
 #include <map>
@@ -28,6 +28,8 @@ struct McapContents {
   std::map<std::uint16_t, McapSchema> schemas;
   std::map<std::uint16_t, McapChannel> channels;
   std::vector<McapMessage> messages;
+  std::vector<McapAttachment> attachments;  // in file order
+  std::vector<McapMetadata> metadata;       // in file order
   std::size_t chunks = 0;          // complete chunks read
   bool complete = false;           // summary and footer present and consistent, nothing damaged
   std::string truncation;          // recover mode: where the readable part ends, if early

@@ -1,10 +1,10 @@
 // Writes MCAP files (https://mcap.dev/spec): uncompressed chunks, each followed by its message
-// indexes, then a summary section (schemas, channels, statistics, chunk indexes, summary
-// offsets) and the footer. Every finished chunk is on disk as soon as it is written, so a file
-// cut short by a crash keeps all its completed chunks (see McapReader's recover mode). Room for
-// the summary stays allocated past the end of the file, so a full disk is met one chunk early:
-// that chunk is cut off again and the file finished at once; later messages are dropped
-// (counted).
+// indexes, attachments and metadata between them, then a summary section (schemas, channels,
+// statistics, chunk, attachment and metadata indexes, summary offsets) and the footer. Every
+// finished chunk is on disk as soon as it is written, so a file cut short by a crash keeps all
+// its completed chunks (see McapReader's recover mode). Room for the summary stays allocated
+// past the end of the file, so a full disk is met one chunk early: that chunk is cut off again
+// and the file finished at once; later messages are dropped (counted).
 #pragma once
 
 #include <cstdint>
@@ -30,6 +30,20 @@ struct McapChannel {
   std::map<std::string, std::string> metadata;
 };
 
+// A file kept in the recording (an MCAP attachment), e.g. the robot's URDF.
+struct McapAttachment {
+  std::string name;        // e.g. "robot.urdf"
+  std::string media_type;  // e.g. "application/xml"
+  std::string data;
+  std::uint64_t log_time = 0, create_time = 0;  // [ns]
+};
+
+// Named key-value pairs (an MCAP metadata record), e.g. the robot's chain.
+struct McapMetadata {
+  std::string name;
+  std::map<std::string, std::string> entries;
+};
+
 class McapWriter {
  public:
   // Creates `path` and writes the magic and header; throws std::runtime_error on I/O errors.
@@ -41,6 +55,9 @@ class McapWriter {
   std::uint16_t add_schema(const std::string& name, const std::string& encoding, const std::string& data);
   std::uint16_t add_channel(std::uint16_t schema_id, const std::string& topic, const std::string& encoding,
                             const std::map<std::string, std::string>& metadata = {});
+  // Written at once, between chunks (the open chunk first), and indexed in the summary.
+  void add_attachment(const McapAttachment& attachment);
+  void add_metadata(const McapMetadata& metadata);
   // Times in ns. The message joins the open chunk, which is written once it holds chunk_bytes.
   void write(std::uint16_t channel_id, std::uint64_t log_time, std::uint64_t publish_time,
              const std::uint8_t* data, std::size_t size);
@@ -61,6 +78,15 @@ class McapWriter {
     std::uint64_t start_time, end_time, offset, length;
     std::map<std::uint16_t, std::uint64_t> index_offsets;
     std::uint64_t index_length, size;
+  };
+
+  struct AttachmentIndex {
+    std::uint64_t offset, length, log_time, create_time, data_size;
+    std::string name, media_type;
+  };
+  struct MetadataIndex {
+    std::uint64_t offset, length;
+    std::string name;
   };
 
   void emit(const std::vector<std::uint8_t>& bytes);  // to the file, counted in the data CRC
@@ -87,6 +113,8 @@ class McapWriter {
   std::map<std::uint16_t, std::vector<std::pair<std::uint64_t, std::uint64_t>>> chunk_index_;
   std::uint64_t chunk_start_ = 0, chunk_end_ = 0;
   std::vector<ChunkIndex> chunks_;
+  std::vector<AttachmentIndex> attachments_;
+  std::vector<MetadataIndex> metadata_;
   std::uint64_t message_count_ = 0, start_time_ = 0, end_time_ = 0;  // of the chunks on disk
   std::string error_;
   std::uint64_t dropped_ = 0;

@@ -41,6 +41,8 @@ struct ControllerConfig {
 struct RunConfig {
   std::string source;      // the file it came from
   std::string urdf_path;   // resolved against the config file's folder
+  std::string urdf_text;   // the URDF as read (recordings carry it)
+  Vector3 tool_offset = Vector3::Zero();  // robot.tool_offset: E's origin in the tip link's frame [m]
   std::string robot_digest;   // SHA-256 (hex) of the URDF text and the chain it was read with
   std::string config_digest;  // SHA-256 (hex) of the config as read, overrides applied
   RobotModel model;
