@@ -60,8 +60,9 @@ disk_full)
 
 sim_matches_run)
   # `subtask sim --out` records what `subtask run --out` records: the same channels and, value
-  # for value, the same samples (all but the update's wall time and the log times, which are
-  # the simulated time in a sim); info, export and plot read its folder like a run's.
+  # for value, the same samples at the same log times, the simulated time (all but the
+  # update's wall time and the publish time, the wall clock's in a run); info, export and plot
+  # read its folder like a run's.
   "$bin/subtask" sim "$cfg" --set duration=1 --out "$tmp/sim" --quiet >/dev/null 2>"$tmp/err" || fail "sim: $(cat "$tmp/err")"
   timeout 300 "$bin/subtask" run "$cfg" --set duration=1 --out "$tmp/run" --quiet "${dds[@]}" >/dev/null 2>"$tmp/err" \
     || fail "run: $(cat "$tmp/err")"
@@ -82,7 +83,7 @@ for topic in step_topics:
     assert len(sim[topic]) == len(run[topic]) >= 1000, (topic, len(sim[topic]), len(run[topic]))
     for a, b in zip(sim[topic], run[topic]):
         assert a.keys() == b.keys(), topic
-        for key in a.keys() - {"log_time_ns", "publish_time_ns", "compute_us"}:
+        for key in a.keys() - {"publish_time_ns", "compute_us"}:
             assert a[key] == b[key], (topic, a["k"], key, a[key], b[key])
         assert int(a["log_time_ns"]) == round(float(a["t"]) * 1e9), (topic, a)
 print("equal:", {t: len(sim[t]) for t in step_topics})

@@ -23,10 +23,10 @@ InProcessRecorder::InProcessRecorder(const runtime::RunConfig& config, const std
 }
 
 template <typename PubSub, typename Msg>
-void InProcessRecorder::write(std::uint16_t channel, double t, Msg& m) {
+void InProcessRecorder::write(std::uint16_t channel, Msg& m) {
   if (!writer_.error().empty()) return;  // dropped(): counted by the writer
   const std::vector<std::uint8_t> bytes = serialize_as<PubSub>(m);
-  const auto ns = static_cast<std::uint64_t>(std::llround(t * 1e9));
+  const auto ns = static_cast<std::uint64_t>(std::llround(m.t() * 1e9));  // as Recorder logs it
   try {
     writer_.write(channel, ns, ns, bytes.data(), bytes.size());
   } catch (const std::runtime_error&) {  // writer_.error() has it
@@ -34,25 +34,24 @@ void InProcessRecorder::write(std::uint16_t channel, double t, Msg& m) {
 }
 
 void InProcessRecorder::step(const runtime::StepRecord& s) {
-  const double t = s.state.t;
   msg::JointState state = to_msg(s.state, false);
-  write<msg::JointStatePubSubType>(state_, t, state);
+  write<msg::JointStatePubSubType>(state_, state);
   msg::TaskSetpoint setpoint = to_msg(s.setpoint);
-  write<msg::TaskSetpointPubSubType>(setpoint_, t, setpoint);
+  write<msg::TaskSetpointPubSubType>(setpoint_, setpoint);
   msg::JointTorque torque = to_msg(s.torque);
-  write<msg::JointTorquePubSubType>(torque_, t, torque);
+  write<msg::JointTorquePubSubType>(torque_, torque);
   // No controller_command in a sim: the config's subtask throughout, command id 0.
-  msg::ControllerStatus status = to_msg(s.state.k, t, config_.controller.subtask, 0, s.status, false, s.compute_us);
-  write<msg::ControllerStatusPubSubType>(controller_status_, t, status);
+  msg::ControllerStatus status = to_msg(s.state.k, s.state.t, config_.controller.subtask, 0, s.status, false, s.compute_us);
+  write<msg::ControllerStatusPubSubType>(controller_status_, status);
   clamped_steps_ += s.plant_status.clamped;
   update_plant_status(s.state.k, static_cast<double>(s.state.k) * config_.plant.dt, s.plant_status, s.safety,
                       clamped_steps_, plant_status_msg_);
-  write<msg::PlantStatusPubSubType>(plant_status_, t, plant_status_msg_);
+  write<msg::PlantStatusPubSubType>(plant_status_, plant_status_msg_);
 }
 
 void InProcessRecorder::end(const runtime::JointState& final_state) {
   msg::JointState state = to_msg(final_state, true);
-  write<msg::JointStatePubSubType>(state_, final_state.t, state);
+  write<msg::JointStatePubSubType>(state_, state);
   try {
     writer_.close();
   } catch (const std::runtime_error&) {  // writer_.error() has it

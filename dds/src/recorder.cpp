@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <array>
 #include <chrono>
+#include <cmath>
 #include <map>
 #include <thread>
 #include <fastdds/dds/subscriber/DataReader.hpp>
@@ -20,11 +21,7 @@
 namespace subtask::dds {
 namespace {
 
-std::uint64_t now_ns() {
-  return static_cast<std::uint64_t>(std::chrono::duration_cast<std::chrono::nanoseconds>(
-                                        std::chrono::system_clock::now().time_since_epoch())
-                                        .count());
-}
+constexpr double kLatestLogTime = 1.8e10;  // [s]: a later t (from a faulty peer) overflows u64 ns
 
 }  // namespace
 
@@ -109,9 +106,13 @@ Recorder::~Recorder() {
 
 void Recorder::write(Channel& channel, const std::vector<std::uint8_t>& bytes, std::int64_t source_ns) {
   std::lock_guard<std::mutex> lock(mutex_);
+  if (channel.is_step) {
+    const std::optional<double> t = time_of(bytes.data(), bytes.size());
+    if (t && *t >= 0.0 && *t < kLatestLogTime) run_time_ns_ = static_cast<std::uint64_t>(std::llround(*t * 1e9));
+  }
   if (writer_) {
     try {  // in the middleware's thread: an error is kept for error(), never thrown here
-      writer_->write(channel.id, now_ns(), static_cast<std::uint64_t>(std::max<std::int64_t>(source_ns, 0)),
+      writer_->write(channel.id, run_time_ns_, static_cast<std::uint64_t>(std::max<std::int64_t>(source_ns, 0)),
                      bytes.data(), bytes.size());
     } catch (const std::runtime_error&) {  // writer_->error() has it
     }

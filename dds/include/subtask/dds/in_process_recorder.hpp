@@ -1,8 +1,8 @@
 // Records an in-process run (runtime::run_in_process, `subtask sim --out`) to MCAP as the
 // launcher records a DDS run: the same channels, schemas and samples (the nodes' own
 // conversions, serialized by Fast DDS's type support), so `info`, `export` and `plot` read both
-// alike. Log and publish times are the simulated time t [ns since t = 0]: a replay runs at the
-// simulation's pace. Like Recorder, a write error (a full disk) ends the recording, not the run;
+// alike. Log and publish times are each sample's simulated time t [ns since t = 0] (Recorder's
+// log times too). Like Recorder, a write error (a full disk) ends the recording, not the run;
 // the file keeps every chunk written before it.
 #pragma once
 
@@ -29,7 +29,7 @@ class InProcessRecorder : public runtime::RunObserver {
 
  private:
   template <typename PubSub, typename Msg>
-  void write(std::uint16_t channel, double t, Msg& m);
+  void write(std::uint16_t channel, Msg& m);  // logged at its simulated time m.t()
 
   const runtime::RunConfig& config_;
   recording::McapWriter writer_;

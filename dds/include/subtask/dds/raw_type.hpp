@@ -22,6 +22,9 @@ std::optional<std::int64_t> step_of(const std::uint8_t* cdr, std::size_t size);
 inline std::optional<std::int64_t> step_of(const RawSample& sample) {
   return step_of(sample.bytes.data(), sample.bytes.size());
 }
+// The simulated time t [s] of a step topic's sample: every step type has `double t` after k.
+// None if the bytes are not plain CDR or too short.
+std::optional<double> time_of(const std::uint8_t* cdr, std::size_t size);
 // Whether a joint_state sample is the run's final state: JointState's `last`, the byte after k
 // and t. False if the bytes are too short.
 bool is_final_state(const std::uint8_t* cdr, std::size_t size);

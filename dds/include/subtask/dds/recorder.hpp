@@ -3,7 +3,8 @@
 // project's IDL text, encoding "omgidl"), message encoding "cdr". Readers use the step topics'
 // reliable, deep QoS, so a lockstep run loses nothing; completed chunks reach the disk at least
 // every flush period, so a killed recorder leaves them readable. A step sample the lockstep's
-// repair sent again (lockstep_reader_qos()) is recorded once.
+// repair sent again (lockstep_reader_qos()) is recorded once. Log times are the run's simulated
+// time, so a replay runs at the simulation's pace; publish times are the wall clock's.
 //
 // A tap sees every recorded sample as well: `subtask run` collects its summary from the same
 // readers (one set of readers per process: each one more costs every writer a send per sample).
@@ -99,6 +100,10 @@ class Recorder {
   std::vector<std::unique_ptr<Channel>> channels_;
   std::optional<Writer<RawSample, RawType>> announcement_;  // kept: the plant may match late
   std::atomic<bool> saw_last_{false};
+  // Every message's log time [ns]: the simulated time t of the newest step sample recorded (an
+  // event gets the run's time when it came; 0 before step 0). The wall time of its sending is
+  // its publish time.
+  std::uint64_t run_time_ns_ = 0;
 };
 
 }  // namespace subtask::dds
