@@ -72,21 +72,25 @@ sim_matches_run)
 import csv, glob, json, os, sys
 tmp = sys.argv[1]
 info = json.load(open(f"{tmp}/info.json"))
-assert all(t["step_counter"]["missing"] == 0 and t["step_counter"]["repeated"] == 0 for t in info["topics"]), info
+counters = [t["step_counter"] for t in info["topics"] if "step_counter" in t]  # not frame_transforms
+assert len(counters) == 5 and all(c["missing"] == 0 and c["repeated"] == 0 for c in counters), info
 step_topics = ("joint_state", "joint_torque", "task_setpoint", "controller_status", "plant_status")
-def tables(folder):  # step topic (without prefix and session) -> rows
+topics = step_topics + ("frame_transforms",)  # the arm's link frames, one row per frame
+def tables(folder):  # topic (without prefix and session) -> rows
     files = glob.glob(f"{tmp}/{folder}/*.csv")
-    return {t: list(csv.DictReader(open(f))) for f in files for t in step_topics if f.endswith(f"_{t}.csv")}
+    return {t: list(csv.DictReader(open(f))) for f in files for t in topics if f.endswith(f"_{t}.csv")}
 sim, run = tables("csv_sim"), tables("csv_run")
-assert len(glob.glob(f"{tmp}/csv_sim/*.csv")) == len(sim) == len(step_topics), sorted(sim)
-for topic in step_topics:
+assert len(glob.glob(f"{tmp}/csv_sim/*.csv")) == len(sim) == len(topics), sorted(sim)
+for topic in topics:
     assert len(sim[topic]) == len(run[topic]) >= 1000, (topic, len(sim[topic]), len(run[topic]))
-    for a, b in zip(sim[topic], run[topic]):
+    for i, (a, b) in enumerate(zip(sim[topic], run[topic])):
         assert a.keys() == b.keys(), topic
         for key in a.keys() - {"publish_time_ns", "compute_us"}:
-            assert a[key] == b[key], (topic, a["k"], key, a[key], b[key])
-        assert int(a["log_time_ns"]) == round(float(a["t"]) * 1e9), (topic, a)
-print("equal:", {t: len(sim[t]) for t in step_topics})
+            assert a[key] == b[key], (topic, i, key, a[key], b[key])
+        if topic in step_topics:
+            assert int(a["log_time_ns"]) == round(float(a["t"]) * 1e9), (topic, a)
+assert len(sim["frame_transforms"]) == 8 * len(sim["joint_state"])  # 7 joints and the flange
+print("equal:", {t: len(sim[t]) for t in topics})
 PY
   "$bin/subtask" plot "$tmp/sim" --out "$tmp/figures" >/dev/null 2>"$tmp/err" || fail "plot on the sim: $(cat "$tmp/err")"
   [ -s "$tmp/figures/report.md" ] || fail "plot wrote no report"

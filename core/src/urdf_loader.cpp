@@ -150,6 +150,7 @@ class ChainBuilder {
       JointModel& out = model.joints[static_cast<std::size_t>(moving)];
       const Transform X = pending * origin;
       out.name = joint->name;
+      out.link = joint->child_link_name;
       out.R_PJ = X.R;
       out.p_PJ = X.p;
       out.axis = Vector3(joint->axis.x, joint->axis.y, joint->axis.z);

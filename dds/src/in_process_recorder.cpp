@@ -6,6 +6,7 @@
 #include "subtask/dds/raw_type.hpp"
 #include "subtask/dds/recorder.hpp"
 #include "subtask/dds/topics.hpp"
+#include "subtask/recording/frame_transforms.hpp"
 #include "subtask/msg/subtaskPubSubTypes.h"
 
 namespace subtask::dds {
@@ -20,6 +21,18 @@ InProcessRecorder::InProcessRecorder(const runtime::RunConfig& config, const std
   controller_status_ = add(topic::kControllerStatus);
   plant_status_ = add(topic::kPlantStatus);
   recording::add_robot_description(writer_, robot_description(config));
+  frames_ = add_frame_transforms_channel(writer_, config.dds);
+}
+
+void InProcessRecorder::write_frames(const runtime::JointState& state) {
+  if (!writer_.error().empty()) return;
+  const auto ns = static_cast<std::uint64_t>(std::llround(state.t * 1e9));
+  const std::vector<std::uint8_t> bytes =
+      recording::encode_frame_transforms(link_frames(config_.model, config_.tool_offset, state.q, ns));
+  try {
+    writer_.write(frames_, ns, ns, bytes.data(), bytes.size());
+  } catch (const std::runtime_error&) {  // writer_.error() has it
+  }
 }
 
 template <typename PubSub, typename Msg>
@@ -36,6 +49,7 @@ void InProcessRecorder::write(std::uint16_t channel, Msg& m) {
 void InProcessRecorder::step(const runtime::StepRecord& s) {
   msg::JointState state = to_msg(s.state, false);
   write<msg::JointStatePubSubType>(state_, state);
+  write_frames(s.state);
   msg::TaskSetpoint setpoint = to_msg(s.setpoint);
   write<msg::TaskSetpointPubSubType>(setpoint_, setpoint);
   msg::JointTorque torque = to_msg(s.torque);
@@ -52,6 +66,7 @@ void InProcessRecorder::step(const runtime::StepRecord& s) {
 void InProcessRecorder::end(const runtime::JointState& final_state) {
   msg::JointState state = to_msg(final_state, true);
   write<msg::JointStatePubSubType>(state_, state);
+  write_frames(final_state);
   try {
     writer_.close();
   } catch (const std::runtime_error&) {  // writer_.error() has it

@@ -14,7 +14,9 @@
 #include "subtask/dds/node.hpp"
 #include "subtask/dds/raw_type.hpp"
 #include "subtask/dds/topics.hpp"
+#include "subtask/kinematics.hpp"
 #include "subtask/recording/cdr_decoder.hpp"
+#include "subtask/recording/frame_transforms.hpp"
 #include "subtask_idl_text.hpp"
 #include "subtask/msg/subtaskPubSubTypes.h"
 
@@ -82,8 +84,12 @@ Recorder::Recorder(Participant& participant, const std::vector<std::string>& top
     : participant_(participant), tap_(std::move(tap)),
       state_type_(recording::parse_idl(msg::kIdlText).at(msg::JointStatePubSubType().getName())) {
   const auto& fields = state_type_.fields;
-  state_last_field_ = static_cast<std::size_t>(
-      std::find_if(fields.begin(), fields.end(), [](const auto& f) { return f.name == "last"; }) - fields.begin());
+  const auto field = [&](const char* name) {
+    return static_cast<std::size_t>(
+        std::find_if(fields.begin(), fields.end(), [&](const auto& f) { return f.name == name; }) - fields.begin());
+  };
+  state_last_field_ = field("last");
+  state_q_field_ = field("q");
   for (const std::string& t : topics) find_topic(t);  // DdsError for a name that is none
   if (!path.empty()) writer_.emplace(path);
   RecordingChannels ids;
@@ -119,10 +125,50 @@ void Recorder::write(Channel& channel, const std::vector<std::uint8_t>& bytes, s
   }
   if (tap_) tap_(channel.name, bytes);
   ++channel.count;
-  if (channel.is_state) {
-    const auto values = recording::decode_cdr(state_type_, bytes);
-    if (std::get<bool>(values[state_last_field_])) saw_last_ = true;
+  if (!channel.is_state) return;
+  std::vector<recording::IdlValue> values;
+  try {
+    values = recording::decode_cdr(state_type_, bytes);
+  } catch (const recording::DecodeError&) {  // a malformed sample (recorded as it came): nothing to read in it
+    return;
   }
+  if (std::get<bool>(values[state_last_field_])) saw_last_ = true;
+  const auto& q = std::get<std::vector<double>>(values[state_q_field_]);
+  if (!writer_ || !arm_ || static_cast<int>(q.size()) != arm_->model.dof) return;
+  const std::vector<std::uint8_t> frames = recording::encode_frame_transforms(
+      link_frames(arm_->model, arm_->tool_offset, Eigen::Map<const Eigen::VectorXd>(q.data(), arm_->model.dof), run_time_ns_));
+  try {
+    writer_->write(arm_->channel, run_time_ns_, static_cast<std::uint64_t>(std::max<std::int64_t>(source_ns, 0)),
+                   frames.data(), frames.size());
+  } catch (const std::runtime_error&) {  // writer_->error() has it
+  }
+}
+
+std::vector<recording::FrameTransform> link_frames(const RobotModel& model, const Vector3& tool_offset, const VectorN& q,
+                                                   std::uint64_t time_ns) {
+  Kinematics kin;
+  update_kinematics(model, q, kin);
+  std::vector<recording::FrameTransform> frames;
+  const auto add = [&](const std::string& parent, const std::string& child, const Matrix3& R_BP, const Vector3& p_BP,
+                       const Matrix3& R_BC, const Vector3& p_BC) {
+    const Eigen::Quaterniond rotation(R_BP.transpose() * R_BC);
+    const Vector3 translation = R_BP.transpose() * (p_BC - p_BP);
+    frames.push_back({time_ns, parent, child, {translation.x(), translation.y(), translation.z()},
+                      {rotation.x(), rotation.y(), rotation.z(), rotation.w()}});
+  };
+  Matrix3 R_BP = Matrix3::Identity();
+  Vector3 p_BP = Vector3::Zero();
+  std::string parent = model.base_link;
+  for (int i = 0; i < model.dof; ++i) {
+    const auto j = static_cast<std::size_t>(i);
+    add(parent, model.joint(i).link, R_BP, p_BP, kin.R_BJ[j], kin.o_B[j]);
+    parent = model.joint(i).link;
+    R_BP = kin.R_BJ[j];
+    p_BP = kin.o_B[j];
+  }
+  // The tip link, where it is a fixed child of the last joint's: E without the tool offset.
+  if (model.tip_link != parent) add(parent, model.tip_link, R_BP, p_BP, kin.R_BE, kin.p_BE - kin.R_BE * tool_offset);
+  return frames;
 }
 
 bool Recorder::announce_when_matched(const runtime::RunConfig& config) {
@@ -142,9 +188,17 @@ recording::RobotDescription robot_description(const runtime::RunConfig& config) 
   return {config.urdf_text, config.model.base_link, config.model.tip_link, {p.x(), p.y(), p.z()}};
 }
 
+std::uint16_t add_frame_transforms_channel(recording::McapWriter& writer, const runtime::DdsConfig& dds) {
+  const std::uint16_t schema = writer.add_schema(recording::kFrameTransformsSchema, "omgidl", recording::kFrameTransformsIdl);
+  return writer.add_channel(schema, dds.topic_name(kFrameTransformsTopic), "cdr");
+}
+
 void Recorder::describe_robot(const runtime::RunConfig& config) {
   std::lock_guard<std::mutex> lock(mutex_);
-  if (writer_) recording::add_robot_description(*writer_, robot_description(config));
+  if (!writer_) return;
+  recording::add_robot_description(*writer_, robot_description(config));
+  const bool states = std::any_of(channels_.begin(), channels_.end(), [](const auto& c) { return c->is_state; });
+  if (states) arm_.emplace(Arm{config.model, config.tool_offset, add_frame_transforms_channel(*writer_, config.dds)});
 }
 
 void Recorder::flush() {

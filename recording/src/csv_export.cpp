@@ -5,6 +5,8 @@
 #include <fstream>
 #include <stdexcept>
 
+#include "subtask/recording/frame_transforms.hpp"
+
 namespace subtask::recording {
 
 ChannelTypes::ChannelTypes(const McapContents& file) {
@@ -12,6 +14,7 @@ ChannelTypes::ChannelTypes(const McapContents& file) {
     channels_[id] = nullptr;
     const auto schema = file.schemas.find(channel.schema_id);
     if (schema == file.schemas.end() || schema->second.encoding != "omgidl" || channel.message_encoding != "cdr") continue;
+    if (schema->second.name == kFrameTransformsSchema) continue;  // nested types: export_csv has its own reader
     if (!idl_.count(schema->first)) idl_[schema->first] = parse_idl(schema->second.data);
     const auto& structs = idl_[schema->first];
     if (const auto it = structs.find(schema->second.name); it != structs.end()) channels_[id] = &it->second;
@@ -23,15 +26,56 @@ const IdlStruct* ChannelTypes::of(std::uint16_t channel_id) const {
   return it == channels_.end() ? nullptr : it->second;
 }
 
+namespace {
+
+std::string csv_path(const std::string& dir, std::string topic) {
+  std::replace(topic.begin(), topic.end(), '/', '_');
+  return dir + "/" + topic + ".csv";
+}
+
+bool is_frame_transforms(const McapContents& file, std::uint16_t channel_id) {
+  const auto schema = file.schemas.find(file.channels.at(channel_id).schema_id);
+  return schema != file.schemas.end() && schema->second.name == kFrameTransformsSchema;
+}
+
+// One row per transform: the message's times, its index in the message, then the transform.
+void export_frame_transforms(const McapContents& file, std::uint16_t channel_id, const std::string& path) {
+  std::ofstream csv(path);
+  csv.precision(17);
+  csv << "log_time_ns,publish_time_ns,index,timestamp_ns,parent_frame_id,child_frame_id,"
+         "translation_x,translation_y,translation_z,rotation_x,rotation_y,rotation_z,rotation_w\n";
+  for (const McapMessage& m : file.messages) {
+    if (m.channel_id != channel_id) continue;
+    const std::vector<FrameTransform> transforms = decode_frame_transforms(m.data);
+    for (std::size_t i = 0; i < transforms.size(); ++i) {
+      const FrameTransform& t = transforms[i];
+      csv << m.log_time << ',' << m.publish_time << ',' << i << ',' << t.time_ns << ",\"" << t.parent << "\",\""
+          << t.child << '"';
+      for (double v : t.translation) csv << ',' << v;
+      for (double v : t.rotation) csv << ',' << v;
+      csv << '\n';
+    }
+  }
+  if (!csv) throw std::runtime_error(path + ": cannot write");
+}
+
+}  // namespace
+
 void export_csv(const McapContents& file, const std::string& dir) {
   const ChannelTypes types(file);
   std::map<std::uint16_t, std::vector<std::pair<const McapMessage*, std::vector<IdlValue>>>> rows;
   for (const McapMessage& m : file.messages) {
     const IdlStruct* type = types.of(m.channel_id);
-    if (!type) throw DecodeError("channel " + file.channels.at(m.channel_id).topic + " has no decodable schema");
-    rows[m.channel_id].emplace_back(&m, decode_cdr(*type, m.data));
+    if (type) {
+      rows[m.channel_id].emplace_back(&m, decode_cdr(*type, m.data));
+    } else if (!is_frame_transforms(file, m.channel_id)) {
+      throw DecodeError("channel " + file.channels.at(m.channel_id).topic + " has no decodable schema");
+    }
   }
   std::filesystem::create_directories(dir);
+  for (const auto& [id, channel] : file.channels) {
+    if (is_frame_transforms(file, id)) export_frame_transforms(file, id, csv_path(dir, channel.topic));
+  }
   for (const auto& [id, channel] : file.channels) {
     const IdlStruct* type = types.of(id);
     if (!type) continue;
@@ -44,9 +88,7 @@ void export_csv(const McapContents& file, const std::string& dir) {
         }
       }
     }
-    std::string name = channel.topic;
-    std::replace(name.begin(), name.end(), '/', '_');
-    const std::string path = dir + "/" + name + ".csv";
+    const std::string path = csv_path(dir, channel.topic);
     std::ofstream csv(path);
     csv.precision(17);
     csv << "log_time_ns,publish_time_ns";

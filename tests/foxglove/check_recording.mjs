@@ -51,9 +51,19 @@ for await (const message of reader.readMessages()) {
 const total = [...decoded.values()].reduce((n, v) => n + v.length, 0);
 check(BigInt(total) === reader.statistics.messageCount, `statistics count ${reader.statistics.messageCount}, read ${total}`);
 
-// 3. The same values as the project's own CSV export.
+// 3. The same values as the project's own CSV export (the link frames: one row per frame).
 const asNumber = (v) => (typeof v === "bigint" ? Number(v) : typeof v === "boolean" ? (v ? 1 : 0) : v);
-for (const [topic, values] of decoded) {
+const framesTopic = [...decoded.keys()].find((t) => t.endsWith("frame_transforms"));
+const flattenFrames = (messages) =>
+  messages.flatMap((m, i) =>
+    m.transforms.map((f, index) => ({
+      index, timestamp_ns: BigInt(f.timestamp.sec) * 1000000000n + BigInt(f.timestamp.nsec),
+      parent_frame_id: f.parent_frame_id, child_frame_id: f.child_frame_id,
+      translation: [f.translation.x, f.translation.y, f.translation.z],
+      rotation: [f.rotation.x, f.rotation.y, f.rotation.z, f.rotation.w], message: i,
+    })));
+for (const [topic, messages] of decoded) {
+  const values = topic === framesTopic ? flattenFrames(messages) : messages;
   const csv = fs.readFileSync(path.join(csvDir, topic.replaceAll("/", "_") + ".csv"), "utf8").trim().split("\n");
   const header = csv[0].split(",");
   check(csv.length - 1 === values.length, `${topic}: ${values.length} messages, ${csv.length - 1} CSV rows`);
@@ -62,9 +72,10 @@ for (const [topic, values] of decoded) {
     const row = csv[i + 1].split(",");
     header.forEach((column, c) => {
       if (column.endsWith("_time_ns")) return;
-      const seq = column.match(/^(.*)_(\d+)$/);
+      const seq = column.match(/^(.*)_(\d+)$/) || column.match(/^(translation|rotation)_([xyzw])$/);
       const isSeq = seq && (Array.isArray(value[seq[1]]) || ArrayBuffer.isView(value[seq[1]]));
-      const expected = isSeq ? value[seq[1]][Number(seq[2])] : value[column];
+      const element = seq && /[xyzw]/.test(seq[2]) ? "xyzw".indexOf(seq[2]) : seq && Number(seq[2]);
+      const expected = isSeq ? value[seq[1]][element] : value[column];
       if (expected === undefined) {
         if (row[c] !== "") mismatches++;
         return;
@@ -78,7 +89,36 @@ for (const [topic, values] of decoded) {
   });
   check(mismatches === 0, `${topic}: ${mismatches} values differ from the CSV export`);
 }
-// 4. The robot description: the URDF byte for byte, as an attachment (its CRC validated) and
+// 4. The link frames, composed from the base along the chain, put the end effector where the
+// controller measured it (x = x_d - e) at every step: the transforms are the core's FK.
+const compose = ([p, q], [t, r]) => {  // (p, q) * (t, r): quaternions x, y, z, w
+  const [x, y, z, w] = q;
+  const rotate = (v) => {  // q v q*
+    const u = [y * v[2] - z * v[1], z * v[0] - x * v[2], x * v[1] - y * v[0]];
+    const uu = [y * u[2] - z * u[1], z * u[0] - x * u[2], x * u[1] - y * u[0]];
+    return v.map((c, i) => c + 2 * (w * u[i] + uu[i]));
+  };
+  const [a, b, c, d] = r;
+  return [rotate(t).map((c0, i) => c0 + p[i]),
+          [w * a + x * d + y * c - z * b, w * b - x * c + y * d + z * a, w * c + x * b - y * a + z * d,
+           w * d - x * a - y * b - z * c]];
+};
+const byTopic = (suffix) => decoded.get([...decoded.keys()].find((t) => t.endsWith(suffix)));
+const setpoints = byTopic("task_setpoint"), status = byTopic("controller_status"), frames = byTopic("frame_transforms");
+let worst = 0;
+status.forEach((s, k) => {
+  let pose = [[0, 0, 0], [0, 0, 0, 1]];
+  for (const f of frames[k].transforms) {
+    pose = compose(pose, [[f.translation.x, f.translation.y, f.translation.z],
+                          [f.rotation.x, f.rotation.y, f.rotation.z, f.rotation.w]]);
+  }
+  for (let i = 0; i < 3; i++) worst = Math.max(worst, Math.abs(pose[0][i] - (setpoints[k].x[i] - s.e[i])));
+});
+console.log(`link frames: the composed chain is the controller's x within ${worst.toExponential(2)} m`);
+check(frames.length === status.length + 1 && worst < 1e-9,
+      `${frames.length} frame messages; the composed chain is the controller's x within ${worst.toExponential(2)} m`);
+
+// 5. The robot description: the URDF byte for byte, as an attachment (its CRC validated) and
 // in the metadata, both found through the summary's indexes.
 const urdf = new Uint8Array(fs.readFileSync(urdfPath));
 const sameBytes = (a, b) => a.length === b.length && a.every((v, i) => v === b[i]);

@@ -32,6 +32,7 @@ struct BodyInertia {
 // Joint i: T_B,Ji = T_B,J(i-1) * [R_PJ, p_PJ] * Rot(axis, q_i), with J0 = B.
 struct JointModel {
   std::string name;
+  std::string link;                    // the URDF link whose frame Ji is (the joint's child)
   Matrix3 R_PJ = Matrix3::Identity();  // orientation of Ji (q_i = 0) in the previous joint frame
   Vector3 p_PJ = Vector3::Zero();      // origin of Ji in the previous joint frame [m]
   Vector3 axis = Vector3::UnitZ();     // unit rotation axis in Ji

@@ -28,6 +28,7 @@
 #include "subtask/runtime/run_config.hpp"
 #include "subtask/recording/cdr_decoder.hpp"
 #include "subtask/recording/mcap_writer.hpp"
+#include "subtask/recording/frame_transforms.hpp"
 #include "subtask/recording/robot_description.hpp"
 
 namespace subtask::dds {
@@ -44,6 +45,17 @@ class RecordingChannels {
 
 // The run's arm as a recording carries it (recording/robot_description.hpp).
 recording::RobotDescription robot_description(const runtime::RunConfig& config);
+
+// The arm's link frames at q [rad] as Foxglove's 3-D panel poses the URDF with them (every
+// recording with a robot description has them, one message per joint_state, on
+// kFrameTransformsTopic): each joint frame Ji (its child link's) in the previous one (the base
+// link for the first), then the tip link in the last joint's where it is a fixed child of it.
+// From the core's FK; `tool_offset` [m] is E's origin in the tip link.
+inline constexpr const char* kFrameTransformsTopic = "frame_transforms";
+std::vector<recording::FrameTransform> link_frames(const RobotModel& model, const Vector3& tool_offset, const VectorN& q,
+                                                   std::uint64_t time_ns);
+// Adds the kFrameTransformsTopic channel (its schema first) to a recording.
+std::uint16_t add_frame_transforms_channel(recording::McapWriter& writer, const runtime::DdsConfig& dds);
 
 class Recorder {
  public:
@@ -65,7 +77,8 @@ class Recorder {
   // beside it. Throws NodeError if it cannot publish.
   bool announce_when_matched(const runtime::RunConfig& config);
 
-  // Adds the run's arm to the file (attachment and metadata), so readers can rebuild it.
+  // Adds the run's arm to the file (attachment and metadata), so readers can rebuild it, and,
+  // if joint_state is recorded, its link frames for each state (link_frames()).
   void describe_robot(const runtime::RunConfig& config);
   // Writes the open chunk to disk (call periodically).
   void flush();
@@ -96,7 +109,13 @@ class Recorder {
   std::optional<recording::McapWriter> writer_;
   Tap tap_;
   recording::IdlStruct state_type_;  // to read joint_state's `last` flag
-  std::size_t state_last_field_ = 0;
+  std::size_t state_last_field_ = 0, state_q_field_ = 0;
+  struct Arm {
+    RobotModel model;
+    Vector3 tool_offset;
+    std::uint16_t channel;  // of its link frames
+  };
+  std::optional<Arm> arm_;  // once describe_robot()
   std::vector<std::unique_ptr<Channel>> channels_;
   std::optional<Writer<RawSample, RawType>> announcement_;  // kept: the plant may match late
   std::atomic<bool> saw_last_{false};

@@ -1,6 +1,6 @@
 // A recording as CSV: one file per topic ("/" in topic names becomes "_"), one row per message,
 // one column per field (sequences as name_0, name_1, ... up to the longest value), after the
-// log and publish times [ns].
+// log and publish times [ns]. A foxglove::FrameTransforms channel gets one row per transform.
 #pragma once
 
 #include <map>
@@ -16,7 +16,8 @@ namespace subtask::recording {
 class ChannelTypes {
  public:
   explicit ChannelTypes(const McapContents& file);
-  // nullptr where the channel's schema is not OMG IDL over CDR.
+  // nullptr where the channel's schema is not the project's OMG IDL over CDR (frame_transforms.hpp
+  // reads foxglove::FrameTransforms).
   const IdlStruct* of(std::uint16_t channel_id) const;
 
  private:
