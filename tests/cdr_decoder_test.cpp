@@ -1,7 +1,10 @@
 // The recording's CDR decoder on good and damaged payloads: every length is checked before use.
 #include "subtask/recording/cdr_decoder.hpp"
+#include "subtask/recording/frame_transforms.hpp"
 
 #include <gtest/gtest.h>
+
+#include <cstring>
 
 namespace subtask::recording {
 namespace {
@@ -54,6 +57,39 @@ TEST(CdrDecoder, RefusesAPayloadCutShort) {
     EXPECT_THROW(decode_cdr(command_type(), std::vector<std::uint8_t>(p.begin(), p.begin() + size)), DecodeError)
         << size;
   }
+}
+
+TEST(FrameTransforms, RoundTripsWithFoxglovesLayout) {
+  const std::vector<FrameTransform> frames{{12'000'000'001, "base", "link_1", {0.1, -0.2, 0.3}, {0, 0, 0.6, 0.8}},
+                                           {5, "link_1", "", {1e-300, 0, -0.0}, {0.5, 0.5, 0.5, 0.5}}};
+  const std::vector<std::uint8_t> bytes = encode_frame_transforms(frames);
+  // Body: count 2 (0..3); sec 12, nsec 1 (4..11); "base" (its length at 12, 5 bytes with the NUL
+  // from 16), padding to 24; "link_1" (its length at 24, 7 bytes from 28), padding to 8: the
+  // first translation starts at body offset 40.
+  ASSERT_GT(bytes.size(), 4U + 40U + 8U);
+  EXPECT_EQ(bytes[4 + 4], 12);
+  EXPECT_EQ(bytes[4 + 8], 1);
+  double x = 0;
+  std::memcpy(&x, bytes.data() + 4 + 40, sizeof x);
+  EXPECT_EQ(x, 0.1);
+  const std::vector<FrameTransform> back = decode_frame_transforms(bytes);
+  ASSERT_EQ(back.size(), 2U);
+  for (std::size_t i = 0; i < 2; ++i) {
+    EXPECT_EQ(back[i].time_ns, frames[i].time_ns);
+    EXPECT_EQ(back[i].parent, frames[i].parent);
+    EXPECT_EQ(back[i].child, frames[i].child);
+    EXPECT_EQ(back[i].translation, frames[i].translation);
+    EXPECT_EQ(back[i].rotation, frames[i].rotation);
+  }
+  EXPECT_EQ(encode_frame_transforms(back), bytes);
+  // Cut anywhere, or a count past the payload: refused before anything is sized by it.
+  for (std::size_t size = 0; size < bytes.size(); ++size) {
+    EXPECT_THROW(decode_frame_transforms(std::vector<std::uint8_t>(bytes.begin(), bytes.begin() + size)), DecodeError)
+        << size;
+  }
+  std::vector<std::uint8_t> lying = bytes;
+  lying[4 + 3] = 0xff;  // 4 billion transforms
+  EXPECT_THROW(decode_frame_transforms(lying), DecodeError);
 }
 
 }  // namespace

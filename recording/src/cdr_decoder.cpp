@@ -1,8 +1,9 @@
 #include "subtask/recording/cdr_decoder.hpp"
 
-#include <cstring>
 #include <regex>
 #include <sstream>
+
+#include "cdr_stream.hpp"
 
 namespace subtask::recording {
 namespace {
@@ -37,38 +38,6 @@ std::string strip_comments(const std::string& text) {
                             std::regex(R"(/\*[\s\S]*?\*/)"), "");
 }
 
-class Cursor {
- public:
-  explicit Cursor(const std::vector<std::uint8_t>& payload) : data_(payload) {
-    if (payload.size() < 4) throw DecodeError("a CDR payload of " + std::to_string(payload.size()) + " bytes has no header");
-    if (payload[0] != 0x00 || payload[1] != 0x01) throw DecodeError("not little-endian plain CDR");
-    pos_ = 4;
-  }
-  template <typename T>
-  T get() {
-    align(sizeof(T));
-    need(sizeof(T));
-    T v;
-    std::memcpy(&v, data_.data() + pos_, sizeof(T));
-    pos_ += sizeof(T);
-    return v;
-  }
-  std::string string() {
-    const auto n = get<std::uint32_t>();
-    need(n);
-    std::string s(reinterpret_cast<const char*>(data_.data() + pos_), n == 0 ? 0 : n - 1);  // n counts the NUL
-    pos_ += n;
-    return s;
-  }
-
- private:
-  void align(std::size_t n) { pos_ = 4 + ((pos_ - 4 + n - 1) / n) * n; }  // relative to the body
-  void need(std::size_t n) const {
-    if (data_.size() - pos_ < n || pos_ > data_.size()) throw DecodeError("the CDR payload is too short");
-  }
-  const std::vector<std::uint8_t>& data_;
-  std::size_t pos_;
-};
 
 }  // namespace
 
@@ -108,7 +77,7 @@ std::map<std::string, IdlStruct> parse_idl(const std::string& text) {
 }
 
 std::vector<IdlValue> decode_cdr(const IdlStruct& type, const std::vector<std::uint8_t>& payload) {
-  Cursor in(payload);
+  cdr::Reader in(payload);
   std::vector<IdlValue> values;
   for (const IdlField& f : type.fields) {
     switch (f.kind) {

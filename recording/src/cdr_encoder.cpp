@@ -1,33 +1,14 @@
 #include "subtask/recording/cdr_encoder.hpp"
 
-#include <cstring>
 #include <limits>
+
+#include "cdr_stream.hpp"
 
 namespace subtask::recording {
 namespace {
 
 using Kind = IdlField::Kind;
 
-class Out {
- public:
-  Out() : bytes_{0x00, 0x01, 0x00, 0x00} {}  // CDR_LE, no options
-  template <typename T>
-  void put(T v) {
-    bytes_.resize(4 + ((bytes_.size() - 4 + sizeof(T) - 1) / sizeof(T)) * sizeof(T), 0);  // align in the body
-    const auto at = bytes_.size();
-    bytes_.resize(at + sizeof(T));
-    std::memcpy(bytes_.data() + at, &v, sizeof(T));
-  }
-  void string(const std::string& s) {
-    put(static_cast<std::uint32_t>(s.size() + 1));  // the length counts the NUL
-    bytes_.insert(bytes_.end(), s.begin(), s.end());
-    bytes_.push_back(0);
-  }
-  std::vector<std::uint8_t> take() { return std::move(bytes_); }
-
- private:
-  std::vector<std::uint8_t> bytes_;
-};
 
 template <typename T>
 const T& as(const IdlField& f, const IdlValue& v, const char* expected) {
@@ -58,7 +39,7 @@ std::vector<std::uint8_t> encode_cdr(const IdlStruct& type, const std::vector<Id
     throw EncodeError(type.name + " has " + std::to_string(type.fields.size()) + " fields, got " +
                       std::to_string(values.size()) + " values");
   }
-  Out out;
+  cdr::Writer out;
   for (std::size_t i = 0; i < values.size(); ++i) {
     const IdlField& f = type.fields[i];
     const IdlValue& v = values[i];

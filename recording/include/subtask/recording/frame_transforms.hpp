@@ -25,6 +25,6 @@ struct FrameTransform {
 
 std::vector<std::uint8_t> encode_frame_transforms(const std::vector<FrameTransform>& transforms);
 // DecodeError (cdr_decoder.hpp) if the bytes are not such a message.
-std::vector<FrameTransform> decode_frame_transforms(const std::vector<std::uint8_t>& cdr);
+std::vector<FrameTransform> decode_frame_transforms(const std::vector<std::uint8_t>& payload);
 
 }  // namespace subtask::recording
