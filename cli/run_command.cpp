@@ -181,7 +181,7 @@ int launch(RunOptions o) {
     return runtime::kExitUsage;
   }
   if (config.dds.session.empty()) {  // a session of its own, unless told to join one
-    config.dds.session = "run-" + std::to_string(getpid());
+    config.dds.session = (config.dds.ros2 ? "run_" : "run-") + std::to_string(getpid());  // ROS 2 names have no '-'
     o.overrides.push_back("dds.session=" + config.dds.session);
   }
   std::fprintf(stderr, "subtask run: session %s (a node started elsewhere joins with --session %s --set dds.recorders=%d)\n",

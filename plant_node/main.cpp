@@ -4,9 +4,11 @@
 // (subtask/safety.hpp) takes over when the controller falls silent or a limit is left: the
 // plant then holds or brakes the arm, says so in plant_status and on stderr, and exits 3.
 #include <algorithm>
+#include <optional>
 #include <thread>
 #include <vector>
 
+#include "ros2/joint_statesPubSubTypes.h"
 #include "subtask/dds/convert.hpp"
 #include "subtask/dds/handshake.hpp"
 #include "subtask/dds/node.hpp"
@@ -19,6 +21,7 @@ namespace {
 using StateWriter = Writer<msg::JointState, msg::JointStatePubSubType>;
 using StatusWriter = Writer<msg::PlantStatus, msg::PlantStatusPubSubType>;
 using TorqueReader = Reader<msg::JointTorque, msg::JointTorquePubSubType>;
+using Ros2StateWriter = Writer<sensor_msgs::msg::JointState, sensor_msgs::msg::JointStatePubSubType>;
 
 class PlantNode {
  public:
@@ -28,7 +31,9 @@ class PlantNode {
         status_(participant_, topic::kPlantStatus, step_writer_qos(c.dds)),
         torque_(participant_, topic::kJointTorque, lockstep_reader_qos(c.dds)),
         handshake_(participant_, c, Role::plant),
-        plant_(c, simbody::make_plant) {}
+        plant_(c, simbody::make_plant), effort_(VectorN::Zero(c.model.dof)) {
+    if (c.dds.ros2) ros2_states_.emplace(participant_, kRos2JointStates, ros2_joint_states_qos());
+  }
 
   int run() {
     const runtime::DdsConfig& dds = config_.dds;
@@ -64,14 +69,21 @@ class PlantNode {
   }
 
   void publish_state(bool last) {
-    msg::JointState m = to_msg(plant_.state(), last);
+    const runtime::JointState state = plant_.state();
+    msg::JointState m = to_msg(state, last);
     if (!state_.write(m)) throw NodeError("could not publish joint_state " + std::to_string(m.k()));
+    if (ros2_states_ && state.k != ros2_published_k_) {  // once per state, not per repair
+      sensor_msgs::msg::JointState r = to_ros2(state, config_.model, effort_);
+      if (!ros2_states_->write(r)) throw NodeError("could not publish joint_states " + std::to_string(state.k));
+      ros2_published_k_ = state.k;
+    }
   }
 
   // Applies one torque (or the safe state) and fills in what happened (publish_status() sends it).
   void apply(const runtime::JointTorque& torque, msg::PlantStatus& status) {
     const std::int64_t k = plant_.state().k;
     const PlantStepStatus ps = plant_.apply(torque);
+    effort_ = torque.tau;
     clamped_steps_ += ps.clamped;
     const SafetySupervisor& safety = plant_.safety();
     if (update_plant_status(k, static_cast<double>(k) * config_.plant.dt, ps, safety, clamped_steps_, status)) {
@@ -181,6 +193,9 @@ class PlantNode {
   runtime::PlantComponent plant_;
   std::uint64_t clamped_steps_ = 0;
   std::uint64_t states_resent_ = 0;
+  std::optional<Ros2StateWriter> ros2_states_;  // dds.ros2
+  std::int64_t ros2_published_k_ = -1;
+  VectorN effort_;  // the torque given for the last step [N m]
 };
 
 }  // namespace

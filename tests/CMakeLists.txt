@@ -135,11 +135,17 @@ add_test(NAME cli_test COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_test.sh $<TA
   ${PROJECT_SOURCE_DIR})
 set_tests_properties(cli_test PROPERTIES TIMEOUT 120)
 
+# A ROS 2-style subscriber of the plant's joint states (dds_ros2_wire), from Fast DDS and ROS 2's
+# message definitions only.
+add_executable(ros2_subscriber ros2_subscriber.cpp)
+target_link_libraries(ros2_subscriber PRIVATE subtask::idl)
+set_target_properties(ros2_subscriber PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
+
 # The DDS system, process by process (tests/dds_test.sh); each case in its own DDS domain.
 set(dds_domain 40)
 foreach(case lockstep_matches_in_process transports_agree realtime watchdog_lockstep subtask_switch two_hosts
     nodes_by_hand concurrent_runs commands_in_order plant_memory_flat handshake start_race watchdog_realtime
-    watchdog_by_hand secure)
+    watchdog_by_hand secure ros2_wire)
   add_test(NAME dds_${case} COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/dds_test.sh ${case}
     ${CMAKE_BINARY_DIR}/bin ${PROJECT_SOURCE_DIR} ${dds_domain})
   set_tests_properties(dds_${case} PROPERTIES TIMEOUT 400 SKIP_RETURN_CODE 77)

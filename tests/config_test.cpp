@@ -103,6 +103,21 @@ TEST(RunConfig, OverridesSetNestedKeys) {
                ConfigError);
 }
 
+TEST(RunConfig, Ros2NamesTopicsAsRos2AndRefusesNamesRos2Refuses) {
+  const std::string paper = test::source_path("configs/paper_sim1.json");
+  const RunConfig c = load_run_config(paper, {"dds.ros2=true", "dds.session=run_42"});
+  EXPECT_EQ(c.dds.topic_name("joint_state"), "rt/subtask/run_42/joint_state");
+  EXPECT_EQ(load_run_config(paper).dds.topic_name("joint_state"), "subtask/joint_state");
+  for (const char* bad : {"dds.prefix=sub-task/", "dds.prefix=subtask", "dds.prefix=1st/", "dds.session=run-42"}) {
+    try {
+      load_run_config(paper, {"dds.ros2=true", bad});
+      ADD_FAILURE() << bad << " accepted";
+    } catch (const ConfigError& e) {
+      EXPECT_NE(std::string(e.what()).find("ROS 2"), std::string::npos) << e.what();
+    }
+  }
+}
+
 // The accepted keys, read off the reader itself (run_config_keys()).
 bool numeric(const KeyInfo& key) {
   return key.kind == "number" || key.kind == "integer" || key.kind == "per_joint" || key.kind == "numbers";

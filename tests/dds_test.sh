@@ -230,6 +230,59 @@ secure)
   [ "$(field "$tmp/eavesdrop.json" "['messages']")" = 0 ] || fail "a recorder without an identity received: $(cat "$tmp/eavesdrop.json")"
   pass ;;
 
+ros2_wire)
+  # dds.ros2: every topic under ROS 2's names ("rt/...", "subtask::msg::dds_::T_"), the lockstep
+  # run still bit-identical to the in-process one, and a subscriber built from ROS 2's message
+  # definitions alone gets every joint state on rt/<namespace>/joint_states: the URDF's joint
+  # names, the simulated time as stamp, exactly the recorded q and qd. The trajectory starts
+  # once that subscriber has matched, so the run's first state is after it.
+  cfg=$src/configs/paper_sim1.json
+  ros2=(--set dds.ros2=true --set duration=2)
+  ref=$(sim_hash "$cfg" --set duration=2) || fail "sim"
+  prefix=test_${suite}_${case_name}/
+  timeout 300 "$bin/subtask" run "$cfg" "${ros2[@]}" --local plant_node,controller_node --session ros2 --out "$tmp/run" \
+    "${dds[@]}" >"$tmp/run.json" 2>"$tmp/run.err" &
+  launcher=$!
+  children+=("$launcher")
+  "$bin/ros2_subscriber" "$src/configs/dds_profiles.xml" loopback "$domain" "rt/${prefix}ros2/joint_states" 2001 \
+    "$tmp/states.csv" 120 >"$tmp/sub.out" 2>"$tmp/sub.err" &
+  subscriber=$!
+  children+=("$subscriber")
+  for _ in $(seq 2400); do  # until it has matched the plant: a generous deadline, no fixed sleep
+    grep -q matched "$tmp/sub.out" && break
+    kill -0 "$subscriber" 2>/dev/null || break
+    sleep 0.05
+  done
+  grep -q matched "$tmp/sub.out" || fail "the ROS 2 subscriber never matched: $(cat "$tmp/sub.err" "$tmp/run.err")"
+  timeout 300 "$bin/trajectory_node" --config "$cfg" "${ros2[@]}" --session ros2 --set dds.recorders=1 "${dds[@]}" \
+    2>"$tmp/t.err" || fail "trajectory_node: $(cat "$tmp/t.err")"
+  wait "$launcher" || fail "run: $(cat "$tmp/run.err")"
+  wait "$subscriber" || fail "the ROS 2 subscriber: $(cat "$tmp/sub.err")"
+  [ "$(field "$tmp/run.json" "['state_sha256']")" = "$ref" ] || fail "with dds.ros2 the run differs from the in-process one"
+  "$bin/subtask" export "$tmp/run/run.mcap" --csv "$tmp/csv" >/dev/null || fail "export"
+  "$bin/subtask" info "$tmp/run/run.mcap" >"$tmp/info.json" || fail "info"
+  /usr/bin/python3 - "$tmp" "$prefix" "$src/robots/lwa4d.urdf" <<'PY' || fail "the ROS 2 joint states"
+import csv, glob, json, sys
+import xml.etree.ElementTree as ET
+tmp, prefix, urdf = sys.argv[1:]
+names = [j.get("name") for j in ET.parse(urdf).getroot().iter("joint") if j.get("type") == "revolute"]
+topics = [t["topic"] for t in json.load(open(f"{tmp}/info.json"))["topics"]]
+assert all(t.startswith(f"rt/{prefix}ros2/") for t in topics), topics
+states = list(csv.DictReader(open(glob.glob(f"{tmp}/csv/*_joint_state.csv")[0])))
+got = list(csv.reader(open(f"{tmp}/states.csv")))
+assert len(got) == len(states) == 2001, (len(got), len(states))
+for row, state in zip(got, states):
+    sec, nanosec, frame = int(row[0]), int(row[1]), row[2]
+    assert frame == "arm_base_link" and row[3:10] == names, row[:10]
+    assert sec * 1_000_000_000 + nanosec == round(float(state["t"]) * 1e9), (row[:2], state["t"])
+    values = [float(v) for v in row[10:]]
+    q = [float(state[f"q_{i}"]) for i in range(7)]
+    qd = [float(state[f"qd_{i}"]) for i in range(7)]
+    assert values[:7] == q and values[7:14] == qd and len(values) == 21, (state["k"], values, q)
+print("2001 joint states, every one with its names, stamp, q and qd")
+PY
+  pass ;;
+
 nodes_by_hand)
   # Nodes started by hand in any order wait for their peers and finish the run; SIGINT stops
   # each cleanly (exit 130) with nothing of its own left in /dev/shm.

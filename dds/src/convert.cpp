@@ -1,5 +1,7 @@
 #include "subtask/dds/convert.hpp"
 
+#include <cmath>
+
 namespace subtask::dds {
 namespace {
 
@@ -80,6 +82,21 @@ bool update_plant_status(std::int64_t k, double t, const PlantStepStatus& ps, co
   }
   if (status.message().size() == 0 && !safety.first_violation().empty()) status.message(bounded(safety.first_violation()));
   return false;
+}
+
+sensor_msgs::msg::JointState to_ros2(const runtime::JointState& s, const RobotModel& model, const VectorN& effort) {
+  sensor_msgs::msg::JointState m;
+  const std::int64_t ns = std::llround(s.t * 1e9);
+  m.header().stamp().sec(static_cast<std::int32_t>(ns / 1000000000));
+  m.header().stamp().nanosec(static_cast<std::uint32_t>(ns % 1000000000));
+  m.header().frame_id(model.base_link);
+  std::vector<std::string> names;
+  for (int i = 0; i < model.dof; ++i) names.push_back(model.joint(i).name);
+  m.name(names);
+  m.position(seq(s.q));
+  m.velocity(seq(s.qd));
+  m.effort(seq(effort));
+  return m;
 }
 
 runtime::JointState from_msg(const msg::JointState& m) {

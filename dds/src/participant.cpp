@@ -1,5 +1,7 @@
 #include "subtask/dds/participant.hpp"
 
+#include "subtask/dds/topics.hpp"
+
 #include <fastdds/dds/domain/DomainParticipantFactory.hpp>
 #include <cstdio>
 #include <filesystem>
@@ -112,6 +114,7 @@ eprosima::fastdds::dds::Topic* Participant::topic(const std::string& name,
                                                   eprosima::fastdds::dds::TypeSupport& type) {
   const std::string full = config_.topic_name(name);
   if (const auto it = topics_.find(full); it != topics_.end()) return it->second;
+  type->setName(wire_type_name(type.get_type_name(), config_).c_str());
   if (type.register_type(participant_) != ReturnCode_t::RETCODE_OK) {
     throw DdsError("could not register the type " + type.get_type_name());
   }

@@ -121,6 +121,26 @@ DataReaderQos lockstep_reader_qos(const runtime::DdsConfig& dds) {
   return qos;
 }
 
+std::string wire_type_name(const std::string& type, const runtime::DdsConfig& dds) {
+  const auto last = type.rfind("::");
+  if (!dds.ros2 || last == std::string::npos || type.find("::dds_::") != std::string::npos) return type;
+  return type.substr(0, last) + "::dds_::" + type.substr(last + 2) + "_";
+}
+
+DataWriterQos ros2_joint_states_qos() {
+  constexpr int kDepth = 4096;
+  DataWriterQos qos = DATAWRITER_QOS_DEFAULT;
+  qos.reliability().kind = RELIABLE_RELIABILITY_QOS;
+  qos.durability().kind = VOLATILE_DURABILITY_QOS;
+  qos.history().kind = KEEP_LAST_HISTORY_QOS;
+  qos.history().depth = kDepth;
+  qos.resource_limits().max_samples = kDepth;
+  qos.resource_limits().max_samples_per_instance = kDepth;
+  qos.data_sharing().off();
+  heartbeat_often(qos);
+  return qos;
+}
+
 DataWriterQos event_writer_qos(const runtime::DdsConfig& dds) {
   DataWriterQos qos = DATAWRITER_QOS_DEFAULT;
   deep_reliable(qos, TRANSIENT_LOCAL_DURABILITY_QOS, KEEP_LAST_HISTORY_QOS);

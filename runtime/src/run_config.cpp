@@ -6,6 +6,7 @@
 #include <filesystem>
 #include <iomanip>
 #include <limits>
+#include <regex>
 #include <sstream>
 
 #include "subtask/bounded_read.hpp"
@@ -99,6 +100,15 @@ void read_dds(ObjectReader dds, const std::string& base_dir, DdsConfig& d) {
   d.resend_period = dds.number("resend_period", d.resend_period, 0.001, 1.0);
   d.recorders = static_cast<int>(dds.integer("recorders", d.recorders, 0, 16));
   d.data_sharing = dds.boolean("data_sharing", d.data_sharing);
+  d.ros2 = dds.boolean("ros2", d.ros2);
+  if (d.ros2) {  // ROS 2 names: tokens of letters, digits and '_', not starting with a digit
+    if (!std::regex_match(d.prefix, std::regex(R"(([A-Za-z_]\w*/)*)"))) {
+      dds.fail("prefix", "'" + d.prefix + "' is not a ROS 2 namespace (dds.ros2): tokens of letters, digits and '_', each ending in '/'");
+    }
+    if (!std::regex_match(d.session, std::regex(R"(([A-Za-z_]\w*)?)"))) {
+      dds.fail("session", "'" + d.session + "' is not a ROS 2 name (dds.ros2): letters, digits and '_', not starting with a digit");
+    }
+  }
   d.security = dds.string("security", d.security);
   if (!d.security.empty() && std::filesystem::path(d.security).is_relative()) {
     d.security = (std::filesystem::path(base_dir) / d.security).lexically_normal().string();

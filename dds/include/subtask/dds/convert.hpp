@@ -1,6 +1,7 @@
 // IDL samples <-> the runtime's plain samples. Bounded sequences carry exactly the used size.
 #pragma once
 
+#include "ros2/joint_states.h"
 #include "subtask/msg/subtask.h"
 #include "subtask/runtime/components.hpp"
 
@@ -16,6 +17,10 @@ msg::ControllerStatus to_msg(std::int64_t k, double t, const std::string& subtas
 // (the realtime fields are the caller's). True if the safe state tripped at this step.
 bool update_plant_status(std::int64_t k, double t, const PlantStepStatus& ps, const SafetySupervisor& safety,
                          std::uint64_t clamped_steps, msg::PlantStatus& status);
+
+// ROS 2's sensor_msgs/msg/JointState of `s` (dds.ros2): the stamp the simulated time, the
+// model's joint names, q, qd and `effort` [N m].
+sensor_msgs::msg::JointState to_ros2(const runtime::JointState& s, const RobotModel& model, const VectorN& effort);
 
 runtime::JointState from_msg(const msg::JointState& m);
 runtime::JointTorque from_msg(const msg::JointTorque& m);

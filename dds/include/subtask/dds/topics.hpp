@@ -60,6 +60,16 @@ const std::vector<TopicInfo>& project_topics();
 // The project topic named `topic`; DdsError naming the known ones otherwise.
 const TopicInfo& find_topic(const std::string& topic);
 
+// The type name on the wire: the IDL name, or with dds.ros2 ROS 2's "subtask::msg::dds_::T_"
+// (a name already in that form stays).
+std::string wire_type_name(const std::string& type, const runtime::DdsConfig& dds);
+
+// dds.ros2: the plant's sensor_msgs/msg/JointState (idl/ros2/joint_states.idl), one per state.
+inline constexpr const char* kRos2JointStates = "joint_states";
+// RELIABLE and VOLATILE as ROS 2's default subscriptions, KEEP_LAST 4096: the plant never waits
+// for a ROS 2 subscriber, and one that falls 4096 states behind loses the oldest.
+eprosima::fastdds::dds::DataWriterQos ros2_joint_states_qos();
+
 // Whether `topic` carries step data (VOLATILE: its readers must be matched before step 0).
 bool is_step_topic(const std::string& topic);
 // How many readers a writer of step topic `topic` waits for before announcing: the nodes that

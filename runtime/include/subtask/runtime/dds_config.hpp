@@ -13,9 +13,13 @@ struct DdsConfig {
   std::string prefix = "subtask/";   // topic names start with it (several runs per domain)
   std::string session;               // a run's own topics: "" for hand-started nodes (and tools
                                      // that join them); `subtask run` picks one per run
-  // The DDS topic name of `topic`: prefix, then "session/" unless the session is "".
+  bool ros2 = false;                 // ROS 2's wire conventions: topics "rt/" + the name below,
+                                     // types "subtask::msg::dds_::T_", and the plant's
+                                     // sensor_msgs/JointState on joint_states (docs/topics.md)
+  // The DDS topic name of `topic`: prefix, then "session/" unless the session is "" (ROS 2: the
+  // namespace), "rt/" first with ros2.
   std::string topic_name(const std::string& topic) const {
-    return prefix + (session.empty() ? "" : session + "/") + topic;
+    return (ros2 ? "rt/" : "") + prefix + (session.empty() ? "" : session + "/") + topic;
   }
   double peer_timeout = 10.0;        // [s] a peer silent this long ends the run
   double resend_period = 0.02;       // [s] lockstep: the plant sends joint_state k again when
