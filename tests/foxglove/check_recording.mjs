@@ -1,10 +1,12 @@
 // Reads a subtask recording with the reference MCAP library (@mcap/core) and decodes every
-// message with Foxglove's own OMG IDL deserializer, then compares each value with the CSV
+// message with Foxglove's own OMG IDL deserializer, checks the link frames' schema against
+// Foxglove's published one (@foxglove/schemas), then compares each value with the CSV
 // files of `subtask export`, and the robot description it carries (attachment and metadata,
 // through the summary's indexes) with the URDF file.
 //   usage: node check_recording.mjs FILE.mcap CSV_DIR URDF
 import { McapIndexedReader, McapStreamReader } from "@mcap/core";
 import { parseIDL } from "@foxglove/omgidl-parser";
+import foxgloveSchemas from "@foxglove/schemas/dist/internal/schemas.js";
 import { MessageReader } from "@foxglove/omgidl-serialization";
 import fs from "node:fs";
 import path from "node:path";
@@ -89,7 +91,28 @@ for (const [topic, messages] of decoded) {
   });
   check(mismatches === 0, `${topic}: ${mismatches} values differ from the CSV export`);
 }
-// 4. The link frames, composed from the base along the chain, put the end effector where the
+// 4. The link frames' schema is Foxglove's published one (@foxglove/schemas): every struct it
+// uses, field for field, in order, with the same types (Foxglove's Timestamp is OMG IDL's Time;
+// the parser names primitives as Foxglove does: float64, uint32, string).
+const frameSchema = [...reader.schemasById.values()].find((schema) => schema.name === "foxglove::FrameTransforms");
+check(frameSchema !== undefined, "a foxglove::FrameTransforms schema");
+const ours = new Map(parseIDL(new TextDecoder().decode(frameSchema.data)).map((d) => [d.name, d.definitions]));
+const idlName = (schema) => `foxglove::${schema.name === "Timestamp" ? "Time" : schema.name}`;
+const compared = new Set();
+const compareStruct = (schema) => {
+  if (compared.has(schema.name)) return;
+  compared.add(schema.name);
+  const fields = ours.get(idlName(schema)) ?? [];
+  const expected = schema.fields.map((f) => [f.name, f.type.type === "nested" ? idlName(f.type.schema) : f.type.name,
+                                              f.array !== undefined]);
+  const got = fields.map((f) => [f.name, f.type, f.isArray === true]);
+  check(JSON.stringify(got) === JSON.stringify(expected), `${idlName(schema)}: ${JSON.stringify(got)} is Foxglove's ${JSON.stringify(expected)}`);
+  for (const f of schema.fields) if (f.type.type === "nested") compareStruct(f.type.schema);
+};
+compareStruct(foxgloveSchemas.foxgloveMessageSchemas.FrameTransforms);
+check(compared.size === 5, `compared ${[...compared].join(", ")}`);
+
+// 5. The link frames, composed from the base along the chain, put the end effector where the
 // controller measured it (x = x_d - e) at every step: the transforms are the core's FK.
 const compose = ([p, q], [t, r]) => {  // (p, q) * (t, r): quaternions x, y, z, w
   const [x, y, z, w] = q;
@@ -118,7 +141,7 @@ console.log(`link frames: the composed chain is the controller's x within ${wors
 check(frames.length === status.length + 1 && worst < 1e-9,
       `${frames.length} frame messages; the composed chain is the controller's x within ${worst.toExponential(2)} m`);
 
-// 5. The robot description: the URDF byte for byte, as an attachment (its CRC validated) and
+// 6. The robot description: the URDF byte for byte, as an attachment (its CRC validated) and
 // in the metadata, both found through the summary's indexes.
 const urdf = new Uint8Array(fs.readFileSync(urdfPath));
 const sameBytes = (a, b) => a.length === b.length && a.every((v, i) => v === b[i]);
