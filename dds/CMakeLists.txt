@@ -11,5 +11,6 @@ subtask_add_library(dds
   src/handshake.cpp
   src/step_collector.cpp
   src/recorder.cpp
-  src/in_process_recorder.cpp)
+  src/in_process_recorder.cpp
+  src/recorded_arm.cpp)
 target_link_libraries(subtask_dds PUBLIC subtask::idl subtask::runtime subtask::recording)

@@ -4,9 +4,9 @@
 
 #include "subtask/dds/convert.hpp"
 #include "subtask/dds/raw_type.hpp"
+#include "subtask/dds/recorded_arm.hpp"
 #include "subtask/dds/recorder.hpp"
 #include "subtask/dds/topics.hpp"
-#include "subtask/recording/frame_transforms.hpp"
 #include "subtask/msg/subtaskPubSubTypes.h"
 
 namespace subtask::dds {
