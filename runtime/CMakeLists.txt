@@ -14,12 +14,13 @@ find_package(CLI11 2 REQUIRED)  # every program's command line
 target_link_libraries(subtask_runtime PUBLIC subtask::core nlohmann_json::nlohmann_json CLI11::CLI11
   PRIVATE subtask::urdf OpenSSL::Crypto ${CMAKE_DL_LIBS})
 
-# --version: the project's version and, in a git checkout, its revision (at configure time).
-set(SUBTASK_GIT_REVISION "")
-find_package(Git QUIET)
-if(GIT_FOUND AND EXISTS ${PROJECT_SOURCE_DIR}/.git)
-  execute_process(COMMAND ${GIT_EXECUTABLE} -C ${PROJECT_SOURCE_DIR} describe --always --dirty
-    OUTPUT_VARIABLE SUBTASK_GIT_REVISION OUTPUT_STRIP_TRAILING_WHITESPACE ERROR_QUIET)
-endif()
-configure_file(src/version.hpp.in ${CMAKE_CURRENT_BINARY_DIR}/generated/version.hpp @ONLY)
+# --version: the project's version and, in a git checkout, its revision (at every build).
+set(version_header ${CMAKE_CURRENT_BINARY_DIR}/generated/version.hpp)
+add_custom_target(subtask_version
+  COMMAND ${CMAKE_COMMAND} -DIN=${CMAKE_CURRENT_SOURCE_DIR}/src/version.hpp.in -DOUT=${version_header}
+    -DSOURCE_DIR=${PROJECT_SOURCE_DIR} -DPROJECT_VERSION=${PROJECT_VERSION} -P ${PROJECT_SOURCE_DIR}/cmake/version.cmake
+  BYPRODUCTS ${version_header}
+  COMMENT "version.hpp"
+  VERBATIM)
+add_dependencies(subtask_runtime subtask_version)
 target_include_directories(subtask_runtime PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/generated)
