@@ -154,6 +154,9 @@ class PlantNode {
       next += dt;
       std::this_thread::sleep_until(next);
       const auto now = Clock::now();
+      // More than a period late (a busy machine): the clock starts again from now. Like a
+      // drive, the plant never runs ticks back to back to catch up; the lateness is jitter.
+      if (now - next > dt) next = now;
       const double period_us = std::chrono::duration<double, std::micro>(now - last_tick).count();
       last_tick = now;
       if (k > 0 && !plant_.safety().tripped()) {

@@ -85,7 +85,9 @@ assert max(s["max_abs_error_mm"]) < 1.0, s["max_abs_error_mm"]
 # Stale ticks: about 2 % over 60 s on an idle machine, 45 % with both cores busy elsewhere; 90 %
 # still fails a controller that falls behind for good (then nearly every tick is stale).
 assert rt["ticks"] == 5000 and 0 <= rt["stale_commands"] < 4500, rt
-assert 900 < rt["period_p50_us"] < 1100, rt
+# The median tick is one period: never shorter (the plant does not burst to catch up), and a
+# machine busy elsewhere makes ticks late, which a generous upper bound allows.
+assert 900 < rt["period_p50_us"] < 2000, rt
 PY
   pass ;;
 

@@ -23,11 +23,13 @@ const check = (ok, what) => {
   }
 };
 
-// 1. Every record, in order, with every CRC validated.
+// 1. Every record, in file order, with every CRC validated; the messages kept in that order
+// (the CSV export's), as the indexed reader orders them by log time, and events share one.
 const stream = new McapStreamReader({ validateCrcs: true });
 stream.append(bytes);
 let records = 0;
-for (let r; (r = stream.nextRecord()); ) records++;
+const inFileOrder = [];
+for (let r; (r = stream.nextRecord()); records++) if (r.type === "Message") inFileOrder.push(r);
 check(stream.done(), `the stream reader read the whole file (${records} records)`);
 
 // 2. Through the summary: statistics, chunk indexes and message indexes.
@@ -38,9 +40,12 @@ const readable = {
 const reader = await McapIndexedReader.Initialize({ readable });
 check(reader.chunkIndexes.length > 0, "the file has chunk indexes");
 
+let indexed = 0;
+for await (const message of reader.readMessages()) indexed++;
+check(indexed === inFileOrder.length, `the indexes lead to ${indexed} messages, the file holds ${inFileOrder.length}`);
 const decoders = new Map();
-const decoded = new Map();  // topic -> [value]
-for await (const message of reader.readMessages()) {
+const decoded = new Map();  // topic -> [value], in file order
+for (const message of inFileOrder) {
   const channel = reader.channelsById.get(message.channelId);
   const schema = reader.schemasById.get(channel.schemaId);
   if (!decoders.has(schema.id)) {
