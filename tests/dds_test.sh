@@ -108,9 +108,11 @@ watchdog_lockstep|watchdog_realtime)
       out=$tmp/$victim-$sig
       duration=3
       [ "$sig/$mode" = KILL/lockstep ] && duration=600  # killed long before its end
-      # The controller's hold is what a lost trajectory must cause: the plant's watchdog gets a
-      # timeout a busy machine cannot reach (the controller itself may miss 20 ticks there).
-      timeout=0.02
+      # Realtime: 50 ms, not the default 20 ms a busy machine can miss by itself (the plant
+      # then holds the arm before the victim is hit: "controller_node is not running"). The
+      # controller's hold is what a lost trajectory must cause: there the plant's watchdog gets
+      # a timeout a busy machine cannot reach.
+      timeout=0.05
       [ "$victim/$mode" = trajectory_node/realtime ] && timeout=1
       "$bin/subtask" run "$cfg" --set mode="$mode" --set duration=$duration --set plant.command_timeout=$timeout \
         "${dds[@]}" --out "$out" >"$out.json" 2>"$out.err" &
