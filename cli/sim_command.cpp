@@ -3,9 +3,8 @@
 #include <filesystem>
 #include <iostream>
 #include <memory>
-#include <unistd.h>
-
 #include <optional>
+#include <unistd.h>
 
 #include "subtask/dds/in_process_recorder.hpp"
 #include "subtask/simbody/simbody_plant.hpp"

@@ -102,7 +102,9 @@ endif()
 # preloaded, which no reader of the README does.
 add_test(NAME readme_commands COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/readme_test.sh ${CMAKE_BINARY_DIR}
   ${PROJECT_SOURCE_DIR})
-set_tests_properties(readme_commands PROPERTIES TIMEOUT 900 SKIP_RETURN_CODE 77)
+# Alone: it compiles C and Rust and runs a dozen simulations, a load under which other cases'
+# runs stalled (dds_commands_in_order: its launcher acknowledged nothing for 10 s).
+set_tests_properties(readme_commands PROPERTIES TIMEOUT 900 SKIP_RETURN_CODE 77 RUN_SERIAL TRUE)
 if(SUBTASK_SANITIZE)
   set_tests_properties(readme_commands PROPERTIES DISABLED TRUE)
 endif()
