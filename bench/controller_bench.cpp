@@ -43,7 +43,9 @@ void c_abi_controller_update(benchmark::State& st, const std::string& subtask) {
   const VectorN& K_N = c.controller.params.K_N;  // the same value on every joint in the paper's configs
   subtask_controller_params params{subtask.c_str(), c.controller.params.kp, c.controller.params.kv,
                                    K_N.size() > 0 ? K_N[0] : kPaperNullSpaceGain, c.controller.gains.manipulability,
-                                   c.controller.params.coriolis_compensation};
+                                   c.controller.params.coriolis_compensation,
+                                   c.controller.params.null_space_law == NullSpaceLaw::exact ? SUBTASK_NULL_SPACE_LAW_EXACT
+                                                                                             : SUBTASK_NULL_SPACE_LAW_PAPER};
   if (subtask_model_load(c.urdf_path.c_str(), nullptr, nullptr, &model) != SUBTASK_OK ||
       subtask_controller_new(model, &params, &controller) != SUBTASK_OK) {
     st.SkipWithError(subtask_last_error());

@@ -28,7 +28,9 @@ class Run:
         with open(os.path.join(run_dir, "summary.json")) as f:
             self.summary = json.load(f)
         self.name = os.path.basename(os.path.normpath(run_dir))
-        self.label = f"{self.name}: {self.summary['subtask']}"
+        self.law = self.summary.get("null_space_law", "paper")  # older summaries: the paper's
+        self.subtask = self.summary["subtask"] + (" (exact law)" if self.law == "exact" else "")
+        self.label = f"{self.name}: {self.subtask}"
         self.topics = {}
         for file in os.listdir(csv_dir):
             path = os.path.join(csv_dir, file)
@@ -124,7 +126,7 @@ def compare(runs, out, name, title, subtasks, series, ylabel):
     fig, ax = plt.subplots(figsize=(8, 3.4))
     for run in chosen:
         t, y = series(run)
-        ax.plot(t, y, label=PAPER_LABEL.get(run.summary["subtask"], run.label))
+        ax.plot(t, y, label=PAPER_LABEL.get(run.summary["subtask"], run.label) if run.law == "paper" else run.label)
     ax.set(title=title, xlabel="t [s]", ylabel=ylabel)
     ax.grid(alpha=0.3), ax.legend()
     return save(fig, out, name)
@@ -143,6 +145,18 @@ def manipulability(run):
 def en_norm(run):
     cs = run.topic("controller_status")
     return cs["t"], np.linalg.norm(run.columns("controller_status", "eN_dot", len(run.summary["velocity_limits"])), axis=1)
+
+
+def fig_null_space_law(runs, out):
+    """|eN_dot| of runs with the paper's and the exact null-space law (docs/null_space_law.md),
+    on a log scale: the paper's law leaves the residual of the term its proof drops."""
+    fig, ax = plt.subplots(figsize=(8, 3.4))
+    for run in runs:
+        t, y = en_norm(run)
+        ax.semilogy(t, np.maximum(y, 1e-12), label=f"{run.label}, dt = {run.summary['dt']:g} s")
+    ax.set(title="|eN_dot|: the paper's null-space law (Eq. 14) and the exact law", xlabel="t [s]", ylabel="[rad/s]")
+    ax.grid(alpha=0.3), ax.legend()
+    return save(fig, out, "fig_null_space_law.png")
 
 
 def fig_arm(runs, out):
@@ -178,7 +192,7 @@ def report(runs, figures, out):
             "|---|---|---|---|---|---|---|---|---|---|---|---|"]
     for run in runs:
         s = run.summary
-        rows.append(f"| {run.name} | {s['subtask']} | {s['dt']:g} | {s['steps']} | "
+        rows.append(f"| {run.name} | {run.subtask} | {s['dt']:g} | {s['steps']} | "
                     + " / ".join(f"{v:.4f}" for v in s["max_abs_error_mm"])
                     + f" | {s['rms_error_mm']:.4f} | {s['mean_qd_norm']:.4f} | {s['max_qd_norm']:.4f} | "
                     f"{s['mean_manipulability']:.5f} / {s['min_manipulability']:.5f} | {s['final_eN_norm']:.3g} | "
@@ -215,6 +229,8 @@ def main(argv):
                                                     ("manipulability",), en_norm, "[rad/s]")),
         ("The arm at six instants of each run", fig_arm(runs, out)),
     ]
+    if len({run.law for run in runs}) > 1:
+        figures.append(("The null-space laws: |eN_dot|", fig_null_space_law(runs, out)))
     report(runs, figures, out)
     print(os.path.join(out, "report.md"))
     return 0

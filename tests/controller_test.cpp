@@ -261,6 +261,84 @@ TEST_P(EverySubtask, MainTaskAccelerationIsExactWithTheModelsDynamics) {
 INSTANTIATE_TEST_SUITE_P(Subtasks, EverySubtask,
                          ::testing::Values("none", "min_motion", "manipulability", "joint_limits"));
 
+// The null-space error's rate along the closed loop (plant = model, N = G + C qd), by central
+// differences of the eN_dot the controller reports: d/dt eN_dot at (q, qd) moving with qd and
+// the qdd its torque gives. docs/null_space_law.md: P d/dt eN_dot = -K_N eN_dot + r, with the
+// residual r = P Jdot+ J qd for the paper's law and r = 0 for the exact law.
+class NullSpaceLaws : public ::testing::TestWithParam<std::string> {};
+
+TEST_P(NullSpaceLaws, NullSpaceErrorRateIsTheDesignedOneUpToTheDroppedTerm) {
+  for (const NullSpaceLaw law : {NullSpaceLaw::paper, NullSpaceLaw::exact}) {
+    ControllerParams params;
+    params.coriolis_compensation = true;
+    params.null_space_law = law;
+    SubtaskController controller(lwa4d(), params, make_subtask(GetParam(), {}));
+    test::RandomStates states(lwa4d(), 5);
+    int checked = 0;
+    double largest_residual = 0.0;
+    for (int s = 0; s < kStates; ++s) {
+      const VectorN q = states.q();
+      const VectorN qd = states.qd();
+      VectorN tau;
+      const ControllerStatus status = update(controller, q, qd, tau);
+      if (status.damped) continue;
+      ++checked;
+      Kinematics kin;
+      update_kinematics(lwa4d(), q, kin);
+      update_velocity_kinematics(qd, kin);
+      Dynamics dyn;
+      dyn.update(lwa4d(), kin);
+      MatrixN M;
+      VectorN G, Cqd;
+      dyn.mass_matrix(kin, M);
+      dyn.gravity_torques(kin, lwa4d().gravity_B, G);
+      dyn.coriolis_torques(kin, Cqd);
+      const VectorN qdd = M.lu().solve(tau - G - Cqd);
+      constexpr double h = 1e-6;
+      VectorN unused;
+      const VectorN rate = (update(controller, q + h * qd, qd + h * qdd, unused).eN_dot -
+                            update(controller, q - h * qd, qd - h * qdd, unused).eN_dot) / (2 * h);
+      const MatrixMN J = kin.J_BE.topRows(3);
+      const MatrixNM Jp = pinv(J);
+      const MatrixN P = MatrixN::Identity(7, 7) - Jp * J;
+      // Jdot+ by differences too, independent of the controller's identity for it.
+      const MatrixNM Jdot_pinv =
+          (pinv(task_jacobians(q + h * qd, qd).J) - pinv(task_jacobians(q - h * qd, qd).J)) / (2 * h);
+      const VectorN dropped = P * Jdot_pinv * J * qd;
+      const VectorN residual = P * rate + kPaperNullSpaceGain * status.eN_dot;
+      const VectorN expected = law == NullSpaceLaw::paper ? dropped : VectorN::Zero(7).eval();
+      const double scale = std::max({1.0, rate.norm(), kPaperNullSpaceGain * status.eN_dot.norm()});
+      ASSERT_TRUE(close(residual, expected, 0, 1e-6 * scale)) << "state " << s << ", law " << static_cast<int>(law);
+      largest_residual = std::max(largest_residual, dropped.norm());
+    }
+    EXPECT_GT(checked, 90);
+    EXPECT_GT(largest_residual, 1e-3) << "the dropped term was never large enough to tell the laws apart";
+  }
+}
+
+INSTANTIATE_TEST_SUITE_P(Subtasks, NullSpaceLaws, ::testing::Values("min_motion", "manipulability", "joint_limits"));
+
+// The exact law changes only the null-space acceleration: J thetaN_dd = 0 (Eq. 15-17) still,
+// so the main task's closed loop (Eq. 12) is the paper's.
+TEST(NullSpaceLaws, ExactLawLeavesTheMainTaskAlone) {
+  ControllerParams params;
+  params.null_space_law = NullSpaceLaw::exact;
+  SubtaskController controller(lwa4d(), params, make_subtask("manipulability", {}));
+  test::RandomStates states(lwa4d());
+  int checked = 0;
+  for (int s = 0; s < kStates; ++s) {
+    const VectorN q = states.q();
+    const VectorN qd = states.qd();
+    VectorN tau;
+    const ControllerStatus status = update(controller, q, qd, tau);
+    if (status.damped) continue;
+    ++checked;
+    const MatrixMN J = task_jacobians(q, qd).J;
+    ASSERT_TRUE(product_vanishes(J, status.thetaN_dd, 1e-10)) << "state " << s;
+  }
+  EXPECT_GT(checked, 90);
+}
+
 TEST(SubtaskController, StaysFiniteAtASingularityAndSaysItDamped) {
   SubtaskController controller(lwa4d(), ControllerParams{}, make_subtask("manipulability", {}));
   VectorN tau;

@@ -71,6 +71,9 @@ TEST_P(EverySubtask, ControllerUpdateAndPseudoInverseDoNotAllocate) {
   ControllerParams params;
   params.coriolis_compensation = true;
   SubtaskController controller(test::lwa4d(), params, make_subtask(GetParam(), SubtaskGains{}));
+  ControllerParams exact_params = params;
+  exact_params.null_space_law = NullSpaceLaw::exact;
+  SubtaskController exact(test::lwa4d(), exact_params, make_subtask(GetParam(), SubtaskGains{}));
   test::RandomStates states(test::lwa4d());
   const TaskSetpoint setpoint{Vector3(-0.4, 0.1, 0.6), Vector3(0.01, 0, 0), Vector3(0, 0.1, 0)};
   VectorN tau;
@@ -85,6 +88,7 @@ TEST_P(EverySubtask, ControllerUpdateAndPseudoInverseDoNotAllocate) {
     const VectorN q = states.q();
     const VectorN qd = states.qd();
     ok = controller.update(q, qd, setpoint, tau, status) && ok;
+    ok = exact.update(q, qd, setpoint, tau, status) && ok;
     update_kinematics(test::lwa4d(), q, kin);
     compute_pseudo_inverse(kin.J_BE.topRows(3), damped, pinv);
   }

@@ -257,6 +257,94 @@ TEST_P(NullSpaceDecay, NullSpaceErrorDecaysAtTheRateKNWithTheTaskAtRest) {
 
 INSTANTIATE_TEST_SUITE_P(Subtasks, NullSpaceDecay, ::testing::Values("min_motion", "manipulability"));
 
+// A paper simulation in closed loop at `dt` with full dynamics compensation (N = G + C qd),
+// started with a self-motion velocity of `perturbation` rad/s per joint (projected onto the null
+// space of J, so the task starts at rest on the curve) and run for `duration`: |eN_dot| at each
+// step, and its worst deviation from the designed decay |eN_dot(0)| e^(-K_N t), relative to
+// |eN_dot(0)|; with `predict`, the paper's residual as well.
+struct NullSpaceRun {
+  std::vector<double> eN;       // |eN_dot| [rad/s], per step
+  std::vector<double> dropped;  // |P Jdot+ J qd| / K_N [rad/s], per step (predict)
+  double worst = 0.0;           // max | |eN_dot| - |eN_dot(0)| e^(-K_N t) | / |eN_dot(0)|
+  double worst_task_m = 0.0;    // max |e| [m]
+};
+
+NullSpaceRun null_space_run(int simulation, const std::string& law, double K_N, double perturbation,
+                            double duration, double dt = 1e-4, bool predict = false) {
+  RunConfig config = paper_config(simulation, {"plant.dt=" + std::to_string(dt), "controller.coriolis_compensation=true",
+                                               "controller.K_N=" + std::to_string(K_N),
+                                               "controller.null_space_law=" + law});
+  const TrajectoryComponent trajectory(config);
+  ControllerComponent controller(config);
+  simbody::SimbodyPlant plant(config.model, config.plant);
+  Kinematics kin;
+  update_kinematics(config.model, config.q0, kin);
+  const auto projector = [](const Kinematics& k) {
+    const MatrixMN J = k.J_BE.topRows(3);
+    return (MatrixN::Identity(7, 7) - J.transpose() * (J * J.transpose()).inverse() * J).eval();
+  };
+  plant.reset(config.q0, projector(kin) * VectorN::Constant(7, perturbation));
+  NullSpaceRun run;
+  JointTorque torque;
+  ControllerStatus status;
+  double eN0 = 0.0;
+  const long steps = std::lround(duration / dt);
+  for (long k = 0; k < steps; ++k) {
+    const JointState state{plant.step_index(), plant.time(), plant.q(), plant.qd()};
+    EXPECT_TRUE(controller.compute(state, trajectory.at(k), torque, status));
+    if (k == 0) eN0 = status.eN_dot.norm();
+    run.eN.push_back(status.eN_dot.norm());
+    if (eN0 > 0.0) run.worst = std::max(run.worst, std::abs(run.eN.back() - eN0 * std::exp(-K_N * state.t)) / eN0);
+    run.worst_task_m = std::max(run.worst_task_m, status.e.norm());
+    if (predict) {  // P Jdot+ J qd = P Jdot^T (J J^T)^-1 J qd (the identity controller_test checks)
+      update_kinematics(config.model, state.q, kin);
+      update_velocity_kinematics(state.qd, kin);
+      const MatrixMN J = kin.J_BE.topRows(3), Jdot = kin.Jdot_BE.topRows(3);
+      run.dropped.push_back((projector(kin) * Jdot.transpose() * (J * J.transpose()).inverse() * J * state.qd).norm() /
+                            K_N);
+    }
+    if (plant.step(torque.tau).fault) {
+      ADD_FAILURE() << "the plant faulted at step " << k;
+      break;
+    }
+  }
+  return run;
+}
+
+double max_of(const std::vector<double>& v) { return *std::max_element(v.begin(), v.end()); }
+
+class ExactNullSpaceLaw : public ::testing::TestWithParam<int> {};
+
+// docs/null_space_law.md: with the exact law P d/dt eN_dot = -K_N eN_dot during motion, and as
+// eN_dot stays in the null space, d/dt |eN_dot| = -K_N |eN_dot|: from a perturbed start, |eN_dot|
+// follows the closed form while the arm tracks the curve (2 s, 16 time constants at K_N = 8).
+// Measured at 0.1 ms: 1.5e-3 and 8.5e-4 of |eN_dot(0)| for the exact law, halving at 0.05 ms
+// (the zero-order hold); 1.0e-2 and 5.2e-3 for the paper's (its residual, which does not halve).
+TEST_P(ExactNullSpaceLaw, NullSpaceErrorFollowsItsDesignedDecayDuringMotion) {
+  const NullSpaceRun exact = null_space_run(GetParam(), "exact", 8.0, 0.01, 2.0);
+  const NullSpaceRun paper = null_space_run(GetParam(), "paper", 8.0, 0.01, 2.0);
+  const NullSpaceRun finer = null_space_run(GetParam(), "exact", 8.0, 0.01, 2.0, 5e-5);
+  EXPECT_GT(exact.eN.front(), 0.01);
+  EXPECT_LT(exact.worst, 0.01) << "|eN_dot| left its designed decay by this much of |eN_dot(0)|";
+  EXPECT_NEAR(finer.worst / exact.worst, 0.5, 0.1) << "the exact law's deviation is not the zero-order hold's";
+  EXPECT_GT(paper.worst, 3 * exact.worst) << "the paper's law shows no residual";
+  EXPECT_LT(exact.worst_task_m, 5e-7);  // the main task is the same with either law
+  EXPECT_NEAR(paper.worst_task_m, exact.worst_task_m, 1e-9);
+}
+
+INSTANTIATE_TEST_SUITE_P(Paper, ExactNullSpaceLaw, ::testing::Values(2, 3));
+
+// Simulation 2 (min_motion, g = 0) from rest, 6 s at 0.1 ms, K_N = 100: the designed eN_dot is 0
+// throughout. The paper's law leaves the dropped term's residual, |eN_dot| ~ |P Jdot+ J qd| / K_N
+// (measured: max 1.86e-4 rad/s, predicted 1.78e-4); the exact law only the zero-order hold's
+// (8.4e-6).
+TEST(NullSpaceResidual, ThePapersLawLeavesTheDroppedTermTheExactLawNone) {
+  const NullSpaceRun exact = null_space_run(2, "exact", 100.0, 0.0, 6.0);
+  const NullSpaceRun paper = null_space_run(2, "paper", 100.0, 0.0, 6.0, 1e-4, true);
+  EXPECT_NEAR(max_of(paper.eN), max_of(paper.dropped), 0.1 * max_of(paper.dropped));
+  EXPECT_LT(max_of(exact.eN), 0.1 * max_of(paper.eN));
+}
+
 // The plant interface's two engines: the core's own forward dynamics and Simbody's, stepped by
 // the same loop, closed around the same controller.
 class PlantEngines : public ::testing::TestWithParam<int> {};

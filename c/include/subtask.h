@@ -69,9 +69,16 @@ typedef struct {
   double K_N;                /* null-space gain [1/s], every joint */
   double k;                  /* gain of the manipulability subtask f = k det(J J^T) */
   int coriolis_compensation; /* nonzero: N = G + C qd instead of G */
+  int null_space_law;        /* SUBTASK_NULL_SPACE_LAW_PAPER or _EXACT */
 } subtask_controller_params;
 
-/* The paper's values: manipulability, kp = kv = 100, K_N = 100, k = 50, no Coriolis term. */
+/* Eq. 14 as published, or with the term P Jdot+ J qd its proof drops (the null-space error then
+ * decays at K_N also while the arm moves; docs/null_space_law.md). */
+#define SUBTASK_NULL_SPACE_LAW_PAPER 0
+#define SUBTASK_NULL_SPACE_LAW_EXACT 1
+
+/* The paper's values: manipulability, kp = kv = 100, K_N = 100, k = 50, no Coriolis term, the
+ * paper's null-space law. */
 void subtask_controller_params_default(subtask_controller_params* params);
 
 typedef struct {

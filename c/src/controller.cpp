@@ -28,7 +28,8 @@ void subtask_controller_params_default(subtask_controller_params* params) {
   if (!params) return;
   const subtask::ControllerParams core;
   *params = subtask_controller_params{"manipulability", core.kp, core.kv, subtask::kPaperNullSpaceGain,
-                                      subtask::SubtaskGains{}.manipulability, core.coriolis_compensation ? 1 : 0};
+                                      subtask::SubtaskGains{}.manipulability, core.coriolis_compensation ? 1 : 0,
+                                      SUBTASK_NULL_SPACE_LAW_PAPER};
 }
 
 int subtask_controller_new(const subtask_model* model, const subtask_controller_params* params,
@@ -43,6 +44,10 @@ int subtask_controller_new(const subtask_model* model, const subtask_controller_
                                     {"K_N", params->K_N}, {"k", params->k}}) {
     if (!valid_gain(value)) return fail(SUBTASK_E_ARGUMENT, std::string(f) + ": " + name + " must be finite and >= 0");
   }
+  if (params->null_space_law != SUBTASK_NULL_SPACE_LAW_PAPER && params->null_space_law != SUBTASK_NULL_SPACE_LAW_EXACT) {
+    return fail(SUBTASK_E_ARGUMENT, std::string(f) + ": null_space_law must be SUBTASK_NULL_SPACE_LAW_PAPER or _EXACT, got " +
+                                        std::to_string(params->null_space_law));
+  }
   return guarded(f, [&]() -> int {
     subtask::SubtaskGains gains;
     gains.manipulability = params->k;
@@ -53,6 +58,8 @@ int subtask_controller_new(const subtask_model* model, const subtask_controller_
     core.kv = params->kv;
     core.K_N = subtask::VectorN::Constant(model->model.dof, params->K_N);
     core.coriolis_compensation = params->coriolis_compensation != 0;
+    core.null_space_law = params->null_space_law == SUBTASK_NULL_SPACE_LAW_EXACT ? subtask::NullSpaceLaw::exact
+                                                                                  : subtask::NullSpaceLaw::paper;
     *out = new subtask_controller(model->model, core, gains, std::move(subtask));
     return SUBTASK_OK;
   });

@@ -44,7 +44,12 @@ bool SubtaskController::update(const VectorN& q, const VectorN& qd, const TaskSe
   if (subtask_->active()) {
     subtask_->evaluate(SubtaskInput{model_, kin_, q, qd, rows_}, g_, gdot_);
     status.eN_dot = P_ * (g_ - qd);
-    status.thetaN_dd = P_ * (gdot_ - Jdot.transpose() * (pinv_.A_inv * (J * g_)) +
+    if (params_.null_space_law == NullSpaceLaw::exact) {
+      g_task_ = g_ - qd;
+    } else {
+      g_task_ = g_;
+    }
+    status.thetaN_dd = P_ * (gdot_ - Jdot.transpose() * (pinv_.A_inv * (J * g_task_)) +
                              params_.K_N.cwiseProduct(status.eN_dot));
   } else {
     status.eN_dot = -(P_ * qd);

@@ -22,8 +22,9 @@ std::unique_ptr<Subtask> subtask_named(const std::string& name, const SubtaskGai
 class Controller {
  public:
   Controller(Model& model, const std::string& subtask, double kp, double kv, const py::object& K_N, double k,
-             double joint_limit_gain, bool coriolis_compensation)
-      : Controller(model, subtask, params(model, kp, kv, K_N, coriolis_compensation), {k, joint_limit_gain}) {}
+             double joint_limit_gain, bool coriolis_compensation, const std::string& null_space_law)
+      : Controller(model, subtask, params(model, kp, kv, K_N, coriolis_compensation, null_space_law),
+                   {k, joint_limit_gain}) {}
   // Everything as given (a run config's controller section).
   Controller(Model& model, const std::string& subtask, const ControllerParams& params, const SubtaskGains& gains)
       : model_(model), gains_(gains), controller_(model.model(), params, subtask_named(subtask, gains_)),
@@ -55,11 +56,14 @@ class Controller {
   ControllerParams& params() { return controller_.params(); }
 
  private:
-  static ControllerParams params(const Model& model, double kp, double kv, const py::object& K_N, bool coriolis) {
+  static ControllerParams params(const Model& model, double kp, double kv, const py::object& K_N, bool coriolis,
+                                 const std::string& law) {
     ControllerParams p;
     p.kp = gain(kp, "kp");
     p.kv = gain(kv, "kv");
     p.coriolis_compensation = coriolis;
+    if (law != "paper" && law != "exact") throw py::value_error("null_space_law must be 'paper' or 'exact', got '" + law + "'");
+    p.null_space_law = law == "exact" ? NullSpaceLaw::exact : NullSpaceLaw::paper;
     if (py::isinstance<py::float_>(K_N) || py::isinstance<py::int_>(K_N)) {
       p.K_N = VectorN::Constant(model.model().dof, K_N.cast<double>());
     } else {
@@ -81,16 +85,19 @@ void bind_controller(py::module_& m) {
   py::class_<Controller>(m, "Controller", R"(The general subtask controller (Eq. 9 with Eq. 14) for the position task.
 
 Controller(model, subtask="manipulability", kp=100, kv=100, K_N=100, k=50,
-           joint_limit_gain=1, coriolis_compensation=False)
+           joint_limit_gain=1, coriolis_compensation=False, null_space_law="paper")
     kp [1/s^2] and kv [1/s]: task gains (Kp = kp I, Kv = kv I); K_N [1/s]: null-space gain, a
     number or one per joint; k: gain of the manipulability subtask f = k det(J J^T);
     joint_limit_gain: gain of the joint-limit subtask; coriolis_compensation: N = G + C qd
-    instead of G. The defaults are the paper's. Keeps `model` alive and uses its chain.)")
-      .def(py::init<Model&, const std::string&, double, double, const py::object&, double, double, bool>(),
+    instead of G; null_space_law: "paper" (Eq. 14 as published) or "exact" (with the term
+    P Jdot+ J qd its proof drops). The defaults are the paper's. Keeps `model` alive and uses
+    its chain.)")
+      .def(py::init<Model&, const std::string&, double, double, const py::object&, double, double, bool,
+                    const std::string&>(),
            py::arg("model"), py::arg("subtask") = "manipulability", py::arg("kp") = 100.0, py::arg("kv") = 100.0,
            py::arg("K_N") = kPaperNullSpaceGain, py::arg("k") = SubtaskGains{}.manipulability,
            py::arg("joint_limit_gain") = SubtaskGains{}.joint_limits, py::arg("coriolis_compensation") = false,
-           py::keep_alive<1, 2>())
+           py::arg("null_space_law") = "paper", py::keep_alive<1, 2>())
       .def_static(
           "from_config",
           [](const std::string& config, const py::dict& set) {

@@ -91,37 +91,42 @@ TEST(CAbi, ModelQueriesEqualTheCore) {
 TEST(CAbi, ControllerEqualsTheCoreBitForBit) {
   Handles h;
   for (const char* name : {"none", "min_motion", "manipulability", "joint_limits"}) {
-    subtask_controller_params params;
-    subtask_controller_params_default(&params);
-    params.subtask = name;
-    params.coriolis_compensation = 1;
-    subtask_controller* c = nullptr;
-    ASSERT_EQ(subtask_controller_new(h.model, &params, &c), SUBTASK_OK) << subtask_last_error();
-    ControllerParams core;
-    core.kp = params.kp;
-    core.kv = params.kv;
-    core.K_N = VectorN::Constant(7, params.K_N);
-    core.coriolis_compensation = true;
-    SubtaskGains gains;
-    SubtaskController reference(lwa4d(), core, make_subtask(name, gains));
-    for (const auto& [q, qd] : states(100)) {
-      Kinematics kin;
-      update_kinematics(lwa4d(), q, kin);
-      const Vector3 x_d = kin.p_BE + Vector3(0.01, -0.02, 0.005), xd_d(0.1, 0.0, -0.1), xdd_d(0.0, 0.5, 0.0);
-      VectorN tau_ref;
-      ControllerStatus s_ref;
-      ASSERT_TRUE(reference.update(q, qd, TaskSetpoint{x_d, xd_d, xdd_d}, tau_ref, s_ref));
-      std::vector<double> tau(7);
-      subtask_controller_status s;
-      ASSERT_EQ(subtask_controller_update(c, q.data(), qd.data(), x_d.data(), xd_d.data(), xdd_d.data(), tau.data(), &s),
-                SUBTASK_OK);
-      ASSERT_TRUE(equal_row_major(tau_ref, tau)) << name;
-      EXPECT_EQ(s.e[2], s_ref.e[2]);
-      EXPECT_EQ(s.eN_dot[6], s_ref.eN_dot[6]);
-      EXPECT_EQ(s.manipulability, s_ref.manipulability);
-      EXPECT_EQ(s.damped != 0, s_ref.damped);
+    for (const int law : {SUBTASK_NULL_SPACE_LAW_PAPER, SUBTASK_NULL_SPACE_LAW_EXACT}) {
+      subtask_controller_params params;
+      subtask_controller_params_default(&params);
+      EXPECT_EQ(params.null_space_law, SUBTASK_NULL_SPACE_LAW_PAPER);
+      params.subtask = name;
+      params.coriolis_compensation = 1;
+      params.null_space_law = law;
+      subtask_controller* c = nullptr;
+      ASSERT_EQ(subtask_controller_new(h.model, &params, &c), SUBTASK_OK) << subtask_last_error();
+      ControllerParams core;
+      core.kp = params.kp;
+      core.kv = params.kv;
+      core.K_N = VectorN::Constant(7, params.K_N);
+      core.coriolis_compensation = true;
+      core.null_space_law = law == SUBTASK_NULL_SPACE_LAW_EXACT ? NullSpaceLaw::exact : NullSpaceLaw::paper;
+      SubtaskGains gains;
+      SubtaskController reference(lwa4d(), core, make_subtask(name, gains));
+      for (const auto& [q, qd] : states(100)) {
+        Kinematics kin;
+        update_kinematics(lwa4d(), q, kin);
+        const Vector3 x_d = kin.p_BE + Vector3(0.01, -0.02, 0.005), xd_d(0.1, 0.0, -0.1), xdd_d(0.0, 0.5, 0.0);
+        VectorN tau_ref;
+        ControllerStatus s_ref;
+        ASSERT_TRUE(reference.update(q, qd, TaskSetpoint{x_d, xd_d, xdd_d}, tau_ref, s_ref));
+        std::vector<double> tau(7);
+        subtask_controller_status s;
+        ASSERT_EQ(subtask_controller_update(c, q.data(), qd.data(), x_d.data(), xd_d.data(), xdd_d.data(), tau.data(), &s),
+                  SUBTASK_OK);
+        ASSERT_TRUE(equal_row_major(tau_ref, tau)) << name << ", law " << law;
+        EXPECT_EQ(s.e[2], s_ref.e[2]);
+        EXPECT_EQ(s.eN_dot[6], s_ref.eN_dot[6]);
+        EXPECT_EQ(s.manipulability, s_ref.manipulability);
+        EXPECT_EQ(s.damped != 0, s_ref.damped);
+      }
+      subtask_controller_free(c);
     }
-    subtask_controller_free(c);
   }
 }
 

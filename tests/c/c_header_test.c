@@ -94,6 +94,9 @@ int main(int argc, char** argv) {
   params.subtask = "nonsense";
   EXPECT(subtask_controller_new(model, &params, &controller) == SUBTASK_E_ARGUMENT && controller == NULL);
   params.subtask = "min_motion";
+  params.null_space_law = 2;
+  EXPECT(subtask_controller_new(model, &params, &controller) == SUBTASK_E_ARGUMENT && controller == NULL);
+  params.null_space_law = SUBTASK_NULL_SPACE_LAW_EXACT;
   EXPECT(subtask_controller_new(model, &params, &controller) == SUBTASK_OK);
   subtask_model_free(model); /* the controller has its own copy */
   model = NULL;

@@ -3,10 +3,12 @@
 // their bits (exact, and trivial to parse without a crate):
 //   model  q[n] p_BE[3] J_BE[6 n] M[n n]                      (20 states)
 //   SUBTASK q[n] qd[n] x_d[3] xd_d[3] xdd_d[3] tau[n]         (100 states per subtask)
+//   SUBTASK/exact ...                                        (the same with the exact law)
 // usage: subtask_reference URDF
 #include <cinttypes>
 #include <cstdio>
 #include <cstring>
+#include <string>
 
 #include "subtask/subtask_controller.hpp"
 #include "subtask/urdf_loader.hpp"
@@ -55,10 +57,12 @@ int main(int argc, char** argv) {
     put_row_major(M);
     std::printf("\n");
   }
-  for (const char* name : {"none", "min_motion", "manipulability"}) {
+  for (const std::string name : {"none", "min_motion", "manipulability", "min_motion/exact", "manipulability/exact"}) {
     ControllerParams params;  // the paper's gains, as subtask_controller_params_default()
     params.K_N = VectorN::Constant(model.dof, kPaperNullSpaceGain);
-    SubtaskController controller(model, params, make_subtask(name, SubtaskGains{}));
+    const std::size_t slash = name.find('/');
+    if (slash != std::string::npos) params.null_space_law = NullSpaceLaw::exact;
+    SubtaskController controller(model, params, make_subtask(name.substr(0, slash), SubtaskGains{}));
     for (int s = 0; s < 100; ++s) {
       const VectorN q = random.q(), qd = random.qd();
       update_kinematics(model, q, kin);
@@ -66,7 +70,7 @@ int main(int argc, char** argv) {
       VectorN tau;
       ControllerStatus status;
       controller.update(q, qd, TaskSetpoint{x_d, xd_d, xdd_d}, tau, status);
-      std::printf("%s", name);
+      std::printf("%s", name.c_str());
       for (const auto* v : {&q, &qd}) put(v->data(), v->size());
       for (const auto* v : {&x_d, &xd_d, &xdd_d}) put(v->data(), 3);
       put(tau.data(), tau.size());

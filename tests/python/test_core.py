@@ -11,6 +11,7 @@ import subtask
 
 SOURCE = os.environ["SUBTASK_SOURCE_DIR"]
 URDF = os.path.join(SOURCE, "robots", "lwa4d.urdf")
+CONFIG = os.path.join(SOURCE, "configs", "paper_sim3.json")  # manipulability, the paper's gains
 CLI = os.path.join(os.environ["SUBTASK_BIN_DIR"], "subtask")
 RNG = np.random.default_rng(7)
 
@@ -85,6 +86,19 @@ def test_gravity_is_the_torque_that_holds_the_arm(model):
         assert np.abs(status["e"]).max() == 0.0 and not status["damped"]
 
 
+def test_null_space_law_is_the_configs(model):
+    # The keyword gives the controller a config's controller.null_space_law gives, to the bit;
+    # the two laws differ while the arm moves.
+    _, configured = subtask.Controller.from_config(CONFIG, {"controller.null_space_law": "exact"})
+    exact = subtask.Controller(model, subtask="manipulability", null_space_law="exact")
+    paper = subtask.Controller(model, subtask="manipulability")
+    for q, qd in states(model, 5):
+        x = model.ee_position(q)
+        args = (q, qd, x + 0.01, np.full(3, 0.02), np.zeros(3))
+        assert np.array_equal(exact.update(*args)[0], configured.update(*args)[0])
+        assert np.abs(exact.update(*args)[0] - paper.update(*args)[0]).max() > 1e-9
+
+
 def test_controller_status_and_subtasks(model):
     assert subtask.subtasks() == ["none", "min_motion", "manipulability", "joint_limits"]
     controller = subtask.Controller(model, kp=225, kv=20, K_N=[100.0] * 7, k=50)
@@ -111,6 +125,7 @@ def test_controller_status_and_subtasks(model):
     (lambda m, c: subtask.Controller(m, subtask="no_such"), "unknown subtask"),
     (lambda m, c: subtask.Controller(m, kp=-1), "kp must be finite and >= 0"),
     (lambda m, c: subtask.Controller(m, K_N=[1.0] * 6 + [-1.0]), "K_N must be finite and >= 0"),
+    (lambda m, c: subtask.Controller(m, null_space_law="fast"), "null_space_law must be 'paper' or 'exact', got 'fast'"),
     (lambda m, c: setattr(c, "kv", float("nan")), "kv must be finite and >= 0"),
     (lambda m, c: subtask.Model("/no/such.urdf"), "/no/such.urdf: cannot open"),
     (lambda m, c: subtask.Model(URDF, tip_link="no_link"), "no_link"),

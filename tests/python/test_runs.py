@@ -55,11 +55,11 @@ def test_simulate_overrides_and_errors(tmp_path):
         subtask.simulate(config(3), set={"duration": -1})
 
 
-@pytest.mark.parametrize("n", [1, 2, 3])
-def test_controller_gives_the_torques_of_a_sim_run(tmp_path, n):
+@pytest.mark.parametrize("n, law", [(1, "paper"), (2, "paper"), (3, "paper"), (2, "exact"), (3, "exact")])
+def test_controller_gives_the_torques_of_a_sim_run(tmp_path, n, law):
     """Controller.update on the states and setpoints of a `subtask sim` run gives its torques,
     row by row (the same C++ update: equal to the last bit, which is within 1e-12)."""
-    overrides = {"duration": 0.5}
+    overrides = {"duration": 0.5, "controller.null_space_law": law}
     _, rows = sim(config(n), str(tmp_path), overrides)
     _, controller = subtask.Controller.from_config(config(n), overrides)
     q, qd, tau = columns(rows, "q", 7), columns(rows, "qd", 7), columns(rows, "tau", 7)

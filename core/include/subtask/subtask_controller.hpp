@@ -4,7 +4,9 @@
 //   thetaN_dd = P gdot - (J+ Jdot J+ + Jdot+) J g + P K_N eN_dot,   eN_dot = P (g - qd)
 //
 // with e = x_d - x, P = I - J# J, and (J+ Jdot J+ + Jdot+) = P Jdot^T (J J^T)^-1 for J of full
-// row rank. N is gravity (as in the paper), optionally plus Coriolis/centrifugal torques. J# is
+// row rank. The exact law (NullSpaceLaw::exact, docs/null_space_law.md) puts J (g - qd) for J g:
+// the term P Jdot+ J qd that Eq. 15-18 drop, so that P d/dt eN_dot = -K_N eN_dot also while
+// the arm moves (the paper's law holds it only with the task at rest). N is gravity (as in the paper), optionally plus Coriolis/centrifugal torques. J# is
 // the pseudo-inverse, damped below a smallest singular value so the output stays finite.
 // For K_N = k I (the paper's choice) P K_N eN_dot = K_N eN_dot exactly; projecting keeps the
 // null-space property for any diagonal K_N.
@@ -24,11 +26,15 @@ namespace subtask {
 // The paper's null-space gain, K_N = 100 I [1/s].
 inline constexpr double kPaperNullSpaceGain = 100.0;
 
+// Eq. 14 as published, or with the term its proof drops (see the top of this file).
+enum class NullSpaceLaw { paper, exact };
+
 struct ControllerParams {
   double kp = 100.0;  // task stiffness [1/s^2] (Kp = kp I)
   double kv = 100.0;  // task damping [1/s] (Kv = kv I)
   VectorN K_N;        // null-space gain diagonal [1/s]; empty: kPaperNullSpaceGain for every joint
   bool coriolis_compensation = false;  // N = G + C qd instead of G
+  NullSpaceLaw null_space_law = NullSpaceLaw::paper;
   DampingParams damping;
 };
 
@@ -73,7 +79,7 @@ class SubtaskController {
   Dynamics dyn_;
   PseudoInverse pinv_;
   MatrixN M_, P_;
-  VectorN G_, Cqd_, g_, gdot_, qdd_;
+  VectorN G_, Cqd_, g_, gdot_, g_task_, qdd_;  // g_task_: g, or g - qd (exact law)
 };
 
 }  // namespace subtask

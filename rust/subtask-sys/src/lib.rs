@@ -32,7 +32,11 @@ pub struct subtask_controller_params {
     pub K_N: c_double,
     pub k: c_double,
     pub coriolis_compensation: c_int,
+    pub null_space_law: c_int,
 }
+
+pub const SUBTASK_NULL_SPACE_LAW_PAPER: c_int = 0;
+pub const SUBTASK_NULL_SPACE_LAW_EXACT: c_int = 1;
 
 #[repr(C)]
 #[derive(Clone, Copy, Debug)]

@@ -21,6 +21,25 @@ pub struct ControllerParams {
     pub k: f64,
     /// N = G + C qd instead of G.
     pub coriolis_compensation: bool,
+    /// Eq. 14 as published, or the exact law.
+    pub null_space_law: NullSpaceLaw,
+}
+
+/// Eq. 14 as published, or with the term P Jdot+ J qd its proof drops, so that the null-space
+/// error decays at K_N also while the arm moves (docs/null_space_law.md).
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum NullSpaceLaw {
+    Paper,
+    Exact,
+}
+
+impl NullSpaceLaw {
+    fn to_c(self) -> i32 {
+        match self {
+            NullSpaceLaw::Paper => sys::SUBTASK_NULL_SPACE_LAW_PAPER,
+            NullSpaceLaw::Exact => sys::SUBTASK_NULL_SPACE_LAW_EXACT,
+        }
+    }
 }
 
 impl Default for ControllerParams {
@@ -32,6 +51,7 @@ impl Default for ControllerParams {
             K_N: 0.0,
             k: 0.0,
             coriolis_compensation: 0,
+            null_space_law: sys::SUBTASK_NULL_SPACE_LAW_PAPER,
         };
         // SAFETY: fills the struct; its subtask points to a static string.
         unsafe { sys::subtask_controller_params_default(&mut p) };
@@ -43,6 +63,11 @@ impl Default for ControllerParams {
             k_n: p.K_N,
             k: p.k,
             coriolis_compensation: p.coriolis_compensation != 0,
+            null_space_law: if p.null_space_law == sys::SUBTASK_NULL_SPACE_LAW_EXACT {
+                NullSpaceLaw::Exact
+            } else {
+                NullSpaceLaw::Paper
+            },
         }
     }
 }
@@ -100,6 +125,7 @@ impl Controller {
             K_N: params.k_n,
             k: params.k,
             coriolis_compensation: params.coriolis_compensation as i32,
+            null_space_law: params.null_space_law.to_c(),
         };
         let mut raw = ptr::null_mut();
         // SAFETY: a live model handle, params whose string outlives the call, an out pointer.

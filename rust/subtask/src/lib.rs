@@ -21,7 +21,7 @@ mod error;
 mod model;
 mod node;
 
-pub use controller::{Controller, ControllerParams, Status};
+pub use controller::{Controller, ControllerParams, NullSpaceLaw, Status};
 pub use error::{Error, ErrorKind};
 pub use model::Model;
 pub use node::{JointState, JointTorque, Node, RunInfo, TaskSetpoint};

@@ -5,7 +5,7 @@
 use std::path::PathBuf;
 use std::process::Command;
 
-use subtask::{Controller, ControllerParams, ErrorKind, Model};
+use subtask::{Controller, ControllerParams, ErrorKind, Model, NullSpaceLaw};
 
 fn build_dir() -> PathBuf {
     std::env::var("SUBTASK_BUILD_DIR")
@@ -61,8 +61,12 @@ fn controller_gives_the_cpp_torques_bit_for_bit() {
     let mut model = Model::load(&urdf(), None, None).unwrap();
     let n = model.dof();
     let lines = reference();
-    for name in ["none", "min_motion", "manipulability"] {
-        let params = ControllerParams { subtask: name.to_string(), ..ControllerParams::default() };
+    for name in ["none", "min_motion", "manipulability", "min_motion/exact", "manipulability/exact"] {
+        let (subtask, law) = match name.split_once('/') {
+            Some((subtask, _)) => (subtask, NullSpaceLaw::Exact),
+            None => (name, NullSpaceLaw::Paper),
+        };
+        let params = ControllerParams { subtask: subtask.to_string(), null_space_law: law, ..ControllerParams::default() };
         let mut controller = Controller::new(&model, &params).unwrap();
         let mut checked = 0;
         for (_, v) in lines.iter().filter(|(tag, _)| tag == name) {
