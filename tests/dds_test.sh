@@ -195,6 +195,9 @@ secure)
   # nothing; a controller with the trajectory's identity, and one with a recorder's (which may
   # read everything but publish no joint_torque), are refused by name; a controller with no
   # identity never matches and is reported by the run's nodes; and the run is unchanged.
+  # The run waits up to 60 s for its peers: with the intruders' handshakes beside its own, under
+  # the sanitizers on a loaded machine, matching every endpoint took more than the default 10 s
+  # (docs/safety.md).
   cfg=$src/configs/paper_sim1.json
   "$bin/subtask" security init "$tmp/sec" 2>"$tmp/init.err" || fail "security init: $(cat "$tmp/init.err")"
   for f in ca.pem governance.p7s plant.cert.pem plant.key.pem plant.permissions.p7s recorder.permissions.p7s; do
@@ -203,7 +206,8 @@ secure)
   [ "$(stat -c %a "$tmp/sec/plant.key.pem")" = 600 ] || fail "plant.key.pem is readable by others"
   ref=$(sim_hash "$cfg" --set duration=2)
   secure=(--set dds.security="$tmp/sec" --session secure)
-  "$bin/subtask" run "$cfg" --set duration=2 "${secure[@]}" "${dds[@]}" >"$tmp/run.json" 2>"$tmp/run.err" &
+  "$bin/subtask" run "$cfg" --set duration=2 --set dds.peer_timeout=60 "${secure[@]}" "${dds[@]}" >"$tmp/run.json" \
+    2>"$tmp/run.err" &
   launcher=$!
   "$bin/subtask" record --session secure "${dds[@]}" --out "$tmp/eavesdrop.mcap" 2>"$tmp/eavesdrop.err" &
   eavesdropper=$!
