@@ -12,6 +12,7 @@ using Run = std::function<int()>;
 
 Run model_command(CLI::App& app);
 Run sim_command(CLI::App& app);
+Run sweep_command(CLI::App& app);
 Run run_command(CLI::App& app);
 Run set_subtask_command(CLI::App& app);
 Run record_command(CLI::App& app);

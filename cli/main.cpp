@@ -22,6 +22,7 @@ const std::vector<Command>& commands() {
   static const std::vector<Command> table{
       {"model", "print a URDF chain's limits and kinematics as JSON", model_command},
       {"sim", "run plant, controller and trajectory in one process", sim_command},
+      {"sweep", "run a grid of in-process runs over config values and tabulate them", sweep_command},
       {"run", "run the three DDS nodes as processes and record the run", run_command},
       {"set-subtask", "switch the running controller's subtask (and gains)", set_subtask_command},
       {"record", "record a run's topics to an MCAP file", record_command},

@@ -6,17 +6,13 @@
 #include <fstream>
 #include <memory>
 #include <nlohmann/json.hpp>
-#include <spawn.h>
 #include <stdlib.h>
-#include <sys/wait.h>
 
 #include "arm_frames.hpp"
 #include "commands.hpp"
+#include "python_script.hpp"
 #include "subtask/recording/csv_export.hpp"
-#include "subtask/runtime/data_files.hpp"
 #include "subtask/runtime/exit_codes.hpp"
-
-extern char** environ;
 
 namespace subtask::cli {
 namespace {
@@ -34,7 +30,6 @@ struct PlotOptions {
   bool keep_csv = false;
 };
 
-constexpr const char* kPython = "/usr/bin/python3";
 constexpr int kArmInstants = 6;  // arm poses drawn per run
 
 // Exports each run's recording to CSV (in `csv_root`), then runs the plotting script.
@@ -58,23 +53,9 @@ int plot(const PlotOptions& o, const std::string& csv_root) {
     std::fprintf(stderr, "subtask plot: %s\n", e.what());
     return runtime::kExitUsage;
   }
-  const std::string script = runtime::data_file("python/subtask_plot.py");
-  std::vector<std::string> argv_s{kPython, script, o.out};
-  argv_s.insert(argv_s.end(), pairs.begin(), pairs.end());
-  std::vector<char*> argv;
-  for (auto& a : argv_s) argv.push_back(a.data());
-  argv.push_back(nullptr);
-  pid_t pid = -1;
-  if (posix_spawn(&pid, kPython, nullptr, nullptr, argv.data(), environ) != 0) {
-    std::fprintf(stderr, "subtask plot: cannot run %s\n", kPython);
-    return runtime::kExitFailure;
-  }
-  int status = 0;
-  waitpid(pid, &status, 0);
-  if (!WIFEXITED(status) || WEXITSTATUS(status) != 0) {
-    std::fprintf(stderr, "subtask plot: %s failed\n", script.c_str());
-    return runtime::kExitFailure;
-  }
+  std::vector<std::string> args{o.out};
+  args.insert(args.end(), pairs.begin(), pairs.end());
+  if (!run_python_script("subtask plot", "subtask_plot.py", args)) return runtime::kExitFailure;
   return runtime::kExitOk;
 }
 

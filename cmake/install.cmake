@@ -40,5 +40,5 @@ install(TARGETS subtask plant_node controller_node trajectory_node RUNTIME DESTI
   COMPONENT programs)
 install(DIRECTORY ${PROJECT_SOURCE_DIR}/configs ${PROJECT_SOURCE_DIR}/robots DESTINATION ${CMAKE_INSTALL_DATADIR}/subtask
   COMPONENT programs)
-install(FILES ${PROJECT_SOURCE_DIR}/python/subtask_plot.py DESTINATION ${CMAKE_INSTALL_DATADIR}/subtask/python
+install(FILES ${PROJECT_SOURCE_DIR}/python/subtask_plot.py ${PROJECT_SOURCE_DIR}/python/subtask_sweep_plot.py DESTINATION ${CMAKE_INSTALL_DATADIR}/subtask/python
   COMPONENT programs)

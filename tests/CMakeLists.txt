@@ -136,6 +136,8 @@ add_test(NAME nodes_link_simbody_only_in_the_plant COMMAND bash -c
 add_test(NAME cli_test COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_test.sh $<TARGET_FILE:subtask>
   ${PROJECT_SOURCE_DIR})
 set_tests_properties(cli_test PROPERTIES TIMEOUT 120)
+add_test(NAME cli_sweep COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/sweep_test.sh $<TARGET_FILE:subtask> ${PROJECT_SOURCE_DIR})
+set_tests_properties(cli_sweep PROPERTIES TIMEOUT 300)
 
 # A ROS 2-style subscriber of the plant's joint states (dds_ros2_wire), from Fast DDS and ROS 2's
 # message definitions only.
