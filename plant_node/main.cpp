@@ -1,4 +1,4 @@
-// plant_node: the simulated LWA 4D on DDS. It owns the clock: it publishes joint_state k and
+// plant_node: the simulated arm on DDS. It owns the clock: it publishes joint_state k and
 // applies the joint_torque of step k (lockstep), or steps on the wall clock and holds the last
 // torque (realtime), publishing plant_status for every step. Its safety supervisor
 // (subtask/safety.hpp) takes over when the controller falls silent or a limit is left: the

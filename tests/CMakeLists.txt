@@ -26,6 +26,9 @@ target_link_libraries(kinematics_test PRIVATE subtask::urdf)
 subtask_test(dynamics_test dynamics_test.cpp)
 target_link_libraries(dynamics_test PRIVATE subtask::urdf subtask::simbody)
 
+subtask_test(panda_test panda_test.cpp)
+target_link_libraries(panda_test PRIVATE subtask::urdf)
+
 # Replaces malloc for the whole process, so it gets an executable of its own (and none under
 # AddressSanitizer, which replaces malloc itself).
 if(NOT SUBTASK_SANITIZE)

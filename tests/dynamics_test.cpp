@@ -18,12 +18,12 @@ struct CoreDynamics {
   MatrixN M;
   VectorN G, Cqd;
 
-  CoreDynamics(const VectorN& q, const VectorN& qd) {
-    update_kinematics(lwa4d(), q, kin);
+  CoreDynamics(const VectorN& q, const VectorN& qd, const RobotModel& model = lwa4d()) {
+    update_kinematics(model, q, kin);
     update_velocity_kinematics(qd, kin);
-    dyn.update(lwa4d(), kin);
+    dyn.update(model, kin);
     dyn.mass_matrix(kin, M);
-    dyn.gravity_torques(kin, lwa4d().gravity_B, G);
+    dyn.gravity_torques(kin, model.gravity_B, G);
     dyn.coriolis_torques(kin, Cqd);
   }
 };
@@ -71,58 +71,59 @@ TEST(GravityTorques, AreTheGradientOfPotentialEnergy) {
   }
 }
 
-// The core against Simbody's own multibody model of the same arm.
-class AgainstSimbody : public ::testing::Test {
+// The core against Simbody's own multibody model of the same arm, for each arm.
+class AgainstSimbody : public ::testing::TestWithParam<std::string> {
  protected:
-  simbody::SimbodyArm simbody{lwa4d()};
-  test::RandomStates states{lwa4d(), 7};
+  const RobotModel& model = test::arm(GetParam());
+  simbody::SimbodyArm simbody{model};
+  test::RandomStates states{model, 7};
 };
 
-TEST_F(AgainstSimbody, MassMatrixAgrees) {
+TEST_P(AgainstSimbody, MassMatrixAgrees) {
   for (int s = 0; s < kStates; ++s) {
     const VectorN q = states.q();
-    ASSERT_TRUE(close(CoreDynamics(q, VectorN::Zero(7)).M, simbody.mass_matrix(q), 1e-9))
+    ASSERT_TRUE(close(CoreDynamics(q, VectorN::Zero(7), model).M, simbody.mass_matrix(q), 1e-9))
         << "state " << s;
   }
 }
 
-TEST_F(AgainstSimbody, GravityTorquesAgree) {
+TEST_P(AgainstSimbody, GravityTorquesAgree) {
   for (int s = 0; s < kStates; ++s) {
     const VectorN q = states.q();
-    ASSERT_TRUE(close(CoreDynamics(q, VectorN::Zero(7)).G, simbody.gravity_torques(q), 1e-9, 1e-12))
+    ASSERT_TRUE(close(CoreDynamics(q, VectorN::Zero(7), model).G, simbody.gravity_torques(q), 1e-9, 1e-12))
         << "state " << s;
   }
 }
 
-TEST_F(AgainstSimbody, CoriolisTorquesAgree) {
+TEST_P(AgainstSimbody, CoriolisTorquesAgree) {
   for (int s = 0; s < kStates; ++s) {
     const VectorN q = states.q();
     const VectorN qd = states.qd();
-    ASSERT_TRUE(close(CoreDynamics(q, qd).Cqd, simbody.coriolis_torques(q, qd), 1e-9, 1e-12))
+    ASSERT_TRUE(close(CoreDynamics(q, qd, model).Cqd, simbody.coriolis_torques(q, qd), 1e-9, 1e-12))
         << "state " << s;
   }
 }
 
-TEST_F(AgainstSimbody, InverseDynamicsEqualsSimbodysMassMatrixCoriolisAndGravity) {
+TEST_P(AgainstSimbody, InverseDynamicsEqualsSimbodysMassMatrixCoriolisAndGravity) {
   // The core's Newton-Euler pass against tau = M qdd + C qd + G, each from Simbody.
   for (int s = 0; s < kStates; ++s) {
     const VectorN q = states.q();
     const VectorN qd = states.qd();
     const VectorN qdd = states.qd(5.0);
-    CoreDynamics d(q, qd);
+    CoreDynamics d(q, qd, model);
     VectorN tau;
-    d.dyn.inverse_dynamics(d.kin, qdd, lwa4d().gravity_B, tau);
+    d.dyn.inverse_dynamics(d.kin, qdd, model.gravity_B, tau);
     const VectorN expected =
         simbody.mass_matrix(q) * qdd + simbody.coriolis_torques(q, qd) + simbody.gravity_torques(q);
     ASSERT_TRUE(close(tau, expected, 1e-9)) << "state " << s;
   }
 }
 
-TEST_F(AgainstSimbody, EndEffectorPositionJacobianAndBiasAgree) {
+TEST_P(AgainstSimbody, EndEffectorPositionJacobianAndBiasAgree) {
   for (int s = 0; s < kStates; ++s) {
     const VectorN q = states.q();
     const VectorN qd = states.qd();
-    const CoreDynamics d(q, qd);
+    const CoreDynamics d(q, qd, model);
     ASSERT_TRUE(close(d.kin.p_BE, simbody.end_effector_position(q), 1e-9, 1e-12));
     ASSERT_TRUE(close(d.kin.J_BE.topRows<3>().eval(), simbody.end_effector_jacobian(q), 1e-9, 1e-12))
         << "state " << s;
@@ -130,6 +131,8 @@ TEST_F(AgainstSimbody, EndEffectorPositionJacobianAndBiasAgree) {
         << "state " << s;
   }
 }
+
+INSTANTIATE_TEST_SUITE_P(Arms, AgainstSimbody, ::testing::Values("lwa4d", "panda"));
 
 }  // namespace
 }  // namespace subtask

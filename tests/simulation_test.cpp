@@ -36,6 +36,19 @@ const nlohmann::json& paper_summary(int simulation) {
 
 class PaperSimulation : public ::testing::TestWithParam<int> {};
 
+// The paper's three simulations on the second arm (configs/panda_sim*.json: the Franka Emika
+// Panda from Franka's "ready" pose, the same curve, gains and subtasks), run once.
+const nlohmann::json& panda_summary(int simulation) {
+  static std::map<int, nlohmann::json> cache;
+  auto it = cache.find(simulation);
+  if (it == cache.end()) {
+    const RunConfig config =
+        load_run_config(test::source_path("configs/panda_sim" + std::to_string(simulation) + ".json"));
+    it = cache.emplace(simulation, simulate(config, "")).first;
+  }
+  return it->second;
+}
+
 TEST_P(PaperSimulation, TracksWithinHalfAMillimetrePerAxis) {
   const nlohmann::json& s = paper_summary(GetParam());
   EXPECT_EQ(s["steps"], 12000);
@@ -111,6 +124,26 @@ TEST(PaperClaims, NullSpaceErrorDecaysInSimulationsTwoAndThree) {
   }
   // Without a subtask the self-motion is left running: it does not decay.
   EXPECT_GT(paper_summary(1)["final_eN_norm"].get<double>(), 0.1);
+}
+
+// Measured on the Panda: max error 0.068 / 0.063 / 0.065 mm; mean |qd| 0.0931 (none) against
+// 0.0797 (min_motion); mean manipulability 0.08425 (none), 0.08416 (min_motion), 0.08435
+// (manipulability); final |eN_dot| 5.1e-10 and 7.0e-7.
+TEST(SecondArm, ThePapersClaimsHoldOnThePanda) {
+  for (int sim = 1; sim <= 3; ++sim) {
+    const nlohmann::json& s = panda_summary(sim);
+    EXPECT_TRUE(s["safety"]["ok"].get<bool>()) << sim << ": " << s["safety"];
+    EXPECT_EQ(s["clamped_steps"], 0) << sim;
+    for (int axis = 0; axis < 3; ++axis) EXPECT_LT(s["max_abs_error_mm"][axis].get<double>(), 0.5) << sim;
+  }
+  EXPECT_LT(panda_summary(2)["mean_qd_norm"].get<double>(), 0.9 * panda_summary(1)["mean_qd_norm"].get<double>());
+  const auto mean_w = [](int sim) { return panda_summary(sim)["mean_manipulability"].get<double>(); };
+  EXPECT_GT(mean_w(3), mean_w(2) + 1e-4);
+  EXPECT_GT(mean_w(3), mean_w(1) + 5e-5);
+  for (int sim : {2, 3}) {
+    const nlohmann::json& s = panda_summary(sim);
+    EXPECT_LT(s["final_eN_norm"].get<double>(), 1e-3 * s["max_eN_norm"].get<double>()) << sim;
+  }
 }
 
 TEST(InProcessRun, SameConfigTwiceGivesTheSameStateHash) {
@@ -347,11 +380,12 @@ TEST(NullSpaceResidual, ThePapersLawLeavesTheDroppedTermTheExactLawNone) {
 
 // The plant interface's two engines: the core's own forward dynamics and Simbody's, stepped by
 // the same loop, closed around the same controller.
-class PlantEngines : public ::testing::TestWithParam<int> {};
+class PlantEngines : public ::testing::TestWithParam<std::string> {};
 
 TEST_P(PlantEngines, CoreAndSimbodyAgreeOnThePapersRunsWithin1e8Rad) {
-  const RunConfig simbody_config = paper_config(GetParam());
-  const RunConfig core_config = paper_config(GetParam(), {"plant.engine=core"});
+  const std::string file = test::source_path("configs/" + GetParam() + ".json");
+  const RunConfig simbody_config = load_run_config(file);
+  const RunConfig core_config = load_run_config(file, {"plant.engine=core"});
   EXPECT_EQ(simbody_config.plant.engine, "simbody");  // the default
   struct Loop {
     const RunConfig& config;
@@ -372,11 +406,14 @@ TEST_P(PlantEngines, CoreAndSimbodyAgreeOnThePapersRunsWithin1e8Rad) {
   for (long k = 0; k < simbody_config.steps(); ++k) {
     worst = std::max(worst, (simbody.step().q - core.step().q).cwiseAbs().maxCoeff());
   }
-  // Measured: 2.0e-12, 2.9e-15 and 1.4e-15 rad (the two dynamics agree to roundoff).
+  // Measured: 2.0e-12, 2.9e-15 and 1.4e-15 rad on the LWA 4D, 2.1e-12, 4.2e-15 and 1.7e-15 on the
+  // Panda (the two dynamics agree to roundoff).
   EXPECT_LT(worst, 1e-8) << "largest joint difference [rad] over 12 s";
 }
 
-INSTANTIATE_TEST_SUITE_P(Paper, PlantEngines, ::testing::Values(1, 2, 3));
+INSTANTIATE_TEST_SUITE_P(BothArms, PlantEngines,
+                         ::testing::Values("paper_sim1", "paper_sim2", "paper_sim3", "panda_sim1", "panda_sim2",
+                                           "panda_sim3"));
 
 // The torque is never integrated: the safe state (hold) takes the step instead.
 TEST(Plant, RefusesANonFiniteTorqueAndHoldsTheArm) {

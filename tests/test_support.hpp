@@ -20,6 +20,15 @@ inline const RobotModel& lwa4d() {
   return model;
 }
 
+// The second arm (robots/panda.urdf): published kinematics and identified dynamics.
+inline const RobotModel& panda() {
+  static const RobotModel model = load_urdf(source_path("robots/panda.urdf"));
+  return model;
+}
+
+// An arm by its file's name: "lwa4d" or "panda".
+inline const RobotModel& arm(const std::string& name) { return name == "panda" ? panda() : lwa4d(); }
+
 // Seeded random joint states: q inside the limits, qd up to `speed` [rad/s] per joint.
 class RandomStates {
  public:
