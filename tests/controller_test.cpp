@@ -224,6 +224,21 @@ TEST_P(EverySubtask, NullSpaceAccelerationLiesInTheNullSpace) {
   EXPECT_GT(checked, 90);
 }
 
+// qdd [rad/s^2] of an arm whose dynamics are the model's (M qdd + C qd + G = tau).
+VectorN model_acceleration(const VectorN& q, const VectorN& qd, const VectorN& tau) {
+  Kinematics kin;
+  update_kinematics(lwa4d(), q, kin);
+  update_velocity_kinematics(qd, kin);
+  Dynamics dyn;
+  dyn.update(lwa4d(), kin);
+  MatrixN M;
+  VectorN G, Cqd;
+  dyn.mass_matrix(kin, M);
+  dyn.gravity_torques(kin, lwa4d().gravity_B, G);
+  dyn.coriolis_torques(kin, Cqd);
+  return M.lu().solve(tau - G - Cqd);
+}
+
 TEST_P(EverySubtask, MainTaskAccelerationIsExactWithTheModelsDynamics) {
   // Eq. 10-12: with N = G + C qd and plant = model, J qdd + Jdot qd = xdd_d + kv ed + kp e.
   ControllerParams params;
@@ -240,18 +255,8 @@ TEST_P(EverySubtask, MainTaskAccelerationIsExactWithTheModelsDynamics) {
     const ControllerStatus status = update(controller, q, qd, tau);
     if (status.damped) continue;
     ++checked;
-    Kinematics kin;
-    update_kinematics(lwa4d(), q, kin);
-    update_velocity_kinematics(qd, kin);
-    Dynamics dyn;
-    dyn.update(lwa4d(), kin);
-    MatrixN M;
-    VectorN G, Cqd;
-    dyn.mass_matrix(kin, M);
-    dyn.gravity_torques(kin, lwa4d().gravity_B, G);
-    dyn.coriolis_torques(kin, Cqd);
-    const VectorN qdd = M.lu().solve(tau - G - Cqd);
-    const Vector3 xdd = kin.J_BE.topRows<3>() * qdd + kin.Jdot_qd.head<3>();
+    const TaskJacobians t = task_jacobians(q, qd);
+    const Vector3 xdd = t.J * model_acceleration(q, qd, tau) + t.Jdot * qd;
     const Vector3 commanded = kSetpoint.xdd + params.kv * status.ed + params.kp * status.e;
     ASSERT_TRUE(close(xdd, commanded, 1e-9, 1e-10)) << "state " << s;
   }
@@ -283,22 +288,12 @@ TEST_P(NullSpaceLaws, NullSpaceErrorRateIsTheDesignedOneUpToTheDroppedTerm) {
       const ControllerStatus status = update(controller, q, qd, tau);
       if (status.damped) continue;
       ++checked;
-      Kinematics kin;
-      update_kinematics(lwa4d(), q, kin);
-      update_velocity_kinematics(qd, kin);
-      Dynamics dyn;
-      dyn.update(lwa4d(), kin);
-      MatrixN M;
-      VectorN G, Cqd;
-      dyn.mass_matrix(kin, M);
-      dyn.gravity_torques(kin, lwa4d().gravity_B, G);
-      dyn.coriolis_torques(kin, Cqd);
-      const VectorN qdd = M.lu().solve(tau - G - Cqd);
+      const VectorN qdd = model_acceleration(q, qd, tau);
       constexpr double h = 1e-6;
       VectorN unused;
       const VectorN rate = (update(controller, q + h * qd, qd + h * qdd, unused).eN_dot -
                             update(controller, q - h * qd, qd - h * qdd, unused).eN_dot) / (2 * h);
-      const MatrixMN J = kin.J_BE.topRows(3);
+      const MatrixMN J = task_jacobians(q, qd).J;
       const MatrixNM Jp = pinv(J);
       const MatrixN P = MatrixN::Identity(7, 7) - Jp * J;
       // Jdot+ by differences too, independent of the controller's identity for it.

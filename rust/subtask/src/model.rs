@@ -5,7 +5,7 @@ use std::ptr;
 use crate::error::{check, Error};
 use subtask_sys as sys;
 
-/// A URDF chain (the LWA 4D's: `robots/lwa4d.urdf`). Queries take joint positions q [rad] of
+/// A URDF chain (`robots/lwa4d.urdf`, `robots/panda.urdf`, or any serial one). Queries take joint positions q [rad] of
 /// length `dof()` and update the model's own workspace, hence `&mut self`.
 pub struct Model {
     raw: *mut sys::subtask_model,
