@@ -205,23 +205,29 @@ ControllerStatus update(SubtaskController& controller, const VectorN& q, const V
   return status;
 }
 
+// With either law (the exact one changes only the null-space acceleration, so the main task's
+// closed loop, Eq. 12, is the paper's).
 TEST_P(EverySubtask, NullSpaceAccelerationLiesInTheNullSpace) {
-  SubtaskController controller(lwa4d(), ControllerParams{}, make_subtask(GetParam(), {}));
-  test::RandomStates states(lwa4d());
-  int checked = 0;
-  for (int s = 0; s < kStates; ++s) {
-    const VectorN q = states.q();
-    const VectorN qd = states.qd();
-    VectorN tau;
-    const ControllerStatus status = update(controller, q, qd, tau);
-    if (status.damped) continue;
-    ++checked;
-    const MatrixMN J = task_jacobians(q, qd).J;
-    ASSERT_TRUE(close((J * status.thetaN_dd).eval(), VectorM::Zero(3).eval(), 0, 1e-10))
-        << "state " << s;                                                          // Eq. 15-17
-    ASSERT_TRUE(close((J * status.eN_dot).eval(), VectorM::Zero(3).eval(), 0, 1e-10));
+  for (const NullSpaceLaw law : {NullSpaceLaw::paper, NullSpaceLaw::exact}) {
+    ControllerParams params;
+    params.null_space_law = law;
+    SubtaskController controller(lwa4d(), params, make_subtask(GetParam(), {}));
+    test::RandomStates states(lwa4d());
+    int checked = 0;
+    for (int s = 0; s < kStates; ++s) {
+      const VectorN q = states.q();
+      const VectorN qd = states.qd();
+      VectorN tau;
+      const ControllerStatus status = update(controller, q, qd, tau);
+      if (status.damped) continue;
+      ++checked;
+      const MatrixMN J = task_jacobians(q, qd).J;
+      ASSERT_TRUE(close((J * status.thetaN_dd).eval(), VectorM::Zero(3).eval(), 0, 1e-10))
+          << "state " << s;                                                        // Eq. 15-17
+      ASSERT_TRUE(close((J * status.eN_dot).eval(), VectorM::Zero(3).eval(), 0, 1e-10));
+    }
+    EXPECT_GT(checked, 90);
   }
-  EXPECT_GT(checked, 90);
 }
 
 // qdd [rad/s^2] of an arm whose dynamics are the model's (M qdd + C qd + G = tau).
@@ -312,27 +318,6 @@ TEST_P(NullSpaceLaws, NullSpaceErrorRateIsTheDesignedOneUpToTheDroppedTerm) {
 }
 
 INSTANTIATE_TEST_SUITE_P(Subtasks, NullSpaceLaws, ::testing::Values("min_motion", "manipulability", "joint_limits"));
-
-// The exact law changes only the null-space acceleration: J thetaN_dd = 0 (Eq. 15-17) still,
-// so the main task's closed loop (Eq. 12) is the paper's.
-TEST(NullSpaceLaws, ExactLawLeavesTheMainTaskAlone) {
-  ControllerParams params;
-  params.null_space_law = NullSpaceLaw::exact;
-  SubtaskController controller(lwa4d(), params, make_subtask("manipulability", {}));
-  test::RandomStates states(lwa4d());
-  int checked = 0;
-  for (int s = 0; s < kStates; ++s) {
-    const VectorN q = states.q();
-    const VectorN qd = states.qd();
-    VectorN tau;
-    const ControllerStatus status = update(controller, q, qd, tau);
-    if (status.damped) continue;
-    ++checked;
-    const MatrixMN J = task_jacobians(q, qd).J;
-    ASSERT_TRUE(product_vanishes(J, status.thetaN_dd, 1e-10)) << "state " << s;
-  }
-  EXPECT_GT(checked, 90);
-}
 
 TEST(SubtaskController, StaysFiniteAtASingularityAndSaysItDamped) {
   SubtaskController controller(lwa4d(), ControllerParams{}, make_subtask("manipulability", {}));
