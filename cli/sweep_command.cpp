@@ -41,24 +41,32 @@ struct Metric {
   double (*of)(const json& summary);
 };
 const std::vector<Metric> kMetrics{
-    {"max_error_mm", [](const json& s) { return std::max({s["max_abs_error_mm"][0].get<double>(),
-                                                          s["max_abs_error_mm"][1].get<double>(),
-                                                          s["max_abs_error_mm"][2].get<double>()}); }},
-    {"rms_error_mm", [](const json& s) { return s["rms_error_mm"].get<double>(); }},
-    {"mean_qd_norm", [](const json& s) { return s["mean_qd_norm"].get<double>(); }},
-    {"max_joint_speed_ratio", [](const json& s) { return s["max_joint_speed_ratio"].get<double>(); }},
-    {"mean_manipulability", [](const json& s) { return s["mean_manipulability"].get<double>(); }},
-    {"min_manipulability", [](const json& s) { return s["min_manipulability"].get<double>(); }},
-    {"max_eN_norm", [](const json& s) { return s["max_eN_norm"].get<double>(); }},
-    {"final_eN_norm", [](const json& s) { return s["final_eN_norm"].get<double>(); }},
+    {"max_error_mm", [](const json& s) {
+       const json& e = s.at("max_abs_error_mm");
+       return std::max({e.at(0).get<double>(), e.at(1).get<double>(), e.at(2).get<double>()});
+     }},
+    {"rms_error_mm", [](const json& s) { return s.at("rms_error_mm").get<double>(); }},
+    {"mean_qd_norm", [](const json& s) { return s.at("mean_qd_norm").get<double>(); }},
+    {"max_joint_speed_ratio", [](const json& s) { return s.at("max_joint_speed_ratio").get<double>(); }},
+    {"mean_manipulability", [](const json& s) { return s.at("mean_manipulability").get<double>(); }},
+    {"min_manipulability", [](const json& s) { return s.at("min_manipulability").get<double>(); }},
+    {"max_eN_norm", [](const json& s) { return s.at("max_eN_norm").get<double>(); }},
+    {"final_eN_norm", [](const json& s) { return s.at("final_eN_norm").get<double>(); }},
 };
 
-// A point's summary if its run finished (the summary is written last, whole), else nothing.
+// A point's summary if its run finished (the summary is written last, whole) and it holds
+// every field the tables take; else nothing, and the point runs (again).
 std::optional<json> finished(const fs::path& dir) {
   std::ifstream in(dir / "summary.json");
   if (!in) return std::nullopt;
   json s = json::parse(in, nullptr, false);
-  if (s.is_discarded() || !s.is_object() || !s.contains("state_sha256")) return std::nullopt;
+  try {
+    for (const Metric& m : kMetrics) m.of(s);
+    s.at("safety").at("ok").get<bool>();
+    s.at("state_sha256").get<std::string>();
+  } catch (const json::exception&) {  // discarded (not JSON), cut short, or not a summary
+    return std::nullopt;
+  }
   return s;
 }
 

@@ -44,13 +44,15 @@ for metric in list(rows[0])[2:-2]:
 PY
 cp "$tmp/s/sweep.csv" "$tmp/before.csv"
 
-# Resumed: a point without its summary and one with half of it run again, the others do not.
+# Resumed: a point without its summary, one with half of it and one with a JSON file that is no
+# summary run again; the others do not.
 rm "$tmp/s/controller.k=0,controller.K_N=100/summary.json"
 head -c 100 "$tmp/s/controller.k=50,controller.K_N=100/summary.json" >"$tmp/half"
 mv "$tmp/half" "$tmp/s/controller.k=50,controller.K_N=100/summary.json"
+echo '{"state_sha256": "0"}' >"$tmp/s/controller.k=0,controller.K_N=[100,100,100,100,100,100,50]/summary.json"
 touch -d '2000-01-01' "$tmp/s/controller.k=5000,controller.K_N=100/summary.json"
 "$subtask" sweep "$cfg" "${sets[@]}" --out "$tmp/s" >"$tmp/out" 2>"$tmp/err" || fail "the resumed sweep exited $?: $(cat "$tmp/err")"
-grep -q '6 points: 4 done before, 2 to run' "$tmp/err" || fail "resuming: $(cat "$tmp/err")"
+grep -q '6 points: 3 done before, 3 to run' "$tmp/err" || fail "resuming: $(cat "$tmp/err")"
 [ "$(stat -c %Y "$tmp/s/controller.k=5000,controller.K_N=100/summary.json")" = "$(date -d 2000-01-01 +%s)" ] \
   || fail "a finished point ran again"
 cmp -s "$tmp/before.csv" "$tmp/s/sweep.csv" || fail "the resumed sweep's table differs: $(diff "$tmp/before.csv" "$tmp/s/sweep.csv")"
