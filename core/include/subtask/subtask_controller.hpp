@@ -4,10 +4,15 @@
 //   thetaN_dd = P gdot - (J+ Jdot J+ + Jdot+) J g + P K_N eN_dot,   eN_dot = P (g - qd)
 //
 // with e = x_d - x, P = I - J# J, and (J+ Jdot J+ + Jdot+) = P Jdot^T (J J^T)^-1 for J of full
-// row rank. The exact law (NullSpaceLaw::exact, docs/null_space_law.md) puts J (g - qd) for J g:
-// the term P Jdot+ J qd that Eq. 15-18 drop, so that P d/dt eN_dot = -K_N eN_dot also while
-// the arm moves (the paper's law holds it only with the task at rest). N is gravity (as in the paper), optionally plus Coriolis/centrifugal torques. J# is
-// the pseudo-inverse, damped below a smallest singular value so the output stays finite.
+// row rank. The exact law (NullSpaceLaw::exact, docs/null_space_law.md) adds the term
+// P Jdot+ J qd that the proof of Eq. 14 (Eq. 15-18) drops:
+//
+//   thetaN_dd = P gdot - (J+ Jdot J+ + Jdot+) J (g - qd) + P K_N eN_dot
+//
+// so that P d/dt eN_dot = -K_N eN_dot also while the arm moves (the paper's law holds it only
+// with the task at rest). N is gravity (as in the paper), optionally plus Coriolis/centrifugal
+// torques. J# is the pseudo-inverse, damped below a smallest singular value so the output stays
+// finite.
 // For K_N = k I (the paper's choice) P K_N eN_dot = K_N eN_dot exactly; projecting keeps the
 // null-space property for any diagonal K_N.
 //
