@@ -6,6 +6,10 @@
  * message for subtask_last_error(). No function throws, and none keeps global state besides that
  * message. subtask_controller_update() allocates nothing. A handle is used by one thread at a
  * time; different handles may be used by different threads.
+ *
+ * The library's soname is libsubtask.so.0: until 1.0 a struct may gain fields (0.1.0 added
+ * subtask_controller_params.null_space_law), so build against the header of the library you
+ * load and fill structs with their _default() function first.
  */
 #ifndef SUBTASK_H
 #define SUBTASK_H
