@@ -114,8 +114,13 @@ watchdog_lockstep|watchdog_realtime)
       # a timeout a busy machine cannot reach.
       timeout=0.05
       [ "$victim/$mode" = trajectory_node/realtime ] && timeout=1
+      # Realtime on UDP: over shared memory a victim stopped while it holds its port's lock
+      # blocks the plant's loop with it, so the plant never sees the silence (docs/safety.md;
+      # seen once in a sanitized CI run: exit 0, longest period 508 ms).
+      transport=()
+      [ "$mode" = realtime ] && transport=(--set dds.profile=udp_loopback)
       "$bin/subtask" run "$cfg" --set mode="$mode" --set duration=$duration --set plant.command_timeout=$timeout \
-        "${dds[@]}" --out "$out" >"$out.json" 2>"$out.err" &
+        "${transport[@]}" "${dds[@]}" --out "$out" >"$out.json" 2>"$out.err" &
       launcher=$!
       children+=("$launcher")
       # Mid-run: once the recording has a few hundred steps (it is flushed every 250 ms).
