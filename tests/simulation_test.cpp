@@ -252,7 +252,8 @@ TEST(ClosedLoop, TaskErrorFollowsEquationTwelve) {
 // Eq. 14 with the task at rest (end-effector on a fixed target, J qd = 0): the null-space error
 // obeys d/dt eN_dot = -K_N eN_dot in the null space, so |eN_dot(t)| = |eN_dot(0)| e^(-K_N t).
 // The arm starts with a pure self-motion velocity; dt = 0.1 ms, full dynamics compensation.
-// (During motion the paper's law leaves a residual eN_dot^T Jdot+ J qd: see the exact-law issue.)
+// (During motion the paper's law leaves a residual, P Jdot+ J qd: docs/null_space_law.md and the
+// ExactNullSpaceLaw tests below.)
 class NullSpaceDecay : public ::testing::TestWithParam<std::string> {};
 
 TEST_P(NullSpaceDecay, NullSpaceErrorDecaysAtTheRateKNWithTheTaskAtRest) {
