@@ -35,23 +35,24 @@ struct SweepOptions {
   bool quiet = false;
 };
 
-// The columns taken from each point's summary.json (its fields are documented in the README).
+// The columns taken from each point's summary.json (its fields are documented in the README):
+// a number, or the largest element of an array (max_abs_error_mm: x, y, z).
 struct Metric {
   const char* column;
-  double (*of)(const json& summary);
+  const char* field;
+  double of(const json& summary) const {
+    const json& v = summary.at(field);
+    if (!v.is_array()) return v.get<double>();
+    double largest = v.at(0).get<double>();
+    for (const json& e : v) largest = std::max(largest, e.get<double>());
+    return largest;
+  }
 };
 const std::vector<Metric> kMetrics{
-    {"max_error_mm", [](const json& s) {
-       const json& e = s.at("max_abs_error_mm");
-       return std::max({e.at(0).get<double>(), e.at(1).get<double>(), e.at(2).get<double>()});
-     }},
-    {"rms_error_mm", [](const json& s) { return s.at("rms_error_mm").get<double>(); }},
-    {"mean_qd_norm", [](const json& s) { return s.at("mean_qd_norm").get<double>(); }},
-    {"max_joint_speed_ratio", [](const json& s) { return s.at("max_joint_speed_ratio").get<double>(); }},
-    {"mean_manipulability", [](const json& s) { return s.at("mean_manipulability").get<double>(); }},
-    {"min_manipulability", [](const json& s) { return s.at("min_manipulability").get<double>(); }},
-    {"max_eN_norm", [](const json& s) { return s.at("max_eN_norm").get<double>(); }},
-    {"final_eN_norm", [](const json& s) { return s.at("final_eN_norm").get<double>(); }},
+    {"max_error_mm", "max_abs_error_mm"}, {"rms_error_mm", "rms_error_mm"},
+    {"mean_qd_norm", "mean_qd_norm"},     {"max_joint_speed_ratio", "max_joint_speed_ratio"},
+    {"mean_manipulability", "mean_manipulability"}, {"min_manipulability", "min_manipulability"},
+    {"max_eN_norm", "max_eN_norm"},       {"final_eN_norm", "final_eN_norm"},
 };
 
 // A point's summary if its run finished (the summary is written last, whole) and it holds

@@ -5,6 +5,18 @@
 
 namespace subtask {
 
+const char* null_space_law_name(NullSpaceLaw law) { return law == NullSpaceLaw::exact ? "exact" : "paper"; }
+
+bool null_space_law_named(const std::string& name, NullSpaceLaw& law) {
+  for (const NullSpaceLaw l : {NullSpaceLaw::paper, NullSpaceLaw::exact}) {
+    if (name == null_space_law_name(l)) {
+      law = l;
+      return true;
+    }
+  }
+  return false;
+}
+
 SubtaskController::SubtaskController(const RobotModel& model, ControllerParams params,
                                      std::unique_ptr<Subtask> subtask, TaskRows rows)
     : model_(model), params_(std::move(params)), subtask_(std::move(subtask)), rows_(rows) {
@@ -44,12 +56,9 @@ bool SubtaskController::update(const VectorN& q, const VectorN& qd, const TaskSe
   if (subtask_->active()) {
     subtask_->evaluate(SubtaskInput{model_, kin_, q, qd, rows_}, g_, gdot_);
     status.eN_dot = P_ * (g_ - qd);
-    if (params_.null_space_law == NullSpaceLaw::exact) {
-      g_task_ = g_ - qd;
-    } else {
-      g_task_ = g_;
-    }
-    status.thetaN_dd = P_ * (gdot_ - Jdot.transpose() * (pinv_.A_inv * (J * g_task_)) +
+    // The vector J maps in the middle term: g (Eq. 14), or g - qd (the exact law).
+    const VectorN& v = params_.null_space_law == NullSpaceLaw::exact ? (g_minus_qd_ = g_ - qd) : g_;
+    status.thetaN_dd = P_ * (gdot_ - Jdot.transpose() * (pinv_.A_inv * (J * v)) +
                              params_.K_N.cwiseProduct(status.eN_dot));
   } else {
     status.eN_dot = -(P_ * qd);

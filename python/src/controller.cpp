@@ -62,8 +62,9 @@ class Controller {
     p.kp = gain(kp, "kp");
     p.kv = gain(kv, "kv");
     p.coriolis_compensation = coriolis;
-    if (law != "paper" && law != "exact") throw py::value_error("null_space_law must be 'paper' or 'exact', got '" + law + "'");
-    p.null_space_law = law == "exact" ? NullSpaceLaw::exact : NullSpaceLaw::paper;
+    if (!null_space_law_named(law, p.null_space_law)) {
+      throw py::value_error("null_space_law must be 'paper' or 'exact', got '" + law + "'");
+    }
     if (py::isinstance<py::float_>(K_N) || py::isinstance<py::int_>(K_N)) {
       p.K_N = VectorN::Constant(model.model().dof, K_N.cast<double>());
     } else {

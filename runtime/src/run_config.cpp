@@ -71,9 +71,9 @@ void read_controller(ObjectReader ctrl, int n, ControllerConfig& c) {
   c.gains.manipulability = ctrl.number("k", c.gains.manipulability, 0.0, kBig);
   c.gains.joint_limits = ctrl.number("joint_limit_gain", c.gains.joint_limits, 0.0, kBig);
   c.params.coriolis_compensation = ctrl.boolean("coriolis_compensation", c.params.coriolis_compensation);
-  c.params.null_space_law = ctrl.choice("null_space_law", "paper", {"paper", "exact"}) == "exact"
-                                ? NullSpaceLaw::exact
-                                : NullSpaceLaw::paper;
+  null_space_law_named(ctrl.choice("null_space_law", null_space_law_name(c.params.null_space_law),
+                                   {null_space_law_name(NullSpaceLaw::paper), null_space_law_name(NullSpaceLaw::exact)}),
+                       c.params.null_space_law);
   c.params.damping.sigma_threshold = ctrl.number("sigma_threshold", c.params.damping.sigma_threshold, 0.0, 1.0);
   c.params.damping.lambda_max = ctrl.number("lambda_max", c.params.damping.lambda_max, 0.0, 1.0);
   ctrl.finish();

@@ -118,7 +118,7 @@ nlohmann::json RunRecorder::finish(double wall_s, const SafetyReport& safety, co
   nlohmann::json s;
   s["config"] = config_.source;
   s["subtask"] = config_.controller.subtask;
-  s["null_space_law"] = config_.controller.params.null_space_law == NullSpaceLaw::exact ? "exact" : "paper";
+  s["null_space_law"] = null_space_law_name(config_.controller.params.null_space_law);
   s["dt"] = config_.plant.dt;
   s["steps"] = steps_;
   s["max_abs_error_mm"] = {1e3 * max_abs_error_.x(), 1e3 * max_abs_error_.y(), 1e3 * max_abs_error_.z()};

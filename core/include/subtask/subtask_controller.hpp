@@ -21,6 +21,7 @@
 #pragma once
 
 #include <memory>
+#include <string>
 
 #include "subtask/dynamics.hpp"
 #include "subtask/pseudo_inverse.hpp"
@@ -33,6 +34,9 @@ inline constexpr double kPaperNullSpaceGain = 100.0;
 
 // Eq. 14 as published, or with the term its proof drops (see the top of this file).
 enum class NullSpaceLaw { paper, exact };
+// Its name in configs and front ends, "paper" or "exact"; and the law of a name (false if none).
+const char* null_space_law_name(NullSpaceLaw law);
+bool null_space_law_named(const std::string& name, NullSpaceLaw& law);
 
 struct ControllerParams {
   double kp = 100.0;  // task stiffness [1/s^2] (Kp = kp I)
@@ -84,7 +88,7 @@ class SubtaskController {
   Dynamics dyn_;
   PseudoInverse pinv_;
   MatrixN M_, P_;
-  VectorN G_, Cqd_, g_, gdot_, g_task_, qdd_;  // g_task_: g, or g - qd (exact law)
+  VectorN G_, Cqd_, g_, gdot_, g_minus_qd_, qdd_;
 };
 
 }  // namespace subtask
