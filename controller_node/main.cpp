@@ -154,7 +154,7 @@ class ControllerNode {
       held_from_ = k;
       last_setpoint_.value.xd.setZero();
       last_setpoint_.value.xdd.setZero();
-      std::fprintf(stderr, "controller_node: step %lld: no task_setpoint in time: holding the last desired position\n",
+      std::fprintf(stderr, "controller_node: step %lld: no task_setpoint in time: holding the last desired pose\n",
                    static_cast<long long>(k));
     }
     sp = last_setpoint_;

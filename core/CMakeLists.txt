@@ -10,6 +10,7 @@ subtask_add_library(core
   src/safety.cpp
   src/subtask.cpp
   src/subtask_controller.cpp
+  src/task.cpp
   src/trajectory.cpp)
 target_link_libraries(subtask_core PUBLIC Eigen3::Eigen)
 

@@ -49,6 +49,9 @@ target_link_libraries(safety_test PRIVATE subtask::urdf subtask::simbody)
 subtask_test(simulation_test simulation_test.cpp)
 target_link_libraries(simulation_test PRIVATE subtask::runtime subtask::simbody)
 
+subtask_test(pose_task_test pose_task_test.cpp)
+target_link_libraries(pose_task_test PRIVATE subtask::runtime subtask::urdf subtask::simbody)
+
 subtask_test(step_counter_test step_counter_test.cpp)
 target_link_libraries(step_counter_test PRIVATE subtask::recording)
 

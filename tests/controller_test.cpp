@@ -20,11 +20,13 @@ struct TaskJacobians {
   MatrixMN J, Jdot;
 };
 
-TaskJacobians task_jacobians(const VectorN& q, const VectorN& qd) {
+// The rows of J_BE and Jdot_BE of a task (the position's 3 unless said).
+TaskJacobians task_jacobians(const VectorN& q, const VectorN& qd, Task task = Task::position) {
   Kinematics kin;
   update_kinematics(lwa4d(), q, kin);
   update_velocity_kinematics(qd, kin);
-  return {kin.J_BE.topRows(3), kin.Jdot_BE.topRows(3)};
+  const int m = task_rows(task).count;
+  return {kin.J_BE.topRows(m), kin.Jdot_BE.topRows(m)};
 }
 
 MatrixNM pinv(const MatrixMN& J) {
@@ -197,7 +199,16 @@ INSTANTIATE_TEST_SUITE_P(Subtasks, GradientSubtasks,
 class EverySubtask : public ::testing::TestWithParam<std::string> {};
 
 // One update towards a fixed moving setpoint; the status, or a failure if the update refused.
-const TaskSetpoint kSetpoint{Vector3(-0.4, 0.1, 0.6), Vector3(0.01, 0, 0), Vector3(0, 0.1, 0)};
+// A set point for either task: the position task takes the first three rows of xd and xdd.
+TaskSetpoint setpoint() {
+  TaskSetpoint sp{Vector3(-0.4, 0.1, 0.6), VectorM(6), VectorM(6),
+                  Eigen::Quaterniond(Eigen::AngleAxisd(2.0, Vector3(1, -2, 0.5).normalized()))};
+  sp.xd << 0.01, 0, 0, 0.1, -0.2, 0.05;
+  sp.xdd << 0, 0.1, 0, -0.3, 0.2, 0.4;
+  return sp;
+}
+const TaskSetpoint kSetpoint = setpoint();
+constexpr Task kTasks[] = {Task::position, Task::pose};
 
 ControllerStatus update(SubtaskController& controller, const VectorN& q, const VectorN& qd, VectorN& tau) {
   ControllerStatus status;
@@ -206,11 +217,14 @@ ControllerStatus update(SubtaskController& controller, const VectorN& q, const V
 }
 
 // With either law (the exact one changes only the null-space acceleration, so the main task's
-// closed loop, Eq. 12, is the paper's).
+// closed loop, Eq. 12, is the paper's), and either task.
 TEST_P(EverySubtask, NullSpaceAccelerationLiesInTheNullSpace) {
-  for (const NullSpaceLaw law : {NullSpaceLaw::paper, NullSpaceLaw::exact}) {
+  for (const auto& [law, task] : {std::pair{NullSpaceLaw::paper, Task::position}, {NullSpaceLaw::exact, Task::position},
+                                  {NullSpaceLaw::paper, Task::pose}, {NullSpaceLaw::exact, Task::pose}}) {
     ControllerParams params;
     params.null_space_law = law;
+    params.task = task;
+    const int m = task_rows(task).count;
     SubtaskController controller(lwa4d(), params, make_subtask(GetParam(), {}));
     test::RandomStates states(lwa4d());
     int checked = 0;
@@ -221,10 +235,10 @@ TEST_P(EverySubtask, NullSpaceAccelerationLiesInTheNullSpace) {
       const ControllerStatus status = update(controller, q, qd, tau);
       if (status.damped) continue;
       ++checked;
-      const MatrixMN J = task_jacobians(q, qd).J;
-      ASSERT_TRUE(close((J * status.thetaN_dd).eval(), VectorM::Zero(3).eval(), 0, 1e-10))
+      const MatrixMN J = task_jacobians(q, qd, task).J;
+      ASSERT_TRUE(close((J * status.thetaN_dd).eval(), VectorM::Zero(m).eval(), 0, 1e-10))
           << "state " << s;                                                        // Eq. 15-17
-      ASSERT_TRUE(close((J * status.eN_dot).eval(), VectorM::Zero(3).eval(), 0, 1e-10));
+      ASSERT_TRUE(close((J * status.eN_dot).eval(), VectorM::Zero(m).eval(), 0, 1e-10));
     }
     EXPECT_GT(checked, 90);
   }
@@ -246,27 +260,41 @@ VectorN model_acceleration(const VectorN& q, const VectorN& qd, const VectorN& t
 }
 
 TEST_P(EverySubtask, MainTaskAccelerationIsExactWithTheModelsDynamics) {
-  // Eq. 10-12: with N = G + C qd and plant = model, J qdd + Jdot qd = xdd_d + kv ed + kp e.
-  ControllerParams params;
-  params.kp = 400.0;  // kp != kv, so that a swapped gain shows
-  params.kv = 30.0;
-  params.coriolis_compensation = true;
-  SubtaskController controller(lwa4d(), params, make_subtask(GetParam(), {}));
-  test::RandomStates states(lwa4d(), 3);
-  int checked = 0;
-  for (int s = 0; s < kStates; ++s) {
-    const VectorN q = states.q();
-    const VectorN qd = states.qd();
-    VectorN tau;
-    const ControllerStatus status = update(controller, q, qd, tau);
-    if (status.damped) continue;
-    ++checked;
-    const TaskJacobians t = task_jacobians(q, qd);
-    const Vector3 xdd = t.J * model_acceleration(q, qd, tau) + t.Jdot * qd;
-    const Vector3 commanded = kSetpoint.xdd + params.kv * status.ed + params.kp * status.e;
-    ASSERT_TRUE(close(xdd, commanded, 1e-9, 1e-10)) << "state " << s;
+  // Eq. 10-12: with N = G + C qd and plant = model, J qdd + Jdot qd = xdd_d + kv ed + kp e, with
+  // e and ed as each task defines them.
+  for (const Task task : kTasks) {
+    ControllerParams params;
+    params.kp = 400.0;  // kp != kv, so that a swapped gain shows
+    params.kv = 30.0;
+    params.coriolis_compensation = true;
+    params.task = task;
+    const int m = task_rows(task).count;
+    SubtaskController controller(lwa4d(), params, make_subtask(GetParam(), {}));
+    test::RandomStates states(lwa4d(), 3);
+    int checked = 0;
+    for (int s = 0; s < kStates; ++s) {
+      const VectorN q = states.q();
+      const VectorN qd = states.qd();
+      VectorN tau;
+      const ControllerStatus status = update(controller, q, qd, tau);
+      if (status.damped) continue;
+      ++checked;
+      ASSERT_EQ(status.e.size(), m);
+      const TaskJacobians t = task_jacobians(q, qd, task);
+      const VectorM xdd = t.J * model_acceleration(q, qd, tau) + t.Jdot * qd;
+      const VectorM ed = kSetpoint.xd.head(m) - t.J * qd;
+      Kinematics kin;
+      update_kinematics(lwa4d(), q, kin);
+      VectorM e(m);
+      e.head<3>() = kSetpoint.x - kin.p_BE;
+      if (task == Task::pose) e.tail<3>() = orientation_error(kSetpoint.orientation, kin.R_BE);
+      ASSERT_TRUE(close(status.e, e, 0, 1e-15));
+      ASSERT_TRUE(close(status.ed, ed, 0, 1e-15));
+      const VectorM commanded = kSetpoint.xdd.head(m) + params.kv * ed + params.kp * e;
+      ASSERT_TRUE(close(xdd, commanded, 1e-9, 1e-10)) << "state " << s << ", task " << task_name(task);
+    }
+    EXPECT_GT(checked, 90) << task_name(task);
   }
-  EXPECT_GT(checked, 90);
 }
 
 INSTANTIATE_TEST_SUITE_P(Subtasks, EverySubtask,
@@ -279,10 +307,12 @@ INSTANTIATE_TEST_SUITE_P(Subtasks, EverySubtask,
 class NullSpaceLaws : public ::testing::TestWithParam<std::string> {};
 
 TEST_P(NullSpaceLaws, NullSpaceErrorRateIsTheDesignedOneUpToTheDroppedTerm) {
-  for (const NullSpaceLaw law : {NullSpaceLaw::paper, NullSpaceLaw::exact}) {
+  for (const auto& [law, task] : {std::pair{NullSpaceLaw::paper, Task::position}, {NullSpaceLaw::exact, Task::position},
+                                  {NullSpaceLaw::paper, Task::pose}, {NullSpaceLaw::exact, Task::pose}}) {
     ControllerParams params;
     params.coriolis_compensation = true;
     params.null_space_law = law;
+    params.task = task;
     SubtaskController controller(lwa4d(), params, make_subtask(GetParam(), {}));
     test::RandomStates states(lwa4d(), 5);
     int checked = 0;
@@ -299,17 +329,18 @@ TEST_P(NullSpaceLaws, NullSpaceErrorRateIsTheDesignedOneUpToTheDroppedTerm) {
       VectorN unused;
       const VectorN rate = (update(controller, q + h * qd, qd + h * qdd, unused).eN_dot -
                             update(controller, q - h * qd, qd - h * qdd, unused).eN_dot) / (2 * h);
-      const MatrixMN J = task_jacobians(q, qd).J;
+      const MatrixMN J = task_jacobians(q, qd, task).J;
       const MatrixNM Jp = pinv(J);
       const MatrixN P = MatrixN::Identity(7, 7) - Jp * J;
       // Jdot+ by differences too, independent of the controller's identity for it.
       const MatrixNM Jdot_pinv =
-          (pinv(task_jacobians(q + h * qd, qd).J) - pinv(task_jacobians(q - h * qd, qd).J)) / (2 * h);
+          (pinv(task_jacobians(q + h * qd, qd, task).J) - pinv(task_jacobians(q - h * qd, qd, task).J)) / (2 * h);
       const VectorN dropped = P * Jdot_pinv * J * qd;
       const VectorN residual = P * rate + kPaperNullSpaceGain * status.eN_dot;
       const VectorN expected = law == NullSpaceLaw::paper ? dropped : VectorN::Zero(7).eval();
       const double scale = std::max({1.0, rate.norm(), kPaperNullSpaceGain * status.eN_dot.norm()});
-      ASSERT_TRUE(close(residual, expected, 0, 1e-6 * scale)) << "state " << s << ", law " << static_cast<int>(law);
+      ASSERT_TRUE(close(residual, expected, 0, 1e-6 * scale))
+          << "state " << s << ", law " << null_space_law_name(law) << ", task " << task_name(task);
       largest_residual = std::max(largest_residual, dropped.norm());
     }
     EXPECT_GT(checked, 90);
@@ -340,6 +371,20 @@ TEST(SubtaskController, RefusesNonFiniteInputWithZeroTorque) {
   EXPECT_FALSE(controller.update(q, VectorN::Zero(7),
                                  TaskSetpoint{Vector3::Zero(), Vector3::Zero(), Vector3::Zero()}, tau,
                                  status));
+  EXPECT_EQ(tau, VectorN::Zero(7));
+  // The pose task refuses a set point without its angular rows, or without an orientation.
+  ControllerParams pose;
+  pose.task = Task::pose;
+  SubtaskController pose_controller(lwa4d(), pose, make_subtask("none", {}));
+  TaskSetpoint sp = kSetpoint;
+  EXPECT_TRUE(pose_controller.update(VectorN::Zero(7), VectorN::Zero(7), sp, tau, status));
+  sp.xd.conservativeResize(3);
+  EXPECT_FALSE(pose_controller.update(VectorN::Zero(7), VectorN::Zero(7), sp, tau, status));
+  sp = kSetpoint;
+  sp.orientation.coeffs().setConstant(std::numeric_limits<double>::quiet_NaN());
+  EXPECT_FALSE(pose_controller.update(VectorN::Zero(7), VectorN::Zero(7), sp, tau, status));
+  sp.orientation.coeffs().setZero();
+  EXPECT_FALSE(pose_controller.update(VectorN::Zero(7), VectorN::Zero(7), sp, tau, status));
   EXPECT_EQ(tau, VectorN::Zero(7));
 }
 

@@ -414,7 +414,7 @@ TEST_P(PlantEngines, CoreAndSimbodyAgreeOnThePapersRunsWithin1e8Rad) {
 
 INSTANTIATE_TEST_SUITE_P(BothArms, PlantEngines,
                          ::testing::Values("paper_sim1", "paper_sim2", "paper_sim3", "panda_sim1", "panda_sim2",
-                                           "panda_sim3"));
+                                           "panda_sim3", "pose_sim3"));
 
 // The torque is never integrated: the safe state (hold) takes the step instead.
 TEST(Plant, RefusesANonFiniteTorqueAndHoldsTheArm) {
@@ -541,17 +541,35 @@ TEST(Trajectory, StartsAtTheInitialPoseAtRestAndClosesItsLoop) {
   EXPECT_NEAR(x_max - x_min, 0.1, 1e-6);  // 0.1 m across
 }
 
-TEST(Trajectory, VelocityAndAccelerationAreTheDerivativesOfPosition) {
-  const ClosedCurveTrajectory curve(Vector3(-0.5, 0, 0.7), ClosedCurveParams{});
+TEST(Trajectory, VelocityAndAccelerationAreTheDerivativesOfThePose) {
+  const Eigen::Quaterniond R0(Eigen::AngleAxisd(0.4, Vector3(1, 2, 3).normalized()));
+  ClosedCurveParams params;
+  params.tilt_axis = Vector3(0.3, -1, 0.5);  // the trajectory makes it unit
+  const Vector3 u = params.tilt_axis.normalized();
+  const ClosedCurveTrajectory curve(Vector3(-0.5, 0, 0.7), R0.toRotationMatrix(), params);
+  double largest_tilt = 0;
   for (double t = 0.3; t < 10.0; t += 0.7) {
     TaskSetpoint a, b, c;
     const double h = 1e-5;
     curve.sample(t - h, a);
     curve.sample(t, b);
     curve.sample(t + h, c);
-    EXPECT_TRUE(close(b.xd, ((c.x - a.x) / (2 * h)).eval(), 1e-7, 1e-9)) << t;
+    // omega_d: the rotation from a's orientation to c's, in B, over 2h.
+    const Eigen::AngleAxisd turn(c.orientation * a.orientation.conjugate());
+    Vector6 rate;
+    rate << (c.x - a.x) / (2 * h), turn.axis() * turn.angle() / (2 * h);
+    EXPECT_TRUE(close(b.xd, VectorM(rate), 1e-7, 1e-9)) << t;
     EXPECT_TRUE(close(b.xdd, ((c.xd - a.xd) / (2 * h)).eval(), 1e-7, 1e-9)) << t;
+    // A swing about u, bounded by the tilt.
+    const Eigen::AngleAxisd swing(b.orientation * R0.conjugate());
+    EXPECT_LT((swing.axis().cross(u)).norm() * swing.angle(), 1e-12) << t;
+    largest_tilt = std::max(largest_tilt, swing.angle());
   }
+  EXPECT_LE(largest_tilt, params.tilt + 1e-12);
+  EXPECT_GT(largest_tilt, 0.9 * params.tilt);
+  TaskSetpoint end;
+  curve.sample(params.duration, end);
+  EXPECT_LT(end.orientation.angularDistance(R0) + end.xd.norm() + end.xdd.norm(), 1e-12);
 }
 
 TEST(Sha256, MatchesTheStandardsTestVectors) {

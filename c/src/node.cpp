@@ -223,6 +223,9 @@ int subtask_node_take_task_setpoint(subtask_node* node, double timeout_s, subtas
   return guarded(f, [&]() -> int {
     smsg::TaskSetpoint m;
     if (const int code = take(*node->setpoints, timeout_s, m, f, "task_setpoint"); code != SUBTASK_OK) return code;
+    if (m.xd().size() == 6) {
+      return fail(SUBTASK_E_FAILED, std::string(f) + ": a pose task's task_setpoint: the C ABI takes the position task only");
+    }
     if (m.x().size() != 3 || m.xd().size() != 3 || m.xdd().size() != 3) {
       return fail(SUBTASK_E_FAILED, std::string(f) + ": a task_setpoint without 3 rows (position task)");
     }

@@ -18,17 +18,19 @@ bool null_space_law_named(const std::string& name, NullSpaceLaw& law) {
 }
 
 SubtaskController::SubtaskController(const RobotModel& model, ControllerParams params,
-                                     std::unique_ptr<Subtask> subtask, TaskRows rows)
-    : model_(model), params_(std::move(params)), subtask_(std::move(subtask)), rows_(rows) {
+                                     std::unique_ptr<Subtask> subtask)
+    : model_(model), params_(std::move(params)), subtask_(std::move(subtask)) {
   if (params_.K_N.size() == 0) params_.K_N = VectorN::Constant(model.dof, kPaperNullSpaceGain);
 }
 
 bool SubtaskController::update(const VectorN& q, const VectorN& qd, const TaskSetpoint& sp,
                                VectorN& tau, ControllerStatus& status) {
   const int n = model_.dof;
-  const int m = rows_.count;
-  if (!q.allFinite() || !qd.allFinite() || !sp.x.allFinite() || !sp.xd.allFinite() ||
-      !sp.xdd.allFinite()) {
+  const TaskRows rows = task_rows(params_.task);
+  const int m = rows.count;
+  if (!q.allFinite() || !qd.allFinite() || sp.x.size() != 3 || sp.xd.size() < m || sp.xdd.size() < m ||
+      !sp.x.allFinite() || !sp.xd.head(m).allFinite() || !sp.xdd.head(m).allFinite() ||
+      (params_.task == Task::pose && !(sp.orientation.coeffs().allFinite() && sp.orientation.norm() > 0.0))) {
     tau.setZero(n);
     return false;
   }
@@ -38,23 +40,24 @@ bool SubtaskController::update(const VectorN& q, const VectorN& qd, const TaskSe
   dyn_.mass_matrix(kin_, M_);
   dyn_.gravity_torques(kin_, model_.gravity_B, G_);
 
-  const auto J = kin_.J_BE.middleRows(rows_.first, m);
-  const auto Jdot = kin_.Jdot_BE.middleRows(rows_.first, m);
+  const auto J = kin_.J_BE.topRows(m);
+  const auto Jdot = kin_.Jdot_BE.topRows(m);
   compute_pseudo_inverse(J, params_.damping, pinv_);
   status.sigma_min = pinv_.sigma_min;
   status.damped = pinv_.damped;
   status.manipulability = std::sqrt(pinv_.det_JJt);
 
-  // Main task (Eq. 9): x is the position of E in B.
-  status.e = sp.x - kin_.p_BE.segment(rows_.first, m);
-  status.ed = sp.xd - J * qd;
-  qdd_ = pinv_.J_pinv *
-         (sp.xdd + params_.kv * status.ed + params_.kp * status.e - kin_.Jdot_qd.segment(rows_.first, m));
+  // Main task (Eq. 9).
+  status.e.resize(m);
+  status.e.head<3>() = sp.x - kin_.p_BE;
+  if (params_.task == Task::pose) status.e.tail<3>() = orientation_error(sp.orientation, kin_.R_BE);
+  status.ed = sp.xd.head(m) - J * qd;
+  qdd_ = pinv_.J_pinv * (sp.xdd.head(m) + params_.kv * status.ed + params_.kp * status.e - kin_.Jdot_qd.head(m));
 
   // Subtask (Eq. 13-14).
   P_ = MatrixN::Identity(n, n) - pinv_.J_pinv * J;
   if (subtask_->active()) {
-    subtask_->evaluate(SubtaskInput{model_, kin_, q, qd, rows_}, g_, gdot_);
+    subtask_->evaluate(SubtaskInput{model_, kin_, q, qd, rows}, g_, gdot_);
     status.eN_dot = P_ * (g_ - qd);
     // The vector J maps in the middle term: g (Eq. 14), or g - qd (the exact law).
     const VectorN& v = params_.null_space_law == NullSpaceLaw::exact ? (g_minus_qd_ = g_ - qd) : g_;

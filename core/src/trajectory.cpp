@@ -5,8 +5,11 @@
 
 namespace subtask {
 
-ClosedCurveTrajectory::ClosedCurveTrajectory(const Vector3& p0, const ClosedCurveParams& params)
-    : p0_(p0), params_(params) {}
+ClosedCurveTrajectory::ClosedCurveTrajectory(const Vector3& p0, const Matrix3& R0, const ClosedCurveParams& params)
+    : p0_(p0), R0_(R0), params_(params) {
+  R0_.normalize();
+  params_.tilt_axis.normalize();
+}
 
 void ClosedCurveTrajectory::sample(double t, TaskSetpoint& out) const {
   const double T = params_.duration;
@@ -28,8 +31,13 @@ void ClosedCurveTrajectory::sample(double t, TaskSetpoint& out) const {
   const Vector3 dc(r * std::sin(s), r * std::cos(s), 2.0 * h * std::cos(2.0 * s));
   const Vector3 ddc(r * std::cos(s), -r * std::sin(s), -4.0 * h * std::sin(2.0 * s));
   out.x = p0_ + c;
-  out.xd = dc * sd;
-  out.xdd = ddc * sd * sd + dc * sdd;
+  const double a = params_.tilt;
+  const Vector3& u = params_.tilt_axis;
+  out.orientation = Eigen::Quaterniond(Eigen::AngleAxisd(a * std::sin(s), u)) * R0_;
+  out.xd.resize(6);
+  out.xdd.resize(6);
+  out.xd << dc * sd, u * (a * std::cos(s) * sd);
+  out.xdd << ddc * sd * sd + dc * sdd, u * (a * (std::cos(s) * sdd - std::sin(s) * sd * sd));
 }
 
 }  // namespace subtask

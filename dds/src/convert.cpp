@@ -44,6 +44,10 @@ msg::TaskSetpoint to_msg(const runtime::Setpoint& s) {
   m.x(seq(s.value.x));
   m.xd(seq(s.value.xd));
   m.xdd(seq(s.value.xdd));
+  if (s.value.xd.size() == 6) {  // the pose task's
+    const Eigen::Quaterniond& R_d = s.value.orientation;
+    m.orientation({R_d.w(), R_d.x(), R_d.y(), R_d.z()});
+  }
   return m;
 }
 
@@ -108,8 +112,12 @@ runtime::JointTorque from_msg(const msg::JointTorque& m) {
 }
 
 runtime::Setpoint from_msg(const msg::TaskSetpoint& m) {
-  return runtime::Setpoint{m.k(), m.t(),
-                           TaskSetpoint{vec<VectorM>(m.x()), vec<VectorM>(m.xd()), vec<VectorM>(m.xdd())}};
+  runtime::Setpoint s{m.k(), m.t(), TaskSetpoint{vec<VectorM>(m.x()), vec<VectorM>(m.xd()), vec<VectorM>(m.xdd())}};
+  const auto& o = m.orientation();
+  // Without one, a pose controller refuses the set point (not finite) instead of taking R_d = I.
+  s.value.orientation = o.size() == 4 ? Eigen::Quaterniond(o[0], o[1], o[2], o[3])
+                                      : Eigen::Quaterniond(Eigen::Vector4d::Constant(std::nan("")));
+  return s;
 }
 
 ControllerStatus from_msg(const msg::ControllerStatus& m) {

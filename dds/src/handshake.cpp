@@ -43,6 +43,7 @@ msg::NodeAnnounce announcement(const runtime::RunConfig& c, Role role, const std
   a.dt(c.plant.dt);
   a.duration(c.duration);
   a.mode(c.mode);
+  a.task(task_name(c.controller.params.task));
   a.config_digest(c.config_digest);
   a.recorders(c.dds.recorders);
   return a;
@@ -85,6 +86,7 @@ std::string difference(const msg::NodeAnnounce& mine, const msg::NodeAnnounce& t
   if (theirs.dt() != mine.dt()) return differ("plant.dt", text(mine.dt()), text(theirs.dt()));
   if (theirs.duration() != mine.duration()) return differ("duration", text(mine.duration()), text(theirs.duration()));
   if (theirs.mode() != mine.mode()) return differ("mode", mine.mode().to_string(), theirs.mode().to_string());
+  if (theirs.task() != mine.task()) return differ("task", mine.task().to_string(), theirs.task().to_string());
   if (theirs.recorders() != mine.recorders()) {
     return differ("dds.recorders", std::to_string(mine.recorders()), std::to_string(theirs.recorders()));
   }

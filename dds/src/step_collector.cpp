@@ -49,21 +49,23 @@ Msg decode_as(const std::vector<std::uint8_t>& cdr, const char* topic) {
   return m;
 }
 
-// A zero sample of the type, for a step before its first: zero setpoint, torque and errors.
+// A zero sample of the type, for a step before its first: zero setpoint (R_d = I), torque and
+// errors, in the sizes of n joints and the task's m rows.
 template <typename Msg>
-Msg placeholder(int n) {
+Msg placeholder(int n, int m_rows) {
   Msg m;
   const auto zeros = [](int size) { return std::vector<double>(static_cast<std::size_t>(size), 0.0); };
   if constexpr (std::is_same_v<Msg, msg::JointTorque>) m.tau(zeros(n));
   if constexpr (std::is_same_v<Msg, msg::ControllerStatus>) {
-    m.e(zeros(3));
-    m.ed(zeros(3));
+    m.e(zeros(m_rows));
+    m.ed(zeros(m_rows));
     m.eN_dot(zeros(n));
   }
   if constexpr (std::is_same_v<Msg, msg::TaskSetpoint>) {
     m.x(zeros(3));
-    m.xd(zeros(3));
-    m.xdd(zeros(3));
+    m.xd(zeros(m_rows));
+    m.xdd(zeros(m_rows));
+    if (m_rows == 6) m.orientation({1.0, 0.0, 0.0, 0.0});
   }
   return m;
 }
@@ -188,7 +190,7 @@ bool StepCollector::take(std::deque<Msg>& queue, std::optional<Msg>& last, long 
     }
     if (!last) {  // nothing at or before step k: zeros (the plant held zero torque)
       if (wait_first && queue.empty()) return false;
-      out = placeholder<Msg>(config_.model.dof);
+      out = placeholder<Msg>(config_.model.dof, task_rows(config_.controller.params.task).count);
       return true;
     }
   }

@@ -1,6 +1,7 @@
 // subtask.Controller: the general subtask controller (Eq. 9 with Eq. 14) on a Model.
 #include <cmath>
 #include <memory>
+#include <optional>
 
 #include "model.hpp"
 #include "subtask/subtask_controller.hpp"
@@ -22,18 +23,29 @@ std::unique_ptr<Subtask> subtask_named(const std::string& name, const SubtaskGai
 class Controller {
  public:
   Controller(Model& model, const std::string& subtask, double kp, double kv, const py::object& K_N, double k,
-             double joint_limit_gain, bool coriolis_compensation, const std::string& null_space_law)
-      : Controller(model, subtask, params(model, kp, kv, K_N, coriolis_compensation, null_space_law),
+             double joint_limit_gain, bool coriolis_compensation, const std::string& null_space_law,
+             const std::string& task)
+      : Controller(model, subtask, params(model, kp, kv, K_N, coriolis_compensation, null_space_law, task),
                    {k, joint_limit_gain}) {}
   // Everything as given (a run config's controller section).
   Controller(Model& model, const std::string& subtask, const ControllerParams& params, const SubtaskGains& gains)
       : model_(model), gains_(gains), controller_(model.model(), params, subtask_named(subtask, gains_)),
         subtask_(subtask) {}
 
-  py::tuple update(const Array& q, const Array& qd, const Array& x_d, const Array& xd_d, const Array& xdd_d) {
+  py::tuple update(const Array& q, const Array& qd, const Array& x_d, const Array& xd_d, const Array& xdd_d,
+                   const std::optional<Array>& orientation) {
     const VectorN q_v = model_.joints(q, "q"), qd_v = model_.joints(qd, "qd");
-    const TaskSetpoint sp{vector_arg<VectorM>(x_d, 3, "x_d"), vector_arg<VectorM>(xd_d, 3, "xd_d"),
-                          vector_arg<VectorM>(xdd_d, 3, "xdd_d")};
+    const int m = task_rows(controller_.params().task).count;
+    TaskSetpoint sp{vector_arg<VectorM>(x_d, 3, "x_d"), vector_arg<VectorM>(xd_d, m, "xd_d"),
+                    vector_arg<VectorM>(xdd_d, m, "xdd_d")};
+    if (controller_.params().task == Task::pose) {
+      if (!orientation) throw py::value_error("the pose task needs orientation (R_d as a quaternion w, x, y, z)");
+      const Eigen::Vector4d o = vector_arg<Eigen::Vector4d>(*orientation, 4, "orientation");
+      if (o.norm() == 0.0) throw py::value_error("orientation must not be zero");
+      sp.orientation = Eigen::Quaterniond(o[0], o[1], o[2], o[3]);
+    } else if (orientation) {
+      throw py::value_error("orientation is for the pose task; this controller's task is 'position'");
+    }
     VectorN tau;
     ControllerStatus s;
     controller_.update(q_v, qd_v, sp, tau, s);  // inputs are finite: checked above
@@ -53,12 +65,14 @@ class Controller {
     subtask_ = name;
   }
   const std::string& subtask() const { return subtask_; }
+  std::string task() { return task_name(controller_.params().task); }
   ControllerParams& params() { return controller_.params(); }
 
  private:
   static ControllerParams params(const Model& model, double kp, double kv, const py::object& K_N, bool coriolis,
-                                 const std::string& law) {
+                                 const std::string& law, const std::string& task) {
     ControllerParams p;
+    if (!task_named(task, p.task)) throw py::value_error("task must be 'position' or 'pose', got '" + task + "'");
     p.kp = gain(kp, "kp");
     p.kv = gain(kv, "kv");
     p.coriolis_compensation = coriolis;
@@ -83,22 +97,23 @@ class Controller {
 }  // namespace
 
 void bind_controller(py::module_& m) {
-  py::class_<Controller>(m, "Controller", R"(The general subtask controller (Eq. 9 with Eq. 14) for the position task.
+  py::class_<Controller>(m, "Controller", R"(The general subtask controller (Eq. 9 with Eq. 14).
 
 Controller(model, subtask="manipulability", kp=100, kv=100, K_N=100, k=50,
-           joint_limit_gain=1, coriolis_compensation=False, null_space_law="paper")
+           joint_limit_gain=1, coriolis_compensation=False, null_space_law="paper", task="position")
     kp [1/s^2] and kv [1/s]: task gains (Kp = kp I, Kv = kv I); K_N [1/s]: null-space gain, a
     number or one per joint; k: gain of the manipulability subtask f = k det(J J^T);
     joint_limit_gain: gain of the joint-limit subtask; coriolis_compensation: N = G + C qd
     instead of G; null_space_law: "paper" (Eq. 14 as published) or "exact" (with the term
-    P Jdot+ J qd its proof drops). The defaults are the paper's. Keeps `model` alive and uses
-    its chain.)")
+    P Jdot+ J qd its proof drops); task: "position" (E's position, m = 3) or "pose" (position
+    and orientation, m = 6). The defaults are the paper's. Keeps `model` alive and uses its
+    chain.)")
       .def(py::init<Model&, const std::string&, double, double, const py::object&, double, double, bool,
-                    const std::string&>(),
+                    const std::string&, const std::string&>(),
            py::arg("model"), py::arg("subtask") = "manipulability", py::arg("kp") = 100.0, py::arg("kv") = 100.0,
            py::arg("K_N") = kPaperNullSpaceGain, py::arg("k") = SubtaskGains{}.manipulability,
            py::arg("joint_limit_gain") = SubtaskGains{}.joint_limits, py::arg("coriolis_compensation") = false,
-           py::arg("null_space_law") = "paper", py::keep_alive<1, 2>())
+           py::arg("null_space_law") = "paper", py::arg("task") = "position", py::keep_alive<1, 2>())
       .def_static(
           "from_config",
           [](const std::string& config, const py::dict& set) {
@@ -110,16 +125,20 @@ Controller(model, subtask="manipulability", kp=100, kv=100, K_N=100, k=50,
           },
           py::arg("config"), py::arg("set") = py::dict(),
           R"((model, controller) exactly as a run config's controller_node makes them: its chain,
-subtask, gains, null-space gain, damping and Coriolis compensation.)")
+subtask, gains, null-space gain, damping, Coriolis compensation and task.)")
       .def("update", &Controller::update, py::arg("q"), py::arg("qd"), py::arg("x_d"), py::arg("xd_d"),
-           py::arg("xdd_d"), R"(One control step: (tau, status).
+           py::arg("xdd_d"), py::arg("orientation") = py::none(), R"(One control step: (tau, status).
 
-q [rad], qd [rad/s]: (n,); x_d [m], xd_d [m/s], xdd_d [m/s^2]: the desired end-effector
-position, velocity and acceleration in B, (3,). tau [N m], (n,). status: e = x_d - x [m],
-ed = xd_d - J qd [m/s], eN_dot = P (g - qd) [rad/s], thetaN_dd [rad/s^2], manipulability
-sqrt(det(J J^T)), sigma_min (smallest singular value of J), damped (J# was damped).)")
+q [rad], qd [rad/s]: (n,); x_d [m]: the desired end-effector position in B, (3,); xd_d, xdd_d:
+its velocity [m/s] and acceleration [m/s^2], (3,), and for the pose task (6,) with the angular
+velocity [rad/s] and acceleration [rad/s^2] in B; orientation: the pose task's desired R_d (E to
+B) as a quaternion (w, x, y, z), (4,). tau [N m], (n,). status: e = (x_d - x [m], pose task: the
+orientation error e_o [rad]), ed = xd_d - J qd, eN_dot = P (g - qd) [rad/s], thetaN_dd
+[rad/s^2], manipulability sqrt(det(J J^T)), sigma_min (smallest singular value of J), damped
+(J# was damped).)")
       .def("set_subtask", &Controller::set_subtask, py::arg("name"), "switch the subtask (a name of subtask.subtasks())")
       .def_property_readonly("subtask", &Controller::subtask, "the subtask in force")
+      .def_property_readonly("task", &Controller::task, "'position' or 'pose'")
       .def_property(
           "kp", [](Controller& c) { return c.params().kp; },
           [](Controller& c, double v) { c.params().kp = gain(v, "kp"); }, "task stiffness [1/s^2]")

@@ -31,28 +31,36 @@ class Column {
   std::vector<double> data_;
 };
 
+// n joints, m task rows (3, or 6 for the pose task).
 struct Series {
-  explicit Series(int n) : q(n), qd(n), tau(n), x(3), x_d(3), xd_d(3), xdd_d(3), e(3), ed(3), eN_dot(n) {}
-  Column k, t, q, qd, tau, x, x_d, xd_d, xdd_d, e, ed, eN_dot, manipulability, sigma_min, damped, clamped;
+  Series(int n, int m)
+      : q(n), qd(n), tau(n), x(3), x_d(3), xd_d(m), xdd_d(m), e(m), ed(m), orientation_d(4), eN_dot(n) {}
+  Column k, t, q, qd, tau, x, x_d, xd_d, xdd_d, e, ed, orientation_d, eN_dot, manipulability, sigma_min, damped,
+      clamped;
 };
 
 py::object simulate(const std::string& config_path, const py::dict& set) {
   const runtime::RunConfig config = load_config(config_path, set);
-  Series s(config.model.dof);
+  const bool pose = config.controller.params.task == Task::pose;
+  Series s(config.model.dof, task_rows(config.controller.params.task).count);
   struct Keep : runtime::RunObserver {
-    explicit Keep(Series& series) : s(series) {}
+    Keep(Series& series, bool pose_task) : s(series), pose(pose_task) {}
     void step(const runtime::StepRecord& r) override {
       s.k.add(static_cast<double>(r.state.k));
       s.t.add(r.state.t);
       s.q.add(r.state.q);
       s.qd.add(r.state.qd);
       s.tau.add(r.torque.tau);
-      s.x.add((r.setpoint.value.x - r.status.e).eval());
+      s.x.add((r.setpoint.value.x - r.status.e.head<3>()).eval());
       s.x_d.add(r.setpoint.value.x);
       s.xd_d.add(r.setpoint.value.xd);
       s.xdd_d.add(r.setpoint.value.xdd);
       s.e.add(r.status.e);
       s.ed.add(r.status.ed);
+      if (pose) {
+        const Eigen::Quaterniond& R_d = r.setpoint.value.orientation;
+        s.orientation_d.add(Eigen::Vector4d(R_d.w(), R_d.x(), R_d.y(), R_d.z()));
+      }
       s.eN_dot.add(r.status.eN_dot);
       s.manipulability.add(r.status.manipulability);
       s.sigma_min.add(r.status.sigma_min);
@@ -60,7 +68,8 @@ py::object simulate(const std::string& config_path, const py::dict& set) {
       s.clamped.add(r.plant_status.clamped ? 1.0 : 0.0);
     }
     Series& s;
-  } keep(s);
+    bool pose;
+  } keep(s, pose);
   nlohmann::json summary;
   {
     py::gil_scoped_release unlocked;
@@ -81,6 +90,7 @@ py::object simulate(const std::string& config_path, const py::dict& set) {
                               {"e", &s.e}, {"ed", &s.ed}, {"eN_dot", &s.eN_dot}}) {
     result.attr(name) = column->release(false);
   }
+  if (pose) result.attr("orientation_d") = s.orientation_d.release(false);
   return result;
 }
 
@@ -96,9 +106,11 @@ Raises ValueError for a bad config, RuntimeError for a run that failed (naming t
 
 The result has .summary (the summary.json dict, state_sha256 included) and one row per step:
 k, t [s]; q [rad], qd [rad/s] (the state the step acted on) and tau [N m], (steps, n); x (the
-end-effector position), x_d [m], xd_d [m/s], xdd_d [m/s^2], e = x_d - x [m], ed [m/s],
-(steps, 3), in B; eN_dot [rad/s], (steps, n); manipulability, sigma_min, damped and clamped
-(the plant limited a torque), (steps,).)");
+end-effector position), x_d [m], (steps, 3); xd_d [m/s], xdd_d [m/s^2], e = x_d - x [m],
+ed [m/s], (steps, m), in B, where m = 3 for the position task and 6 for the pose task (the
+angular rows [rad/s, rad/s^2], e's the orientation error e_o [rad]), which also has
+orientation_d, R_d as quaternions (w, x, y, z), (steps, 4); eN_dot [rad/s], (steps, n);
+manipulability, sigma_min, damped and clamped (the plant limited a torque), (steps,).)");
 }
 
 }  // namespace subtask::python

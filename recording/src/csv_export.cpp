@@ -79,7 +79,7 @@ void export_csv(const McapContents& file, const std::string& dir) {
   for (const auto& [id, channel] : file.channels) {
     const IdlStruct* type = types.of(id);
     if (!type) continue;
-    std::vector<std::size_t> widths(type->fields.size(), 1);
+    std::vector<std::size_t> widths(type->fields.size(), 0);  // a sequence empty in every row has no column
     for (const auto& row : rows[id]) {
       for (std::size_t f = 0; f < type->fields.size(); ++f) {
         if (const auto* seq = std::get_if<std::vector<double>>(&row.second[f])) widths[f] = std::max(widths[f], seq->size());

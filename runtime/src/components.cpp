@@ -5,10 +5,11 @@
 namespace subtask::runtime {
 namespace {
 
-Vector3 start_position(const RunConfig& config) {
+// The trajectory, from E's pose at q0.
+ClosedCurveTrajectory trajectory_from_start(const RunConfig& config) {
   Kinematics kin;
   update_kinematics(config.model, config.q0, kin);
-  return kin.p_BE;
+  return ClosedCurveTrajectory(kin.p_BE, kin.R_BE, config.trajectory);
 }
 
 std::unique_ptr<Subtask> subtask_named(const RunConfig& config, const std::string& name) {
@@ -22,13 +23,17 @@ std::unique_ptr<Subtask> subtask_named(const RunConfig& config, const std::strin
 }  // namespace
 
 TrajectoryComponent::TrajectoryComponent(const RunConfig& config)
-    : dt_(config.plant.dt), curve_(start_position(config), config.trajectory) {}
+    : dt_(config.plant.dt),
+      rows_(task_rows(config.controller.params.task).count),
+      curve_(trajectory_from_start(config)) {}
 
 Setpoint TrajectoryComponent::at(std::int64_t k) const {
   Setpoint sp;
   sp.k = k;
   sp.t = static_cast<double>(k) * dt_;
   curve_.sample(sp.t, sp.value);
+  sp.value.xd.conservativeResize(rows_);
+  sp.value.xdd.conservativeResize(rows_);
   return sp;
 }
 

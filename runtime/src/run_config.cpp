@@ -83,6 +83,10 @@ void read_trajectory(ObjectReader traj, ClosedCurveParams& t) {
   t.duration = traj.number("duration", t.duration, 0.1, 3600.0);
   t.radius = traj.number("radius", t.radius, 0.0, 0.5);
   t.height = traj.number("height", t.height, 0.0, 0.5);
+  t.tilt = traj.number("tilt_deg", t.tilt * 180.0 / M_PI, 0.0, 90.0) * M_PI / 180.0;
+  const VectorN axis = traj.numbers("tilt_axis", 3, t.tilt_axis, -1.0, 1.0);
+  if (axis.norm() < 1e-3) traj.fail("tilt_axis", "must not be zero");
+  t.tilt_axis = axis.normalized();
   traj.finish();
 }
 
@@ -152,6 +156,9 @@ RunConfig parse_run_config(const nlohmann::json& root_json, const std::string& s
     }
   }
   c.duration = root.number("duration", c.duration, 1e-3, 3600.0);
+  // The controller's task, which the trajectory's set points follow too.
+  Task& task = c.controller.params.task;
+  task_named(root.choice("task", task_name(task), {task_name(Task::position), task_name(Task::pose)}), task);
   read_plant(root.object("plant"), n, c.plant, c.safety);
   read_controller(root.object("controller"), n, c.controller);
   read_trajectory(root.object("trajectory"), c.trajectory);

@@ -57,7 +57,12 @@ RunRecorder::RunRecorder(const RunConfig& config, const std::string& dir)
   columns(csv_, "q", n);
   columns(csv_, "qd", n);
   columns(csv_, "tau", n);
-  for (const char* name : {"x", "x_d", "xd_d", "xdd_d", "e"}) columns(csv_, name, 3);
+  const int m = task_rows(config.controller.params.task).count;
+  for (const char* name : {"x", "x_d"}) columns(csv_, name, 3);
+  columns(csv_, "xd_d", m);  // (v_d, omega_d) for the pose task
+  columns(csv_, "xdd_d", m);
+  columns(csv_, "e", m);     // (position, orientation e_o)
+  if (m == 6) columns(csv_, "orientation_d", 4);  // R_d as a quaternion (w, x, y, z)
   columns(csv_, "eN_dot", n);
   csv_ << ",eN_dot_norm,manipulability,sigma_min,damped,qd_norm,clamped\n";
 }
@@ -75,6 +80,12 @@ void RunRecorder::add_step(const JointState& state, const Setpoint& sp, const Jo
   const Vector3 e = status.e.head<3>();
   max_abs_error_ = max_abs_error_.cwiseMax(e.cwiseAbs());
   sum_sq_error_ += e.squaredNorm();
+  const bool pose = status.e.size() == 6;
+  if (pose) {
+    const double angle = orientation_error_angle(status.e.tail<3>());
+    max_angle_error_ = std::max(max_angle_error_, angle);
+    sum_sq_angle_error_ += angle * angle;
+  }
   const double qd_norm = state.qd.norm();
   sum_qd_norm_ += qd_norm;
   max_qd_norm_ = std::max(max_qd_norm_, qd_norm);
@@ -102,7 +113,11 @@ void RunRecorder::add_step(const JointState& state, const Setpoint& sp, const Jo
   values(csv_, sp.value.x);
   values(csv_, sp.value.xd);
   values(csv_, sp.value.xdd);
-  values(csv_, e);
+  values(csv_, status.e);
+  if (pose) {
+    const Eigen::Quaterniond& R_d = sp.value.orientation;
+    values(csv_, Eigen::Vector4d(R_d.w(), R_d.x(), R_d.y(), R_d.z()));
+  }
   values(csv_, status.eN_dot);
   value(csv_, final_eN_);
   value(csv_, status.manipulability);
@@ -123,6 +138,11 @@ nlohmann::json RunRecorder::finish(double wall_s, const SafetyReport& safety, co
   s["steps"] = steps_;
   s["max_abs_error_mm"] = {1e3 * max_abs_error_.x(), 1e3 * max_abs_error_.y(), 1e3 * max_abs_error_.z()};
   s["rms_error_mm"] = 1e3 * std::sqrt(sum_sq_error_ / steps);
+  s["task"] = task_name(config_.controller.params.task);
+  if (config_.controller.params.task == Task::pose) {
+    s["max_orientation_error_deg"] = max_angle_error_ * 180.0 / M_PI;
+    s["rms_orientation_error_deg"] = std::sqrt(sum_sq_angle_error_ / steps) * 180.0 / M_PI;
+  }
   s["mean_qd_norm"] = sum_qd_norm_ / steps;
   s["max_qd_norm"] = max_qd_norm_;
   s["max_joint_speed_ratio"] = max_speed_ratio_;

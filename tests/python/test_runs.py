@@ -71,6 +71,34 @@ def test_controller_gives_the_torques_of_a_sim_run(tmp_path, n, law):
     assert status["manipulability"] == float(rows[-1]["manipulability"])
 
 
+def test_pose_task_simulates_and_controls_as_subtask_sim(tmp_path):
+    """The pose task (configs/pose_sim3.json): simulate() is `subtask sim`, and Controller.update
+    with the orientation gives its torques row by row."""
+    cfg = os.path.join(SOURCE, "configs", "pose_sim3.json")
+    overrides = {"duration": 0.5}
+    summary, rows = sim(cfg, str(tmp_path), overrides)
+    r = subtask.simulate(cfg, set=overrides)
+    assert r.summary["state_sha256"] == summary["state_sha256"] and r.summary["task"] == "pose"
+    assert r.xd_d.shape == (500, 6) and r.e.shape == (500, 6) and r.orientation_d.shape == (500, 4)
+    for name, width in (("xd_d", 6), ("xdd_d", 6), ("e", 6), ("orientation_d", 4)):
+        assert np.array_equal(getattr(r, name), columns(rows, name, width)), name
+    _, controller = subtask.Controller.from_config(cfg, overrides)
+    assert controller.task == "pose"
+    for k in range(len(rows)):
+        got, status = controller.update(r.q[k], r.qd[k], r.x_d[k], r.xd_d[k], r.xdd_d[k], r.orientation_d[k])
+        assert np.array_equal(got, r.tau[k]), k
+    assert status["e"].shape == (6,)
+    with pytest.raises(ValueError, match="orientation"):
+        controller.update(r.q[0], r.qd[0], r.x_d[0], r.xd_d[0], r.xdd_d[0])
+    with pytest.raises(ValueError, match="xd_d must have shape \\(6,\\)"):
+        controller.update(r.q[0], r.qd[0], r.x_d[0], r.xd_d[0][:3], r.xdd_d[0], r.orientation_d[0])
+    model = subtask.Model(os.path.join(SOURCE, "robots", "lwa4d.urdf"))
+    with pytest.raises(ValueError, match="task must be"):
+        subtask.Controller(model, task="orientation")
+    with pytest.raises(ValueError, match="for the pose task"):
+        subtask.Controller(model).update(r.q[0], r.qd[0], r.x_d[0], r.xd_d[0][:3], r.xdd_d[0][:3], r.orientation_d[0])
+
+
 @pytest.fixture(scope="module")
 def recorded(tmp_path_factory):
     """A recorded `subtask run` of simulation 3 (every topic) and its `export --csv`."""

@@ -3,14 +3,9 @@
 #pragma once
 
 #include "subtask/kinematics.hpp"
+#include "subtask/task.hpp"
 
 namespace subtask {
-
-// Rows of J_BE that form the task Jacobian: {0, 3} is the position task, {0, 6} the full pose.
-struct TaskRows {
-  int first = 0;
-  int count = 3;
-};
 
 struct Manipulability {
   double det = 0.0;        // w = det(J J^T) [m^(2m) for position rows]

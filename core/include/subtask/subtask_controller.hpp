@@ -16,8 +16,9 @@
 // For K_N = k I (the paper's choice) P K_N eN_dot = K_N eN_dot exactly; projecting keeps the
 // null-space property for any diagonal K_N.
 //
-// The task is the end-effector position in B (m = 3); the law itself is written for any m.
-// update() never allocates and never throws.
+// The task is E's position in B (m = 3, the paper's), or its pose (m = 6: e's last three rows
+// are the orientation error of subtask/task.hpp, ed's the angular velocity error); the law
+// itself is written for any m. update() never allocates and never throws.
 #pragma once
 
 #include <memory>
@@ -44,19 +45,22 @@ struct ControllerParams {
   VectorN K_N;        // null-space gain diagonal [1/s]; empty: kPaperNullSpaceGain for every joint
   bool coriolis_compensation = false;  // N = G + C qd instead of G
   NullSpaceLaw null_space_law = NullSpaceLaw::paper;
+  Task task = Task::position;
   DampingParams damping;
 };
 
-// Desired end-effector motion, in B.
+// Desired end-effector motion, in B. x has 3 rows; xd and xdd at least m (3 for the position
+// task, 6 for the pose), of which the controller takes the first m.
 struct TaskSetpoint {
-  VectorM x;    // x_d [m]
-  VectorM xd;   // xd_d [m/s]
-  VectorM xdd;  // xdd_d [m/s^2]
+  VectorM x;    // p_d [m]
+  VectorM xd;   // (v_d [m/s], omega_d [rad/s])
+  VectorM xdd;  // (a_d [m/s^2], alpha_d [rad/s^2])
+  Eigen::Quaterniond orientation = Eigen::Quaterniond::Identity();  // R_d (E to B); pose task only
 };
 
 struct ControllerStatus {
-  VectorM e;            // x_d - x [m]
-  VectorM ed;           // xd_d - J qd [m/s]
+  VectorM e;            // (p_d - p [m], e_o [rad]) (subtask/task.hpp)
+  VectorM ed;           // xd_d - J qd [m/s, rad/s]
   VectorN eN_dot;       // P (g - qd) [rad/s]
   VectorN thetaN_dd;    // null-space acceleration [rad/s^2]
   double manipulability = 0.0;  // sqrt(det(J J^T)) of the task Jacobian
@@ -66,11 +70,10 @@ struct ControllerStatus {
 
 class SubtaskController {
  public:
-  SubtaskController(const RobotModel& model, ControllerParams params,
-                    std::unique_ptr<Subtask> subtask, TaskRows rows = TaskRows{0, 3});
+  SubtaskController(const RobotModel& model, ControllerParams params, std::unique_ptr<Subtask> subtask);
 
   // tau [N m] for state (q [rad], qd [rad/s]) and setpoint; returns false (and zero torque)
-  // if an input is not finite.
+  // if an input is not finite or a setpoint vector is not of its task's size.
   bool update(const VectorN& q, const VectorN& qd, const TaskSetpoint& setpoint, VectorN& tau,
               ControllerStatus& status);
 
@@ -82,7 +85,6 @@ class SubtaskController {
   const RobotModel& model_;
   ControllerParams params_;
   std::unique_ptr<Subtask> subtask_;
-  TaskRows rows_;
   // Workspace, reused every step.
   Kinematics kin_;
   Dynamics dyn_;

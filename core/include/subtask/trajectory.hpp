@@ -13,7 +13,16 @@
 // below 93 % of their speed limits when the controller starts at q0 (the elbow is the fastest).
 // The quintic peaks at 1.875 times the mean rate, where a septic (zero jerk too) peaks at 2.19
 // and pushes the elbow past its limit at T = 10 s.
+//
+// The orientation (which only the pose task follows) swings about a fixed axis u of B, bounded
+// by the tilt a:
+//
+//   R_d(s) = Rot(u, a sin s) R0,   omega_d = u a cos(s) sd,   alpha_d = u a (cos(s) sdd - sin(s) sd^2)
+//
+// from and back to the start orientation R0 at rest (one swing each way per turn).
 #pragma once
+
+#include <cmath>
 
 #include "subtask/subtask_controller.hpp"
 
@@ -23,20 +32,24 @@ struct ClosedCurveParams {
   double duration = 10.0;  // T [s]
   double radius = 0.05;    // r [m]
   double height = 0.02;    // h [m]
+  double tilt = 10.0 * M_PI / 180.0;     // a [rad]
+  Vector3 tilt_axis = Vector3::UnitX();  // u in B (made unit)
 };
 
 class ClosedCurveTrajectory {
  public:
-  // p0: start (and end) position in B [m].
-  ClosedCurveTrajectory(const Vector3& p0, const ClosedCurveParams& params);
+  // p0, R0: start (and end) position [m] and orientation (E to B) of E in B.
+  ClosedCurveTrajectory(const Vector3& p0, const Matrix3& R0, const ClosedCurveParams& params);
 
-  // x_d, xd_d, xdd_d at time t [s]; t outside [0, T] holds the start position at rest.
+  // The pose set point at time t [s] (xd, xdd of size 6; a position task takes their first
+  // three rows); t outside [0, T] holds the start pose at rest.
   void sample(double t, TaskSetpoint& out) const;
 
   const ClosedCurveParams& params() const { return params_; }
 
  private:
   Vector3 p0_;
+  Eigen::Quaterniond R0_;
   ClosedCurveParams params_;
 };
 

@@ -32,7 +32,8 @@ struct Setpoint {
   TaskSetpoint value;  // in B
 };
 
-// Streams the desired end-effector motion.
+// Streams the desired end-effector motion, in the rows of the run's task (xd and xdd of size 3
+// for the position task, 6 for the pose).
 class TrajectoryComponent {
  public:
   explicit TrajectoryComponent(const RunConfig& config);
@@ -40,6 +41,7 @@ class TrajectoryComponent {
 
  private:
   double dt_;
+  int rows_;
   ClosedCurveTrajectory curve_;
 };
 

@@ -2,19 +2,19 @@
 // own section ("robot" and "initial_q_deg" are shared):
 //
 //   { "robot":      { "urdf", "base_link", "tip_link", "tool_offset" },
-//     "initial_q_deg": [7 numbers],         "duration": s,
+//     "initial_q_deg": [7 numbers],         "duration": s,      "task": "position" | "pose",
 //     "plant":      { "engine", "dt", "integrator", "viscous", "coulomb", "coulomb_velocity",
 //                     "disturbance", "seed", "command_timeout", "on_command_loss",
 //                     "enforce_limits" },
 //     "controller": { "subtask", "kp", "kv", "K_N", "k", "joint_limit_gain",
 //                     "coriolis_compensation", "null_space_law", "sigma_threshold",
 //                     "lambda_max" },
-//     "trajectory": { "duration", "radius", "height" },
+//     "trajectory": { "duration", "radius", "height", "tilt_deg", "tilt_axis" },
 //     "mode": "lockstep" | "realtime",
 //     "dds":        { "profiles_file", "profile", "domain", "prefix", "session",
 //                     "peer_timeout", "resend_period", "recorders", "data_sharing" } }
 //
-// Every key is optional (defaults are the paper's values; robot.urdf defaults to the project's
+// Every key is optional (defaults are the paper's values, its position task among them; robot.urdf defaults to the project's
 // robots/lwa4d.urdf, and a relative path is taken from the config file's folder). Unknown keys,
 // wrong types and out-of-range values are refused with the key's path. configs/README.md lists
 // every field.
@@ -35,7 +35,7 @@ namespace subtask::runtime {
 
 struct ControllerConfig {
   std::string subtask = "none";
-  ControllerParams params;
+  ControllerParams params;  // params.task is the run's (the config's top-level "task")
   SubtaskGains gains;
 };
 

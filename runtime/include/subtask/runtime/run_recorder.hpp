@@ -49,6 +49,7 @@ class RunRecorder {
   long steps_ = 0;
   Vector3 max_abs_error_ = Vector3::Zero();
   double sum_sq_error_ = 0.0;
+  double max_angle_error_ = 0.0, sum_sq_angle_error_ = 0.0;  // pose task: theta [rad]
   double sum_qd_norm_ = 0.0, max_qd_norm_ = 0.0;
   double sum_manip_ = 0.0, min_manip_ = 0.0;
   double final_eN_ = 0.0, max_eN_ = 0.0;
