@@ -47,16 +47,16 @@ run_hash() {  # the same over DDS
 case $case_name in
 lockstep_matches_in_process)
   # Bit-identical state streams: three processes over DDS versus one process, every paper run
-  # (under the sanitizers their first 3 s: that pass looks for memory errors, and runs three
-  # times slower; the Release suite runs the paper's full length).
+  # and the pose task's (under the sanitizers their first 3 s: that pass looks for memory
+  # errors, and runs three times slower; the Release suite runs the paper's full length).
   length=() steps=12000
   [ -n "${SUBTASK_TEST_SANITIZED:-}" ] && length=(--set duration=3) steps=3000
-  for n in 1 2 3; do
-    cfg=$src/configs/paper_sim$n.json
-    a=$(sim_hash "$cfg" "${length[@]}") || fail "sim $n"
+  for name in paper_sim1 paper_sim2 paper_sim3 pose_sim3; do
+    cfg=$src/configs/$name.json
+    a=$(sim_hash "$cfg" "${length[@]}") || fail "sim $name"
     b=$(run_hash "$cfg" "${length[@]}")
-    [ "$a" = "$b" ] || fail "simulation $n: in-process $a, DDS $b"
-    [ "$(field "$tmp/run.json" "['steps']")" = "$steps" ] || fail "simulation $n: steps"
+    [ "$a" = "$b" ] || fail "$name: in-process $a, DDS $b"
+    [ "$(field "$tmp/run.json" "['steps']")" = "$steps" ] || fail "$name: steps"
   done
   pass ;;
 
@@ -462,6 +462,19 @@ handshake)
   for f in p c t; do
     grep -qE 'controller_node\[[0-9]+@[^]]*\]: plant.dt 0.001, plant_node\[[0-9]+@[^]]*\]: plant.dt 0.01' "$tmp/$f.err" \
       || fail "the refusal does not name both nodes and the field: $(cat "$tmp/$f.err")"
+  done
+  # A pose controller in a position run: refused the same way, naming the task.
+  "$bin/plant_node" --config "$cfg" --session task_mismatch "${dds[@]}" 2>"$tmp/p.err" & p=$!
+  "$bin/controller_node" --config "$cfg" --session task_mismatch --set task=pose "${dds[@]}" 2>"$tmp/c.err" & c=$!
+  "$bin/trajectory_node" --config "$cfg" --session task_mismatch "${dds[@]}" 2>"$tmp/t.err" & t=$!
+  children+=($p $c $t)
+  for pid in $p $c $t; do
+    wait $pid
+    [ $? -eq 1 ] || fail "a node of the run with two tasks did not exit 1: $(cat "$tmp"/[pct].err)"
+  done
+  for f in p c t; do
+    grep -qE 'controller_node\[[0-9]+@[^]]*\]: task pose, plant_node\[[0-9]+@[^]]*\]: task position' "$tmp/$f.err" \
+      || fail "the refusal does not name the task: $(cat "$tmp/$f.err")"
   done
   # A second trajectory_node (another radius) joining a running run is refused by name, and the
   # run goes on with its own: the in-process state_sha256. (8 s: still running at the end.)
