@@ -45,7 +45,8 @@ void c_abi_controller_update(benchmark::State& st, const std::string& subtask) {
                                    K_N.size() > 0 ? K_N[0] : kPaperNullSpaceGain, c.controller.gains.manipulability,
                                    c.controller.params.coriolis_compensation,
                                    c.controller.params.null_space_law == NullSpaceLaw::exact ? SUBTASK_NULL_SPACE_LAW_EXACT
-                                                                                             : SUBTASK_NULL_SPACE_LAW_PAPER};
+                                                                                             : SUBTASK_NULL_SPACE_LAW_PAPER,
+                                   SUBTASK_TASK_POSITION};
   if (subtask_model_load(c.urdf_path.c_str(), nullptr, nullptr, &model) != SUBTASK_OK ||
       subtask_controller_new(model, &params, &controller) != SUBTASK_OK) {
     st.SkipWithError(subtask_last_error());

@@ -1,6 +1,6 @@
 # subtask::c — the C ABI (include/subtask.h): libsubtask.so, exporting only subtask_* symbols,
 # with the core linked in. For C, Rust (rust/), Julia, Go; installed with a pkg-config file.
-add_library(subtask_c SHARED src/boundary.cpp src/model.cpp src/controller.cpp src/node.cpp)
+add_library(subtask_c SHARED src/boundary.cpp src/model.cpp src/controller.cpp src/setpoint.cpp src/node.cpp)
 add_library(subtask::c ALIAS subtask_c)
 target_include_directories(subtask_c PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
   $<INSTALL_INTERFACE:include>)

@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # The Rust controller node (rust/subtask/examples/controller_node.rs) in place of the C++ one in
-# lockstep runs: every step, and the in-process run's state_sha256 (the same C++ update runs
-# underneath).  usage: rust_test.sh BUILD_DIR SOURCE_DIR DOMAIN
+# lockstep runs, the pose task's too: every step, and the in-process run's state_sha256 (the
+# same C++ update runs underneath).  usage: rust_test.sh BUILD_DIR SOURCE_DIR DOMAIN
 set -uo pipefail
 build=$1
 src=$2
@@ -20,20 +20,20 @@ suite=$(echo "$build" | md5sum | cut -c1-8)
 dds=(--set "dds.domain=$domain" --set "dds.prefix=test_${suite}_rust/")
 field() { /usr/bin/python3 -c "import json,sys; print(json.load(open(sys.argv[1]))$2)" "$1"; }
 
-for n in 2 3; do
-  cfg=$src/configs/paper_sim$n.json
+for n in paper_sim2 paper_sim3 pose_sim3; do
+  cfg=$src/configs/$n.json
   "$build/bin/subtask" sim "$cfg" --set duration=4 --quiet >"$tmp/sim.json" || fail "sim $n"
   timeout 300 "$build/bin/subtask" run "$cfg" --set duration=4 --local plant_node,trajectory_node --session "rust$n" \
     "${dds[@]}" >"$tmp/run.json" 2>"$tmp/run.err" &
   run_pid=$!
   timeout 300 $runner "$node" "$cfg" --session "rust$n" --set duration=4 --set dds.recorders=1 "${dds[@]}" 2>"$tmp/node.err" \
-    || fail "simulation $n: the Rust node: $(cat "$tmp/node.err") / $(cat "$tmp/run.err")"
-  wait "$run_pid" || fail "simulation $n: subtask run: $(cat "$tmp/run.err")"
+    || fail "$n: the Rust node: $(cat "$tmp/node.err") / $(cat "$tmp/run.err")"
+  wait "$run_pid" || fail "$n: subtask run: $(cat "$tmp/run.err")"
   run_pid=""
-  [ "$(field "$tmp/run.json" "['steps']")" = 4000 ] || fail "simulation $n: steps"
+  [ "$(field "$tmp/run.json" "['steps']")" = 4000 ] || fail "$n: steps"
   a=$(field "$tmp/sim.json" "['state_sha256']")
   b=$(field "$tmp/run.json" "['state_sha256']")
-  [ "$a" = "$b" ] || fail "simulation $n: in-process $a, with the Rust controller $b"
-  echo "simulation $n: the Rust controller node gives the in-process state_sha256 $a"
+  [ "$a" = "$b" ] || fail "$n: in-process $a, with the Rust controller $b"
+  echo "$n: the Rust controller node gives the in-process state_sha256 $a"
 done
 echo "1 passed, 0 failed"

@@ -8,8 +8,9 @@
  * time; different handles may be used by different threads.
  *
  * The library's soname is libsubtask.so.0: until 1.0 a struct may gain fields (0.1.0 added
- * subtask_controller_params.null_space_law), so build against the header of the library you
- * load and fill structs with their _default() function first.
+ * subtask_controller_params.null_space_law and .task, the pose parts of subtask_task_setpoint
+ * and subtask_controller_status), so build against the header of the library you load and fill
+ * structs with their _default() function (or zeros) first.
  */
 #ifndef SUBTASK_H
 #define SUBTASK_H
@@ -62,9 +63,22 @@ int subtask_model_coriolis(subtask_model* model, const double* q, const double* 
 /* sqrt(det(Jp Jp^T)) [m^3] of the position rows Jp of J_BE. */
 int subtask_model_manipulability(subtask_model* model, const double* q, double* w);
 
-/* ---- The controller: Eq. 9 (position task) with the subtask law Eq. 14 --------------------- */
+/* ---- The controller: Eq. 9 (position or pose task) with the subtask law Eq. 14 ------------- */
 
 typedef struct subtask_controller subtask_controller;
+
+/* The desired motion of E at step k (the task_setpoint topic's sample). */
+typedef struct {
+  long long k;
+  double t;
+  double x[3];   /* x_d [m], in B */
+  double xd[3];  /* xd_d [m/s] */
+  double xdd[3]; /* xdd_d [m/s^2] */
+  int pose;      /* nonzero: the pose task's part below is set */
+  double omega[3];       /* omega_d [rad/s], in B */
+  double alpha[3];       /* d omega_d / dt [rad/s^2], in B */
+  double orientation[4]; /* R_d (E to B) as a unit quaternion (w, x, y, z) */
+} subtask_task_setpoint;
 
 typedef struct {
   const char* subtask;       /* "none", "min_motion", "manipulability", "joint_limits" */
@@ -74,6 +88,7 @@ typedef struct {
   double k;                  /* gain of the manipulability subtask f = k det(J J^T) */
   int coriolis_compensation; /* nonzero: N = G + C qd instead of G */
   int null_space_law;        /* SUBTASK_NULL_SPACE_LAW_PAPER or _EXACT */
+  int task;                  /* SUBTASK_TASK_POSITION or _POSE */
 } subtask_controller_params;
 
 /* Eq. 14 as published, or with the term P Jdot+ J qd its proof drops (the null-space error then
@@ -81,8 +96,14 @@ typedef struct {
 #define SUBTASK_NULL_SPACE_LAW_PAPER 0
 #define SUBTASK_NULL_SPACE_LAW_EXACT 1
 
+/* What the controller tracks: E's position (m = 3, the paper's task), or its position and
+ * orientation (m = 6; the orientation error e_o = 2 sgn(eta) eps of the quaternion of
+ * R_d R^T, in B). */
+#define SUBTASK_TASK_POSITION 0
+#define SUBTASK_TASK_POSE 1
+
 /* The paper's values: manipulability, kp = kv = 100, K_N = 100, k = 50, no Coriolis term, the
- * paper's null-space law. */
+ * paper's null-space law, the position task. */
 void subtask_controller_params_default(subtask_controller_params* params);
 
 typedef struct {
@@ -90,9 +111,11 @@ typedef struct {
   double ed[3];                          /* xd_d - J qd [m/s] */
   double eN_dot[SUBTASK_MAX_JOINTS];     /* P (g - qd) [rad/s], n values */
   double thetaN_dd[SUBTASK_MAX_JOINTS];  /* null-space acceleration [rad/s^2], n values */
-  double manipulability;                 /* sqrt(det(J J^T)) [m^3] */
+  double manipulability;                 /* sqrt(det(J J^T)) [m^3 for the position task] */
   double sigma_min;                      /* smallest singular value of J */
   int damped;                            /* nonzero: the pseudo-inverse was damped */
+  double e_o[3];                         /* pose task: the orientation error e_o [rad]; else 0 */
+  double ed_o[3];                        /* pose task: omega_d - omega [rad/s]; else 0 */
 } subtask_controller_status;
 
 /* A controller on a copy of `model` (the model may be freed afterwards). SUBTASK_E_ARGUMENT for
@@ -100,12 +123,19 @@ typedef struct {
 int subtask_controller_new(const subtask_model* model, const subtask_controller_params* params,
                            subtask_controller** out);
 void subtask_controller_free(subtask_controller* controller); /* NULL is fine */
-/* One control step: tau [N m] (n values) for q [rad], qd [rad/s] and the desired position x_d
- * [m], velocity xd_d [m/s] and acceleration xdd_d [m/s^2] of E in B. SUBTASK_E_NOT_FINITE (and
- * zero torque) if an input is not finite. `status` may be NULL. Allocates nothing. */
+/* One control step of a position-task controller: tau [N m] (n values) for q [rad], qd [rad/s]
+ * and the desired position x_d [m], velocity xd_d [m/s] and acceleration xdd_d [m/s^2] of E in
+ * B. SUBTASK_E_NOT_FINITE (and zero torque) if an input is not finite; SUBTASK_E_ARGUMENT for a
+ * pose-task controller (it needs subtask_controller_update_setpoint()). `status` may be NULL.
+ * Allocates nothing. */
 int subtask_controller_update(subtask_controller* controller, const double* q, const double* qd,
                               const double x_d[3], const double xd_d[3], const double xdd_d[3], double* tau,
                               subtask_controller_status* status);
+/* The same for either task, from a set point; a pose-task controller needs its `pose`
+ * part (SUBTASK_E_ARGUMENT without), a position-task controller ignores it. */
+int subtask_controller_update_setpoint(subtask_controller* controller, const double* q, const double* qd,
+                                       const subtask_task_setpoint* setpoint, double* tau,
+                                       subtask_controller_status* status);
 /* Switches the subtask (by name) from the next update. */
 int subtask_controller_set_subtask(subtask_controller* controller, const char* subtask);
 
@@ -125,14 +155,6 @@ typedef struct {
 typedef struct {
   long long k;
   double t;
-  double x[3];   /* x_d [m], in B */
-  double xd[3];  /* xd_d [m/s] */
-  double xdd[3]; /* xdd_d [m/s^2] */
-} subtask_task_setpoint;
-
-typedef struct {
-  long long k;
-  double t;
   int n;
   double tau[SUBTASK_MAX_JOINTS]; /* [N m] */
 } subtask_joint_torque;
@@ -144,6 +166,7 @@ typedef struct {
   double q0[SUBTASK_MAX_JOINTS]; /* initial joint positions [rad] */
   double peer_timeout;           /* dds.peer_timeout [s] */
   const char* subtask;           /* controller.subtask; valid while the node is */
+  int task;                      /* the run's: SUBTASK_TASK_POSITION or _POSE */
 } subtask_run_info;
 
 /* A participant of the run `config_path` names (JSON; its dds section: profile, domain, topic

@@ -5,6 +5,7 @@
 
 #include "boundary.hpp"
 #include "controller.hpp"
+#include "setpoint.hpp"
 
 using subtask::c_abi::fail;
 using subtask::c_abi::guarded;
@@ -20,6 +21,31 @@ int unknown_subtask(const char* function, const char* name) {
 
 bool valid_gain(double v) { return std::isfinite(v) && v >= 0.0; }
 
+// The step once q, qd and the set point are read (into c->setpoint) with `code`: tau and
+// status, or zero torque for a refused input.
+int finish_update(subtask_controller* c, int code, double* tau, subtask_controller_status* status) {
+  const int n = c->model.dof;
+  if (code != SUBTASK_OK) {
+    Eigen::Map<Eigen::VectorXd>{tau, n}.setZero();
+    return code;
+  }
+  c->controller.update(c->q, c->qd, c->setpoint, c->tau, c->status);  // inputs are finite: checked
+  Eigen::Map<Eigen::VectorXd>{tau, n} = c->tau;
+  if (status) {
+    const bool pose = c->status.e.size() == 6;
+    Eigen::Map<Eigen::Vector3d>{status->e} = c->status.e.head<3>();
+    Eigen::Map<Eigen::Vector3d>{status->ed} = c->status.ed.head<3>();
+    Eigen::Map<Eigen::Vector3d>{status->e_o} = pose ? Eigen::Vector3d(c->status.e.tail<3>()) : Eigen::Vector3d::Zero();
+    Eigen::Map<Eigen::Vector3d>{status->ed_o} = pose ? Eigen::Vector3d(c->status.ed.tail<3>()) : Eigen::Vector3d::Zero();
+    Eigen::Map<Eigen::VectorXd>{status->eN_dot, n} = c->status.eN_dot;
+    Eigen::Map<Eigen::VectorXd>{status->thetaN_dd, n} = c->status.thetaN_dd;
+    status->manipulability = c->status.manipulability;
+    status->sigma_min = c->status.sigma_min;
+    status->damped = c->status.damped ? 1 : 0;
+  }
+  return SUBTASK_OK;
+}
+
 }  // namespace
 
 extern "C" {
@@ -29,7 +55,7 @@ void subtask_controller_params_default(subtask_controller_params* params) {
   const subtask::ControllerParams core;
   *params = subtask_controller_params{"manipulability", core.kp, core.kv, subtask::kPaperNullSpaceGain,
                                       subtask::SubtaskGains{}.manipulability, core.coriolis_compensation ? 1 : 0,
-                                      SUBTASK_NULL_SPACE_LAW_PAPER};
+                                      SUBTASK_NULL_SPACE_LAW_PAPER, SUBTASK_TASK_POSITION};
 }
 
 int subtask_controller_new(const subtask_model* model, const subtask_controller_params* params,
@@ -48,6 +74,10 @@ int subtask_controller_new(const subtask_model* model, const subtask_controller_
     return fail(SUBTASK_E_ARGUMENT, std::string(f) + ": null_space_law must be SUBTASK_NULL_SPACE_LAW_PAPER or _EXACT, got " +
                                         std::to_string(params->null_space_law));
   }
+  if (params->task != SUBTASK_TASK_POSITION && params->task != SUBTASK_TASK_POSE) {
+    return fail(SUBTASK_E_ARGUMENT, std::string(f) + ": task must be SUBTASK_TASK_POSITION or _POSE, got " +
+                                        std::to_string(params->task));
+  }
   return guarded(f, [&]() -> int {
     subtask::SubtaskGains gains;
     gains.manipulability = params->k;
@@ -60,6 +90,7 @@ int subtask_controller_new(const subtask_model* model, const subtask_controller_
     core.coriolis_compensation = params->coriolis_compensation != 0;
     core.null_space_law = params->null_space_law == SUBTASK_NULL_SPACE_LAW_EXACT ? subtask::NullSpaceLaw::exact
                                                                                   : subtask::NullSpaceLaw::paper;
+    core.task = params->task == SUBTASK_TASK_POSE ? subtask::Task::pose : subtask::Task::position;
     *out = new subtask_controller(model->model, core, gains, std::move(subtask));
     return SUBTASK_OK;
   });
@@ -79,22 +110,24 @@ int subtask_controller_update(subtask_controller* c, const double* q, const doub
   if (code == SUBTASK_OK) code = read_values(3, x_d, c->setpoint.x, f, "x_d");
   if (code == SUBTASK_OK) code = read_values(3, xd_d, c->setpoint.xd, f, "xd_d");
   if (code == SUBTASK_OK) code = read_values(3, xdd_d, c->setpoint.xdd, f, "xdd_d");
-  if (code != SUBTASK_OK) {
-    Eigen::Map<Eigen::VectorXd>{tau, n}.setZero();
-    return code;
+  if (code == SUBTASK_OK && c->controller.params().task == subtask::Task::pose) {
+    code = fail(SUBTASK_E_ARGUMENT, std::string(f) + ": a pose-task controller needs subtask_controller_update_setpoint()");
   }
-  c->controller.update(c->q, c->qd, c->setpoint, c->tau, c->status);  // inputs are finite: checked above
-  Eigen::Map<Eigen::VectorXd>{tau, n} = c->tau;
-  if (status) {
-    Eigen::Map<Eigen::Vector3d>{status->e} = c->status.e.head<3>();
-    Eigen::Map<Eigen::Vector3d>{status->ed} = c->status.ed.head<3>();
-    Eigen::Map<Eigen::VectorXd>{status->eN_dot, n} = c->status.eN_dot;
-    Eigen::Map<Eigen::VectorXd>{status->thetaN_dd, n} = c->status.thetaN_dd;
-    status->manipulability = c->status.manipulability;
-    status->sigma_min = c->status.sigma_min;
-    status->damped = c->status.damped ? 1 : 0;
-  }
-  return SUBTASK_OK;
+  return finish_update(c, code, tau, status);
+}
+
+int subtask_controller_update_setpoint(subtask_controller* c, const double* q, const double* qd,
+                                       const subtask_task_setpoint* setpoint, double* tau,
+                                       subtask_controller_status* status) {
+  constexpr const char* f = "subtask_controller_update_setpoint";
+  if (!c) return null_argument(f, "controller");
+  if (!tau) return null_argument(f, "tau");
+  if (!setpoint) return null_argument(f, "setpoint");
+  const int n = c->model.dof;
+  int code = read_values(n, q, c->q, f, "q");
+  if (code == SUBTASK_OK) code = read_values(n, qd, c->qd, f, "qd");
+  if (code == SUBTASK_OK) code = subtask::c_abi::read_setpoint(*setpoint, c->controller.params().task, c->setpoint, f);
+  return finish_update(c, code, tau, status);
 }
 
 int subtask_controller_set_subtask(subtask_controller* controller, const char* subtask) {

@@ -4,6 +4,7 @@
 
 #include "boundary.hpp"
 #include "controller.hpp"
+#include "setpoint.hpp"
 #include "subtask/dds/convert.hpp"
 #include "subtask/dds/handshake.hpp"
 #include "subtask/dds/node.hpp"
@@ -180,6 +181,7 @@ int subtask_node_run_info(const subtask_node* node, subtask_run_info* info) {
   copy_out(node->config.q0, info->q0);
   info->peer_timeout = node->config.dds.peer_timeout;
   info->subtask = node->config.controller.subtask.c_str();
+  info->task = node->config.controller.params.task == subtask::Task::pose ? SUBTASK_TASK_POSE : SUBTASK_TASK_POSITION;
   return SUBTASK_OK;
 }
 
@@ -223,17 +225,14 @@ int subtask_node_take_task_setpoint(subtask_node* node, double timeout_s, subtas
   return guarded(f, [&]() -> int {
     smsg::TaskSetpoint m;
     if (const int code = take(*node->setpoints, timeout_s, m, f, "task_setpoint"); code != SUBTASK_OK) return code;
-    if (m.xd().size() == 6) {
-      return fail(SUBTASK_E_FAILED, std::string(f) + ": a pose task's task_setpoint: the C ABI takes the position task only");
+    const bool pose = m.xd().size() == 6 && m.xdd().size() == 6 && m.orientation().size() == 4;
+    if (m.x().size() != 3 || !(pose || (m.xd().size() == 3 && m.xdd().size() == 3))) {
+      return fail(SUBTASK_E_FAILED, std::string(f) + ": a malformed task_setpoint (" + std::to_string(m.x().size()) +
+                                        " x, " + std::to_string(m.xd().size()) + " xd, " + std::to_string(m.xdd().size()) +
+                                        " xdd, " + std::to_string(m.orientation().size()) + " orientation)");
     }
-    if (m.x().size() != 3 || m.xd().size() != 3 || m.xdd().size() != 3) {
-      return fail(SUBTASK_E_FAILED, std::string(f) + ": a task_setpoint without 3 rows (position task)");
-    }
-    out->k = m.k();
-    out->t = m.t();
-    copy_out(m.x(), out->x);
-    copy_out(m.xd(), out->xd);
-    copy_out(m.xdd(), out->xdd);
+    const subtask::runtime::Setpoint s = sdds::from_msg(m);
+    subtask::c_abi::write_setpoint(s.k, s.t, s.value, *out);
     return SUBTASK_OK;
   });
 }
@@ -274,13 +273,13 @@ int subtask_node_write_task_setpoint(subtask_node* node, const subtask_task_setp
   constexpr const char* f = "subtask_node_write_task_setpoint";
   if (const int code = require(node, &subtask_node::setpoints_out, f, "task_setpoint writer"); code != SUBTASK_OK) return code;
   if (!s) return null_argument(f, "setpoint");
+  // The run's task decides the rows (a pose run's setpoints need the pose part).
+  subtask::runtime::Setpoint sp{s->k, s->t, {}};
+  if (const int code = subtask::c_abi::read_setpoint(*s, node->config.controller.params.task, sp.value, f); code != SUBTASK_OK) {
+    return code;
+  }
   return guarded(f, [&]() -> int {
-    smsg::TaskSetpoint m;
-    m.k(s->k);
-    m.t(s->t);
-    m.x(std::vector<double>(s->x, s->x + 3));
-    m.xd(std::vector<double>(s->xd, s->xd + 3));
-    m.xdd(std::vector<double>(s->xdd, s->xdd + 3));
+    smsg::TaskSetpoint m = sdds::to_msg(sp);
     return write(*node->setpoints_out, m, f, "task_setpoint");
   });
 }
@@ -311,8 +310,15 @@ int subtask_node_write_controller_status(subtask_node* node, long long k, double
   return guarded(f, [&]() -> int {
     const int n = node->config.model.dof;
     subtask::ControllerStatus s;
-    s.e = Eigen::Map<const Eigen::Vector3d>(status->e);
-    s.ed = Eigen::Map<const Eigen::Vector3d>(status->ed);
+    const int m_rows = subtask::task_rows(node->config.controller.params.task).count;
+    s.e.resize(m_rows);
+    s.ed.resize(m_rows);
+    s.e.head<3>() = Eigen::Map<const Eigen::Vector3d>(status->e);
+    s.ed.head<3>() = Eigen::Map<const Eigen::Vector3d>(status->ed);
+    if (m_rows == 6) {
+      s.e.tail<3>() = Eigen::Map<const Eigen::Vector3d>(status->e_o);
+      s.ed.tail<3>() = Eigen::Map<const Eigen::Vector3d>(status->ed_o);
+    }
     s.eN_dot = Eigen::Map<const Eigen::VectorXd>(status->eN_dot, n);
     s.manipulability = status->manipulability;
     s.sigma_min = status->sigma_min;

@@ -42,7 +42,8 @@ def main():
             sp = take_step(setpoints, k, "trajectory_node")
             start = time.perf_counter()
             try:
-                tau, s = controller.update(state["q"], state["qd"], sp["x"], sp["xd"], sp["xdd"])
+                tau, s = controller.update(state["q"], state["qd"], sp["x"], sp["xd"], sp["xdd"],
+                                           sp["orientation"] if controller.task == "pose" else None)
             except ValueError as e:  # a state or setpoint that is not finite: zero torque, then stop
                 answered = dict(k=k, t=state["t"], tau=zero)
                 torques.write(**answered)

@@ -130,6 +130,81 @@ TEST(CAbi, ControllerEqualsTheCoreBitForBit) {
   }
 }
 
+// The pose task through subtask_controller_update_setpoint(): the C++ controller's torques and
+// errors, bit for bit; a position-task controller takes the same struct's position rows.
+TEST(CAbi, PoseTaskControllerEqualsTheCore) {
+  Handles h;
+  for (const int task : {SUBTASK_TASK_POSITION, SUBTASK_TASK_POSE}) {
+    subtask_controller_params params;
+    subtask_controller_params_default(&params);
+    EXPECT_EQ(params.task, SUBTASK_TASK_POSITION);
+    params.task = task;
+    subtask_controller* c = nullptr;
+    ASSERT_EQ(subtask_controller_new(h.model, &params, &c), SUBTASK_OK) << subtask_last_error();
+    ControllerParams core;
+    core.task = task == SUBTASK_TASK_POSE ? Task::pose : Task::position;
+    SubtaskController reference(lwa4d(), core, make_subtask("manipulability", SubtaskGains{}));
+    for (const auto& [q, qd] : states(50)) {
+      Kinematics kin;
+      update_kinematics(lwa4d(), q, kin);
+      subtask_task_setpoint sp{};
+      sp.pose = 1;
+      const Eigen::Quaterniond R_d = Eigen::Quaterniond(kin.R_BE) * Eigen::Quaterniond(Eigen::AngleAxisd(0.02, Vector3::UnitY()));
+      const double x[3] = {kin.p_BE.x() + 0.01, kin.p_BE.y(), kin.p_BE.z() - 0.01}, xd[3] = {0.1, 0, 0},
+                   xdd[3] = {0, 0.5, 0}, omega[3] = {0, 0.2, -0.1}, alpha[3] = {0.3, 0, 0},
+                   orientation[4] = {R_d.w(), R_d.x(), R_d.y(), R_d.z()};
+      std::copy(x, x + 3, sp.x);
+      std::copy(xd, xd + 3, sp.xd);
+      std::copy(xdd, xdd + 3, sp.xdd);
+      std::copy(omega, omega + 3, sp.omega);
+      std::copy(alpha, alpha + 3, sp.alpha);
+      std::copy(orientation, orientation + 4, sp.orientation);
+      TaskSetpoint ref_sp{Vector3(x), VectorM(6), VectorM(6), R_d};
+      ref_sp.xd << xd[0], xd[1], xd[2], omega[0], omega[1], omega[2];
+      ref_sp.xdd << xdd[0], xdd[1], xdd[2], alpha[0], alpha[1], alpha[2];
+      VectorN tau_ref;
+      ControllerStatus s_ref;
+      ASSERT_TRUE(reference.update(q, qd, ref_sp, tau_ref, s_ref));
+      std::vector<double> tau(7);
+      subtask_controller_status s;
+      ASSERT_EQ(subtask_controller_update_setpoint(c, q.data(), qd.data(), &sp, tau.data(), &s), SUBTASK_OK)
+          << subtask_last_error();
+      ASSERT_TRUE(equal_row_major(tau_ref, tau)) << task;
+      EXPECT_EQ(s.e[0], s_ref.e[0]);
+      if (task == SUBTASK_TASK_POSE) {
+        EXPECT_EQ(s.e_o[1], s_ref.e[4]);
+        EXPECT_EQ(s.ed_o[2], s_ref.ed[5]);
+      } else {
+        EXPECT_EQ(s.e_o[1], 0.0);
+      }
+    }
+    // A pose controller: not through the position-only update, nor without the pose part.
+    if (task == SUBTASK_TASK_POSE) {
+      double tau[7], zero[7] = {0, 0, 0, 0, 0, 0, 0};
+      EXPECT_EQ(subtask_controller_update(c, zero, zero, zero, zero, zero, tau, nullptr), SUBTASK_E_ARGUMENT);
+      EXPECT_NE(std::string(subtask_last_error()).find("subtask_controller_update_setpoint()"), std::string::npos);
+      subtask_task_setpoint sp{};
+      sp.orientation[0] = 1;
+      EXPECT_EQ(subtask_controller_update_setpoint(c, zero, zero, &sp, tau, nullptr), SUBTASK_E_ARGUMENT);
+      EXPECT_NE(std::string(subtask_last_error()).find("pose part"), std::string::npos) << subtask_last_error();
+      sp.pose = 1;
+      EXPECT_EQ(subtask_controller_update_setpoint(c, zero, zero, &sp, tau, nullptr), SUBTASK_OK);
+      sp.orientation[0] = 0;
+      EXPECT_EQ(subtask_controller_update_setpoint(c, zero, zero, &sp, tau, nullptr), SUBTASK_E_ARGUMENT);
+      sp.orientation[0] = std::nan("");
+      EXPECT_EQ(subtask_controller_update_setpoint(c, zero, zero, &sp, tau, nullptr), SUBTASK_E_NOT_FINITE);
+      for (double t : tau) EXPECT_EQ(t, 0.0);
+    }
+    subtask_controller_free(c);
+  }
+  subtask_controller_params params;
+  subtask_controller_params_default(&params);
+  params.task = 2;
+  subtask_controller* c = nullptr;
+  EXPECT_EQ(subtask_controller_new(h.model, &params, &c), SUBTASK_E_ARGUMENT);
+  EXPECT_NE(std::string(subtask_last_error()).find("task must be"), std::string::npos);
+}
+
 TEST(CAbi, ErrorsComeBackAsCodesWithMessages) {
   Handles h;
   subtask_model* missing = reinterpret_cast<subtask_model*>(1);

@@ -4,6 +4,8 @@
 //   model  q[n] p_BE[3] J_BE[6 n] M[n n]                      (20 states)
 //   SUBTASK q[n] qd[n] x_d[3] xd_d[3] xdd_d[3] tau[n]         (100 states per subtask)
 //   SUBTASK/exact ...                                        (the same with the exact law)
+//   pose q[n] qd[n] x_d[3] xd_d[6] xdd_d[6] R_d[4: w x y z] tau[n] e[6]
+//                                                            (100 states, manipulability)
 // usage: subtask_reference URDF
 #include <cinttypes>
 #include <cstdio>
@@ -76,6 +78,30 @@ int main(int argc, char** argv) {
       put(tau.data(), tau.size());
       std::printf("\n");
     }
+  }
+  ControllerParams pose;
+  pose.task = Task::pose;
+  SubtaskController controller(model, pose, make_subtask("manipulability", SubtaskGains{}));
+  for (int s = 0; s < 100; ++s) {
+    const VectorN q = random.q(), qd = random.qd();
+    update_kinematics(model, q, kin);
+    TaskSetpoint sp{kin.p_BE + 0.01 * Vector3(qd[0], qd[1], qd[2]), VectorM(6), VectorM(6),
+                    Eigen::Quaterniond(kin.R_BE) * Eigen::Quaterniond(Eigen::AngleAxisd(0.05 * qd[3], Vector3(qd[4], qd[5], qd[6]).normalized()))};
+    sp.xd << 0.1, -0.05, 0.02, 0.2, 0.0, -0.1;
+    sp.xdd << 0.0, 0.3, -0.2, 0.0, 0.4, 0.1;
+    VectorN tau;
+    ControllerStatus status;
+    controller.update(q, qd, sp, tau, status);
+    const Eigen::Vector4d R_d(sp.orientation.w(), sp.orientation.x(), sp.orientation.y(), sp.orientation.z());
+    std::printf("pose");
+    for (const auto* v : {&q, &qd}) put(v->data(), v->size());
+    put(sp.x.data(), 3);
+    put(sp.xd.data(), 6);
+    put(sp.xdd.data(), 6);
+    put(R_d.data(), 4);
+    put(tau.data(), tau.size());
+    put(status.e.data(), 6);
+    std::printf("\n");
   }
   return 0;
 }

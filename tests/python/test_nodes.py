@@ -51,15 +51,16 @@ def test_python_trajectory_node_replaces_the_cpp_one(dds):
     assert summary["state_sha256"] != sim_summary(config(1), {})["state_sha256"]
 
 
-@pytest.mark.parametrize("n", [2, 3])
-def test_python_controller_node_gives_the_cpp_bits(dds, n):
+@pytest.mark.parametrize("name", ["paper_sim2", "paper_sim3", "pose_sim3"])
+def test_python_controller_node_gives_the_cpp_bits(dds, name):
+    cfg = os.path.join(SOURCE, "configs", f"{name}.json")
     overrides = {**dds, "duration": 4.0}
-    code, summary, err, node = run_with([os.path.join(EXAMPLES, "controller_node.py")], config(n),
-                                        "plant_node,trajectory_node", overrides, f"ctl{n}")
+    code, summary, err, node = run_with([os.path.join(EXAMPLES, "controller_node.py")], cfg,
+                                        "plant_node,trajectory_node", overrides, f"ctl_{name}")
     assert node.returncode == 0, node.stderr
     assert code == 0, err
     assert summary["steps"] == 4000
-    assert summary["state_sha256"] == sim_summary(config(n), {"duration": 4.0})["state_sha256"]
+    assert summary["state_sha256"] == sim_summary(cfg, {"duration": 4.0})["state_sha256"]
 
 
 LOSSY_CONTROLLER = """

@@ -33,10 +33,13 @@ pub struct subtask_controller_params {
     pub k: c_double,
     pub coriolis_compensation: c_int,
     pub null_space_law: c_int,
+    pub task: c_int,
 }
 
 pub const SUBTASK_NULL_SPACE_LAW_PAPER: c_int = 0;
 pub const SUBTASK_NULL_SPACE_LAW_EXACT: c_int = 1;
+pub const SUBTASK_TASK_POSITION: c_int = 0;
+pub const SUBTASK_TASK_POSE: c_int = 1;
 
 #[repr(C)]
 #[derive(Clone, Copy, Debug)]
@@ -48,6 +51,8 @@ pub struct subtask_controller_status {
     pub manipulability: c_double,
     pub sigma_min: c_double,
     pub damped: c_int,
+    pub e_o: [c_double; 3],
+    pub ed_o: [c_double; 3],
 }
 
 #[repr(C)]
@@ -74,6 +79,10 @@ pub struct subtask_task_setpoint {
     pub x: [c_double; 3],
     pub xd: [c_double; 3],
     pub xdd: [c_double; 3],
+    pub pose: c_int,
+    pub omega: [c_double; 3],
+    pub alpha: [c_double; 3],
+    pub orientation: [c_double; 4],
 }
 
 #[repr(C)]
@@ -94,6 +103,7 @@ pub struct subtask_run_info {
     pub q0: [c_double; SUBTASK_MAX_JOINTS],
     pub peer_timeout: c_double,
     pub subtask: *const c_char,
+    pub task: c_int,
 }
 
 extern "C" {
@@ -142,6 +152,14 @@ extern "C" {
         x_d: *const c_double,
         xd_d: *const c_double,
         xdd_d: *const c_double,
+        tau: *mut c_double,
+        status: *mut subtask_controller_status,
+    ) -> c_int;
+    pub fn subtask_controller_update_setpoint(
+        controller: *mut subtask_controller,
+        q: *const c_double,
+        qd: *const c_double,
+        setpoint: *const subtask_task_setpoint,
         tau: *mut c_double,
         status: *mut subtask_controller_status,
     ) -> c_int;

@@ -81,7 +81,7 @@ fn run(config: &str, session: Option<&str>, sets: &[String]) -> Result<(), Error
                 return Err(lost("task_setpoint", sp.k, k));
             }
         };
-        controller.update_into(&state.q, &state.qd, &setpoint.x, &setpoint.xd, &setpoint.xdd, &mut tau)?;
+        controller.update_setpoint_into(&state.q, &state.qd, &setpoint, &mut tau)?;
         node.write_joint_torque(k, state.t, &tau)?;
         answered_t = state.t;
         node.write_controller_status(k, state.t, &controller)?;

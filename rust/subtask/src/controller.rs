@@ -1,9 +1,11 @@
-//! The general subtask controller on a model: Eq. 9 for the position task with Eq. 14.
+//! The general subtask controller on a model: Eq. 9 for the position or the pose task, with
+//! Eq. 14.
 use std::ffi::CString;
 use std::ptr;
 
 use crate::error::{check, Error};
 use crate::model::Model;
+use crate::setpoint::TaskSetpoint;
 use subtask_sys as sys;
 
 /// The controller's gains and subtask; `Default` gives the paper's values.
@@ -23,6 +25,33 @@ pub struct ControllerParams {
     pub coriolis_compensation: bool,
     /// Eq. 14 as published, or the exact law.
     pub null_space_law: NullSpaceLaw,
+    /// What the controller tracks.
+    pub task: Task,
+}
+
+/// E's position (m = 3, the paper's task), or its position and orientation (m = 6, with the
+/// quaternion orientation error e_o of `core/include/subtask/task.hpp`).
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Task {
+    Position,
+    Pose,
+}
+
+impl Task {
+    fn to_c(self) -> i32 {
+        match self {
+            Task::Position => sys::SUBTASK_TASK_POSITION,
+            Task::Pose => sys::SUBTASK_TASK_POSE,
+        }
+    }
+
+    pub(crate) fn from_c(task: i32) -> Task {
+        if task == sys::SUBTASK_TASK_POSE {
+            Task::Pose
+        } else {
+            Task::Position
+        }
+    }
 }
 
 /// Eq. 14 as published, or with the term P Jdot+ J qd its proof drops, so that the null-space
@@ -52,6 +81,7 @@ impl Default for ControllerParams {
             k: 0.0,
             coriolis_compensation: 0,
             null_space_law: sys::SUBTASK_NULL_SPACE_LAW_PAPER,
+            task: sys::SUBTASK_TASK_POSITION,
         };
         // SAFETY: fills the struct; its subtask points to a static string.
         unsafe { sys::subtask_controller_params_default(&mut p) };
@@ -68,6 +98,7 @@ impl Default for ControllerParams {
             } else {
                 NullSpaceLaw::Paper
             },
+            task: Task::from_c(p.task),
         }
     }
 }
@@ -89,6 +120,10 @@ pub struct Status {
     pub sigma_min: f64,
     /// The pseudo-inverse was damped.
     pub damped: bool,
+    /// Pose task: the orientation error e_o [rad]; zeros for the position task.
+    pub e_o: [f64; 3],
+    /// Pose task: omega_d - omega [rad/s]; zeros for the position task.
+    pub ed_o: [f64; 3],
 }
 
 /// A controller on its own copy of a model (the model may be dropped afterwards).
@@ -108,6 +143,8 @@ fn empty_status() -> sys::subtask_controller_status {
         manipulability: 0.0,
         sigma_min: 0.0,
         damped: 0,
+        e_o: [0.0; 3],
+        ed_o: [0.0; 3],
     }
 }
 
@@ -126,6 +163,7 @@ impl Controller {
             k: params.k,
             coriolis_compensation: params.coriolis_compensation as i32,
             null_space_law: params.null_space_law.to_c(),
+            task: params.task.to_c(),
         };
         let mut raw = ptr::null_mut();
         // SAFETY: a live model handle, params whose string outlives the call, an out pointer.
@@ -148,9 +186,20 @@ impl Controller {
         (&self.subtask, &self.status)
     }
 
-    /// One control step into `tau` [N m] (n values), allocating nothing: q [rad] and qd [rad/s]
-    /// (n values each), the desired position x_d [m], velocity xd_d [m/s] and acceleration
-    /// xdd_d [m/s^2] of E in B. `ErrorKind::NotFinite` (and zero torque) for NaN or infinity.
+    fn check_joints(&self, q: &[f64], qd: &[f64], tau: &[f64]) -> Result<(), Error> {
+        for (v, what) in [(q, "q"), (qd, "qd"), (tau, "tau")] {
+            if v.len() != self.dof {
+                return Err(Error::argument(format!("{} has {} values, the model {} joints", what, v.len(), self.dof)));
+            }
+        }
+        Ok(())
+    }
+
+    /// One control step of a position-task controller into `tau` [N m] (n values), allocating
+    /// nothing: q [rad] and qd [rad/s] (n values each), the desired position x_d [m], velocity
+    /// xd_d [m/s] and acceleration xdd_d [m/s^2] of E in B. `ErrorKind::NotFinite` (and zero
+    /// torque) for NaN or infinity; `ErrorKind::Argument` for a pose-task controller (it takes
+    /// `update_setpoint_into`).
     pub fn update_into(
         &mut self,
         q: &[f64],
@@ -160,11 +209,7 @@ impl Controller {
         xdd_d: &[f64; 3],
         tau: &mut [f64],
     ) -> Result<(), Error> {
-        for (v, what) in [(q, "q"), (qd, "qd"), (&tau[..], "tau")] {
-            if v.len() != self.dof {
-                return Err(Error::argument(format!("{} has {} values, the model {} joints", what, v.len(), self.dof)));
-            }
-        }
+        self.check_joints(q, qd, tau)?;
         // SAFETY: every buffer has the size the C ABI reads or writes (checked above).
         check(unsafe {
             sys::subtask_controller_update(
@@ -194,6 +239,24 @@ impl Controller {
         Ok((tau, self.status()))
     }
 
+    /// One control step for either task, from a set point (a pose-task controller needs its
+    /// `pose` part: `ErrorKind::Argument` without), into `tau` [N m], allocating nothing.
+    pub fn update_setpoint_into(&mut self, q: &[f64], qd: &[f64], setpoint: &TaskSetpoint, tau: &mut [f64]) -> Result<(), Error> {
+        self.check_joints(q, qd, tau)?;
+        let sp = setpoint.to_c();
+        // SAFETY: every buffer has the size the C ABI reads or writes (checked above).
+        check(unsafe {
+            sys::subtask_controller_update_setpoint(self.raw, q.as_ptr(), qd.as_ptr(), &sp, tau.as_mut_ptr(), &mut self.status)
+        })
+    }
+
+    /// The same, returning the torque and the status.
+    pub fn update_setpoint(&mut self, q: &[f64], qd: &[f64], setpoint: &TaskSetpoint) -> Result<(Vec<f64>, Status), Error> {
+        let mut tau = vec![0.0; self.dof];
+        self.update_setpoint_into(q, qd, setpoint, &mut tau)?;
+        Ok((tau, self.status()))
+    }
+
     /// The status of the last update.
     pub fn status(&self) -> Status {
         let s = &self.status;
@@ -205,6 +268,8 @@ impl Controller {
             manipulability: s.manipulability,
             sigma_min: s.sigma_min,
             damped: s.damped != 0,
+            e_o: s.e_o,
+            ed_o: s.ed_o,
         }
     }
 

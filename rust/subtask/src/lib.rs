@@ -20,8 +20,10 @@ mod controller;
 mod error;
 mod model;
 mod node;
+mod setpoint;
 
-pub use controller::{Controller, ControllerParams, NullSpaceLaw, Status};
+pub use controller::{Controller, ControllerParams, NullSpaceLaw, Status, Task};
 pub use error::{Error, ErrorKind};
 pub use model::Model;
-pub use node::{JointState, JointTorque, Node, RunInfo, TaskSetpoint};
+pub use node::{JointState, JointTorque, Node, RunInfo};
+pub use setpoint::{PoseSetpoint, TaskSetpoint};

@@ -4,8 +4,9 @@ use std::ffi::{CStr, CString};
 use std::ptr;
 use std::time::Duration;
 
-use crate::controller::Controller;
+use crate::controller::{Controller, Task};
 use crate::error::{check, Error};
+use crate::setpoint::TaskSetpoint;
 use subtask_sys as sys;
 
 /// What the run's config says.
@@ -21,6 +22,8 @@ pub struct RunInfo {
     pub peer_timeout: Duration,
     /// controller.subtask.
     pub subtask: String,
+    /// The run's task.
+    pub task: Task,
 }
 
 /// joint_state k: q [rad], qd [rad/s]; `last` marks the run's final state.
@@ -31,16 +34,6 @@ pub struct JointState {
     pub last: bool,
     pub q: Vec<f64>,
     pub qd: Vec<f64>,
-}
-
-/// task_setpoint k: the desired position [m], velocity [m/s] and acceleration [m/s^2] of E in B.
-#[derive(Clone, Debug, PartialEq)]
-pub struct TaskSetpoint {
-    pub k: i64,
-    pub t: f64,
-    pub x: [f64; 3],
-    pub xd: [f64; 3],
-    pub xdd: [f64; 3],
 }
 
 /// joint_torque k [N m].
@@ -110,6 +103,7 @@ impl Node {
             peer_timeout: Duration::from_secs_f64(info.peer_timeout),
             // SAFETY: a NUL-terminated string the node owns, copied at once.
             subtask: unsafe { CStr::from_ptr(info.subtask) }.to_string_lossy().into_owned(),
+            task: Task::from_c(info.task),
         })
     }
 
@@ -136,7 +130,7 @@ impl Node {
         let mut s: sys::subtask_task_setpoint = unsafe { std::mem::zeroed() };
         // SAFETY: a live handle and a struct to fill.
         check(unsafe { sys::subtask_node_take_task_setpoint(self.raw, timeout.as_secs_f64(), &mut s) })?;
-        Ok(TaskSetpoint { k: s.k, t: s.t, x: s.x, xd: s.xd, xdd: s.xdd })
+        Ok(TaskSetpoint::from_c(&s))
     }
 
     pub fn take_joint_torque(&mut self, timeout: Duration) -> Result<JointTorque, Error> {
@@ -170,7 +164,7 @@ impl Node {
     }
 
     pub fn write_task_setpoint(&mut self, sp: &TaskSetpoint) -> Result<(), Error> {
-        let s = sys::subtask_task_setpoint { k: sp.k, t: sp.t, x: sp.x, xd: sp.xd, xdd: sp.xdd };
+        let s = sp.to_c();
         // SAFETY: a live handle and a filled struct.
         check(unsafe { sys::subtask_node_write_task_setpoint(self.raw, &s) })
     }

@@ -5,7 +5,7 @@
 use std::path::PathBuf;
 use std::process::Command;
 
-use subtask::{Controller, ControllerParams, ErrorKind, Model, NullSpaceLaw};
+use subtask::{Controller, ControllerParams, ErrorKind, Model, NullSpaceLaw, PoseSetpoint, Task, TaskSetpoint};
 
 fn build_dir() -> PathBuf {
     std::env::var("SUBTASK_BUILD_DIR")
@@ -87,6 +87,42 @@ fn controller_gives_the_cpp_torques_bit_for_bit() {
         }
         assert_eq!(checked, 100, "{}", name);
     }
+}
+
+#[test]
+fn pose_task_gives_the_cpp_torques_and_errors_bit_for_bit() {
+    let model = Model::load(&urdf(), None, None).unwrap();
+    let n = model.dof();
+    let params = ControllerParams { task: Task::Pose, ..ControllerParams::default() };
+    let mut controller = Controller::new(&model, &params).unwrap();
+    let mut checked = 0;
+    for (_, v) in reference().iter().filter(|(tag, _)| tag == "pose") {
+        let (q, qd) = (&v[..n], &v[n..2 * n]);
+        let at = |i: usize| v[2 * n + i];
+        let three = |i: usize| [at(i), at(i + 1), at(i + 2)];
+        let sp = TaskSetpoint {
+            k: 0,
+            t: 0.0,
+            x: three(0),
+            xd: three(3),
+            xdd: three(9),
+            pose: Some(PoseSetpoint { omega: three(6), alpha: three(12), orientation: [at(15), at(16), at(17), at(18)] }),
+        };
+        let (tau, status) = controller.update_setpoint(q, qd, &sp).unwrap();
+        let (tau_cpp, e_cpp) = (&v[2 * n + 19..3 * n + 19], &v[3 * n + 19..]);
+        assert!(same_bits(&tau, tau_cpp), "state {}: {:?} vs {:?}", checked, tau, tau_cpp);
+        assert!(same_bits(&status.e, &e_cpp[..3]) && same_bits(&status.e_o, &e_cpp[3..]), "state {}", checked);
+        checked += 1;
+    }
+    assert_eq!(checked, 100);
+    // The position-only update and a set point without its pose part are refused.
+    let q = [0.0; 7];
+    let mut tau = [1.0; 7];
+    let refused = controller.update_into(&q, &q, &[0.0; 3], &[0.0; 3], &[0.0; 3], &mut tau).err().unwrap();
+    assert_eq!(refused.kind, ErrorKind::Argument);
+    assert!(refused.message.contains("update_setpoint"), "{}", refused.message);
+    let position_only = TaskSetpoint { k: 0, t: 0.0, x: [0.0; 3], xd: [0.0; 3], xdd: [0.0; 3], pose: None };
+    assert_eq!(controller.update_setpoint(&q, &q, &position_only).err().unwrap().kind, ErrorKind::Argument);
 }
 
 #[test]
