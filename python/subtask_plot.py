@@ -29,6 +29,7 @@ class Run:
             self.summary = json.load(f)
         self.name = os.path.basename(os.path.normpath(run_dir))
         self.law = self.summary.get("null_space_law", "paper")  # older summaries: the paper's
+        self.task = self.summary.get("task", "position")
         self.subtask = self.summary["subtask"] + (" (exact law)" if self.law == "exact" else "")
         self.label = f"{self.name}: {self.subtask}"
         self.topics = {}
@@ -102,6 +103,16 @@ def draw_errors(ax, run):
         ax.plot(cs["t"], e[:, i], label=f"e_{axis}")
     ax.axhline(0.5, color="k", ls=":", lw=0.8), ax.axhline(-0.5, color="k", ls=":", lw=0.8)
     ax.set_ylabel("[mm]"), ax.legend(loc="upper right", fontsize=7)
+
+
+def draw_orientation_error(ax, run):
+    """The pose task's orientation error as its angle theta (|e_o| = 2 sin(theta / 2))."""
+    cs = run.topic("controller_status")
+    e_o = run.columns("controller_status", "e", 6)[:, 3:]
+    theta = np.degrees(2 * np.arcsin(np.minimum(1.0, np.linalg.norm(e_o, axis=1) / 2)))
+    ax.plot(cs["t"], theta, label="theta")
+    ax.axhline(0.1, color="k", ls=":", lw=0.8)
+    ax.set_ylabel("[deg]"), ax.legend(loc="upper right", fontsize=7)
 
 
 def draw_joint_signal(field, limits_key):
@@ -231,6 +242,10 @@ def main(argv):
     ]
     if len({run.law for run in runs}) > 1:
         figures.append(("The null-space laws: |eN_dot|", fig_null_space_law(runs, out)))
+    pose_runs = [run for run in runs if run.task == "pose"]
+    if pose_runs:
+        figures.append(("The pose task: orientation error", per_run(pose_runs, out, "fig_orientation_error.png",
+                                                                    "Orientation error angle", draw_orientation_error)))
     report(runs, figures, out)
     print(os.path.join(out, "report.md"))
     return 0

@@ -305,6 +305,13 @@ for r in ends:
 assert checked == 5, checked
 print("arm poses: the end effector equals the controller's x at", checked, "steps")
 PY
+  # A pose-task run adds its orientation error's figure; a position run does not.
+  "$bin/subtask" sim "$src/configs/pose_sim3.json" --set duration=1 --out "$tmp/pose" >/dev/null 2>&1 || fail "sim pose"
+  "$bin/subtask" plot "$tmp/pose" "$tmp/sim1" --out "$tmp/pose_figures" >/dev/null 2>"$tmp/err" \
+    || fail "plot of a pose run: $(cat "$tmp/err")"
+  grep -q "(fig_orientation_error.png)" "$tmp/pose_figures/report.md" && [ -s "$tmp/pose_figures/fig_orientation_error.png" ] \
+    || fail "no orientation error figure for the pose run"
+  ! grep -q "fig_orientation_error" "$tmp/figures/report.md" || fail "an orientation error figure without a pose run"
   pass ;;
 
 *) fail "unknown case $case_name" ;;
