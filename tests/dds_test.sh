@@ -451,31 +451,27 @@ handshake)
   # Nodes that run different experiments never start: a plant at 100 Hz against a controller
   # and a trajectory at 1 kHz ends all three before step 0, naming both nodes and the field.
   cfg=$src/configs/paper_sim1.json
-  "$bin/plant_node" --config "$cfg" --session mismatch --set plant.dt=0.01 "${dds[@]}" 2>"$tmp/p.err" & p=$!
-  "$bin/controller_node" --config "$cfg" --session mismatch "${dds[@]}" 2>"$tmp/c.err" & c=$!
-  "$bin/trajectory_node" --config "$cfg" --session mismatch "${dds[@]}" 2>"$tmp/t.err" & t=$!
-  children+=($p $c $t)
-  for pid in $p $c $t; do
-    wait $pid
-    [ $? -eq 1 ] || fail "a node of the mismatched run did not exit 1: $(cat "$tmp"/[pct].err)"
-  done
-  for f in p c t; do
-    grep -qE 'controller_node\[[0-9]+@[^]]*\]: plant.dt 0.001, plant_node\[[0-9]+@[^]]*\]: plant.dt 0.01' "$tmp/$f.err" \
-      || fail "the refusal does not name both nodes and the field: $(cat "$tmp/$f.err")"
-  done
+  # refused SESSION PATTERN PLANT_SET CONTROLLER_SET: the three nodes (one --set each for the
+  # plant and the controller) all exit 1 before step 0, each naming the difference (PATTERN).
+  refused() {
+    local p c t f pid
+    "$bin/plant_node" --config "$cfg" --session "$1" --set "$3" "${dds[@]}" 2>"$tmp/p.err" & p=$!
+    "$bin/controller_node" --config "$cfg" --session "$1" --set "$4" "${dds[@]}" 2>"$tmp/c.err" & c=$!
+    "$bin/trajectory_node" --config "$cfg" --session "$1" "${dds[@]}" 2>"$tmp/t.err" & t=$!
+    children+=($p $c $t)
+    for pid in $p $c $t; do
+      wait $pid
+      [ $? -eq 1 ] || fail "$1: a node did not exit 1: $(cat "$tmp"/[pct].err)"
+    done
+    for f in p c t; do
+      grep -qE "$2" "$tmp/$f.err" || fail "$1: the refusal does not name both nodes and the field: $(cat "$tmp/$f.err")"
+    done
+  }
+  refused mismatch 'controller_node\[[0-9]+@[^]]*\]: plant.dt 0.001, plant_node\[[0-9]+@[^]]*\]: plant.dt 0.01' \
+    plant.dt=0.01 plant.dt=0.001
   # A pose controller in a position run: refused the same way, naming the task.
-  "$bin/plant_node" --config "$cfg" --session task_mismatch "${dds[@]}" 2>"$tmp/p.err" & p=$!
-  "$bin/controller_node" --config "$cfg" --session task_mismatch --set task=pose "${dds[@]}" 2>"$tmp/c.err" & c=$!
-  "$bin/trajectory_node" --config "$cfg" --session task_mismatch "${dds[@]}" 2>"$tmp/t.err" & t=$!
-  children+=($p $c $t)
-  for pid in $p $c $t; do
-    wait $pid
-    [ $? -eq 1 ] || fail "a node of the run with two tasks did not exit 1: $(cat "$tmp"/[pct].err)"
-  done
-  for f in p c t; do
-    grep -qE 'controller_node\[[0-9]+@[^]]*\]: task pose, plant_node\[[0-9]+@[^]]*\]: task position' "$tmp/$f.err" \
-      || fail "the refusal does not name the task: $(cat "$tmp/$f.err")"
-  done
+  refused task_mismatch 'controller_node\[[0-9]+@[^]]*\]: task pose, plant_node\[[0-9]+@[^]]*\]: task position' \
+    task=position task=pose
   # A second trajectory_node (another radius) joining a running run is refused by name, and the
   # run goes on with its own: the in-process state_sha256. (8 s: still running at the end.)
   want=$(sim_hash "$cfg" --set duration=8) || fail "sim"
