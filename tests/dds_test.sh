@@ -7,6 +7,15 @@ case_name=$1
 bin=$2
 src=$3
 domain=$4
+# The cases that look for leftovers in /dev/shm get a /dev/shm of their own (a tmpfs in a
+# private mount namespace): what another suite or run on this host has there is not theirs.
+case $case_name in
+  watchdog_lockstep | watchdog_realtime | nodes_by_hand)
+    if [ -z "${SUBTASK_TEST_OWN_SHM:-}" ] && unshare -m true 2>/dev/null; then
+      exec unshare -m --propagation private bash -c \
+        'mount -t tmpfs -o size=512m,mode=1777 tmpfs /dev/shm && SUBTASK_TEST_OWN_SHM=1 exec bash "$@"' _ "$0" "$@"
+    fi ;;
+esac
 tmp=$(mktemp -d)
 children=()
 cleanup() {
