@@ -67,8 +67,8 @@ TEST(OrientationError, RateMatchesFiniteDifferencesAlongTheMotion) {
     const double sign = error.w() < 0 ? -1.0 : 1.0;
     const Vector3 omega = kin.J_BE.bottomRows(3) * qd;
     const Vector3 omega_d = sp.xd.tail<3>();
-    const Vector3 rate = 2 * sign * 0.5 * (error.w() * Matrix3::Identity() - skew(error.vec())) *
-                         (omega_d - error.toRotationMatrix() * omega);
+    const Vector3 rate =
+        sign * (error.w() * Matrix3::Identity() - skew(error.vec())) * (omega_d - error.toRotationMatrix() * omega);
     constexpr double h = 1e-6;
     const Vector3 numeric = (e_o(q + h * qd, t + h) - e_o(q - h * qd, t - h)) / (2 * h);
     ASSERT_TRUE(close(numeric, rate, 1e-6, 1e-8)) << "state " << s;
