@@ -48,7 +48,7 @@ class PlantNode {
     int code = config_.mode == "lockstep" ? lockstep() : realtime();
     if (code == kExitOk) code = safety_verdict();
     if (code != kExitInterrupted) publish_state(true);
-    wait_acknowledged(config_.dds.peer_timeout, state_, status_);
+    wait_acknowledged(config_.dds.peer_timeout, state_, status_, ros2_states_);
     return code;
   }
 

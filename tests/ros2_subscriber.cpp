@@ -43,16 +43,22 @@ class Listener : public fdds::DataReaderListener {
         for (double v : *field) csv_ << ',' << v;
       }
       csv_ << '\n';
-      ++count_;
+      const double t = m.header().stamp().sec() + 1e-9 * m.header().stamp().nanosec();
+      if (count_.fetch_add(1) == 0) first_t_ = t;
+      last_t_ = t;
     }
   }
   int count() const { return count_.load(); }
+  // The stamps of the first and the last sample received [s]: which end a shortfall is at.
+  double first_t() const { return first_t_.load(); }
+  double last_t() const { return last_t_.load(); }
   void flush() { csv_.flush(); }
 
  private:
   std::ofstream csv_;
   std::atomic<bool> matched_{false};
   std::atomic<int> count_{0};
+  std::atomic<double> first_t_{-1}, last_t_{-1};
 };
 
 int main(int argc, char** argv) {
@@ -85,7 +91,8 @@ int main(int argc, char** argv) {
   }
   subscriber->delete_datareader(reader);
   listener.flush();
-  std::fprintf(stderr, "ros2_subscriber: %d of %d joint states\n", listener.count(), wanted);
+  std::fprintf(stderr, "ros2_subscriber: %d of %d joint states (stamps %.4f to %.4f s)\n", listener.count(), wanted,
+               listener.first_t(), listener.last_t());
   participant->delete_contained_entities();
   factory->delete_participant(participant);
   return listener.count() >= wanted ? 0 : 1;
