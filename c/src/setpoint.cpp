@@ -36,8 +36,7 @@ void write_setpoint(long long k, double t, const TaskSetpoint& in, subtask_task_
   out.pose = 1;
   Eigen::Map<Vector3>{out.omega} = in.xd.tail<3>();
   Eigen::Map<Vector3>{out.alpha} = in.xdd.tail<3>();
-  const Eigen::Quaterniond& R = in.orientation;
-  Eigen::Map<Eigen::Vector4d>{out.orientation} = Eigen::Vector4d(R.w(), R.x(), R.y(), R.z());
+  Eigen::Map<Eigen::Vector4d>{out.orientation} = wxyz(in.orientation);
 }
 
 }  // namespace subtask::c_abi

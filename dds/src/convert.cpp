@@ -44,10 +44,7 @@ msg::TaskSetpoint to_msg(const runtime::Setpoint& s) {
   m.x(seq(s.value.x));
   m.xd(seq(s.value.xd));
   m.xdd(seq(s.value.xdd));
-  if (s.value.xd.size() == 6) {  // the pose task's
-    const Eigen::Quaterniond& R_d = s.value.orientation;
-    m.orientation({R_d.w(), R_d.x(), R_d.y(), R_d.z()});
-  }
+  if (s.value.xd.size() == 6) m.orientation(seq(wxyz(s.value.orientation)));  // the pose task's
   return m;
 }
 

@@ -57,10 +57,7 @@ py::object simulate(const std::string& config_path, const py::dict& set) {
       s.xdd_d.add(r.setpoint.value.xdd);
       s.e.add(r.status.e);
       s.ed.add(r.status.ed);
-      if (pose) {
-        const Eigen::Quaterniond& R_d = r.setpoint.value.orientation;
-        s.orientation_d.add(Eigen::Vector4d(R_d.w(), R_d.x(), R_d.y(), R_d.z()));
-      }
+      if (pose) s.orientation_d.add(wxyz(r.setpoint.value.orientation));
       s.eN_dot.add(r.status.eN_dot);
       s.manipulability.add(r.status.manipulability);
       s.sigma_min.add(r.status.sigma_min);

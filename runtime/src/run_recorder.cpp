@@ -114,10 +114,7 @@ void RunRecorder::add_step(const JointState& state, const Setpoint& sp, const Jo
   values(csv_, sp.value.xd);
   values(csv_, sp.value.xdd);
   values(csv_, status.e);
-  if (pose) {
-    const Eigen::Quaterniond& R_d = sp.value.orientation;
-    values(csv_, Eigen::Vector4d(R_d.w(), R_d.x(), R_d.y(), R_d.z()));
-  }
+  if (pose) values(csv_, wxyz(sp.value.orientation));
   values(csv_, status.eN_dot);
   value(csv_, final_eN_);
   value(csv_, status.manipulability);

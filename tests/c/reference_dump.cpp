@@ -92,7 +92,7 @@ int main(int argc, char** argv) {
     VectorN tau;
     ControllerStatus status;
     controller.update(q, qd, sp, tau, status);
-    const Eigen::Vector4d R_d(sp.orientation.w(), sp.orientation.x(), sp.orientation.y(), sp.orientation.z());
+    const Eigen::Vector4d R_d = wxyz(sp.orientation);
     std::printf("pose");
     for (const auto* v : {&q, &qd}) put(v->data(), v->size());
     put(sp.x.data(), 3);

@@ -38,6 +38,9 @@ TaskRows task_rows(Task task);
 
 // e_o of R_BE (the rotation from E to B) against the desired R_d, in B [rad, to first order].
 Vector3 orientation_error(const Eigen::Quaterniond& R_d, const Matrix3& R_BE);
+// A quaternion as (w, x, y, z), the order of task_setpoint, the C ABI, CSV and Python (Eigen's
+// own coeffs() are x, y, z, w).
+inline Eigen::Vector4d wxyz(const Eigen::Quaterniond& q) { return {q.w(), q.x(), q.y(), q.z()}; }
 // The angle theta in [0, pi] of the rotation of an orientation error e_o [rad]: |e_o| = 2 sin(theta / 2).
 double orientation_error_angle(const Vector3& e_o);
 
