@@ -47,7 +47,8 @@ TEST(OrientationError, RateMatchesFiniteDifferencesAlongTheMotion) {
   test::RandomStates states(lwa4d(), 11);
   Kinematics kin;
   update_kinematics(lwa4d(), states.q(), kin);
-  const ClosedCurveTrajectory curve(kin.p_BE, kin.R_BE, ClosedCurveParams{10.0, 0.05, 0.02, 0.6, Vector3(1, 1, 0)});
+  const ClosedCurveTrajectory curve(kin.p_BE, kin.R_BE, ClosedCurveParams{10.0, 0.05, 0.02, 0.6, Vector3(1, 1, 0)},
+                                    Task::pose);
   const auto e_o = [&](const VectorN& q, double t) {
     Kinematics k;
     update_kinematics(lwa4d(), q, k);

@@ -546,7 +546,7 @@ TEST(Trajectory, VelocityAndAccelerationAreTheDerivativesOfThePose) {
   ClosedCurveParams params;
   params.tilt_axis = Vector3(0.3, -1, 0.5);  // the trajectory makes it unit
   const Vector3 u = params.tilt_axis.normalized();
-  const ClosedCurveTrajectory curve(Vector3(-0.5, 0, 0.7), R0.toRotationMatrix(), params);
+  const ClosedCurveTrajectory curve(Vector3(-0.5, 0, 0.7), R0.toRotationMatrix(), params, Task::pose);
   double largest_tilt = 0;
   for (double t = 0.3; t < 10.0; t += 0.7) {
     TaskSetpoint a, b, c;
@@ -570,6 +570,23 @@ TEST(Trajectory, VelocityAndAccelerationAreTheDerivativesOfThePose) {
   TaskSetpoint end;
   curve.sample(params.duration, end);
   EXPECT_LT(end.orientation.angularDistance(R0) + end.xd.norm() + end.xdd.norm(), 1e-12);
+}
+
+TEST(Trajectory, APositionSetPointIsThePosesPositionRowsBitForBit) {
+  const Eigen::Quaterniond R0(Eigen::AngleAxisd(0.4, Vector3(1, 2, 3).normalized()));
+  const Vector3 p0(-0.5, 0, 0.7);
+  const ClosedCurveTrajectory pose(p0, R0.toRotationMatrix(), ClosedCurveParams{}, Task::pose);
+  const ClosedCurveTrajectory position(p0, R0.toRotationMatrix(), ClosedCurveParams{}, Task::position);
+  for (double t = 0; t <= 11.0; t += 0.37) {
+    TaskSetpoint a, b;
+    pose.sample(t, a);
+    position.sample(t, b);
+    ASSERT_EQ(b.xd.size(), 3);
+    ASSERT_EQ(b.xdd.size(), 3);
+    EXPECT_EQ(VectorM(a.x), VectorM(b.x)) << t;
+    EXPECT_EQ(VectorM(a.xd.head<3>()), b.xd) << t;
+    EXPECT_EQ(VectorM(a.xdd.head<3>()), b.xdd) << t;
+  }
 }
 
 TEST(Sha256, MatchesTheStandardsTestVectors) {

@@ -5,8 +5,9 @@
 
 namespace subtask {
 
-ClosedCurveTrajectory::ClosedCurveTrajectory(const Vector3& p0, const Matrix3& R0, const ClosedCurveParams& params)
-    : p0_(p0), R0_(R0), params_(params) {
+ClosedCurveTrajectory::ClosedCurveTrajectory(const Vector3& p0, const Matrix3& R0, const ClosedCurveParams& params,
+                                             Task task)
+    : p0_(p0), R0_(R0), params_(params), task_(task) {
   R0_.normalize();
   params_.tilt_axis.normalize();
 }
@@ -31,6 +32,12 @@ void ClosedCurveTrajectory::sample(double t, TaskSetpoint& out) const {
   const Vector3 dc(r * std::sin(s), r * std::cos(s), 2.0 * h * std::cos(2.0 * s));
   const Vector3 ddc(r * std::cos(s), -r * std::sin(s), -4.0 * h * std::sin(2.0 * s));
   out.x = p0_ + c;
+  if (task_ == Task::position) {
+    out.orientation = R0_;
+    out.xd = dc * sd;
+    out.xdd = ddc * sd * sd + dc * sdd;
+    return;
+  }
   const double a = params_.tilt;
   const Vector3& u = params_.tilt_axis;
   out.orientation = Eigen::Quaterniond(Eigen::AngleAxisd(a * std::sin(s), u)) * R0_;

@@ -9,7 +9,7 @@ namespace {
 ClosedCurveTrajectory trajectory_from_start(const RunConfig& config) {
   Kinematics kin;
   update_kinematics(config.model, config.q0, kin);
-  return ClosedCurveTrajectory(kin.p_BE, kin.R_BE, config.trajectory);
+  return ClosedCurveTrajectory(kin.p_BE, kin.R_BE, config.trajectory, config.controller.params.task);
 }
 
 std::unique_ptr<Subtask> subtask_named(const RunConfig& config, const std::string& name) {
@@ -23,17 +23,13 @@ std::unique_ptr<Subtask> subtask_named(const RunConfig& config, const std::strin
 }  // namespace
 
 TrajectoryComponent::TrajectoryComponent(const RunConfig& config)
-    : dt_(config.plant.dt),
-      rows_(task_rows(config.controller.params.task).count),
-      curve_(trajectory_from_start(config)) {}
+    : dt_(config.plant.dt), curve_(trajectory_from_start(config)) {}
 
 Setpoint TrajectoryComponent::at(std::int64_t k) const {
   Setpoint sp;
   sp.k = k;
   sp.t = static_cast<double>(k) * dt_;
   curve_.sample(sp.t, sp.value);
-  sp.value.xd.conservativeResize(rows_);
-  sp.value.xdd.conservativeResize(rows_);
   return sp;
 }
 

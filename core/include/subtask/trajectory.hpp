@@ -19,7 +19,8 @@
 //
 //   R_d(s) = Rot(u, a sin s) R0,   omega_d = u a cos(s) sd,   alpha_d = u a (cos(s) sdd - sin(s) sd^2)
 //
-// from and back to the start orientation R0 at rest (one swing each way per turn).
+// from and back to the start orientation R0 at rest (one swing each way per turn). A position
+// task's set point leaves it out (R_d stays R0; xd, xdd have the three position rows).
 #pragma once
 
 #include <cmath>
@@ -38,11 +39,12 @@ struct ClosedCurveParams {
 
 class ClosedCurveTrajectory {
  public:
-  // p0, R0: start (and end) position [m] and orientation (E to B) of E in B.
-  ClosedCurveTrajectory(const Vector3& p0, const Matrix3& R0, const ClosedCurveParams& params);
+  // p0, R0: start (and end) position [m] and orientation (E to B) of E in B; the set points are
+  // for `task`.
+  ClosedCurveTrajectory(const Vector3& p0, const Matrix3& R0, const ClosedCurveParams& params, Task task);
 
-  // The pose set point at time t [s] (xd, xdd of size 6; a position task takes their first
-  // three rows); t outside [0, T] holds the start pose at rest.
+  // The set point at time t [s] (xd, xdd of the task's size, 3 or 6); t outside [0, T] holds the
+  // start pose at rest.
   void sample(double t, TaskSetpoint& out) const;
 
   const ClosedCurveParams& params() const { return params_; }
@@ -51,6 +53,7 @@ class ClosedCurveTrajectory {
   Vector3 p0_;
   Eigen::Quaterniond R0_;
   ClosedCurveParams params_;
+  Task task_;
 };
 
 }  // namespace subtask

@@ -41,7 +41,6 @@ class TrajectoryComponent {
 
  private:
   double dt_;
-  int rows_;
   ClosedCurveTrajectory curve_;
 };
 
