@@ -3,14 +3,16 @@
 //     `subtask run` without and with run.mcap (every topic recorded), and with DDS Security
 //     (authentication, access control, encryption; not recorded), medians of three,
 //   - the recorder's throughput: small samples per second it takes in from several writers
-//     that never wait on it, and how many were lost,
+//     that never wait on it, as fast as they can and paced at 50,000/s, and how many were lost,
 //   - the bare round trip between two processes (joint_state out, joint_torque back, the
 //     nodes' reader/writer code) with the nodes' QoS and with alternatives to it,
 //   - the operating system's floor for it: a blocking pipe ping-pong between two processes,
 //   - one plant step and one controller update, in process.
 // The loop's per-step cost should be within 1.3x of round trip + plant step + controller update.
-// Prints a table and one JSON line.  usage: dds_bench [--steps N] [--round-trips]
-// (--round-trips: those alone; internal: dds_bench pong DOMAIN VARIANT)
+// Prints a table and one JSON line.
+//   usage: dds_bench [--steps N] [--round-trips | --recorder | --recorder-at MESSAGES_PER_S]
+// (--round-trips: those alone; --recorder, --recorder-at: the recorder alone; internal: dds_bench pong
+// DOMAIN VARIANT)
 #include <algorithm>
 #include <csignal>
 #include <cstdlib>
@@ -268,13 +270,18 @@ double run_steps_per_s(long steps, int domain, bool recorded, const std::string&
 struct Intake {
   double recorder_per_s = 0.0;  // messages/s from the first write until the recorder had all
   double writers_per_s = 0.0;   // messages/s the writers wrote them at (never waiting)
+  double drain_s = 0.0;         // from the last write until the recorder had all [s]
   std::uint64_t recorded = 0;   // messages in the file
 };
 
 // What a `subtask record` process takes in from kWriters writers in parallel threads, each
-// writing its share as fast as it can into a history deep enough that it never waits on the
-// recorder (reliable, so a sample lost on the way is repaired): the recorder is the bottleneck.
-Intake recorder_throughput(int domain, int count) {
+// writing its share into a history deep enough that it never waits on the recorder (reliable,
+// so a sample lost on the way is repaired). With rate_per_s = 0 they write as fast as they can
+// (a burst: the recorder, whose shared-memory port overflows, is the bottleneck); otherwise
+// they write at that rate in all, in bursts of kBurst each, which the recorder sustains if it
+// has everything soon after the last write (drain_s).
+Intake recorder_throughput(int domain, int count, double rate_per_s = 0.0) {
+  constexpr int kBurst = 16;
   constexpr int kWriters = 4;
   const runtime::RunConfig c = config(domain);
   const std::string file = "/tmp/dds_bench_throughput_" + std::to_string(getpid()) + ".mcap";
@@ -299,20 +306,26 @@ Intake recorder_throughput(int domain, int count) {
     }
     const auto start = Clock::now();
     std::vector<std::thread> threads;
+    const auto burst_period = std::chrono::duration<double>(rate_per_s > 0 ? kBurst * kWriters / rate_per_s : 0.0);
     for (auto& writer : writers) {
-      threads.emplace_back([&writer, share] {
+      threads.emplace_back([&writer, share, start, burst_period] {
         msg::JointTorque t;
         t.tau(std::vector<double>(7, 0.5));
         for (int k = 0; k < share; ++k) {
+          if (k % kBurst == 0 && burst_period.count() > 0) {
+            std::this_thread::sleep_until(start + std::chrono::duration_cast<Clock::duration>(burst_period * (k / kBurst)));
+          }
           t.k(k);
           if (!writer->write(t)) throw NodeError("a writer had to wait");
         }
       });
     }
     for (auto& t : threads) t.join();
-    intake.writers_per_s = share * kWriters / std::chrono::duration<double>(Clock::now() - start).count();
+    const auto written = Clock::now();
+    intake.writers_per_s = share * kWriters / std::chrono::duration<double>(written - start).count();
     for (auto& writer : writers) writer->wait_acknowledged(120.0);
     intake.recorder_per_s = share * kWriters / std::chrono::duration<double>(Clock::now() - start).count();
+    intake.drain_s = std::chrono::duration<double>(Clock::now() - written).count();
   }
   kill(child, SIGINT);
   waitpid(child, nullptr, 0);
@@ -335,13 +348,15 @@ int main(int argc, char** argv) {
       steps = std::stol(argv[++i]);
     } else if (a == "--round-trips") {
       round_trips_only = true;
-    } else if (a == "--recorder") {
-      const Intake intake = recorder_throughput(75, 200000);
-      std::printf("recorder: %.0f messages/s (writers %.0f/s), %llu recorded\n", intake.recorder_per_s,
-                  intake.writers_per_s, static_cast<unsigned long long>(intake.recorded));
+    } else if (a == "--recorder" || (a == "--recorder-at" && i + 1 < argc)) {
+      const double rate = a == "--recorder" ? 0.0 : std::stod(argv[++i]);
+      const Intake intake = recorder_throughput(75, 200000, rate);
+      std::printf("recorder: %.0f messages/s (writers %.0f/s), drained %.3f s after the last write, %llu recorded\n",
+                  intake.recorder_per_s, intake.writers_per_s, intake.drain_s,
+                  static_cast<unsigned long long>(intake.recorded));
       return 0;
     } else {
-      std::fprintf(stderr, "usage: dds_bench [--steps N] [--round-trips | --recorder]\n");
+      std::fprintf(stderr, "usage: dds_bench [--steps N] [--round-trips | --recorder | --recorder-at MESSAGES_PER_S]\n");
       return 2;
     }
   }
@@ -377,7 +392,9 @@ int main(int argc, char** argv) {
     const double nodes_rate = median(nodes_rates), run_rate = median(run_rates), recorded_rate = median(recorded_rates);
     const double secure_rate = median(secure_rates);
     constexpr int kSamples = 200000;
+    constexpr double kPacedRate = 50000;  // the goal [messages/s]
     const Intake intake = recorder_throughput(75, kSamples);
+    const Intake paced = recorder_throughput(77, kSamples, kPacedRate);
     const double per_step = 1e6 / nodes_rate;
     const double parts = median(rtt) + plant + ctrl;
     const long lost = kSamples - static_cast<long>(intake.recorded);
@@ -387,6 +404,10 @@ int main(int argc, char** argv) {
                         {"run_secure_steps_per_s", secure_rate}, {"secure_over_plain", secure_rate / run_rate},
                         {"recorder_messages_per_s", intake.recorder_per_s},
                         {"recorder_writers_messages_per_s", intake.writers_per_s}, {"recorder_lost", lost},
+                        {"recorder_paced_writers_messages_per_s", paced.writers_per_s},
+                        {"recorder_paced_messages_per_s", paced.recorder_per_s},
+                        {"recorder_paced_drain_s", paced.drain_s},
+                        {"recorder_paced_lost", kSamples - static_cast<long>(paced.recorded)},
                         {"round_trip_median_us", median(rtt)}, {"round_trip_p99_us", percentile(rtt, 0.99)},
                         {"pipe_round_trip_median_us", median(pipe_rtt)},
                         {"pipe_round_trip_p99_us", percentile(pipe_rtt, 0.99)},
@@ -403,6 +424,9 @@ int main(int argc, char** argv) {
                 "(%.2f x plain)\n", secure_rate, secure_rate / run_rate);
     std::printf("recorder: %.0f messages/s from 4 writers (which wrote %.0f/s), %ld of %d lost\n",
                 intake.recorder_per_s, intake.writers_per_s, lost, kSamples);
+    std::printf("recorder, writers paced at %.0f messages/s: %.0f messages/s, all in %.3f s after the last write, "
+                "%ld of %d lost\n", paced.writers_per_s, paced.recorder_per_s, paced.drain_s,
+                kSamples - static_cast<long>(paced.recorded), kSamples);
     std::printf("%s\n", line.dump().c_str());
   } catch (const std::exception& e) {
     std::fprintf(stderr, "dds_bench: %s\n", e.what());
