@@ -257,7 +257,8 @@ ros2_wire)
   # run still bit-identical to the in-process one, and a subscriber built from ROS 2's message
   # definitions alone gets every joint state on rt/<namespace>/joint_states: the URDF's joint
   # names, the simulated time as stamp, exactly the recorded q and qd. The trajectory starts
-  # once that subscriber has matched, so the run's first state is after it.
+  # once that subscriber has matched, and it asks for transient local durability, so a state
+  # written before the plant's side of the match is not lost to it.
   cfg=$src/configs/paper_sim1.json
   ros2=(--set dds.ros2=true --set duration=2)
   ref=$(sim_hash "$cfg" --set duration=2) || fail "sim"

@@ -1,7 +1,8 @@
 // A ROS 2-style subscriber of the plant's joint states (dds.ros2), written only against Fast DDS
 // and the types of idl/ros2/joint_states.idl (ROS 2's own message definitions): it subscribes to
-// a ROS 2 topic name ("rt/...") with ROS 2's type name and a ROS 2 QoS (reliable, volatile,
-// keep last 4096), and writes every sample it receives as one CSV row.
+// a ROS 2 topic name ("rt/...") with ROS 2's type name and a ROS 2 QoS (reliable, transient
+// local, keep last 4096: a state written before the plant's writer had matched this reader
+// still comes), and writes every sample it receives as one CSV row.
 //   usage: ros2_subscriber PROFILES_XML PROFILE DOMAIN TOPIC COUNT OUT_CSV TIMEOUT_S
 // Prints "matched" once the plant's writer has matched; exits 0 once COUNT samples arrived, 1 at
 // the timeout.
@@ -77,7 +78,7 @@ int main(int argc, char** argv) {
   fdds::Subscriber* subscriber = participant->create_subscriber(fdds::SUBSCRIBER_QOS_DEFAULT);
   fdds::DataReaderQos qos = fdds::DATAREADER_QOS_DEFAULT;
   qos.reliability().kind = fdds::RELIABLE_RELIABILITY_QOS;
-  qos.durability().kind = fdds::VOLATILE_DURABILITY_QOS;
+  qos.durability().kind = fdds::TRANSIENT_LOCAL_DURABILITY_QOS;
   qos.history().kind = fdds::KEEP_LAST_HISTORY_QOS;
   qos.history().depth = 4096;
   qos.data_sharing().off();

@@ -133,7 +133,7 @@ DataWriterQos ros2_joint_states_qos() {
   constexpr int kDepth = 4096;
   DataWriterQos qos = DATAWRITER_QOS_DEFAULT;
   qos.reliability().kind = RELIABLE_RELIABILITY_QOS;
-  qos.durability().kind = VOLATILE_DURABILITY_QOS;
+  qos.durability().kind = TRANSIENT_LOCAL_DURABILITY_QOS;
   qos.history().kind = KEEP_LAST_HISTORY_QOS;
   qos.history().depth = kDepth;
   qos.resource_limits().max_samples = kDepth;

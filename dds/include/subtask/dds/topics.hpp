@@ -66,8 +66,10 @@ std::string wire_type_name(const std::string& type, const runtime::DdsConfig& dd
 
 // dds.ros2: the plant's sensor_msgs/msg/JointState (idl/ros2/joint_states.idl), one per state.
 inline constexpr const char* kRos2JointStates = "joint_states";
-// RELIABLE and VOLATILE as ROS 2's default subscriptions, KEEP_LAST 4096: the plant never waits
-// for a ROS 2 subscriber, and one that falls 4096 states behind loses the oldest.
+// RELIABLE as ROS 2's default subscriptions, TRANSIENT_LOCAL (served to volatile subscribers
+// too), KEEP_LAST 4096: the plant never waits for a ROS 2 subscriber, one that falls 4096
+// states behind loses the oldest, and one that asks for transient local gets the states
+// written before its match.
 eprosima::fastdds::dds::DataWriterQos ros2_joint_states_qos();
 
 // Whether `topic` carries step data (VOLATILE: its readers must be matched before step 0).
