@@ -31,11 +31,13 @@ void ClosedCurveTrajectory::sample(double t, TaskSetpoint& out) const {
   const Vector3 c(r * (1.0 - std::cos(s)), r * std::sin(s), h * std::sin(2.0 * s));
   const Vector3 dc(r * std::sin(s), r * std::cos(s), 2.0 * h * std::cos(2.0 * s));
   const Vector3 ddc(r * std::cos(s), -r * std::sin(s), -4.0 * h * std::sin(2.0 * s));
+  const Vector3 v = dc * sd;
+  const Vector3 acc = ddc * sd * sd + dc * sdd;
   out.x = p0_ + c;
   if (task_ == Task::position) {
     out.orientation = R0_;
-    out.xd = dc * sd;
-    out.xdd = ddc * sd * sd + dc * sdd;
+    out.xd = v;
+    out.xdd = acc;
     return;
   }
   const double a = params_.tilt;
@@ -43,8 +45,8 @@ void ClosedCurveTrajectory::sample(double t, TaskSetpoint& out) const {
   out.orientation = Eigen::Quaterniond(Eigen::AngleAxisd(a * std::sin(s), u)) * R0_;
   out.xd.resize(6);
   out.xdd.resize(6);
-  out.xd << dc * sd, u * (a * std::cos(s) * sd);
-  out.xdd << ddc * sd * sd + dc * sdd, u * (a * (std::cos(s) * sdd - std::sin(s) * sd * sd));
+  out.xd << v, u * (a * std::cos(s) * sd);
+  out.xdd << acc, u * (a * (std::cos(s) * sdd - std::sin(s) * sd * sd));
 }
 
 }  // namespace subtask
