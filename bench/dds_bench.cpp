@@ -14,9 +14,11 @@
 // (--round-trips: those alone; --recorder, --recorder-at: the recorder alone; internal: dds_bench pong
 // DOMAIN VARIANT)
 #include <algorithm>
+#include <condition_variable>
 #include <csignal>
 #include <cstdlib>
 #include <filesystem>
+#include <mutex>
 #include <thread>
 #include <cstdio>
 #include <nlohmann/json.hpp>
@@ -46,11 +48,11 @@ runtime::RunConfig config(int domain) {
 }
 
 // The round trip's variants: "project" (the nodes' own: reliable step writers, best-effort
-// lockstep readers), "reliable" (step QoS on both ends, as recorders read), alternatives to the
-// QoS, and "project_reply_in_listener": the project's QoS, pong answering from the middleware's
-// listener thread instead of waking a thread of its own (not done by the nodes: a write that
-// blocks on a full history there would hold up the acknowledgements that free it).
-const std::vector<std::string> kVariants{"project", "project_reply_in_listener", "project_data_sharing", "reliable",
+// lockstep readers, pong answering on the middleware's listener thread as controller_node does),
+// "project_reply_from_thread" (the same QoS, pong's own thread woken for each state, as the
+// nodes did before), "reliable" (step QoS on both ends, as recorders read) and alternatives to
+// the QoS (answered from pong's thread).
+const std::vector<std::string> kVariants{"project", "project_reply_from_thread", "project_data_sharing", "reliable",
                                          "reliable_no_piggyback", "best_effort", "best_effort_data_sharing"};
 
 eprosima::fastdds::dds::DataWriterQos variant_writer_qos(const std::string& v, const runtime::DdsConfig& dds) {
@@ -61,30 +63,6 @@ eprosima::fastdds::dds::DataWriterQos variant_writer_qos(const std::string& v, c
   if (v.find("data_sharing") != std::string::npos) qos.data_sharing().automatic();
   return qos;
 }
-
-// Answers each joint_state from the listener thread (the variant project_reply_in_listener).
-class ListenerPong : public eprosima::fastdds::dds::DataReaderListener {
- public:
-  explicit ListenerPong(TorqueWriter& torques) : torques_(torques) { t_.tau(std::vector<double>(7, 0.0)); }
-  void on_data_available(eprosima::fastdds::dds::DataReader* reader) override {
-    msg::JointState s;
-    eprosima::fastdds::dds::SampleInfo info;
-    while (reader->take_next_sample(&s, &info) == eprosima::fastrtps::types::ReturnCode_t::RETCODE_OK) {
-      if (!info.valid_data) continue;
-      if (s.last()) {
-        done = true;
-        continue;
-      }
-      t_.k(s.k());
-      torques_.write(t_);
-    }
-  }
-  std::atomic<bool> done{false};
-
- private:
-  TorqueWriter& torques_;
-  msg::JointTorque t_;
-};
 
 eprosima::fastdds::dds::DataReaderQos variant_reader_qos(const std::string& v, const runtime::DdsConfig& dds) {
   using namespace eprosima::fastdds::dds;
@@ -98,21 +76,39 @@ eprosima::fastdds::dds::DataReaderQos variant_reader_qos(const std::string& v, c
 int pong(int domain, const std::string& variant) {
   const runtime::RunConfig c = config(domain);
   Participant p(c.dds, "pong");
-  TorqueWriter torques(p, topic::kJointTorque, variant_writer_qos(variant, c.dds));
-  if (variant == "project_reply_in_listener") {
-    ListenerPong listener(torques);
-    eprosima::fastdds::dds::TypeSupport type(new msg::JointStatePubSubType());
-    auto* reader = p.subscriber()->create_datareader(p.topic(topic::kJointState, type),
-                                                     variant_reader_qos(variant, c.dds), &listener);
-    const auto give_up = peer_deadline(c.dds);
-    while (!listener.done && Clock::now() < give_up) std::this_thread::sleep_for(std::chrono::milliseconds(10));
-    p.subscriber()->delete_datareader(reader);
-    return 0;
-  }
-  StateReader states(p, topic::kJointState, variant_reader_qos(variant, c.dds));
-  msg::JointState s;
   msg::JointTorque t;
   t.tau(std::vector<double>(7, 0.0));
+  if (variant == "project") {  // as controller_node: on the listener's thread, with its writer QoS
+    TorqueWriter torques(p, topic::kJointTorque, answer_writer_qos(c.dds), c.dds.peer_timeout);
+    std::mutex mutex;
+    std::condition_variable cv;
+    StateReader* states = nullptr;  // once made
+    bool done = false;
+    const auto answer = [&] {
+      std::lock_guard<std::mutex> lock(mutex);
+      msg::JointState s;
+      while (states && states->try_take(s)) {
+        done |= s.last();
+        t.k(s.k());
+        if (!s.last()) torques.try_write(t);  // its one reader is best effort: the history never fills
+      }
+      if (done) cv.notify_all();
+    };
+    StateReader reader(p, topic::kJointState, lockstep_reader_qos(c.dds), answer);
+    std::unique_lock<std::mutex> lock(mutex);
+    states = &reader;
+    lock.unlock();
+    answer();  // anything that came before
+    lock.lock();
+    wait_until(cv, lock, peer_deadline(c.dds), [&] { return done; });
+    states = nullptr;
+    lock.unlock();
+    torques.wait_acknowledged(c.dds.peer_timeout);
+    return 0;
+  }
+  TorqueWriter torques(p, topic::kJointTorque, variant_writer_qos(variant, c.dds));
+  StateReader states(p, topic::kJointState, variant_reader_qos(variant, c.dds));
+  msg::JointState s;
   while (states.take(s, peer_deadline(c.dds)) == Wait::ok && !s.last()) {
     t.k(s.k());
     torques.write(t);

@@ -3,7 +3,12 @@
 // applied_command), and answers with the joint_torque and controller_status of that step. In
 // realtime mode a setpoint that has not come in time is not waited for: the controller holds
 // the last desired position at zero velocity for the rest of the run and exits 3.
+#include <condition_variable>
 #include <deque>
+#include <exception>
+#include <functional>
+#include <mutex>
+#include <optional>
 #include <set>
 #include <vector>
 
@@ -19,15 +24,21 @@ class ControllerNode {
  public:
   explicit ControllerNode(const runtime::RunConfig& c)
       : config_(c), participant_(c.dds, "controller_node"),
-        states_(participant_, topic::kJointState, lockstep_reader_qos(c.dds)),
-        setpoints_(participant_, topic::kTaskSetpoint, step_reader_qos(c.dds)),
+        states_(participant_, topic::kJointState, lockstep_reader_qos(c.dds), [this] { on_arrival(); }),
+        setpoints_(participant_, topic::kTaskSetpoint, step_reader_qos(c.dds), [this] { on_arrival(); }),
         commands_(participant_, topic::kControllerCommand, command_reader_qos()),
-        torque_(participant_, topic::kJointTorque, step_writer_qos(c.dds)),
-        status_(participant_, topic::kControllerStatus, step_writer_qos(c.dds)),
+        torque_(participant_, topic::kJointTorque, answer_writer_qos(c.dds), c.dds.peer_timeout),
+        status_(participant_, topic::kControllerStatus, answer_writer_qos(c.dds), c.dds.peer_timeout),
         applied_(participant_, topic::kAppliedCommand, event_writer_qos(c.dds)),
         handshake_(participant_, c, Role::controller),
         controller_(c), subtask_(c.controller.subtask),
         kp_key_(runtime::config_key("controller.kp")), kv_key_(runtime::config_key("controller.kv")) {}
+  // The middleware's threads may still deliver (a plant sending its state again): from here on
+  // they find the node closed.
+  ~ControllerNode() {
+    std::lock_guard<std::mutex> lock(mutex_);
+    closed_ = true;
+  }
 
   int run() {
     const runtime::DdsConfig& dds = config_.dds;
@@ -51,28 +62,122 @@ class ControllerNode {
   }
 
  private:
-  // Answers every joint_state until the last one (kExitOk) or a stop request. The state answered
-  // last may come again (the plant's torque was late or lost; in realtime only state 0, which
-  // the plant repeats until its clock starts): it gets the same torque.
+  // Answers every joint_state until the last one (kExitOk) or a stop request. Each step is
+  // answered by the thread that brings its last input: as a rule the middleware's listener
+  // thread, which saves a thread wake-up per round trip (dds_bench's round trip variants).
+  // This thread waits for the run's end, watches for a silent or departed peer, and writes what
+  // the listener could not (a full history: the acknowledgements that free it arrive on the
+  // listener's thread, which must not wait for them).
   int answer_states() {
-    msg::JointState state;
+    const runtime::DdsConfig& dds = config_.dds;
+    std::unique_lock<std::mutex> lock(mutex_);
+    started_ = true;
+    advance();
+    long seen = -1;
+    auto give_up = peer_deadline(dds);
     for (;;) {
-      if (!take_state(states_, state, config_.steps(), config_.dds, [&] { return next_state_ == config_.steps(); })) {
-        return kExitInterrupted;
+      if (error_) std::rethrow_exception(error_);
+      if (outcome_) return *outcome_;
+      if (!unsent_.empty()) {  // kept until written: the listener answers nothing meanwhile
+        std::vector<Unsent> unsent = unsent_;
+        lock.unlock();
+        for (Unsent& u : unsent) u();
+        lock.lock();
+        unsent_.clear();
+        advance();
+        continue;
       }
+      if (answered_ != seen) {
+        seen = answered_;
+        give_up = peer_deadline(dds);
+      }
+      const Wait w = wait_until(cv_, lock, std::min(give_up, Clock::now() + resend_interval(dds)), [&] {
+        return error_ || outcome_ || !unsent_.empty() || answered_ != seen;
+      });
+      if (w == Wait::stopped) return kExitInterrupted;
+      if (w == Wait::timeout) check_peers(Clock::now() >= give_up);
+    }
+  }
+
+  // Samples have come (the middleware's thread).
+  void on_arrival() {
+    std::lock_guard<std::mutex> lock(mutex_);
+    if (closed_) return;
+    advance();
+    cv_.notify_all();
+  }
+
+  // Answers as far as the queued samples go, without waiting (mutex_ held). An error ends the
+  // run: it is handed to answer_states().
+  void advance() {
+    if (!started_ || error_ || outcome_ || !unsent_.empty()) return;
+    try {
+      while (advance_one()) {
+      }
+    } catch (...) {
+      error_ = std::current_exception();
+    }
+  }
+
+  // One joint_state answered (true) or what it needs has not come yet (false).
+  bool advance_one() {
+    if (!waiting_) {
+      msg::JointState state;
+      if (!states_.try_take(state)) return false;
       if (!lockstep_) {  // realtime: answer the newest state only
         std::size_t skipped = 0;
         msg::JointState newer;
         if (!state.last() && states_.take_latest(newer, skipped)) state = newer;
       }
-      if (next_state_ > 0 && state.k() == next_state_ - 1) {
-        if (!torque_.write(last_torque_)) throw NodeError("could not publish joint_torque " + std::to_string(state.k()));
-        continue;
+      if (next_state_ > 0 && state.k() == next_state_ - 1) {  // answered already: the same torque
+        send(torque_, last_torque_, "joint_torque", state.k());
+        return unsent_.empty();
       }
       check_order(state);
-      if (state.last()) return kExitOk;
-      if (!step(state)) return kExitInterrupted;
+      if (state.last()) {
+        outcome_ = kExitOk;
+        return false;
+      }
+      waiting_ = state;
     }
+    runtime::Setpoint sp;
+    if (!setpoint_for(waiting_->k(), sp)) return false;
+    const msg::JointState state = *waiting_;
+    waiting_.reset();
+    step(state, sp);
+    ++answered_;
+    return unsent_.empty();
+  }
+
+  // The peer a step waits for after dds.peer_timeout of silence (`silent`) or, at any time,
+  // once it has left: NodeError naming it. A plant that left once the controller had answered
+  // every step counts as the final state, which may have been lost on the way.
+  void check_peers(bool silent) {
+    if (waiting_) {
+      const std::string k = std::to_string(waiting_->k());
+      if (setpoints_.matched() == 0) throw NodeError("trajectory_node left before it sent task_setpoint for step " + k);
+      if (silent) {
+        throw NodeError("trajectory_node sent no task_setpoint for step " + k + " within " +
+                        std::to_string(config_.dds.peer_timeout) + " s");
+      }
+      return;
+    }
+    if (states_.matched() == 0) {
+      if (next_state_ != config_.steps()) throw NodeError("plant_node left before the run's final state");
+      outcome_ = kExitOk;
+      return;
+    }
+    if (silent) throw NodeError("plant_node sent no joint_state within " + std::to_string(config_.dds.peer_timeout) + " s");
+  }
+
+  // Writes at once if the history has room, else leaves it, and every write after it, to
+  // answer_states().
+  template <typename W, typename Msg>
+  void send(W& writer, Msg& m, const char* topic, std::int64_t k) {
+    if (unsent_.empty() && writer.try_write(m)) return;
+    unsent_.push_back([&writer, m, topic, k]() mutable {
+      if (!writer.write(m)) throw NodeError(std::string("could not publish ") + topic + " " + std::to_string(k));
+    });
   }
 
   // Every command received is applied once, in the order received, at the step it names (or
@@ -130,13 +235,13 @@ class ControllerNode {
     next_state_ = s.k() + 1;
   }
 
-  // Lockstep (and the first realtime step): task_setpoint k, waited for. Realtime: setpoint k if
-  // it has come (the trajectory publishes ahead); once one is missing, the last desired position
-  // at zero velocity, from then on.
+  // Lockstep (and the first realtime step): task_setpoint k, false until it has come. Realtime:
+  // setpoint k if it has come (the trajectory publishes ahead); once one is missing, the last
+  // desired position at zero velocity, from then on.
   bool setpoint_for(std::int64_t k, runtime::Setpoint& sp) {
     msg::TaskSetpoint m;
     if (lockstep_ || k == 0) {
-      if (!take_step(setpoints_, k, m, config_.dds, "trajectory_node", topic::kTaskSetpoint)) return false;
+      if (!try_take_step(setpoints_, k, m, topic::kTaskSetpoint)) return false;
       sp = last_setpoint_ = from_msg(m);
       return true;
     }
@@ -162,10 +267,8 @@ class ControllerNode {
     return true;
   }
 
-  bool step(const msg::JointState& m) {
+  void step(const msg::JointState& m, const runtime::Setpoint& sp) {
     const runtime::JointState state = from_msg(m);
-    runtime::Setpoint sp;
-    if (!setpoint_for(state.k, sp)) return false;
     apply_commands(state.k);
     const auto start = Clock::now();
     runtime::JointTorque torque;
@@ -174,14 +277,17 @@ class ControllerNode {
     last_torque_ = to_msg(torque);
     msg::ControllerStatus status = to_msg(state.k, state.t, subtask_, command_id_, status_value_, !ok, us);
     status.setpoint_held(setpoint_held_);
-    if (!torque_.write(last_torque_)) throw NodeError("could not publish joint_torque " + std::to_string(state.k));
-    if (!status_.write(status)) throw NodeError("could not publish controller_status " + std::to_string(state.k));
+    send(torque_, last_torque_, "joint_torque", state.k);
+    send(status_, status, "controller_status", state.k);
     if (!ok) throw NodeError("step " + std::to_string(state.k) + ": the joint_state was not finite");
-    return true;
   }
 
   const runtime::RunConfig& config_;
   const bool lockstep_ = config_.mode == "lockstep";  // else realtime
+  // Before the readers, so that they outlive what their listener calls (~ControllerNode).
+  std::mutex mutex_;
+  std::condition_variable cv_;  // a step answered, an unsent write, the end or an error
+  bool closed_ = false;         // the node is going away
   Participant participant_;
   Reader<msg::JointState, msg::JointStatePubSubType> states_;
   Reader<msg::TaskSetpoint, msg::TaskSetpointPubSubType> setpoints_;
@@ -204,6 +310,15 @@ class ControllerNode {
   std::deque<msg::TaskSetpoint> ahead_;           // realtime: setpoints taken, not yet due
   bool setpoint_held_ = false;                    // realtime: holding since step held_from_
   std::int64_t held_from_ = -1;
+
+  // Shared by answer_states() and the listener's on_arrival() (mutex_ and closed_ come first).
+  bool started_ = false;                    // answer_states() has begun
+  std::optional<msg::JointState> waiting_;  // taken, waiting for its task_setpoint
+  long answered_ = 0;                       // steps answered
+  using Unsent = std::function<void()>;     // a write left to answer_states(), in order
+  std::vector<Unsent> unsent_;
+  std::optional<int> outcome_;  // the exit code, once the run has ended
+  std::exception_ptr error_;    // what ended the run on the listener's thread
 };
 
 }  // namespace

@@ -1,5 +1,6 @@
 #include "subtask/dds/topics.hpp"
 
+#include <algorithm>
 #include <cmath>
 
 #include "subtask/dds/participant.hpp"
@@ -108,6 +109,12 @@ DataWriterQos step_writer_qos(const runtime::DdsConfig& dds) {
   step_qos(qos, dds);
   block_at_most(qos, dds.peer_timeout);
   heartbeat_often(qos);
+  return qos;
+}
+
+DataWriterQos answer_writer_qos(const runtime::DdsConfig& dds) {
+  DataWriterQos qos = step_writer_qos(dds);
+  block_at_most(qos, std::min(dds.peer_timeout, 1e-3));
   return qos;
 }
 

@@ -1,11 +1,13 @@
 // Typed writers and readers. Readers queue what arrives from the middleware's listener thread
-// and wake waiters through a condition variable: no polling. Every wait has a deadline and
-// also returns when the process is asked to stop.
+// and wake waiters through a condition variable: no polling. A reader may also call a hook of
+// its owner's on that thread, which can then answer without waking a thread of its own. Every
+// wait has a deadline and also returns when the process is asked to stop.
 #pragma once
 
 #include <chrono>
 #include <condition_variable>
 #include <deque>
+#include <functional>
 #include <fastdds/dds/publisher/DataWriter.hpp>
 #include <fastdds/dds/publisher/DataWriterListener.hpp>
 #include <fastdds/dds/subscriber/DataReader.hpp>
@@ -68,6 +70,12 @@ class Writer : public eprosima::fastdds::dds::DataWriterListener {
  public:
   Writer(Participant& p, const std::string& topic, const eprosima::fastdds::dds::DataWriterQos& qos)
       : Writer(p, topic, eprosima::fastdds::dds::TypeSupport(new PubSub()), qos) {}
+  // write() waiting up to `patience` [s] on a full history, in attempts of the QoS's
+  // max_blocking_time (try_write() makes one).
+  Writer(Participant& p, const std::string& topic, const eprosima::fastdds::dds::DataWriterQos& qos, double patience)
+      : Writer(p, topic, qos) {
+    blocking_ = std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(patience));
+  }
   // With a type support made by the caller (a RawType: PubSub is then RawType, Msg RawSample).
   Writer(Participant& p, const std::string& topic, eprosima::fastdds::dds::TypeSupport type,
          const eprosima::fastdds::dds::DataWriterQos& qos)
@@ -81,7 +89,11 @@ class Writer : public eprosima::fastdds::dds::DataWriterListener {
   Writer(const Writer&) = delete;
   Writer& operator=(const Writer&) = delete;
 
-  // False if the sample could not be written within the QoS's max_blocking_time.
+  // One attempt: false if the history stayed full for the QoS's max_blocking_time.
+  bool try_write(Msg& sample) { return writer_->write(&sample); }
+
+  // False if the sample could not be written within the QoS's max_blocking_time (or the
+  // patience given).
   bool write(Msg& sample) {
     const auto deadline = Clock::now() + blocking_;
     // Fast DDS 2.9 can fail a KEEP_ALL VOLATILE write at once while it was blocked on a full
@@ -115,7 +127,7 @@ class Writer : public eprosima::fastdds::dds::DataWriterListener {
  private:
   eprosima::fastdds::dds::Publisher* publisher_;
   eprosima::fastdds::dds::DataWriter* writer_ = nullptr;
-  Clock::duration blocking_{};  // the QoS's max_blocking_time
+  Clock::duration blocking_{};  // how long write() tries
   MatchCounter matched_;
 };
 
@@ -124,6 +136,15 @@ class Reader : public eprosima::fastdds::dds::DataReaderListener {
  public:
   Reader(Participant& p, const std::string& topic, const eprosima::fastdds::dds::DataReaderQos& qos)
       : Reader(p, topic, eprosima::fastdds::dds::TypeSupport(new PubSub()), qos) {}
+  // Calling `on_arrival` on the middleware's thread each time samples have been queued (not
+  // under the queue's lock, so it may take them).
+  Reader(Participant& p, const std::string& topic, const eprosima::fastdds::dds::DataReaderQos& qos,
+         std::function<void()> on_arrival)
+      : on_arrival_(std::move(on_arrival)), subscriber_(p.subscriber()) {
+    eprosima::fastdds::dds::TypeSupport type(new PubSub());
+    reader_ = subscriber_->create_datareader(p.topic(topic, type), qos, this);
+    if (!reader_) throw DdsError("could not create a reader on '" + p.config().topic_name(topic) + "'" + p.refusal_hint());
+  }
   // With a type support made by the caller, as for Writer.
   Reader(Participant& p, const std::string& topic, eprosima::fastdds::dds::TypeSupport type,
          const eprosima::fastdds::dds::DataReaderQos& qos)
@@ -186,14 +207,18 @@ class Reader : public eprosima::fastdds::dds::DataReaderListener {
     Msg sample;
     eprosima::fastdds::dds::SampleInfo info;
     bool any = false;
-    std::lock_guard<std::mutex> lock(mutex_);
-    while (reader->take_next_sample(&sample, &info) == eprosima::fastrtps::types::ReturnCode_t::RETCODE_OK) {
-      if (info.valid_data) {
-        queue_.push_back(sample);
-        any = true;
+    {
+      std::lock_guard<std::mutex> lock(mutex_);
+      while (reader->take_next_sample(&sample, &info) == eprosima::fastrtps::types::ReturnCode_t::RETCODE_OK) {
+        if (info.valid_data) {
+          queue_.push_back(sample);
+          any = true;
+        }
       }
     }
-    if (any) cv_.notify_all();
+    if (!any) return;
+    cv_.notify_all();
+    if (on_arrival_) on_arrival_();
   }
   void on_subscription_matched(eprosima::fastdds::dds::DataReader*,
                                const eprosima::fastdds::dds::SubscriptionMatchedStatus& info) override {
@@ -201,6 +226,7 @@ class Reader : public eprosima::fastdds::dds::DataReaderListener {
   }
 
  private:
+  const std::function<void()> on_arrival_;  // first: set before the reader exists
   eprosima::fastdds::dds::Subscriber* subscriber_;
   eprosima::fastdds::dds::DataReader* reader_ = nullptr;
   eprosima::fastdds::dds::ContentFilteredTopic* filtered_ = nullptr;  // with the step filter

@@ -67,6 +67,17 @@ inline Clock::duration resend_interval(const runtime::DdsConfig& dds) {
   return std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(dds.resend_period));
 }
 
+// Whether `m` is step k's sample: an older one is passed over, a newer one means samples were
+// lost (NodeError).
+template <typename Msg>
+bool is_step(const Msg& m, std::int64_t k, const std::string& topic) {
+  if (m.k() > k) {
+    throw NodeError(topic + " " + std::to_string(m.k()) + " arrived while step " + std::to_string(k) +
+                    " was expected: samples were lost");
+  }
+  return m.k() == k;
+}
+
 // The sample of step k, as every step consumer takes it: older samples (repeats, or steps a
 // realtime consumer skipped) are passed over, a newer one means samples were lost, and
 // dds.peer_timeout of silence, or the peer leaving (its participant gone, or its lease over),
@@ -82,11 +93,7 @@ bool take_step(Reader& reader, std::int64_t k, Msg& out, const runtime::DdsConfi
     const Wait w = reader.take(out, std::min(give_up, Clock::now() + period));
     if (w == Wait::stopped) return false;
     if (w == Wait::ok) {
-      if (out.k() == k) return true;
-      if (out.k() > k) {
-        throw NodeError(topic + " " + std::to_string(out.k()) + " arrived while step " + std::to_string(k) +
-                        " was expected: samples were lost");
-      }
+      if (is_step(out, k, topic)) return true;
     } else if (Clock::now() >= give_up) {
       throw NodeError(peer + " sent no " + topic + " for step " + std::to_string(k) + " within " +
                       std::to_string(dds.peer_timeout) + " s");
@@ -96,6 +103,15 @@ bool take_step(Reader& reader, std::int64_t k, Msg& out, const runtime::DdsConfi
       ask_again();
     }
   }
+}
+
+// take_step() without waiting: false while step k has not come.
+template <typename Reader, typename Msg>
+bool try_take_step(Reader& reader, std::int64_t k, Msg& out, const std::string& topic) {
+  while (reader.try_take(out)) {
+    if (is_step(out, k, topic)) return true;
+  }
+  return false;
 }
 
 // The next joint_state for a peer whose reader is best effort (lockstep_reader_qos()): as

@@ -81,6 +81,11 @@ int step_subscribers(const std::string& topic, const runtime::DdsConfig& dds);
 
 // A writer blocks at most dds.peer_timeout on a full history.
 eprosima::fastdds::dds::DataWriterQos step_writer_qos(const runtime::DdsConfig& dds);
+// The step QoS for a writer that answers on the middleware's listener thread (the controller's
+// joint_torque and controller_status): one write blocks at most 1 ms, because the
+// acknowledgements that free a full history arrive on that same thread. Its owner writes again
+// from a thread of its own, up to dds.peer_timeout (Writer's patience).
+eprosima::fastdds::dds::DataWriterQos answer_writer_qos(const runtime::DdsConfig& dds);
 eprosima::fastdds::dds::DataReaderQos step_reader_qos(const runtime::DdsConfig& dds);
 // The lockstep loop's own readers (the controller's and the trajectory's joint_state, the
 // plant's joint_torque): step QoS but BEST_EFFORT. The reliable protocol cost 40-70 us of each
