@@ -52,6 +52,8 @@ class ControllerNode {
       return kExitInterrupted;
     }
     int code = answer_states();
+    std::fprintf(stderr, "controller_node: %ld steps answered (%llu times a lagging reader's full history deferred a write)\n",
+                 answered_, static_cast<unsigned long long>(deferred_));
     if (code == kExitOk && setpoint_held_) {
       std::fprintf(stderr, "controller_node: held the arm from step %lld on: trajectory_node's task_setpoint stopped coming\n",
                    static_cast<long long>(held_from_));
@@ -175,6 +177,7 @@ class ControllerNode {
   template <typename W, typename Msg>
   void send(W& writer, Msg& m, const char* topic, std::int64_t k) {
     if (unsent_.empty() && writer.try_write(m)) return;
+    deferred_ += unsent_.empty();
     unsent_.push_back([&writer, m, topic, k]() mutable {
       if (!writer.write(m)) throw NodeError(std::string("could not publish ") + topic + " " + std::to_string(k));
     });
@@ -317,6 +320,7 @@ class ControllerNode {
   long answered_ = 0;                       // steps answered
   using Unsent = std::function<void()>;     // a write left to answer_states(), in order
   std::vector<Unsent> unsent_;
+  std::uint64_t deferred_ = 0;  // times unsent_ began
   std::optional<int> outcome_;  // the exit code, once the run has ended
   std::exception_ptr error_;    // what ended the run on the listener's thread
 };
