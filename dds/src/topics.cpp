@@ -18,20 +18,15 @@ namespace {
 constexpr int kDepth = 1024;
 
 template <typename Qos>
-void set_depth(Qos& qos, int depth) {
-  qos.history().depth = depth;
-  qos.resource_limits().max_samples = depth;
-  qos.resource_limits().max_instances = 1;
-  qos.resource_limits().max_samples_per_instance = depth;
-  qos.resource_limits().allocated_samples = depth;
-}
-
-template <typename Qos>
 void deep_reliable(Qos& qos, DurabilityQosPolicyKind durability, HistoryQosPolicyKind history) {
   qos.reliability().kind = RELIABLE_RELIABILITY_QOS;
   qos.durability().kind = durability;
   qos.history().kind = history;
-  set_depth(qos, kDepth);
+  qos.history().depth = kDepth;
+  qos.resource_limits().max_samples = kDepth;
+  qos.resource_limits().max_instances = 1;
+  qos.resource_limits().max_samples_per_instance = kDepth;
+  qos.resource_limits().allocated_samples = kDepth;
   qos.data_sharing().off();
 }
 
@@ -119,9 +114,6 @@ DataWriterQos step_writer_qos(const runtime::DdsConfig& dds) {
 
 DataWriterQos answer_writer_qos(const runtime::DdsConfig& dds) {
   DataWriterQos qos = step_writer_qos(dds);
-  // Twice the plant's depth: a reader that lags all step topics fills joint_state's history
-  // first, so the plant, on its own thread, is the one that waits for it.
-  set_depth(qos, 2 * kDepth);
   block_at_most(qos, std::min(dds.peer_timeout, 1e-3));
   return qos;
 }

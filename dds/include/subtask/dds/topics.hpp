@@ -84,8 +84,9 @@ eprosima::fastdds::dds::DataWriterQos step_writer_qos(const runtime::DdsConfig& 
 // The step QoS for a writer that answers on the middleware's listener thread (the controller's
 // joint_torque and controller_status): one write blocks at most 1 ms, because the
 // acknowledgements that free a full history arrive on that same thread. Its owner writes again
-// from a thread of its own, up to dds.peer_timeout (Writer's patience). Its history is 2048
-// deep, so a reader that lags every step topic holds up the plant's joint_state writer first.
+// from a thread of its own, up to dds.peer_timeout (Writer's patience). (Twice as deep, so
+// that a lagging reader would hold up the plant first, made recorded runs slower: that reader
+// then lagged further and spent its time in repairs.)
 eprosima::fastdds::dds::DataWriterQos answer_writer_qos(const runtime::DdsConfig& dds);
 eprosima::fastdds::dds::DataReaderQos step_reader_qos(const runtime::DdsConfig& dds);
 // The lockstep loop's own readers (the controller's and the trajectory's joint_state, the
