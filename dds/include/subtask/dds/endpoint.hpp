@@ -140,15 +140,11 @@ class Reader : public eprosima::fastdds::dds::DataReaderListener {
   // under the queue's lock, so it may take them).
   Reader(Participant& p, const std::string& topic, const eprosima::fastdds::dds::DataReaderQos& qos,
          std::function<void()> on_arrival)
-      : on_arrival_(std::move(on_arrival)), subscriber_(p.subscriber()) {
-    eprosima::fastdds::dds::TypeSupport type(new PubSub());
-    reader_ = subscriber_->create_datareader(p.topic(topic, type), qos, this);
-    if (!reader_) throw DdsError("could not create a reader on '" + p.config().topic_name(topic) + "'" + p.refusal_hint());
-  }
+      : Reader(p, topic, eprosima::fastdds::dds::TypeSupport(new PubSub()), qos, std::move(on_arrival)) {}
   // With a type support made by the caller, as for Writer.
   Reader(Participant& p, const std::string& topic, eprosima::fastdds::dds::TypeSupport type,
-         const eprosima::fastdds::dds::DataReaderQos& qos)
-      : subscriber_(p.subscriber()) {
+         const eprosima::fastdds::dds::DataReaderQos& qos, std::function<void()> on_arrival = nullptr)
+      : on_arrival_(std::move(on_arrival)), subscriber_(p.subscriber()) {
     reader_ = subscriber_->create_datareader(p.topic(topic, type), qos, this);
     if (!reader_) throw DdsError("could not create a reader on '" + p.config().topic_name(topic) + "'" + p.refusal_hint());
   }
