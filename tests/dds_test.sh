@@ -81,9 +81,10 @@ transports_agree)
 realtime)
   # 1 kHz on the wall clock: tracks within 1 mm and reports jitter and stale commands. A busy
   # machine may miss 20 ticks in a row (the default plant.command_timeout): the watchdog has a
-  # case of its own.
+  # case of its own. The circle takes 15 s, as in the README: at the paper's 10 s joint 4 peaks
+  # at 95 % of its velocity limit at t = 3.5 s, and a stall there can trip the plant.
   timeout 120 "$bin/subtask" run "$src/configs/paper_sim2.json" --set mode=realtime --set duration=5 \
-    --set plant.command_timeout=1 "${dds[@]}" >"$tmp/rt.json" 2>"$tmp/rt.err" || fail "realtime run: $(cat "$tmp/rt.err")"
+    --set trajectory.duration=15 --set plant.command_timeout=1 "${dds[@]}" >"$tmp/rt.json" 2>"$tmp/rt.err" || fail "realtime run: $(cat "$tmp/rt.err")"
   /usr/bin/python3 - "$tmp/rt.json" <<'PY' || fail "realtime figures"
 import json, sys
 s = json.load(open(sys.argv[1]))
