@@ -137,14 +137,14 @@ std::string wire_type_name(const std::string& type, const runtime::DdsConfig& dd
 }
 
 DataWriterQos ros2_joint_states_qos() {
-  constexpr int kDepth = 4096;
+  constexpr int kRos2Depth = 4096;  // states a ROS 2 subscriber may fall behind
   DataWriterQos qos = DATAWRITER_QOS_DEFAULT;
   qos.reliability().kind = RELIABLE_RELIABILITY_QOS;
   qos.durability().kind = TRANSIENT_LOCAL_DURABILITY_QOS;
   qos.history().kind = KEEP_LAST_HISTORY_QOS;
-  qos.history().depth = kDepth;
-  qos.resource_limits().max_samples = kDepth;
-  qos.resource_limits().max_samples_per_instance = kDepth;
+  qos.history().depth = kRos2Depth;
+  qos.resource_limits().max_samples = kRos2Depth;
+  qos.resource_limits().max_samples_per_instance = kRos2Depth;
   qos.data_sharing().off();
   heartbeat_often(qos);
   return qos;
