@@ -132,6 +132,7 @@ class ControllerNode {
         if (!state.last() && states_.take_latest(newer, skipped)) state = newer;
       }
       if (next_state_ > 0 && state.k() == next_state_ - 1) {  // answered already: the same torque
+        ++repeats_;
         send(torque_, last_torque_, "joint_torque", state.k());
         return unsent_.empty();
       }
@@ -148,6 +149,7 @@ class ControllerNode {
     waiting_.reset();
     step(state, sp);
     ++answered_;
+    repeats_ = 0;
     return unsent_.empty();
   }
 
@@ -169,7 +171,13 @@ class ControllerNode {
       outcome_ = kExitOk;
       return;
     }
-    if (silent) throw NodeError("plant_node sent no joint_state within " + std::to_string(config_.dds.peer_timeout) + " s");
+    if (!silent) return;
+    const std::string within = " within " + std::to_string(config_.dds.peer_timeout) + " s";
+    if (repeats_ == 0) throw NodeError("plant_node sent no joint_state" + within);
+    // The plant's repair: it resends a state while the torque it waits for does not come.
+    throw NodeError("plant_node sent joint_state " + std::to_string(next_state_ - 1) + " " + std::to_string(repeats_) +
+                    " times more and no newer one" + within + ": joint_torque " + std::to_string(next_state_ - 1) +
+                    " does not reach it");
   }
 
   // Writes at once if the history has room, else leaves it, and every write after it, to
@@ -318,6 +326,7 @@ class ControllerNode {
   bool started_ = false;                    // answer_states() has begun
   std::optional<msg::JointState> waiting_;  // taken, waiting for its task_setpoint
   long answered_ = 0;                       // steps answered
+  long repeats_ = 0;                        // joint_states answered again since the last step
   using Unsent = std::function<void()>;     // a write left to answer_states(), in order
   std::vector<Unsent> unsent_;
   std::uint64_t deferred_ = 0;  // times unsent_ began

@@ -152,6 +152,45 @@ def test_a_python_node_that_dies_ends_the_run_naming_its_role(dds):
     assert "the plant went to its safe state (hold)" in err, err
 
 
+DEAF_PLANT = """
+import time
+import numpy as np
+import subtask
+from subtask.node import parse_args, take_step
+args = parse_args("a plant_node that hears no joint_torque from step 5 on and sends state 5 again")
+with subtask.Participant(args.config, session=args.session, set=args.set) as p:
+    run = p.run
+    states, status, torques = p.writer("joint_state"), p.writer("plant_status"), p.reader("joint_torque")
+    p.announce("plant_node")
+    q, qd = run["q0"], np.zeros(run["q0"].shape)
+    for k in range(6):
+        send = lambda: states.write(k=k, t=k * run["dt"], q=q, qd=qd)
+        send()
+        if k < 5:
+            take_step(torques, k, "controller_node", timeout=run["peer_timeout"], ask_again=send,
+                      resend_period=run["resend_period"])
+            status.write(k=k, t=k * run["dt"])
+    give_up = time.monotonic() + 120
+    while torques.matched > 0 and time.monotonic() < give_up:  # until the controller gives up
+        send()
+        until = time.monotonic() + run["resend_period"]
+        while until > time.monotonic():
+            torques.take(until - time.monotonic())  # every torque 5 is lost on the way, as it were
+"""
+
+
+def test_a_plant_that_hears_no_torque_is_named_by_the_controller(dds):
+    """The plant sends state 5 again and again (the lockstep's repair) because torque 5 never
+    reaches it: the controller answers every repeat and, after dds.peer_timeout without a newer
+    state (10 s), exits 1 saying so, rather than that the plant sent nothing."""
+    code, _, err, node = run_with(["-c", DEAF_PLANT], config(1), "controller_node,trajectory_node", dds, "deaf")
+    assert node.returncode == 0, node.stderr
+    assert code != 0, err
+    said = re.search(r"plant_node sent joint_state 5 (\d+) times more and no newer one within 10\.0+ s: "
+                     r"joint_torque 5 does not reach it", err)
+    assert said and int(said.group(1)) >= 10, err
+
+
 def test_participant_refuses_bad_input(dds):
     with subtask.Participant(config(1), session="bad", set=dds) as p:
         with pytest.raises(RuntimeError, match="unknown topic 'joint_stat'"):
