@@ -16,6 +16,11 @@
       <transport_descriptor>
         <transport_id>shm</transport_id>
         <type>SHM</type>
+        <!-- Messages a participant's port holds before it drops (Fast DDS: 512). A launcher
+             that fell that far behind lost samples there, and their reliable repair cost it
+             four times the CPU: recorded runs of simulation 1 ran at 1400-2000 steps/s in 4
+             of 8 runs, 3190-3830 in 8 of 8 with 4096. -->
+        <port_queue_capacity>4096</port_queue_capacity>
       </transport_descriptor>
       <transport_descriptor>
         <transport_id>udp_any</transport_id>
