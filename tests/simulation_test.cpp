@@ -1,5 +1,6 @@
 // The paper's claims and the run's machinery, with Simbody as the plant.
 #include <cmath>
+#include <filesystem>
 #include <fstream>
 #include <map>
 #include <sstream>
@@ -174,7 +175,7 @@ TEST(InProcessRun, TracksAtThePapersHundredHertz) {
 }
 
 TEST(InProcessRun, WritesTheSummaryAndTimeSeries) {
-  const std::string dir = ::testing::TempDir() + "/subtask_run";
+  const std::string dir = test::temp_path("subtask_run");
   const RunConfig config = paper_config(1, {"duration=0.05"});
   simulate(config, dir);
   std::ifstream csv(dir + "/timeseries.csv");
@@ -200,6 +201,7 @@ TEST(InProcessRun, WritesTheSummaryAndTimeSeries) {
   const nlohmann::json summary = nlohmann::json::parse(summary_file);
   EXPECT_EQ(summary["steps"], 50);
   EXPECT_EQ(summary["state_sha256"], simulate(config, "")["state_sha256"]);
+  std::filesystem::remove_all(dir);
 }
 
 // e(t) of e_dd + kv e_d + kp e = 0 from e(0) = e0, e_d(0) = 0, for either kind of root.

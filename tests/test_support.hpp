@@ -2,6 +2,7 @@
 #pragma once
 
 #include <gtest/gtest.h>
+#include <unistd.h>
 
 #include <random>
 #include <string>
@@ -13,6 +14,13 @@ namespace subtask::test {
 
 inline std::string source_path(const std::string& relative) {
   return std::string(SUBTASK_SOURCE_DIR) + "/" + relative;
+}
+
+// A temporary path of this test case and process alone: ctest runs the cases of one binary, and
+// the suites of two builds, side by side.
+inline std::string temp_path(const std::string& stem) {
+  return ::testing::TempDir() + stem + "_" + ::testing::UnitTest::GetInstance()->current_test_info()->name() + "_" +
+         std::to_string(getpid());
 }
 
 inline const RobotModel& lwa4d() {
