@@ -407,6 +407,11 @@ commands_in_order)
   [ $? -eq 2 ] && grep -q "controller.kp: 2e+06 is outside the allowed range" "$tmp/set.out" \
     || fail "a gain out of range: $(cat "$tmp/set.out")"
   kill -INT "$launcher"
+  # SIGINT stops every node within dds.peer_timeout and a grace: 120 s is a hang, named here
+  # with what is left (once, in a sanitized suite, ctest's timeout ended this case instead).
+  for _ in $(seq 1200); do kill -0 "$launcher" 2>/dev/null || break; sleep 0.1; done
+  kill -0 "$launcher" 2>/dev/null &&
+    fail "the run did not end within 120 s of SIGINT: $(ps -o pid,stat,args --ppid "$launcher"; cat "$tmp/run.err")"
   wait "$launcher"
   [ $? -eq 130 ] || fail "the run did not stop on SIGINT: $(cat "$tmp/run.err")"
   "$bin/subtask" export "$tmp/run/run.mcap" --csv "$tmp/csv" || fail "export"
