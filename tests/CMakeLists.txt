@@ -59,7 +59,7 @@ subtask_test(cdr_decoder_test cdr_decoder_test.cpp)
 target_link_libraries(cdr_decoder_test PRIVATE subtask::recording)
 
 subtask_test(robot_description_test robot_description_test.cpp)
-target_link_libraries(robot_description_test PRIVATE subtask::recording subtask::core)
+target_link_libraries(robot_description_test PRIVATE subtask::recording)
 
 subtask_test(cdr_encoder_test cdr_encoder_test.cpp)
 target_link_libraries(cdr_encoder_test PRIVATE subtask::recording subtask::idl)

@@ -10,7 +10,7 @@
 #include "subtask/recording/mcap_reader.hpp"
 #include "subtask/recording/mcap_writer.hpp"
 #include "subtask/recording/robot_description.hpp"
-#include "test_support.hpp"
+#include "temp_path.hpp"
 
 namespace subtask::recording {
 namespace {

@@ -2,25 +2,18 @@
 #pragma once
 
 #include <gtest/gtest.h>
-#include <unistd.h>
 
 #include <random>
 #include <string>
 
 #include "subtask/robot_model.hpp"
 #include "subtask/urdf_loader.hpp"
+#include "temp_path.hpp"
 
 namespace subtask::test {
 
 inline std::string source_path(const std::string& relative) {
   return std::string(SUBTASK_SOURCE_DIR) + "/" + relative;
-}
-
-// A temporary path of this test case and process alone: ctest runs the cases of one binary, and
-// the suites of two builds, side by side.
-inline std::string temp_path(const std::string& stem) {
-  return ::testing::TempDir() + stem + "_" + ::testing::UnitTest::GetInstance()->current_test_info()->name() + "_" +
-         std::to_string(getpid());
 }
 
 inline const RobotModel& lwa4d() {
