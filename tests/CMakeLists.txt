@@ -161,6 +161,8 @@ foreach(case lockstep_matches_in_process transports_agree realtime watchdog_lock
   set_tests_properties(dds_${case} PROPERTIES TIMEOUT 400 SKIP_RETURN_CODE 77)
   math(EXPR dds_domain "${dds_domain} + 1")
 endforeach()
+# start_race's five concurrent runs each have a domain of their own: its own and these.
+set_tests_properties(dds_start_race PROPERTIES ENVIRONMENT SUBTASK_TEST_SPARE_DOMAINS=100,101,102,103)
 # Wall-clock timing, and a /dev/shm check: not beside other runs.
 set_tests_properties(dds_realtime dds_watchdog_lockstep dds_watchdog_realtime dds_watchdog_by_hand dds_nodes_by_hand
   PROPERTIES RUN_SERIAL TRUE)
@@ -170,7 +172,8 @@ if(SUBTASK_SANITIZE)  # AddressSanitizer holds freed memory in quarantine: resid
 endif()
 
 # Recordings (tests/recording_test.sh); each case in its own DDS domain.
-set(recording_domain 80)  # after the dds cases (40..54) and the python, C and Rust ones (60..64), the package (65)
+set(recording_domain 80)  # after the dds cases (40..55) and the python, C and Rust ones (60..64), the package (65);
+                          # start_race's spare domains are 100..103
 foreach(case counts_match_steps paused_recorder killed_recorder bad_input damaged_files foxglove_reader plot_report
     disk_full sim_matches_run)
   add_test(NAME recording_${case} COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/recording_test.sh ${case}

@@ -511,13 +511,20 @@ handshake)
 start_race)
   # The step topics are VOLATILE: nothing may be lost at the start because every node
   # announces only once its endpoints have matched. 20 short runs, five at a time (discovery
-  # under load is when a late match shows), each bit-identical to the in-process run.
+  # under load is when a late match shows), each bit-identical to the in-process run. Each of
+  # the five has a domain of its own (this case's and SUBTASK_TEST_SPARE_DOMAINS): every
+  # participant of a domain tracks every other, and Fast DDS 2.9.1 can abort a process whose
+  # lease check of a peer meets that peer's removal (docs/safety.md). Runs sharing a domain
+  # are concurrent_runs.
+  IFS=, read -ra domains <<<"$domain,${SUBTASK_TEST_SPARE_DOMAINS:?four spare DDS domains}"
+  [ "${#domains[@]}" = 5 ] || fail "SUBTASK_TEST_SPARE_DOMAINS: four domains, not ${SUBTASK_TEST_SPARE_DOMAINS}"
   cfg=$src/configs/paper_sim2.json
   want=$(sim_hash "$cfg" --set duration=0.05) || fail "sim"
   for batch in 1 2 3 4; do
     pids=()
     for n in 1 2 3 4 5; do
-      timeout 120 "$bin/subtask" run "$cfg" --set duration=0.05 "${dds[@]}" \
+      timeout 120 "$bin/subtask" run "$cfg" --set duration=0.05 --set "dds.domain=${domains[$((n - 1))]}" \
+        --set "dds.prefix=test_${suite}_${case_name}/" \
         >"$tmp/run$n.json" 2>"$tmp/run$n.err" &
       pids+=($!)
       children+=($!)
