@@ -25,7 +25,8 @@ cleanup() {
 trap cleanup EXIT
 # Topics named after this build and case: suites of two checkouts on one host never match.
 suite=$(echo "$bin" | md5sum | cut -c1-8)
-dds=(--set "dds.domain=$domain" --set "dds.prefix=test_${suite}_${case_name}/")
+prefix=test_${suite}_${case_name}/
+dds=(--set "dds.domain=$domain" --set "dds.prefix=$prefix")
 
 fail() { echo "FAIL: $*"; echo "0 passed, 1 failed"; exit 1; }
 
@@ -263,7 +264,6 @@ ros2_wire)
   cfg=$src/configs/paper_sim1.json
   ros2=(--set dds.ros2=true --set duration=2)
   ref=$(sim_hash "$cfg" --set duration=2) || fail "sim"
-  prefix=test_${suite}_${case_name}/
   timeout 300 "$bin/subtask" run "$cfg" "${ros2[@]}" --local plant_node,controller_node --session ros2 --out "$tmp/run" \
     "${dds[@]}" >"$tmp/run.json" 2>"$tmp/run.err" &
   launcher=$!
@@ -524,7 +524,7 @@ start_race)
     pids=()
     for n in 1 2 3 4 5; do
       timeout 120 "$bin/subtask" run "$cfg" --set duration=0.05 --set "dds.domain=${domains[$((n - 1))]}" \
-        --set "dds.prefix=test_${suite}_${case_name}/" \
+        --set "dds.prefix=$prefix" \
         >"$tmp/run$n.json" 2>"$tmp/run$n.err" &
       pids+=($!)
       children+=($!)
