@@ -23,12 +23,7 @@ cleanup() {
   rm -rf "$tmp"
 }
 trap cleanup EXIT
-# Topics named after this build and case: suites of two checkouts on one host never match.
-suite=$(echo "$bin" | md5sum | cut -c1-8)
-prefix=test_${suite}_${case_name}/
-dds=(--set "dds.domain=$domain" --set "dds.prefix=$prefix")
-
-fail() { echo "FAIL: $*"; echo "0 passed, 1 failed"; exit 1; }
+. "$(dirname "$0")/common.sh"
 
 # Fast DDS shared-memory segments now in /dev/shm.
 shm_segments() { ls /dev/shm | grep -E '^fastrtps_[0-9a-f]+$' | sort; }
@@ -43,7 +38,6 @@ shm_left() {
   [ -n "$ports$segments" ] && echo "ports $ports segments $segments"
   return 0
 }
-pass() { echo "1 passed, 0 failed"; exit 0; }
 field() { /usr/bin/python3 -c "import json,sys; print(json.load(open(sys.argv[1]))$2)" "$1"; }
 
 # sim_hash CONFIG [--set ...]: the in-process run's state_sha256.
@@ -135,11 +129,8 @@ watchdog_lockstep|watchdog_realtime)
       launcher=$!
       children+=("$launcher")
       # Mid-run: once the recording has a few hundred steps (it is flushed every 250 ms).
-      for _ in $(seq 600); do
-        [ "$(stat -c %s "$out/run.mcap" 2>/dev/null || echo 0)" -gt 300000 ] && break
-        kill -0 "$launcher" 2>/dev/null || fail "$victim/$sig: the run ended early: $(cat "$out.err")"
-        sleep 0.1
-      done
+      wait_until 120 "$launcher" larger_than "$out/run.mcap" 300000 \
+        || fail "$victim/$sig: the run ended early or did not start: $(cat "$out.err")"
       pids=$(pgrep -P "$launcher" | tr '\n' ' ')
       target=$(pgrep -P "$launcher" -f "$victim") || fail "$victim is not running"
       kill -"$sig" "$target"
@@ -188,11 +179,7 @@ watchdog_by_hand)
   # A recorder, whose file shows the run under way (it is flushed every 250 ms).
   "$bin/subtask" record "${args[@]}" --out "$tmp/run.mcap" 2>"$tmp/r.err" & r=$!
   children+=("$p" "$c" "$t" "$r")
-  for _ in $(seq 600); do
-    [ "$(stat -c %s "$tmp/run.mcap" 2>/dev/null || echo 0)" -gt 300000 ] && break
-    kill -0 "$p" 2>/dev/null || fail "the plant ended early: $(cat "$tmp/p.err")"
-    sleep 0.1
-  done
+  wait_until 120 "$p" larger_than "$tmp/run.mcap" 300000 || fail "the plant ended early or did not start: $(cat "$tmp/p.err")"
   kill -9 "$c"
   timeout 60 tail --pid="$p" -f /dev/null || fail "the plant did not end within 60 s"
   wait "$p"
@@ -272,12 +259,7 @@ ros2_wire)
     "$tmp/states.csv" 120 >"$tmp/sub.out" 2>"$tmp/sub.err" &
   subscriber=$!
   children+=("$subscriber")
-  for _ in $(seq 2400); do  # until it has matched the plant: a generous deadline, no fixed sleep
-    grep -q matched "$tmp/sub.out" && break
-    kill -0 "$subscriber" 2>/dev/null || break
-    sleep 0.05
-  done
-  grep -q matched "$tmp/sub.out" || fail "the ROS 2 subscriber never matched: $(cat "$tmp/sub.err" "$tmp/run.err")"
+  wait_until 120 "$subscriber" grep -q matched "$tmp/sub.out" || fail "the ROS 2 subscriber never matched: $(cat "$tmp/sub.err" "$tmp/run.err")"
   timeout 300 "$bin/trajectory_node" --config "$cfg" "${ros2[@]}" --session ros2 --set dds.recorders=1 "${dds[@]}" \
     2>"$tmp/t.err" || fail "trajectory_node: $(cat "$tmp/t.err")"
   wait "$launcher" || fail "run: $(cat "$tmp/run.err")"
@@ -409,8 +391,7 @@ commands_in_order)
   kill -INT "$launcher"
   # SIGINT stops every node within dds.peer_timeout and a grace: 120 s is a hang, named here
   # with what is left (once, in a sanitized suite, ctest's timeout ended this case instead).
-  for _ in $(seq 1200); do kill -0 "$launcher" 2>/dev/null || break; sleep 0.1; done
-  kill -0 "$launcher" 2>/dev/null &&
+  wait_until 120 "$launcher" exited "$launcher" ||
     fail "the run did not end within 120 s of SIGINT: $(ps -o pid,stat,args --ppid "$launcher"; cat "$tmp/run.err")"
   wait "$launcher"
   [ $? -eq 130 ] || fail "the run did not stop on SIGINT: $(cat "$tmp/run.err")"

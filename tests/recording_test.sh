@@ -9,13 +9,9 @@ build=$5
 tmp=$(mktemp -d)
 children=()
 trap 'for p in "${children[@]}"; do kill -9 "$p" 2>/dev/null; done; rm -rf "$tmp"' EXIT
-# Topics named after this build and case: suites of two checkouts on one host never match.
-suite=$(echo "$bin" | md5sum | cut -c1-8)
-dds=(--set "dds.domain=$domain" --set "dds.prefix=test_${suite}_${case_name}/")
+. "$(dirname "$0")/common.sh"
 cfg=$src/configs/paper_sim3.json
 
-fail() { echo "FAIL: $*"; echo "0 passed, 1 failed"; exit 1; }
-pass() { echo "1 passed, 0 failed"; exit 0; }
 json() { /usr/bin/python3 -c "import json,sys; d=json.load(open(sys.argv[1])); print($2)" "$1"; }
 
 case $case_name in
@@ -106,11 +102,7 @@ paused_recorder)
     "${dds[@]}" >/dev/null 2>"$tmp/err" &
   run=$!
   children+=("$run")
-  for _ in $(seq 1200); do  # until the run is under way: a generous deadline, no fixed sleep
-    [ "$(stat -c %s "$tmp/p.mcap" 2>/dev/null || echo 0)" -gt 300000 ] && break
-    kill -0 "$run" 2>/dev/null || break
-    sleep 0.05
-  done
+  wait_until 120 "$run" larger_than "$tmp/p.mcap" 300000 || fail "the run ended early or did not start: $(cat "$tmp/err")"
   kill -STOP "$recorder"
   sleep 1.5  # the pause under test: 1024 samples fill in a third of a second at full speed
   kill -CONT "$recorder"
@@ -140,13 +132,8 @@ killed_recorder)
     >/dev/null 2>"$tmp/err" &
   run=$!
   children+=("$run")
-  # Mid-run: once a few chunks (about 1 MB) are on disk; a generous deadline, no fixed sleep.
-  for _ in $(seq 1200); do
-    [ "$(stat -c %s "$tmp/cut.mcap" 2>/dev/null || echo 0)" -gt 1000000 ] && break
-    kill -0 "$run" 2>/dev/null || break
-    sleep 0.05
-  done
-  [ "$(stat -c %s "$tmp/cut.mcap" 2>/dev/null || echo 0)" -gt 1000000 ] || fail "the recorder wrote no chunks"
+  # Mid-run: once a few chunks (about 1 MB) are on disk.
+  wait_until 120 "$run" larger_than "$tmp/cut.mcap" 1000000 || fail "the recorder wrote no chunks"
   kill -9 "$recorder"
   wait "$run" || fail "the run did not survive its recorder: $(cat "$tmp/err")"
   "$bin/subtask" clean-shm --domain "$domain" >/dev/null  # what the killed recorder left
