@@ -84,6 +84,8 @@ int supervise(const runtime::RunConfig& config, const RunOptions& o, bool& kille
                          [&](const std::string& topic, const std::vector<std::uint8_t>& cdr) { collector.offer(topic, cdr); });
   recorder.describe_robot(config);
 
+  const auto now = [] { return dds::Clock::now(); };
+  const auto launched = now();
   ChildProcesses nodes;
   std::vector<std::string> node_args{"--config", o.config_path};
   for (const std::string& override : o.overrides) node_args.insert(node_args.end(), {"--set", override});
@@ -98,7 +100,6 @@ int supervise(const runtime::RunConfig& config, const RunOptions& o, bool& kille
     recorder.finish(dds::peer_deadline(config.dds));
     return 1;
   };
-  const auto now = [] { return dds::Clock::now(); };
   auto last_progress = now();
   auto last_flush = now();
   double stall_limit = config.dds.peer_timeout + kStartupGrace;
@@ -119,7 +120,15 @@ int supervise(const runtime::RunConfig& config, const RunOptions& o, bool& kille
         if (const std::string error = recorder.error(); !error.empty()) return fail("run.mcap: " + error);
       }
       if (collector.steps_recorded() != recorded) {
-        if (recorded == 0) first_step = now();
+        if (recorded == 0) {
+          first_step = now();
+          // When start-up (discovery, and under DDS Security authentication) is over: what a
+          // log needs, and the moment a participant may join without racing it (docs/safety.md).
+          if (!o.quiet) {
+            std::fprintf(stderr, "subtask run: stepping (the nodes found each other in %.1f s)\n",
+                         std::chrono::duration<double>(first_step - launched).count());
+          }
+        }
         recorded = collector.steps_recorded();
         last_progress = now();
         stall_limit = config.dds.peer_timeout + kStallGrace;
@@ -206,7 +215,7 @@ Run run_command(CLI::App& app) {
       ->type_name("NODE,...")
       ->check(CLI::IsMember({"plant_node", "controller_node", "trajectory_node"}));
   app.add_flag("--no-record", [o](std::int64_t) { o->record = false; }, "no run.mcap in DIR");
-  app.add_flag("--quiet", o->quiet, "no progress on stderr (there is none when stderr is not a terminal)");
+  app.add_flag("--quiet", o->quiet, "no progress on stderr (the 'stepping' line, and the progress line on a terminal)");
   return [o] { return launch(*o); };
 }
 

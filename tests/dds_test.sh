@@ -194,34 +194,41 @@ watchdog_by_hand)
 
 secure)
   # DDS Security (subtask security init): a secure lockstep run gives the in-process
-  # state_sha256. Beside it, in the same session: a recorder without an identity receives
+  # state_sha256. Into its session, once it is stepping: a recorder without an identity receives
   # nothing; a controller with the trajectory's identity, and one with a recorder's (which may
-  # read everything but publish no joint_torque), are refused by name; a controller with no
-  # identity never matches and is reported by the run's nodes; and the run is unchanged.
-  # The run waits up to 60 s for its peers: with the intruders' handshakes beside its own, under
-  # the sanitizers on a loaded machine, matching every endpoint took more than the default 10 s
-  # (docs/safety.md).
+  # read everything but publish no joint_torque), are refused by name, and Fast DDS's errors
+  # about them go to stderr, not to stdout; a controller with no identity never matches and is
+  # reported by the run's nodes; and the run is unchanged. The intruders wait for the run's
+  # "stepping": started beside its own participants they spoiled 6 of 31 runs under the
+  # sanitizers on a loaded machine, started then 0 of 33 (a race in Fast DDS 2.9.1,
+  # docs/safety.md, which still stalls about 1 secure start-up in 25 there). The run
+  # waits up to 60 s for its peers: a generous bound on a secure start-up under the sanitizers.
   cfg=$src/configs/paper_sim1.json
   "$bin/subtask" security init "$tmp/sec" 2>"$tmp/init.err" || fail "security init: $(cat "$tmp/init.err")"
   for f in ca.pem governance.p7s plant.cert.pem plant.key.pem plant.permissions.p7s recorder.permissions.p7s; do
     [ -s "$tmp/sec/$f" ] || fail "security init made no $f"
   done
   [ "$(stat -c %a "$tmp/sec/plant.key.pem")" = 600 ] || fail "plant.key.pem is readable by others"
-  ref=$(sim_hash "$cfg" --set duration=2)
+  ref=$(sim_hash "$cfg" --set duration=4)
   secure=(--set dds.security="$tmp/sec" --session secure)
-  "$bin/subtask" run "$cfg" --set duration=2 --set dds.peer_timeout=60 "${secure[@]}" "${dds[@]}" >"$tmp/run.json" \
+  "$bin/subtask" run "$cfg" --set duration=4 --set dds.peer_timeout=60 "${secure[@]}" "${dds[@]}" >"$tmp/run.json" \
     2>"$tmp/run.err" &
   launcher=$!
+  children+=("$launcher")
+  wait_until 180 "$launcher" grep -q "^subtask run: stepping" "$tmp/run.err" \
+    || fail "the secure run did not start: $(cat "$tmp/run.err")"
   "$bin/subtask" record --session secure "${dds[@]}" --out "$tmp/eavesdrop.mcap" 2>"$tmp/eavesdrop.err" &
   eavesdropper=$!
   forged=(--config "$cfg" --set dds.peer_timeout=5 "${dds[@]}")
-  "$bin/controller_node" "${forged[@]}" "${secure[@]}" --set dds.identity=trajectory 2>"$tmp/as_trajectory.err" &
+  "$bin/controller_node" "${forged[@]}" "${secure[@]}" --set dds.identity=trajectory >"$tmp/as_trajectory.out" \
+    2>"$tmp/as_trajectory.err" &
   as_trajectory=$!
-  "$bin/controller_node" "${forged[@]}" "${secure[@]}" --set dds.identity=recorder 2>"$tmp/as_recorder.err" &
+  "$bin/controller_node" "${forged[@]}" "${secure[@]}" --set dds.identity=recorder >"$tmp/as_recorder.out" \
+    2>"$tmp/as_recorder.err" &
   as_recorder=$!
   "$bin/controller_node" "${forged[@]}" --session secure 2>"$tmp/anonymous.err" &
   anonymous=$!
-  children+=("$launcher" "$eavesdropper" "$as_trajectory" "$as_recorder" "$anonymous")
+  children+=("$eavesdropper" "$as_trajectory" "$as_recorder" "$anonymous")
   wait "$launcher" || fail "secure run: $(cat "$tmp/run.err")"
   [ "$(field "$tmp/run.json" "['state_sha256']")" = "$ref" ] || fail "the secure run differs from the in-process one"
   grep -q "plant_node: refused participant .*: not authenticated (DDS Security)" "$tmp/run.err" \
@@ -232,6 +239,10 @@ secure)
   wait "$as_recorder"
   [ $? -eq 1 ] && grep -q "could not create a writer on '.*joint_torque' (DDS Security: not permitted to identity 'recorder')" \
     "$tmp/as_recorder.err" || fail "as a recorder: $(cat "$tmp/as_recorder.err")"
+  for who in as_trajectory as_recorder; do
+    grep -q "topic not found in allow rule" "$tmp/$who.err" && [ ! -s "$tmp/$who.out" ] \
+      || fail "$who: Fast DDS's errors are not on stderr alone: $(cat "$tmp/$who.out")"
+  done
   wait "$anonymous"
   [ $? -eq 1 ] && grep -q "timed out .* waiting for a plant_node" "$tmp/anonymous.err" \
     || fail "without an identity: $(cat "$tmp/anonymous.err")"

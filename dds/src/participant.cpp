@@ -3,8 +3,11 @@
 #include "subtask/dds/topics.hpp"
 
 #include <fastdds/dds/domain/DomainParticipantFactory.hpp>
+#include <fastdds/dds/log/Log.hpp>
+#include <fastdds/dds/log/StdoutErrConsumer.hpp>
 #include <cstdio>
 #include <filesystem>
+#include <memory>
 #include <sstream>
 
 #include "subtask/dds/step_filter.hpp"
@@ -15,6 +18,21 @@ using eprosima::fastdds::dds::DomainParticipantFactory;
 using eprosima::fastrtps::types::ReturnCode_t;
 
 namespace {
+
+// Fast DDS writes its log to stdout, where `subtask run` and dds_bench print their JSON result:
+// the middleware's errors in a secure run under load ("Cannot find remote reader ...") made a
+// run's result unreadable. Once per process, before the profiles are parsed: all of it to stderr.
+void log_to_stderr() {
+  static const bool once = [] {
+    using eprosima::fastdds::dds::Log;
+    auto consumer = std::make_unique<eprosima::fastdds::dds::StdoutErrConsumer>();
+    consumer->stderr_threshold(Log::Kind::Info);
+    Log::ClearConsumers();
+    Log::RegisterConsumer(std::move(consumer));
+    return true;
+  }();
+  (void)once;
+}
 
 // The identity a participant of `name` takes (subtask security init makes one per role).
 std::string identity_of(const std::string& name) {
@@ -70,6 +88,7 @@ class AuthenticationReport : public eprosima::fastdds::dds::DomainParticipantLis
 
 Participant::Participant(const runtime::DdsConfig& config, const std::string& name)
     : config_(config) {
+  log_to_stderr();
   DomainParticipantFactory* factory = DomainParticipantFactory::get_instance();
   if (!std::filesystem::exists(config.profiles_file)) {
     throw DdsError(config.profiles_file + ": DDS profiles file not found");
