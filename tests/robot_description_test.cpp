@@ -39,7 +39,7 @@ class RobotDescriptionTest : public ::testing::Test {
   }
   void TearDown() override { std::remove(path_.c_str()); }
 
-  const std::string path_ = test::temp_path("robot_description_test.mcap");
+  const std::string path_ = test::temp_path("recording.mcap");
   const RobotDescription robot_{"<robot name=\"r\">\n  <link name=\"base\"/>\n</robot>\n", "base", "flange",
                                 {0.0, -0.0125, 0.1 + 1e-17}};
 };

@@ -175,7 +175,7 @@ TEST(InProcessRun, TracksAtThePapersHundredHertz) {
 }
 
 TEST(InProcessRun, WritesTheSummaryAndTimeSeries) {
-  const std::string dir = test::temp_path("subtask_run");
+  const std::string dir = test::temp_path("run");
   const RunConfig config = paper_config(1, {"duration=0.05"});
   simulate(config, dir);
   std::ifstream csv(dir + "/timeseries.csv");

@@ -9,9 +9,10 @@
 
 namespace subtask::test {
 
-inline std::string temp_path(const std::string& stem) {
-  return ::testing::TempDir() + stem + "_" + ::testing::UnitTest::GetInstance()->current_test_info()->name() + "_" +
-         std::to_string(getpid());
+// TempDir()/SUITE.CASE_PID_NAME: NAME last, so that its extension stays the file's.
+inline std::string temp_path(const std::string& name) {
+  const ::testing::TestInfo* t = ::testing::UnitTest::GetInstance()->current_test_info();
+  return ::testing::TempDir() + t->test_suite_name() + "." + t->name() + "_" + std::to_string(getpid()) + "_" + name;
 }
 
 }  // namespace subtask::test
