@@ -13,6 +13,20 @@ trap 'for p in "${children[@]}"; do kill -9 "$p" 2>/dev/null; done; rm -rf "$tmp
 cfg=$src/configs/paper_sim3.json
 
 json() { /usr/bin/python3 -c "import json,sys; d=json.load(open(sys.argv[1])); print($2)" "$1"; }
+# every_step_once FILE STEPS: whether the recording FILE of a run of STEPS steps holds each
+# step's samples once (joint_state one more: the final state).
+every_step_once() {
+  "$bin/subtask" info "$1" >"$tmp/info.json" || return 1
+  /usr/bin/python3 - "$tmp/info.json" "$2" <<'PY'
+import json, sys
+steps = int(sys.argv[2])
+counts = {t["topic"].split("/")[-1]: t for t in json.load(open(sys.argv[1]))["topics"]}
+assert counts["joint_state"]["count"] == steps + 1, counts["joint_state"]
+for topic in ("joint_torque", "task_setpoint", "controller_status", "plant_status"):
+    assert counts[topic]["count"] == steps, counts[topic]
+    assert counts[topic]["step_counter"] == {"first": 0, "last": steps - 1, "missing": 0, "repeated": 0}, counts[topic]
+PY
+}
 
 case $case_name in
 counts_match_steps)
@@ -108,15 +122,42 @@ paused_recorder)
   kill -CONT "$recorder"
   wait "$run" || fail "run: $(cat "$tmp/err")"
   wait "$recorder" || fail "recorder: $(cat "$tmp/rec.err")"
-  "$bin/subtask" info "$tmp/p.mcap" >"$tmp/info.json" || fail "info"
-  /usr/bin/python3 - "$tmp/info.json" <<'PY' || fail "samples were lost while the recorder was paused"
-import json, sys
-counts = {t["topic"].split("/")[-1]: t for t in json.load(open(sys.argv[1]))["topics"]}
-assert counts["joint_state"]["count"] == 8001, counts["joint_state"]
-for topic in ("joint_torque", "task_setpoint", "controller_status", "plant_status"):
-    assert counts[topic]["count"] == 8000, counts[topic]
-    assert counts[topic]["step_counter"] == {"first": 0, "last": 7999, "missing": 0, "repeated": 0}, counts[topic]
-PY
+  every_step_once "$tmp/p.mcap" 8000 || fail "samples were lost while the recorder was paused"
+  pass ;;
+
+stalled_recorder)
+  # A recorder stopped for 5 s, longer than Fast DDS's own liveness check of a shared-memory
+  # port (1 s by default; configs/dds_profiles.xml makes it 10 s) and shorter than this case's
+  # lease (30 s, so that discovery does not drop it): it keeps its port (the same file), and
+  # every step is in its file once. With the 1 s check, the run's writers removed the port of
+  # the stopped recorder and made a new one in 3 of 3 such stalls.
+  sed 's|<leaseDuration><sec>3</sec>|<leaseDuration><sec>30</sec>|' "$src/configs/dds_profiles.xml" >"$tmp/profiles.xml"
+  grep -q '<sec>30</sec>' "$tmp/profiles.xml" || fail "no lease to lengthen in configs/dds_profiles.xml"
+  long_lease=(--set "dds.profiles_file=$tmp/profiles.xml")
+  "$bin/subtask" record --config "$cfg" --session stall "${dds[@]}" "${long_lease[@]}" --out "$tmp/s.mcap" \
+    2>"$tmp/rec.err" &
+  recorder=$!
+  children+=("$recorder")
+  timeout 300 "$bin/subtask" run "$cfg" --set duration=8 --no-record --set dds.recorders=2 --session stall \
+    "${dds[@]}" "${long_lease[@]}" >/dev/null 2>"$tmp/err" &
+  run=$!
+  children+=("$run")
+  wait_until 120 "$run" larger_than "$tmp/s.mcap" 300000 || fail "the run ended early or did not start: $(cat "$tmp/err")"
+  # The recorder's own port: the one whose reader lock it holds.
+  port=$(ls -l "/proc/$recorder/fd" | grep -oE 'fastrtps_port[0-9]+_el' | head -1)
+  [ -n "$port" ] || fail "the recorder holds no shared-memory port"
+  port=/dev/shm/${port%_el}
+  inode=$(stat -c %i "$port")
+  kill -STOP "$recorder"
+  sleep 5  # the stall under test
+  size=$(stat -c %s "$tmp/s.mcap")
+  kill -CONT "$recorder"
+  # Once it records again (on its exit, the port goes).
+  wait_until 120 "$recorder" larger_than "$tmp/s.mcap" $((size + 300000)) || fail "the recorder did not go on"
+  [ "$(stat -c %i "$port" 2>/dev/null)" = "$inode" ] || fail "the stalled recorder's port $port was made anew"
+  wait "$run" || fail "run: $(cat "$tmp/err")"
+  wait "$recorder" || fail "recorder: $(cat "$tmp/rec.err")"
+  every_step_once "$tmp/s.mcap" 8000 || fail "samples were lost while the recorder was stalled"
   pass ;;
 
 killed_recorder)
