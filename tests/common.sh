@@ -1,12 +1,18 @@
-# What the end-to-end test scripts share. Sourced once they have set case_name, bin and domain.
+# What the end-to-end test scripts share (sourced).
 
 fail() { echo "FAIL: $*"; echo "0 passed, 1 failed"; exit 1; }
 pass() { echo "1 passed, 0 failed"; exit 0; }
 
-# Topics named after this build and case: suites of two checkouts on one host never match.
-suite=$(echo "$bin" | md5sum | cut -c1-8)
-prefix=test_${suite}_${case_name}/
-dds=(--set "dds.domain=$domain" --set "dds.prefix=$prefix")
+# field FILE EXPR: the value at EXPR, Python subscripts such as "['steps']", of the JSON in FILE.
+field() { /usr/bin/python3 -c "import json,sys; print(json.load(open(sys.argv[1]))$2)" "$1"; }
+
+# case_topics BIN NAME DOMAIN: sets topic_prefix and dds (the --set arguments) of case NAME of
+# the suite built into BIN. Topics named after the build and the case: the suites of two
+# checkouts on one host never match.
+case_topics() {
+  topic_prefix=test_$(echo "$1" | md5sum | cut -c1-8)_$2/
+  dds=(--set "dds.domain=$3" --set "dds.prefix=$topic_prefix")
+}
 
 # wait_until SECONDS PID COMMAND...: true once COMMAND succeeds, polled every 0.1 s; false if it
 # still fails once PID has exited or SECONDS have passed. A generous deadline, never a fixed sleep.

@@ -24,6 +24,7 @@ cleanup() {
 }
 trap cleanup EXIT
 . "$(dirname "$0")/common.sh"
+case_topics "$bin" "$case_name" "$domain"
 
 # Fast DDS shared-memory segments now in /dev/shm.
 shm_segments() { ls /dev/shm | grep -E '^fastrtps_[0-9a-f]+$' | sort; }
@@ -38,7 +39,6 @@ shm_left() {
   [ -n "$ports$segments" ] && echo "ports $ports segments $segments"
   return 0
 }
-field() { /usr/bin/python3 -c "import json,sys; print(json.load(open(sys.argv[1]))$2)" "$1"; }
 
 # sim_hash CONFIG [--set ...]: the in-process run's state_sha256.
 sim_hash() { "$bin/subtask" sim "$@" --quiet >"$tmp/sim.json" && field "$tmp/sim.json" "['state_sha256']"; }
@@ -266,7 +266,7 @@ ros2_wire)
     "${dds[@]}" >"$tmp/run.json" 2>"$tmp/run.err" &
   launcher=$!
   children+=("$launcher")
-  "$bin/ros2_subscriber" "$src/configs/dds_profiles.xml" loopback "$domain" "rt/${prefix}ros2/joint_states" 2001 \
+  "$bin/ros2_subscriber" "$src/configs/dds_profiles.xml" loopback "$domain" "rt/${topic_prefix}ros2/joint_states" 2001 \
     "$tmp/states.csv" 120 >"$tmp/sub.out" 2>"$tmp/sub.err" &
   subscriber=$!
   children+=("$subscriber")
@@ -278,7 +278,7 @@ ros2_wire)
   [ "$(field "$tmp/run.json" "['state_sha256']")" = "$ref" ] || fail "with dds.ros2 the run differs from the in-process one"
   "$bin/subtask" export "$tmp/run/run.mcap" --csv "$tmp/csv" >/dev/null || fail "export"
   "$bin/subtask" info "$tmp/run/run.mcap" >"$tmp/info.json" || fail "info"
-  /usr/bin/python3 - "$tmp" "$prefix" "$src/robots/lwa4d.urdf" <<'PY' || fail "the ROS 2 joint states"
+  /usr/bin/python3 - "$tmp" "$topic_prefix" "$src/robots/lwa4d.urdf" <<'PY' || fail "the ROS 2 joint states"
 import csv, glob, json, sys
 import xml.etree.ElementTree as ET
 tmp, prefix, urdf = sys.argv[1:]
@@ -516,7 +516,7 @@ start_race)
     pids=()
     for n in 1 2 3 4 5; do
       timeout 120 "$bin/subtask" run "$cfg" --set duration=0.05 --set "dds.domain=${domains[$((n - 1))]}" \
-        --set "dds.prefix=$prefix" \
+        --set "dds.prefix=$topic_prefix" \
         >"$tmp/run$n.json" 2>"$tmp/run$n.err" &
       pids+=($!)
       children+=($!)

@@ -10,7 +10,8 @@ src=$2
 domain=$3
 tmp=$(mktemp -d)
 trap 'rm -rf "$tmp"' EXIT
-fail() { echo "FAIL: $*"; exit 1; }
+. "$(dirname "$0")/common.sh"
+case_topics "$build/bin" package "$domain"
 digest() { /usr/bin/python3 -c "import json,sys; print(json.load(sys.stdin)['state_sha256'])"; }
 
 prefix=$tmp/prefix
@@ -28,9 +29,7 @@ want=$("$build/bin/subtask" sim "$src/configs/paper_sim1.json" --set duration=0.
 mkdir "$tmp/elsewhere" && cd "$tmp/elsewhere" || fail "cd"
 got=$("$prefix/bin/subtask" sim "$cfg" --set duration=0.5 --quiet | digest) || fail "installed sim"
 [ "$got" = "$want" ] || fail "installed sim: $got, build: $want"
-suite=$(echo "$build" | md5sum | cut -c1-8)
-got=$(timeout 120 "$prefix/bin/subtask" run "$cfg" --set duration=0.5 --set "dds.domain=$domain" \
-  --set "dds.prefix=test_${suite}_package/" --out run 2>"$tmp/run.err" | digest) || fail "installed run: $(cat "$tmp/run.err")"
+got=$(timeout 120 "$prefix/bin/subtask" run "$cfg" --set duration=0.5 "${dds[@]}" --out run 2>"$tmp/run.err" | digest) || fail "installed run: $(cat "$tmp/run.err")"
 [ "$got" = "$want" ] || fail "installed run: $got, build: $want"
 "$prefix/bin/subtask" plot run --out figures >/dev/null 2>"$tmp/plot.err" && [ -s figures/report.md ] \
   || fail "installed plot: $(cat "$tmp/plot.err")"

@@ -11,7 +11,7 @@ build=$1
 src=$2
 tmp=$(mktemp -d)
 trap 'rm -rf "$tmp"' EXIT
-fail() { echo "FAIL: $*"; echo "0 passed, 1 failed"; exit 1; }
+. "$(dirname "$0")/common.sh"
 
 work=$tmp/work
 mkdir -p "$work/blocks"
@@ -56,4 +56,4 @@ unshare -rnm bash -c '
 code=$?
 [ $code -eq 77 ] && { echo "no network or mount namespace here"; exit 77; }
 [ $code -eq 0 ] || fail "a README command failed"
-echo "1 passed, 0 failed"
+pass

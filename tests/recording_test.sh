@@ -10,9 +10,9 @@ tmp=$(mktemp -d)
 children=()
 trap 'for p in "${children[@]}"; do kill -9 "$p" 2>/dev/null; done; rm -rf "$tmp"' EXIT
 . "$(dirname "$0")/common.sh"
+case_topics "$bin" "$case_name" "$domain"
 cfg=$src/configs/paper_sim3.json
 
-json() { /usr/bin/python3 -c "import json,sys; d=json.load(open(sys.argv[1])); print($2)" "$1"; }
 # every_step_once FILE STEPS: whether the recording FILE of a run of STEPS steps holds each
 # step's samples once (joint_state one more: the final state).
 every_step_once() {
@@ -63,9 +63,9 @@ disk_full)
   [ "$code" -eq 1 ] || fail "exit $code: $(cat "$tmp/err")"
   grep -q "run.mcap: .*No space left on device) (.* messages not recorded; the file keeps every chunk written before)" \
     "$tmp/err" || fail "message: $(cat "$tmp/err")"
-  messages=$(json "$tmp/info.json" 'd["messages"]') || fail "info: $(cat "$tmp/err")"
+  messages=$(field "$tmp/info.json" "['messages']") || fail "info: $(cat "$tmp/err")"
   [ "$messages" -gt 1000 ] || fail "only $messages messages kept"
-  echo "kept $messages messages in $(json "$tmp/info.json" 'd["chunks"]') chunks"
+  echo "kept $messages messages in $(field "$tmp/info.json" "['chunks']") chunks"
   pass ;;
 
 sim_matches_run)
@@ -229,7 +229,7 @@ damaged_files)
   # the defect (exit 2); recover keeps every intact chunk and says what it skipped.
   timeout 300 "$bin/subtask" run "$cfg" --set duration=3 --out "$tmp/run" "${dds[@]}" >/dev/null 2>&1 || fail "run"
   good=$tmp/run/run.mcap
-  total=$("$bin/subtask" info "$good" | json /dev/stdin 'd["messages"]') || fail "info on the good file"
+  total=$("$bin/subtask" info "$good" | field /dev/stdin "['messages']") || fail "info on the good file"
   declare -A expected=([chunk_byte]="fails its CRC" [chunk_length]="cut short" [chunk_size]="is malformed"
                         [message_length]="malformed record" [summary_byte]="the summary fails its CRC"
                         [summary_offset]="the footer puts the summary at byte")

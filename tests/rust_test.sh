@@ -10,15 +10,13 @@ tmp=$(mktemp -d)
 run_pid=""
 cleanup() { [ -n "$run_pid" ] && kill -9 "$run_pid" 2>/dev/null; rm -rf "$tmp"; }
 trap cleanup EXIT
-fail() { echo "FAIL: $*"; exit 1; }
+. "$(dirname "$0")/common.sh"
+case_topics "$build/bin" rust "$domain"
 export RUSTC=/usr/bin/rustc RUSTDOC=/usr/bin/rustdoc CARGO_TARGET_DIR=$build/rust-target SUBTASK_BUILD_DIR=$build
 /usr/bin/cargo build --offline --release --example controller_node --manifest-path "$src/rust/Cargo.toml" \
   2>"$tmp/cargo.err" || fail "cargo build: $(cat "$tmp/cargo.err")"
 node=$build/rust-target/release/examples/controller_node
 runner=${CARGO_TARGET_X86_64_UNKNOWN_LINUX_GNU_RUNNER:-}  # cargo's convention (tests/CMakeLists.txt)
-suite=$(echo "$build" | md5sum | cut -c1-8)
-dds=(--set "dds.domain=$domain" --set "dds.prefix=test_${suite}_rust/")
-field() { /usr/bin/python3 -c "import json,sys; print(json.load(open(sys.argv[1]))$2)" "$1"; }
 
 for n in paper_sim2 paper_sim3 pose_sim3; do
   cfg=$src/configs/$n.json

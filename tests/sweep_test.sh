@@ -7,10 +7,7 @@ subtask=$1
 src=$2
 tmp=$(mktemp -d)
 trap 'rm -rf "$tmp"' EXIT
-fail() {
-  echo "FAIL: $*"
-  exit 1
-}
+. "$(dirname "$0")/common.sh"
 cfg=$src/configs/paper_sim3.json
 # 3 x 2 points; a per-joint K_N holds commas of its own. k = 5000 leaves a speed limit at once.
 sets=(--set duration=0.5 --set controller.k=0,50,5000 --set 'controller.K_N=100,[100,100,100,100,100,100,50]')
