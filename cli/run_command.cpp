@@ -4,6 +4,7 @@
 #include <iostream>
 #include <memory>
 #include <optional>
+#include <set>
 #include <unistd.h>
 
 #include "child_processes.hpp"
@@ -22,8 +23,9 @@ constexpr const char* kDescription =
     "only those named: the others run elsewhere, e.g. on another host), records every step over\n"
     "DDS, prints the summary as JSON and, with --out, writes DIR/summary.json and\n"
     "DIR/timeseries.csv (the same files as `subtask sim`) and DIR/run.mcap (every topic, recorded\n"
-    "as `subtask record` does; --no-record leaves it out). A run that makes no progress for\n"
-    "dds.peer_timeout, or Ctrl-C, stops every node (exit code 1 or 130); a node that fails is\n"
+    "as `subtask record` does; --no-record leaves it out). Nodes that do not find each other\n"
+    "within dds.peer_timeout are started again, three starts in all. A run that makes no progress\n"
+    "for dds.peer_timeout, or Ctrl-C, stops every node (exit code 1 or 130); a node that fails is\n"
     "named, and the run goes on until the plant has brought the arm to its safe state. A run that\n"
     "ends in the safe state or leaves a joint limit exits 3, with the summary. Each run has a DDS\n"
     "session of its own (run-PID, printed on stderr), so runs side by side never see each other;\n"
@@ -45,6 +47,10 @@ constexpr double kStopGrace = 2.0;
 // waits peer_timeout for a torque, then publishes its safe state, which must win the race (the
 // stall check is the backstop for a plant that stopped publishing).
 constexpr double kStallGrace = 2.0;
+// How often the nodes are started before a run whose nodes do not find each other fails. Fast
+// DDS 2.9.1 leaves about 1 secure start-up in 25 stalled on a loaded machine, and a fresh start
+// gets past it (docs/safety.md). Nothing has moved then: the plant steps after the handshake.
+constexpr int kStartAttempts = 3;
 
 // "step 3000 of 12000, 2950 steps/s, 3 s to go", redrawn on a terminal twice a second.
 class ProgressLine {
@@ -73,8 +79,9 @@ class ProgressLine {
 };
 
 // Starts the local nodes, records the run and watches it; sets `killed` if a node died of a
-// signal (its shared memory is then left behind).
-int supervise(const runtime::RunConfig& config, const RunOptions& o, bool& killed) {
+// signal (its shared memory is then left behind), and `unstarted` if it failed before the first
+// step because the nodes did not find each other.
+int supervise(const runtime::RunConfig& config, const RunOptions& o, bool& killed, bool& unstarted) {
   runtime::RunRecorder summary(config, o.out_dir);
   dds::StepCollector collector(config, summary);
   // One set of readers for the collector and the MCAP file: a second reader process costs
@@ -135,6 +142,7 @@ int supervise(const runtime::RunConfig& config, const RunOptions& o, bool& kille
         progress.show(recorded, first_step);
       }
       if (const auto f = nodes.reap(); f && !failed && f->code != dds::kExitUnsafe) {
+        unstarted = recorded == 0 && f->code == dds::kExitNoPeers;
         if (f->name == "plant_node") return fail(f->describe());  // nothing else can stop the arm
         failed = f;
         progress.end();
@@ -149,6 +157,7 @@ int supervise(const runtime::RunConfig& config, const RunOptions& o, bool& kille
       }
       if (failed && now() > safe_deadline) return fail(failed->describe());
       if (std::chrono::duration<double>(now() - last_progress).count() > stall_limit) {
+        unstarted = recorded == 0;
         return fail("no step recorded for " + std::to_string(stall_limit) + " s (at step " +
                     std::to_string(recorded) + ")");
       }
@@ -196,10 +205,16 @@ int launch(RunOptions o) {
   std::fprintf(stderr, "subtask run: session %s (a node started elsewhere joins with --session %s --set dds.recorders=%d)\n",
                config.dds.session.c_str(), config.dds.session.c_str(), config.dds.recorders);
   dds::install_stop_handlers();
-  bool killed = false;
-  const int code = supervise(config, o, killed);
-  if (killed) clean_shared_memory(config.dds.domain);
-  return code;
+  // Nodes started elsewhere cannot be started again from here.
+  const bool all_local = std::set<std::string>(o.local.begin(), o.local.end()).size() == 3;
+  for (int attempt = 1;; ++attempt) {
+    bool killed = false, unstarted = false;
+    const int code = supervise(config, o, killed, unstarted);
+    if (killed) clean_shared_memory(config.dds.domain);
+    if (!unstarted || !all_local || attempt == kStartAttempts || dds::stop_requested()) return code;
+    std::fprintf(stderr, "subtask run: the nodes did not find each other; starting them again (attempt %d of %d)\n",
+                 attempt + 1, kStartAttempts);
+  }
 }
 
 }  // namespace

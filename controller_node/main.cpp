@@ -173,6 +173,7 @@ class ControllerNode {
     }
     if (!silent) return;
     const std::string within = " within " + std::to_string(config_.dds.peer_timeout) + " s";
+    if (next_state_ == 0) throw PeersNotFound("plant_node sent no joint_state" + within);  // nothing moved yet
     if (repeats_ == 0) throw NodeError("plant_node sent no joint_state" + within);
     // The plant's repair: it resends a state while the torque it waits for does not come.
     throw NodeError("plant_node sent joint_state " + std::to_string(next_state_ - 1) + " " + std::to_string(repeats_) +

@@ -155,7 +155,7 @@ set_target_properties(ros2_subscriber PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAK
 set(dds_domain 40)
 foreach(case lockstep_matches_in_process transports_agree realtime watchdog_lockstep subtask_switch two_hosts
     nodes_by_hand concurrent_runs commands_in_order plant_memory_flat handshake start_race watchdog_realtime
-    watchdog_by_hand secure ros2_wire)
+    watchdog_by_hand secure ros2_wire start_again)
   add_test(NAME dds_${case} COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/dds_test.sh ${case}
     ${CMAKE_BINARY_DIR}/bin ${PROJECT_SOURCE_DIR} ${dds_domain})
   set_tests_properties(dds_${case} PROPERTIES TIMEOUT 400 SKIP_RETURN_CODE 77)
@@ -172,7 +172,7 @@ if(SUBTASK_SANITIZE)  # AddressSanitizer holds freed memory in quarantine: resid
 endif()
 
 # Recordings (tests/recording_test.sh); each case in its own DDS domain.
-set(recording_domain 80)  # after the dds cases (40..55) and the python, C and Rust ones (60..64), the package (65);
+set(recording_domain 80)  # after the dds cases (40..56) and the python, C and Rust ones (60..64), the package (65);
                           # start_race's spare domains are 100..103
 foreach(case counts_match_steps paused_recorder stalled_recorder killed_recorder bad_input damaged_files foxglove_reader plot_report
     disk_full sim_matches_run)

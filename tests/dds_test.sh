@@ -244,7 +244,7 @@ secure)
       || fail "$who: Fast DDS's errors are not on stderr alone: $(cat "$tmp/$who.out")"
   done
   wait "$anonymous"
-  [ $? -eq 1 ] && grep -q "timed out .* waiting for a plant_node" "$tmp/anonymous.err" \
+  [ $? -eq 4 ] && grep -q "timed out .* waiting for a plant_node" "$tmp/anonymous.err" \
     || fail "without an identity: $(cat "$tmp/anonymous.err")"
   kill -INT "$eavesdropper"
   wait "$eavesdropper"
@@ -453,6 +453,40 @@ grown = max(rss[len(rss) // 12:]) - early
 print(f"plant_node RSS {early} kB at 1/12 of the run, at most {grown} kB more later ({len(rss)} samples)")
 assert grown <= 2048, grown
 PY
+  pass ;;
+
+start_again)
+  # Nodes that do not find each other at start-up exit 4 ("peers not found"), and `subtask run`
+  # starts them again: here the plant waits for a second recorder (dds.recorders=2), which comes
+  # only once the launcher has said it starts the nodes again. That run is the in-process one,
+  # every step recorded; three starts that fail so end the run with exit 1.
+  cfg=$src/configs/paper_sim3.json
+  want=$(sim_hash "$cfg" --set duration=2) || fail "sim"
+  timeout 300 "$bin/subtask" run "$cfg" --set duration=2 --set dds.recorders=2 --set dds.peer_timeout=4 \
+    --session again "${dds[@]}" >"$tmp/run.json" 2>"$tmp/run.err" &
+  launcher=$!
+  children+=("$launcher")
+  wait_until 120 "$launcher" grep -q "starting them again (attempt 2 of 3)" "$tmp/run.err" \
+    || fail "the nodes were not started again: $(cat "$tmp/run.err")"
+  grep -q "plant_node: timed out after .* waiting for the subscribers of joint_state" "$tmp/run.err" \
+    || fail "what the plant waited for: $(cat "$tmp/run.err")"
+  "$bin/subtask" record --config "$cfg" --session again "${dds[@]}" --out "$tmp/again.mcap" 2>"$tmp/rec.err" &
+  recorder=$!
+  children+=("$recorder")
+  wait "$launcher" || fail "the run started again: $(cat "$tmp/run.err")"
+  [ "$(field "$tmp/run.json" "['state_sha256']")" = "$want" ] || fail "the run started again differs from the in-process one"
+  wait "$recorder" || fail "recorder: $(cat "$tmp/rec.err")"
+  "$bin/subtask" info "$tmp/again.mcap" >"$tmp/info.json" || fail "info"
+  /usr/bin/python3 - "$tmp/info.json" <<'PY' || fail "the recording of the run started again"
+import json, sys
+state = [t for t in json.load(open(sys.argv[1]))["topics"] if t["topic"].endswith("/joint_state")][0]
+assert state["count"] == 2001 and state["step_counter"]["missing"] == 0, state
+PY
+  # Nobody comes: three starts, then exit 1.
+  timeout 300 "$bin/subtask" run "$cfg" --set duration=2 --set dds.recorders=2 --set dds.peer_timeout=2 \
+    --session never "${dds[@]}" >/dev/null 2>"$tmp/never.err"
+  [ $? -eq 1 ] && grep -q "starting them again (attempt 3 of 3)" "$tmp/never.err" \
+    && ! grep -q "attempt 4" "$tmp/never.err" || fail "three failed starts: $(cat "$tmp/never.err")"
   pass ;;
 
 handshake)

@@ -128,7 +128,7 @@ void Handshake::refuse_if_other_plant(const msg::NodeAnnounce& a) const {
 bool Handshake::next_announcement(msg::NodeAnnounce& a, Clock::time_point deadline, const std::string& waiting_for) {
   const Wait w = announcements_->take(a, deadline);
   if (w == Wait::timeout) {
-    throw NodeError("timed out after " + std::to_string(config_.dds.peer_timeout) + " s waiting for " + waiting_for);
+    throw PeersNotFound("timed out after " + std::to_string(config_.dds.peer_timeout) + " s waiting for " + waiting_for);
   }
   if (w == Wait::ok) refuse_if_other_plant(a);
   return w == Wait::ok;
@@ -210,7 +210,11 @@ bool Handshake::start_as_plant() {
 
 bool Handshake::start_as_peer() {
   msg::RunStart start;
-  if (!take_next(*start_in_, start, config_.dds, "plant_node", "run_start")) return false;
+  const Wait w = start_in_->take(start, peer_deadline(config_.dds));
+  if (w == Wait::timeout) {
+    throw PeersNotFound("plant_node sent no run_start within " + std::to_string(config_.dds.peer_timeout) + " s");
+  }
+  if (w != Wait::ok) return false;
   const std::vector<std::string> accepted = names(start);
   if (std::find(accepted.begin(), accepted.end(), name_) == accepted.end()) {
     throw NodeError("refused: this session's run already has its " + std::string(role_name(role_)) +

@@ -18,7 +18,7 @@ int run_node(int argc, char** argv, const std::string& name, const std::string& 
              const std::function<int(const runtime::RunConfig&)>& body) {
   CLI::App app(description, name);
   app.footer("Runs until the run ends or SIGINT/SIGTERM. Exit codes: 0 done, 1 failed, 2 bad usage or config,\n"
-             "3 ended in the plant's safe state, 130 interrupted.");
+             "3 ended in the plant's safe state, 4 its peers not found at start-up, 130 interrupted.");
   app.set_version_flag("--version", runtime::version_text(name));
   std::string config_path;
   std::vector<std::string> overrides;
@@ -37,6 +37,9 @@ int run_node(int argc, char** argv, const std::string& name, const std::string& 
     const int code = body(config);
     if (code == kExitInterrupted) std::fprintf(stderr, "%s: interrupted\n", name.c_str());
     return code;
+  } catch (const PeersNotFound& e) {
+    std::fprintf(stderr, "%s: %s\n", name.c_str(), e.what());
+    return kExitNoPeers;
   } catch (const std::exception& e) {
     std::fprintf(stderr, "%s: %s\n", name.c_str(), e.what());
     return kExitFailure;

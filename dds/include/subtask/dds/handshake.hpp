@@ -35,8 +35,8 @@ class Handshake {
   // Call once the node's step endpoints have matched their peers. Announces; then the plant
   // waits for one controller, one trajectory and dds.recorders recorders (within
   // dds.peer_timeout), checks them and publishes RunStart; the controller and trajectory wait
-  // for the plant's RunStart; a recorder returns at once. Throws NodeError for a refused run, a
-  // mismatch or a timeout; false if a stop was requested.
+  // for the plant's RunStart; a recorder returns at once. Throws NodeError for a refused run or a
+  // mismatch, PeersNotFound for a timeout; false if a stop was requested.
   bool start();
 
   const std::string& node_name() const { return name_; }
@@ -47,7 +47,7 @@ class Handshake {
   // Throws NodeError if `a` shows another plant in this session (its own announcement, or a
   // node that names it as its plant).
   void refuse_if_other_plant(const msg::NodeAnnounce& a) const;
-  // The plant's next announcement, checked by refuse_if_other_plant(); NodeError naming
+  // The plant's next announcement, checked by refuse_if_other_plant(); PeersNotFound naming
   // `waiting_for` at the deadline; false if a stop was requested.
   bool next_announcement(msg::NodeAnnounce& a, Clock::time_point deadline, const std::string& waiting_for);
 

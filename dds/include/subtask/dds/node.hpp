@@ -21,8 +21,16 @@ class NodeError : public std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
+// A node that did not find its peers within dds.peer_timeout at start-up, before the run's
+// first step; exit code 4.
+class PeersNotFound : public NodeError {
+ public:
+  using NodeError::NodeError;
+};
+
 using runtime::kExitFailure;
 using runtime::kExitInterrupted;
+using runtime::kExitNoPeers;
 using runtime::kExitOk;
 using runtime::kExitUnsafe;
 using runtime::kExitUsage;
@@ -35,14 +43,14 @@ int run_node(int argc, char** argv, const std::string& name, const std::string& 
 // The deadline peer_timeout from now.
 Clock::time_point peer_deadline(const runtime::DdsConfig& dds);
 
-// Waits until `endpoint` has matched `count` peers; throws NodeError naming `what` on timeout.
-// Returns false if a stop was requested.
+// Waits until `endpoint` has matched `count` peers (at start-up); throws PeersNotFound naming
+// `what` on timeout. Returns false if a stop was requested.
 template <typename Endpoint>
 bool wait_for_peers(Endpoint& endpoint, int count, const runtime::DdsConfig& dds,
                     const std::string& what) {
   const Wait w = endpoint.wait_matched(count, peer_deadline(dds));
   if (w == Wait::timeout) {
-    throw NodeError("timed out after " + std::to_string(dds.peer_timeout) + " s waiting for " + what +
+    throw PeersNotFound("timed out after " + std::to_string(dds.peer_timeout) + " s waiting for " + what +
                     " (matched " + std::to_string(endpoint.matched()) + " of " +
                     std::to_string(count) + ")");
   }
