@@ -52,6 +52,10 @@ int send_command(const CommandOptions& o) {
     std::fprintf(stderr, "subtask set-subtask: %s\n", e.what());
     return runtime::kExitUsage;
   }
+  // A command lives for a second. Over UDP it never opens the run's shared-memory ports: a
+  // process that opens one runs Fast DDS's health check of its listener, which under load
+  // can hold the opener up or, with the listener stalled, remove the port (docs/safety.md).
+  if (config.dds.profile == "loopback") config.dds.profile = "udp_loopback";
   dds::install_stop_handlers();
   try {
     dds::Participant participant(config.dds, "subtask_set_subtask");
