@@ -129,8 +129,8 @@ stalled_recorder)
   # A recorder stopped for 5 s, longer than Fast DDS's own liveness check of a shared-memory
   # port (1 s by default; configs/dds_profiles.xml makes it 10 s) and shorter than this case's
   # lease (30 s, so that discovery does not drop it): it keeps its port (the same file), and
-  # every step is in its file once. With the 1 s check, the run's writers removed the port of
-  # the stopped recorder and made a new one in 3 of 3 such stalls.
+  # every step is in its file once. With the 1 s check this case failed 3 of 3 times (the port
+  # made anew, or the run after it not starting).
   sed 's|<leaseDuration><sec>3</sec>|<leaseDuration><sec>30</sec>|' "$src/configs/dds_profiles.xml" >"$tmp/profiles.xml"
   grep -q '<sec>30</sec>' "$tmp/profiles.xml" || fail "no lease to lengthen in configs/dds_profiles.xml"
   long_lease=(--set "dds.profiles_file=$tmp/profiles.xml")
