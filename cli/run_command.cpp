@@ -161,7 +161,17 @@ int supervise(const runtime::RunConfig& config, const RunOptions& o, bool& kille
         return fail("no step recorded for " + std::to_string(stall_limit) + " s (at step " +
                     std::to_string(recorded) + ")");
       }
-      if (!nodes.children().empty() && nodes.all_exited()) return fail("the nodes ended before the run's final state");
+      if (!nodes.children().empty() && nodes.all_exited()) {
+        // Their last samples may still wait in this process's readers (a launcher on a busy
+        // machine lags behind): take them while they keep coming before calling the run cut
+        // short.
+        for (long before = -1; !done && collector.steps_recorded() != before;) {
+          before = collector.steps_recorded();
+          done = collector.collect(now() + std::chrono::milliseconds(500));
+        }
+        if (!done) return fail("the nodes ended before the run's final state");
+        break;
+      }
     }
   } catch (const std::exception& e) {
     return fail(e.what());
