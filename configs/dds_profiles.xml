@@ -26,8 +26,9 @@
              A recorder stopped or starved for longer (SIGSTOP, a loaded 2-core machine) lost
              its port in 3 of 3 stalls of 4 s, and a launcher stalled so while a set-subtask
              joined once recorded nothing more (docs/safety.md). 10 s is dds.peer_timeout's
-             default: a peer silent that long ends the run anyway. The price: a process opening an idle port may wait up to a third of
-             this once, in the thread that sends to it. -->
+             default: a peer silent that long ends the run anyway. The price: a process
+             opening an idle port may wait up to a third of this once, in the thread that
+             sends to it. -->
         <healthy_check_timeout_ms>10000</healthy_check_timeout_ms>
       </transport_descriptor>
       <transport_descriptor>
