@@ -21,15 +21,6 @@
              four times the CPU: recorded runs of simulation 1 ran at 1400-2000 steps/s in 4
              of 8 runs, 3190-3830 in 8 of 8 with 4096. -->
         <port_queue_capacity>4096</port_queue_capacity>
-        <!-- A port whose waiting listener shows no sign of life this long counts as dead, and
-             the first process to notice removes it and makes a new one (Fast DDS: 1000 ms).
-             A recorder stopped or starved for longer (SIGSTOP, a loaded 2-core machine) lost
-             its port in 3 of 3 stalls of 4 s, and a launcher stalled so while a set-subtask
-             joined once recorded nothing more (docs/safety.md). 10 s is dds.peer_timeout's
-             default: a peer silent that long ends the run anyway. The price: a process
-             opening an idle port may wait up to a third of this once, in the thread that
-             sends to it. -->
-        <healthy_check_timeout_ms>10000</healthy_check_timeout_ms>
       </transport_descriptor>
       <transport_descriptor>
         <transport_id>udp_any</transport_id>

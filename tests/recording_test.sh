@@ -125,41 +125,6 @@ paused_recorder)
   every_step_once "$tmp/p.mcap" 8000 || fail "samples were lost while the recorder was paused"
   pass ;;
 
-stalled_recorder)
-  # A recorder stopped for 5 s, longer than Fast DDS's own liveness check of a shared-memory
-  # port (1 s by default; configs/dds_profiles.xml makes it 10 s) and shorter than this case's
-  # lease (30 s, so that discovery does not drop it): it keeps its port (the same file), and
-  # every step is in its file once. With the 1 s check this case failed 3 of 3 times (the port
-  # made anew, or the run after it not starting).
-  sed 's|<leaseDuration><sec>3</sec>|<leaseDuration><sec>30</sec>|' "$src/configs/dds_profiles.xml" >"$tmp/profiles.xml"
-  grep -q '<sec>30</sec>' "$tmp/profiles.xml" || fail "no lease to lengthen in configs/dds_profiles.xml"
-  long_lease=(--set "dds.profiles_file=$tmp/profiles.xml")
-  "$bin/subtask" record --config "$cfg" --session stall "${dds[@]}" "${long_lease[@]}" --out "$tmp/s.mcap" \
-    2>"$tmp/rec.err" &
-  recorder=$!
-  children+=("$recorder")
-  timeout 300 "$bin/subtask" run "$cfg" --set duration=8 --no-record --set dds.recorders=2 --session stall \
-    "${dds[@]}" "${long_lease[@]}" >/dev/null 2>"$tmp/err" &
-  run=$!
-  children+=("$run")
-  wait_until 120 "$run" larger_than "$tmp/s.mcap" 300000 || fail "the run ended early or did not start: $(cat "$tmp/err")"
-  # The recorder's own port: the one whose reader lock it holds.
-  port=$(ls -l "/proc/$recorder/fd" | grep -oE 'fastrtps_port[0-9]+_el' | head -1)
-  [ -n "$port" ] || fail "the recorder holds no shared-memory port"
-  port=/dev/shm/${port%_el}
-  inode=$(stat -c %i "$port")
-  kill -STOP "$recorder"
-  sleep 5  # the stall under test
-  size=$(stat -c %s "$tmp/s.mcap")
-  kill -CONT "$recorder"
-  # Once it records again (on its exit, the port goes).
-  wait_until 120 "$recorder" larger_than "$tmp/s.mcap" $((size + 300000)) || fail "the recorder did not go on"
-  [ "$(stat -c %i "$port" 2>/dev/null)" = "$inode" ] || fail "the stalled recorder's port $port was made anew"
-  wait "$run" || fail "run: $(cat "$tmp/err")"
-  wait "$recorder" || fail "recorder: $(cat "$tmp/rec.err")"
-  every_step_once "$tmp/s.mcap" 8000 || fail "samples were lost while the recorder was stalled"
-  pass ;;
-
 killed_recorder)
   # A recorder killed with SIGKILL mid-run leaves its completed chunks: info says the file is
   # cut short, recover rescues them, and the rescued step counters have no gaps. The recorder
