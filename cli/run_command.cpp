@@ -163,11 +163,12 @@ int supervise(const runtime::RunConfig& config, const RunOptions& o, bool& kille
       }
       if (!nodes.children().empty() && nodes.all_exited()) {
         // Their last samples may still wait in this process's readers (a launcher on a busy
-        // machine lags behind): take them while they keep coming before calling the run cut
-        // short.
+        // machine lags behind): take them while they keep coming (within kStallGrace of each
+        // other; 500 ms was too short in a CI run) before calling the run cut short.
+        const auto grace = std::chrono::duration_cast<dds::Clock::duration>(std::chrono::duration<double>(kStallGrace));
         for (long before = -1; !done && collector.steps_recorded() != before;) {
           before = collector.steps_recorded();
-          done = collector.collect(now() + std::chrono::milliseconds(500));
+          done = collector.collect(now() + grace);
         }
         if (!done) return fail("the nodes ended before the run's final state");
         break;
