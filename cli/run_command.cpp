@@ -164,13 +164,17 @@ int supervise(const runtime::RunConfig& config, const RunOptions& o, bool& kille
       if (!nodes.children().empty() && nodes.all_exited()) {
         // Their last samples may still wait in this process's readers (a launcher on a busy
         // machine lags behind): take them while they keep coming (within kStallGrace of each
-        // other; 500 ms was too short in a CI run) before calling the run cut short.
+        // other) before calling the run cut short.
         const auto grace = std::chrono::duration_cast<dds::Clock::duration>(std::chrono::duration<double>(kStallGrace));
-        for (long before = -1; !done && collector.steps_recorded() != before;) {
-          before = collector.steps_recorded();
-          done = collector.collect(now() + grace);
+        for (auto last_new = now(); !done && now() - last_new < grace;) {
+          const long before = collector.steps_recorded();
+          done = collector.collect(now() + std::chrono::milliseconds(50));
+          if (collector.steps_recorded() != before) last_new = now();
         }
-        if (!done) return fail("the nodes ended before the run's final state");
+        if (!done) {
+          return fail("the nodes ended before the run's final state (step " + std::to_string(collector.steps_recorded()) +
+                      " has no " + collector.missing() + ")");
+        }
         break;
       }
     }

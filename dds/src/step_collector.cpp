@@ -177,6 +177,19 @@ void StepCollector::record_ready() {
   }
 }
 
+std::string StepCollector::missing() const {
+  std::string topics;
+  const auto add_if_empty = [&](bool empty, const char* topic) {
+    if (empty) topics += (topics.empty() ? "" : ", ") + std::string(topic);
+  };
+  add_if_empty(state_q_.empty(), topic::kJointState);
+  add_if_empty(setpoint_q_.empty(), topic::kTaskSetpoint);
+  add_if_empty(torque_q_.empty(), topic::kJointTorque);
+  add_if_empty(cstatus_q_.empty(), topic::kControllerStatus);
+  add_if_empty(pstatus_q_.empty(), topic::kPlantStatus);
+  return topics;
+}
+
 template <typename Msg>
 bool StepCollector::take(std::deque<Msg>& queue, std::optional<Msg>& last, long k, bool newest, bool wait_first,
                          Msg& out) {

@@ -35,6 +35,11 @@ def run_with(node_command, cfg, local, overrides, session, recorders=1, run_args
     return run.returncode, json.loads(out) if run.returncode == 0 else None, err, node
 
 
+def said(node, err):
+    """What the Python node and `subtask run` wrote on stderr, for a failed assertion."""
+    return f"the node:\n{node.stderr}\nsubtask run:\n{err}"
+
+
 def sim_summary(cfg, overrides):
     return json.loads(subprocess.run([CLI, "sim", cfg, "--quiet"] + set_args(overrides), check=True,
                                      capture_output=True, text=True).stdout)
@@ -43,7 +48,7 @@ def sim_summary(cfg, overrides):
 def test_python_trajectory_node_replaces_the_cpp_one(dds):
     code, summary, err, node = run_with([os.path.join(EXAMPLES, "trajectory_node.py")], config(1),
                                         "plant_node,controller_node", dds, "fig8")
-    assert node.returncode == 0, node.stderr
+    assert node.returncode == 0, said(node, err)
     assert code == 0, err
     assert summary["steps"] == 12000
     assert max(summary["max_abs_error_mm"]) < 0.5, summary["max_abs_error_mm"]
@@ -57,7 +62,7 @@ def test_python_controller_node_gives_the_cpp_bits(dds, name):
     overrides = {**dds, "duration": 4.0}
     code, summary, err, node = run_with([os.path.join(EXAMPLES, "controller_node.py")], cfg,
                                         "plant_node,trajectory_node", overrides, f"ctl_{name}")
-    assert node.returncode == 0, node.stderr
+    assert node.returncode == 0, said(node, err)
     assert code == 0, err
     assert summary["steps"] == 4000
     assert summary["state_sha256"] == sim_summary(cfg, {"duration": 4.0})["state_sha256"]
@@ -103,7 +108,7 @@ def test_lost_and_repeated_step_samples_are_repaired_without_a_trace(dds, tmp_pa
     overrides = {**dds, "duration": 3.0}
     code, summary, err, node = run_with(["-c", LOSSY_CONTROLLER], config(2), "plant_node,trajectory_node",
                                         overrides, "lossy", run_args=("--out", str(tmp_path)))
-    assert node.returncode == 0, node.stderr
+    assert node.returncode == 0, said(node, err)
     assert code == 0, err
     resent = re.search(r"(\d+) states sent again", err)
     assert resent and int(resent.group(1)) >= 2, err
@@ -136,7 +141,7 @@ def test_a_node_that_counts_other_recorders_is_refused_by_name(dds):
     before a recorder matched; the handshake refuses it before step 0, naming the field."""
     code, _, err, node = run_with([os.path.join(EXAMPLES, "trajectory_node.py")], config(1),
                                   "plant_node,controller_node", dds, "count", recorders=0)
-    assert code == 1 and node.returncode == 1, (err, node.stderr)
+    assert code == 1 and node.returncode == 1, said(node, err)
     assert "dds.recorders 0, plant_node" in node.stderr and "dds.recorders 1" in node.stderr, node.stderr
 
 
@@ -146,7 +151,7 @@ def test_a_python_node_that_dies_ends_the_run_naming_its_role(dds):
     overrides = {**dds, "dds.peer_timeout": 3.0}
     code, _, err, node = run_with(["-c", DYING_TRAJECTORY], config(1), "plant_node,controller_node", overrides,
                                   "dies")
-    assert node.returncode == 0, node.stderr
+    assert node.returncode == 0, said(node, err)
     assert code == 3, err
     assert "trajectory_node" in err and "task_setpoint for step 200" in err, err
     assert "the plant went to its safe state (hold)" in err, err
@@ -184,7 +189,7 @@ def test_a_plant_that_hears_no_torque_is_named_by_the_controller(dds):
     reaches it: the controller answers every repeat and, after dds.peer_timeout without a newer
     state (10 s), exits 1 saying so, rather than that the plant sent nothing."""
     code, _, err, node = run_with(["-c", DEAF_PLANT], config(1), "controller_node,trajectory_node", dds, "deaf")
-    assert node.returncode == 0, node.stderr
+    assert node.returncode == 0, said(node, err)
     assert code != 0, err
     said = re.search(r"plant_node sent joint_state 5 (\d+) times more and no newer one within 10\.0+ s: "
                      r"joint_torque 5 does not reach it", err)
@@ -265,6 +270,6 @@ def test_python_plant_node_takes_the_plant_role(dds):
     overrides = {**dds, "duration": 1.0}
     code, summary, err, node = run_with(["-c", PYTHON_PLANT], config(3), "controller_node,trajectory_node",
                                         overrides, "plant")
-    assert node.returncode == 0, node.stderr
+    assert node.returncode == 0, said(node, err)
     assert code == 0, err
     assert summary["steps"] == 1000 and max(summary["max_abs_error_mm"]) < 0.5, summary["max_abs_error_mm"]

@@ -34,6 +34,9 @@ class StepCollector {
   bool collect(Clock::time_point until);
 
   long steps_recorded() const { return next_k_; }
+  // For a message about a run cut short: the topics of which step steps_recorded() has no
+  // sample yet, as "joint_torque, controller_status".
+  std::string missing() const;
   const runtime::SafetyReport& safety() const { return safety_; }
   // Real-time figures from plant_status: p50/p99/max period [us], stale commands, gaps.
   nlohmann::json realtime_summary() const;
