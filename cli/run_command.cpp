@@ -78,10 +78,20 @@ class ProgressLine {
   dds::Clock::time_point shown_{};
 };
 
-// Starts the local nodes, records the run and watches it; sets `killed` if a node died of a
-// signal (its shared memory is then left behind), and `unstarted` if it failed before the first
-// step because the nodes did not find each other.
-int supervise(const runtime::RunConfig& config, const RunOptions& o, bool& killed, bool& unstarted) {
+// How a start of the nodes ended.
+struct Outcome {
+  int code = 0;            // the exit code
+  bool killed = false;     // a node died of a signal (its shared memory is left behind)
+  bool unstarted = false;  // it failed before the first step: the nodes did not find each other
+};
+
+// Starts the local nodes, records the run and watches it.
+Outcome supervise(const runtime::RunConfig& config, const RunOptions& o) {
+  Outcome outcome;
+  const auto ending = [&](int code) {
+    outcome.code = code;
+    return outcome;
+  };
   runtime::RunRecorder summary(config, o.out_dir);
   dds::StepCollector collector(config, summary);
   // One set of readers for the collector and the MCAP file: a second reader process costs
@@ -102,10 +112,10 @@ int supervise(const runtime::RunConfig& config, const RunOptions& o, bool& kille
   const auto fail = [&](const std::string& why) {
     progress.end();
     std::fprintf(stderr, "subtask run: %s\n", why.c_str());
-    killed |= nodes.stop_all(config.dds.peer_timeout + kStopGrace);
-    for (const auto& c : nodes.children()) killed |= c.signal != 0;
+    outcome.killed |= nodes.stop_all(config.dds.peer_timeout + kStopGrace);
+    for (const auto& c : nodes.children()) outcome.killed |= c.signal != 0;
     recorder.finish(dds::peer_deadline(config.dds));
-    return 1;
+    return ending(1);
   };
   auto last_progress = now();
   auto last_flush = now();
@@ -142,7 +152,7 @@ int supervise(const runtime::RunConfig& config, const RunOptions& o, bool& kille
         progress.show(recorded, first_step);
       }
       if (const auto f = nodes.reap(); f && !failed && f->code != dds::kExitUnsafe) {
-        unstarted = recorded == 0 && f->code == dds::kExitNoPeers;
+        outcome.unstarted = recorded == 0 && f->code == dds::kExitNoPeers;
         if (f->name == "plant_node") return fail(f->describe());  // nothing else can stop the arm
         failed = f;
         progress.end();
@@ -153,11 +163,11 @@ int supervise(const runtime::RunConfig& config, const RunOptions& o, bool& kille
       if (done) break;
       if (dds::stop_requested()) {
         fail("interrupted");
-        return dds::kExitInterrupted;
+        return ending(dds::kExitInterrupted);
       }
       if (failed && now() > safe_deadline) return fail(failed->describe());
       if (std::chrono::duration<double>(now() - last_progress).count() > stall_limit) {
-        unstarted = recorded == 0;
+        outcome.unstarted = recorded == 0;
         return fail("no step recorded for " + std::to_string(stall_limit) + " s (at step " +
                     std::to_string(recorded) + ")");
       }
@@ -195,10 +205,10 @@ int supervise(const runtime::RunConfig& config, const RunOptions& o, bool& kille
   nlohmann::json extra{{"mode", config.mode}, {"dds_profile", config.dds.profile}};
   if (config.mode == "realtime") extra["realtime"] = collector.realtime_summary();
   std::cout << summary.finish(wall, safety, extra).dump(2) << "\n";
-  if (safety.ok()) return 0;
+  if (safety.ok()) return ending(0);
   std::fprintf(stderr, "subtask run: %s%s\n", safety.describe().c_str(),
                failed ? ("; " + failed->describe()).c_str() : "");
-  return dds::kExitUnsafe;
+  return ending(dds::kExitUnsafe);
 }
 
 int launch(RunOptions o) {
@@ -223,10 +233,9 @@ int launch(RunOptions o) {
   // Nodes started elsewhere cannot be started again from here.
   const bool all_local = std::set<std::string>(o.local.begin(), o.local.end()).size() == 3;
   for (int attempt = 1;; ++attempt) {
-    bool killed = false, unstarted = false;
-    const int code = supervise(config, o, killed, unstarted);
-    if (killed) clean_shared_memory(config.dds.domain);
-    if (!unstarted || !all_local || attempt == kStartAttempts || dds::stop_requested()) return code;
+    const Outcome outcome = supervise(config, o);
+    if (outcome.killed) clean_shared_memory(config.dds.domain);
+    if (!outcome.unstarted || !all_local || attempt == kStartAttempts || dds::stop_requested()) return outcome.code;
     std::fprintf(stderr, "subtask run: the nodes did not find each other; starting them again (attempt %d of %d)\n",
                  attempt + 1, kStartAttempts);
   }
