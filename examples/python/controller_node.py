@@ -10,13 +10,12 @@ state stream (state_sha256) as with the C++ controller_node.
 
 It does not take run-time commands (controller_command); the C++ node does.
 """
-import sys
 import time
 
 import numpy as np
 
 import subtask
-from subtask.node import PeerError, parse_args, take_step
+from subtask.node import PeerError, parse_args, run, take_step
 
 
 def main():
@@ -59,7 +58,4 @@ def main():
 
 
 if __name__ == "__main__":
-    try:
-        main()
-    except (RuntimeError, ValueError) as e:
-        sys.exit(f"controller_node.py: {e}")
+    run(main, "controller_node.py")

@@ -10,12 +10,11 @@ It keeps task_setpoint up to WINDOW steps ahead of the newest joint_state, as th
 and stops after the final state (joint_state.last).
 """
 import math
-import sys
 
 import numpy as np
 
 import subtask
-from subtask.node import PeerError, parse_args
+from subtask.node import PeerError, parse_args, run
 
 WINDOW = 64        # steps written ahead; below the step topics' 1024-sample history
 WIDTH = 0.05       # half the eight's width, along y_B [m]
@@ -66,7 +65,4 @@ def main():
 
 
 if __name__ == "__main__":
-    try:
-        main()
-    except (RuntimeError, ValueError) as e:
-        sys.exit(f"trajectory_node.py: {e}")
+    run(main, "trajectory_node.py")

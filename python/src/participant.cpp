@@ -164,8 +164,8 @@ class Participant {
 
   // The start handshake as `role`: waits until each step endpoint made so far has matched its
   // peers (a writer: step_subscribers(), a reader: its one publisher), then announces and waits
-  // for the plant's RunStart (as plant: for the other nodes). Raises RuntimeError for a refused
-  // run, a mismatch or a timeout.
+  // for the plant's RunStart (as plant: for the other nodes). Raises PeersNotFound (a
+  // RuntimeError) for a timeout, RuntimeError for a refused run or a mismatch.
   void announce(const std::string& role_name) {
     open();
     if (handshake_) throw std::runtime_error("this participant has announced already");
@@ -174,7 +174,7 @@ class Participant {
       if (!dds::is_step_topic(e->topic())) continue;
       const int count = e->is_writer() ? dds::step_subscribers(e->topic(), config_.dds) : 1;
       if (!e->wait_for_matches(count, config_.dds.peer_timeout)) {
-        throw std::runtime_error("timed out after " + std::to_string(config_.dds.peer_timeout) + " s waiting for " +
+        throw dds::PeersNotFound("timed out after " + std::to_string(config_.dds.peer_timeout) + " s waiting for " +
                                  std::to_string(count) + " peer(s) of its " + e->topic() +
                                  (e->is_writer() ? " writer" : " reader") + " (matched " +
                                  std::to_string(e->matched()) + ")");
@@ -246,6 +246,7 @@ class Participant {
 
 void bind_participant(py::module_& m) {
   py::register_exception<dds::DdsError>(m, "DdsError", PyExc_RuntimeError);
+  py::register_exception<dds::PeersNotFound>(m, "PeersNotFound", PyExc_RuntimeError);
   py::class_<Reader, std::shared_ptr<Reader>>(m, "Reader", "A reader of one topic; made by Participant.reader().")
       .def("take", &Reader::take, py::arg("timeout") = py::none(),
            R"(The oldest sample not yet taken, as a dict (one entry per IDL field; sequences of reals as
@@ -276,7 +277,8 @@ Participant(config, session=None, set={}, name="python")
 p.reader(topic) / p.writer(topic): endpoints on a project topic (joint_state, joint_torque,
 task_setpoint, controller_status, plant_status, controller_command, applied_command), with
 the C++ nodes' QoS. p.announce(role): the start handshake as plant_node, controller_node,
-trajectory_node or recorder, once the endpoints are made. p.run: dt, steps, q0, ... of the
+trajectory_node or recorder, once the endpoints are made; PeersNotFound if the peers do not
+show up within dds.peer_timeout (a node then exits 4: subtask.node.run). p.run: dt, steps, q0, ... of the
 config. Use it as a context manager (or call close()): closing waits, as the nodes do, until
 every sample written is acknowledged.)")
       .def(py::init<const std::string&, const std::optional<std::string>&, const py::dict&, const std::string&>(),

@@ -5,10 +5,11 @@ simulate() (a whole run in this process, as `subtask sim`), Recording (an MCAP r
 numpy arrays) and Participant (DDS with the C++ nodes' QoS and start handshake, to take any
 node's role) come from the C++ core underneath. Arrays are numpy float64, expressed in the
 arm's base frame B, SI units (m, rad, s, N m). Bad input raises ValueError with the core's
-message; a run or DDS failure raises RuntimeError.
+message; a run or DDS failure raises RuntimeError, and PeersNotFound (a RuntimeError) when
+Participant.announce() finds no peers within dds.peer_timeout.
 """
-from ._core import (ConfigError, Controller, DdsError, DecodeError, Model, ModelError, Participant, Reader,
-                    Recording, RecordingError, Writer, simulate, subtasks)
+from ._core import (ConfigError, Controller, DdsError, DecodeError, Model, ModelError, Participant, PeersNotFound,
+                    Reader, Recording, RecordingError, Writer, simulate, subtasks)
 
 __all__ = ["ConfigError", "Controller", "DdsError", "DecodeError", "Model", "ModelError", "Participant",
-           "Reader", "Recording", "RecordingError", "Writer", "simulate", "subtasks"]
+           "PeersNotFound", "Reader", "Recording", "RecordingError", "Writer", "simulate", "subtasks"]

@@ -2,11 +2,29 @@
 (CONFIG, --session, --set key.path=value) and their lockstep rule for taking step samples."""
 import argparse
 import json
+import sys
 import time
+
+from ._core import PeersNotFound
+
+EXIT_NO_PEERS = 4  # the C++ nodes' exit code for peers not found at start-up (nothing has moved)
 
 
 class PeerError(RuntimeError):
     """A peer fell silent or lost samples; the message names the peer and the topic."""
+
+
+def run(main, name):
+    """Calls main() and ends the process as the C++ nodes end: an error's message on stderr as
+    "NAME: ...", with exit code 4 (EXIT_NO_PEERS) for PeersNotFound, so that `subtask run`
+    starts its own nodes again, and 1 for any other RuntimeError or ValueError."""
+    try:
+        main()
+    except PeersNotFound as e:
+        print(f"{name}: {e}", file=sys.stderr)
+        sys.exit(EXIT_NO_PEERS)
+    except (RuntimeError, ValueError) as e:
+        sys.exit(f"{name}: {e}")
 
 
 def parse_args(description, argv=None):

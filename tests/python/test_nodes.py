@@ -145,6 +145,15 @@ def test_a_node_that_counts_other_recorders_is_refused_by_name(dds):
     assert "dds.recorders 0, plant_node" in node.stderr and "dds.recorders 1" in node.stderr, node.stderr
 
 
+def test_a_python_node_without_peers_exits_4(dds):
+    """As the C++ nodes do: a node whose peers never show up names what it waited for and exits
+    4 (nothing has moved), which tells a launcher to start it again."""
+    node = subprocess.run([sys.executable, os.path.join(EXAMPLES, "trajectory_node.py"), config(1), "--session", "alone"] +
+                          set_args({**dds, "dds.peer_timeout": 1.0}), capture_output=True, text=True, timeout=DEADLINE)
+    assert node.returncode == 4, node.stderr
+    assert node.stderr.startswith("trajectory_node.py: timed out after 1.0"), node.stderr
+
+
 def test_a_python_node_that_dies_ends_the_run_naming_its_role(dds):
     """The controller names the silent trajectory; the plant, left without torques, holds the
     arm, and the run exits 3 (the safe state)."""
