@@ -278,9 +278,9 @@ p.reader(topic) / p.writer(topic): endpoints on a project topic (joint_state, jo
 task_setpoint, controller_status, plant_status, controller_command, applied_command), with
 the C++ nodes' QoS. p.announce(role): the start handshake as plant_node, controller_node,
 trajectory_node or recorder, once the endpoints are made; PeersNotFound if the peers do not
-show up within dds.peer_timeout (a node then exits 4: subtask.node.run). p.run: dt, steps, q0, ... of the
-config. Use it as a context manager (or call close()): closing waits, as the nodes do, until
-every sample written is acknowledged.)")
+show up within dds.peer_timeout (a node then exits 4: subtask.node.run). p.run: dt, steps,
+q0, ... of the config. Use it as a context manager (or call close()): closing waits, as the
+nodes do, until every sample written is acknowledged.)")
       .def(py::init<const std::string&, const std::optional<std::string>&, const py::dict&, const std::string&>(),
            py::arg("config"), py::arg("session") = py::none(), py::arg("set") = py::dict(),
            py::arg("name") = "python")
