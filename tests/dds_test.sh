@@ -516,6 +516,8 @@ handshake)
     task=position task=pose
   # A second trajectory_node (another radius) joining a running run is refused by name, and the
   # run goes on with its own: the in-process state_sha256. (8 s: still running at the end.)
+  # The refused nodes join over UDP, as set-subtask does: one that opens the running nodes'
+  # shared-memory ports can cost them their ports under load (docs/safety.md).
   want=$(sim_hash "$cfg" --set duration=8) || fail "sim"
   timeout 300 "$bin/subtask" run "$cfg" --set duration=8 --session dup "${dds[@]}" >"$tmp/run.json" 2>"$tmp/run.err" &
   launcher=$!
@@ -523,11 +525,13 @@ handshake)
   # Once a command is applied, the run is under way (none -> none changes nothing).
   timeout 60 "$bin/subtask" set-subtask none --config "$cfg" --session dup "${dds[@]}" >/dev/null 2>"$tmp/set.err" \
     || fail "the run did not start: $(cat "$tmp/set.err" "$tmp/run.err")"
-  timeout 60 "$bin/trajectory_node" --config "$cfg" --session dup --set trajectory.radius=0.1 "${dds[@]}" 2>"$tmp/t2.err"
+  timeout 60 "$bin/trajectory_node" --config "$cfg" --session dup --set trajectory.radius=0.1 "${dds[@]}" \
+    --set dds.profile=udp_loopback 2>"$tmp/t2.err"
   [ $? -eq 1 ] && grep -q "refused: this session's run already has its trajectory" "$tmp/t2.err" \
     || fail "the second trajectory_node was not refused: $(cat "$tmp/t2.err")"
   # So is a second plant_node, which would otherwise publish states into the run.
-  timeout 60 "$bin/plant_node" --config "$cfg" --session dup --set duration=8 "${dds[@]}" 2>"$tmp/p2.err"
+  timeout 60 "$bin/plant_node" --config "$cfg" --session dup --set duration=8 "${dds[@]}" --set dds.profile=udp_loopback \
+    2>"$tmp/p2.err"
   [ $? -eq 1 ] && grep -qE "refused: (this session's run already has its plant|another plant_node \(plant_node)" "$tmp/p2.err" \
     || fail "the second plant_node was not refused: $(cat "$tmp/p2.err")"
   wait $launcher || fail "the run: $(cat "$tmp/run.err")"
