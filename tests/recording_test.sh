@@ -13,24 +13,30 @@ trap 'for p in "${children[@]}"; do kill -9 "$p" 2>/dev/null; done; rm -rf "$tmp
 case_topics "$bin" "$case_name" "$domain"
 cfg=$src/configs/paper_sim3.json
 
+# every_step_once FILE STEPS: whether the recording FILE of a run of STEPS steps holds each
+# step's samples once (joint_state one more: the final state), and no controller_command.
+every_step_once() {
+  "$bin/subtask" info "$1" >"$tmp/info.json" || return 1
+  /usr/bin/python3 - "$tmp/info.json" "$2" <<'PY'
+import json, sys
+steps = int(sys.argv[2])
+info = json.load(open(sys.argv[1]))
+counts = {t["topic"].split("/")[-1]: t for t in info["topics"]}
+assert counts["joint_state"]["count"] == steps + 1, counts["joint_state"]
+for topic in ("joint_torque", "task_setpoint", "controller_status", "plant_status"):
+    assert counts[topic]["count"] == steps, counts[topic]
+    assert counts[topic]["step_counter"] == {"first": 0, "last": steps - 1, "missing": 0, "repeated": 0}, counts[topic]
+assert counts["controller_command"]["count"] == 0
+print("recorded", info["messages"], "messages in", info["chunks"], "chunks")
+PY
+}
+
 case $case_name in
 counts_match_steps)
   # Every message published in lockstep is in the file: counts equal the published steps.
   timeout 300 "$bin/subtask" run "$cfg" --set duration=3 --out "$tmp/run" "${dds[@]}" >/dev/null 2>"$tmp/err" \
     || fail "run: $(cat "$tmp/err")"
-  "$bin/subtask" info "$tmp/run/run.mcap" >"$tmp/info.json" || fail "info"
-  /usr/bin/python3 - "$tmp/info.json" <<'PY' || fail "counts"
-import json, sys
-info = json.load(open(sys.argv[1]))
-counts = {t["topic"].split("/")[-1]: t for t in info["topics"]}
-assert counts["joint_state"]["count"] == 3001, counts["joint_state"]   # steps + the final state
-for topic in ("joint_torque", "task_setpoint", "controller_status", "plant_status"):
-    t = counts[topic]
-    assert t["count"] == 3000, t
-    assert t["step_counter"] == {"first": 0, "last": 2999, "missing": 0, "repeated": 0}, t
-assert counts["controller_command"]["count"] == 0
-print("recorded", info["messages"], "messages in", info["chunks"], "chunks")
-PY
+  every_step_once "$tmp/run/run.mcap" 3000 || fail "counts"
   pass ;;
 
 disk_full)
@@ -107,15 +113,7 @@ paused_recorder)
   kill -CONT "$recorder"
   wait "$run" || fail "run: $(cat "$tmp/err")"
   wait "$recorder" || fail "recorder: $(cat "$tmp/rec.err")"
-  "$bin/subtask" info "$tmp/p.mcap" >"$tmp/info.json" || fail "info"
-  /usr/bin/python3 - "$tmp/info.json" <<'PY' || fail "samples were lost while the recorder was paused"
-import json, sys
-counts = {t["topic"].split("/")[-1]: t for t in json.load(open(sys.argv[1]))["topics"]}
-assert counts["joint_state"]["count"] == 8001, counts["joint_state"]
-for topic in ("joint_torque", "task_setpoint", "controller_status", "plant_status"):
-    assert counts[topic]["count"] == 8000, counts[topic]
-    assert counts[topic]["step_counter"] == {"first": 0, "last": 7999, "missing": 0, "repeated": 0}, counts[topic]
-PY
+  every_step_once "$tmp/p.mcap" 8000 || fail "samples were lost while the recorder was paused"
   pass ;;
 
 killed_recorder)
