@@ -1,7 +1,8 @@
 // The DDS loop against its parts, and recording, measured in one run:
 //   - lockstep steps per second of the three node processes alone (default profile), and of
 //     `subtask run` without and with run.mcap (every topic recorded), and with DDS Security
-//     (authentication, access control, encryption; not recorded), medians of three,
+//     (authentication, access control, encryption; not recorded), medians of three, with the
+//     CPU each took a step (all its processes) and the steps/s that CPU alone would allow,
 //   - the recorder's throughput: small samples per second it takes in from several writers
 //     that never wait on it, as fast as they can and paced at 50,000/s, and how many were lost,
 //   - the bare round trip between two processes (joint_state out, joint_torque back, the
@@ -23,6 +24,7 @@
 #include <cstdio>
 #include <nlohmann/json.hpp>
 #include <regex>
+#include <sys/resource.h>
 #include <sys/wait.h>
 #include <unistd.h>
 #include <vector>
@@ -223,18 +225,31 @@ double controller_us(int steps) {
   return std::chrono::duration<double, std::micro>(Clock::now() - start).count() / steps;
 }
 
-// The plant's "(N steps/s" from a lockstep run's output; throws with the output otherwise.
-double steps_per_s(const std::string& cmd) {
+// A lockstep run's pace and what it cost the machine.
+struct Lockstep {
+  double steps_per_s = 0.0;      // the plant's "(N steps/s", from step 0 to its final state
+  double cpu_us_per_step = 0.0;  // user + system CPU of every process of the run, from start to
+                                 // exit (start-up included), over its steps [us]
+};
+
+// Runs `cmd` (a lockstep run of `steps` steps) and reads its plant's "(N steps/s"; throws with
+// the output otherwise. The CPU is what the shell and the processes it waited for used.
+Lockstep lockstep(const std::string& cmd, long steps) {
+  rusage before{}, after{};
+  getrusage(RUSAGE_CHILDREN, &before);
   FILE* out = popen(cmd.c_str(), "r");
   std::string text;
   char buf[512];
   while (fgets(buf, sizeof buf, out)) text += buf;
   pclose(out);
+  getrusage(RUSAGE_CHILDREN, &after);
   std::smatch m;
   if (!std::regex_search(text, m, std::regex(R"(\(([0-9.]+) steps/s)"))) {
     throw std::runtime_error("the lockstep run failed:\n" + text);
   }
-  return std::stod(m[1]);
+  const auto seconds = [](const timeval& t) { return static_cast<double>(t.tv_sec) + 1e-6 * static_cast<double>(t.tv_usec); };
+  const double cpu = seconds(after.ru_utime) - seconds(before.ru_utime) + seconds(after.ru_stime) - seconds(before.ru_stime);
+  return {std::stod(m[1]), 1e6 * cpu / static_cast<double>(steps)};
 }
 
 std::string run_sets(long steps, int domain) {
@@ -242,25 +257,35 @@ std::string run_sets(long steps, int domain) {
          " --set dds.prefix=bench/";
 }
 
-// Lockstep steps per second of the three node processes alone, started by hand.
-double nodes_steps_per_s(long steps, int domain) {
+// The three node processes alone, started by hand.
+Lockstep nodes_lockstep(long steps, int domain) {
   const std::string bin = SUBTASK_BIN_DIR;
   const std::string args = " --config " SUBTASK_SOURCE_DIR "/configs/paper_sim1.json" + run_sets(steps, domain);
-  return steps_per_s("(" + bin + "/plant_node" + args + " & " + bin + "/controller_node" + args + " >/dev/null & " +
-                     bin + "/trajectory_node" + args + " & wait) 2>&1");
+  return lockstep("(" + bin + "/plant_node" + args + " & " + bin + "/controller_node" + args + " >/dev/null & " +
+                  bin + "/trajectory_node" + args + " & wait) 2>&1", steps);
 }
 
-// Lockstep steps per second of `subtask run` (the main job's path: the nodes and the launcher,
-// which collects every step and, when `recorded`, writes every topic to run.mcap), with
-// DDS Security when `security` names the folder of `subtask security init`.
-double run_steps_per_s(long steps, int domain, bool recorded, const std::string& security = "") {
+// `subtask run` (the main job's path: the nodes and the launcher, which collects every step
+// and, when `recorded`, writes every topic to run.mcap), with DDS Security when `security`
+// names the folder of `subtask security init`.
+Lockstep run_lockstep(long steps, int domain, bool recorded, const std::string& security = "") {
   const std::string out = "/tmp/dds_bench_run_" + std::to_string(getpid());
-  const double rate = steps_per_s(std::string(SUBTASK_BIN_DIR) + "/subtask run " SUBTASK_SOURCE_DIR
-                                  "/configs/paper_sim1.json --out " + out + (recorded ? "" : " --no-record") +
-                                  (security.empty() ? "" : " --set dds.security=" + security) +
-                                  run_sets(steps, domain) + " 2>&1 >/dev/null");
+  const Lockstep run = lockstep(std::string(SUBTASK_BIN_DIR) + "/subtask run " SUBTASK_SOURCE_DIR
+                                "/configs/paper_sim1.json --out " + out + (recorded ? "" : " --no-record") +
+                                (security.empty() ? "" : " --set dds.security=" + security) +
+                                run_sets(steps, domain) + " 2>&1 >/dev/null", steps);
   std::filesystem::remove_all(out);
-  return rate;
+  return run;
+}
+
+// Medians of each figure over `runs`.
+Lockstep median(const std::vector<Lockstep>& runs) {
+  std::vector<double> rates, cpu;
+  for (const Lockstep& r : runs) {
+    rates.push_back(r.steps_per_s);
+    cpu.push_back(r.cpu_us_per_step);
+  }
+  return {median(rates), median(cpu)};
 }
 
 struct Intake {
@@ -377,16 +402,20 @@ int main(int argc, char** argv) {
     if (std::system((std::string(SUBTASK_BIN_DIR) + "/subtask security init " + security + " 2>/dev/null").c_str()) != 0) {
       throw std::runtime_error("subtask security init failed");
     }
-    std::vector<double> nodes_rates, run_rates, recorded_rates, secure_rates;
+    std::vector<Lockstep> nodes_runs, plain_runs, recorded_runs, secure_runs;
     for (int i = 0; i < 3; ++i) {
-      nodes_rates.push_back(nodes_steps_per_s(steps, 72));
-      run_rates.push_back(run_steps_per_s(steps, 73, false));
-      recorded_rates.push_back(run_steps_per_s(steps, 74, true));
-      secure_rates.push_back(run_steps_per_s(steps, 76, false, security));
+      nodes_runs.push_back(nodes_lockstep(steps, 72));
+      plain_runs.push_back(run_lockstep(steps, 73, false));
+      recorded_runs.push_back(run_lockstep(steps, 74, true));
+      secure_runs.push_back(run_lockstep(steps, 76, false, security));
     }
     std::filesystem::remove_all(security);
-    const double nodes_rate = median(nodes_rates), run_rate = median(run_rates), recorded_rate = median(recorded_rates);
-    const double secure_rate = median(secure_rates);
+    const Lockstep nodes = median(nodes_runs), plain = median(plain_runs), recorded = median(recorded_runs);
+    const double nodes_rate = nodes.steps_per_s, run_rate = plain.steps_per_s, recorded_rate = recorded.steps_per_s;
+    const double secure_rate = median(secure_runs).steps_per_s;
+    // Steps/s if the run's CPU were its only limit: every core busy with it.
+    const double cores = std::thread::hardware_concurrency();
+    const auto ceiling = [&](const Lockstep& l) { return cores * 1e6 / l.cpu_us_per_step; };
     constexpr int kSamples = 200000;
     constexpr double kPacedRate = 50000;  // the goal [messages/s]
     const Intake intake = recorder_throughput(75, kSamples);
@@ -396,6 +425,10 @@ int main(int argc, char** argv) {
     const long lost = kSamples - static_cast<long>(intake.recorded);
     nlohmann::json line{{"nodes_steps_per_s", nodes_rate}, {"nodes_step_us", per_step},
                         {"run_steps_per_s", run_rate}, {"run_recorded_steps_per_s", recorded_rate},
+                        {"nodes_cpu_us_per_step", nodes.cpu_us_per_step}, {"run_cpu_us_per_step", plain.cpu_us_per_step},
+                        {"run_recorded_cpu_us_per_step", recorded.cpu_us_per_step}, {"cores", cores},
+                        {"run_cpu_ceiling_steps_per_s", ceiling(plain)},
+                        {"run_recorded_cpu_ceiling_steps_per_s", ceiling(recorded)},
                         {"recording_slowdown", 1.0 - recorded_rate / run_rate},
                         {"run_secure_steps_per_s", secure_rate}, {"secure_over_plain", secure_rate / run_rate},
                         {"recorder_messages_per_s", intake.recorder_per_s},
@@ -416,6 +449,9 @@ int main(int argc, char** argv) {
                 "controller)\n", nodes_rate, per_step, per_step / parts);
     std::printf("subtask run: %.0f steps/s; every topic recorded: %.0f steps/s (%.1f %% slower)\n", run_rate,
                 recorded_rate, 100.0 * (1.0 - recorded_rate / run_rate));
+    std::printf("CPU a step, every process: nodes alone %.0f us, subtask run %.0f us, recorded %.0f us (on %.0f "
+                "cores at most %.0f and %.0f steps/s)\n", nodes.cpu_us_per_step, plain.cpu_us_per_step,
+                recorded.cpu_us_per_step, cores, ceiling(plain), ceiling(recorded));
     std::printf("subtask run with DDS Security (authenticated, access-controlled, encrypted): %.0f steps/s "
                 "(%.2f x plain)\n", secure_rate, secure_rate / run_rate);
     std::printf("recorder: %.0f messages/s from 4 writers (which wrote %.0f/s), %ld of %d lost\n",
