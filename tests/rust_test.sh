@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # The Rust controller node (rust/subtask/examples/controller_node.rs) in place of the C++ one in
 # lockstep runs, the pose task's too: every step, and the in-process run's state_sha256 (the
-# same C++ update runs underneath).  usage: rust_test.sh BUILD_DIR SOURCE_DIR DOMAIN
+# same C++ update runs underneath); alone, it exits 4 (no peers).  usage: rust_test.sh BUILD_DIR SOURCE_DIR DOMAIN
 set -uo pipefail
 build=$1
 src=$2
@@ -34,4 +34,12 @@ for n in paper_sim2 paper_sim3 pose_sim3; do
   [ "$a" = "$b" ] || fail "$n: in-process $a, with the Rust controller $b"
   echo "$n: the Rust controller node gives the in-process state_sha256 $a"
 done
+# Alone, it finds no peers: exit 4 (EXIT_NO_PEERS) as the C++ nodes, so `subtask run` would
+# start it again, naming what it waited for.
+timeout 60 $runner "$node" "$src/configs/paper_sim1.json" --session rustalone --set dds.peer_timeout=1 "${dds[@]}" \
+  2>"$tmp/alone.err"
+code=$?
+[ "$code" = 4 ] || fail "the Rust node without peers exited $code, not 4: $(cat "$tmp/alone.err")"
+grep -q "timed out waiting for the peers of its joint_state" "$tmp/alone.err" || fail "alone: $(cat "$tmp/alone.err")"
+echo "without peers: exit 4"
 echo "1 passed, 0 failed"

@@ -13,7 +13,7 @@
 //! It does not take run-time commands (controller_command); the C++ node does.
 use std::process::exit;
 
-use subtask::{Error, Node};
+use subtask::{Error, ErrorKind, Node, EXIT_NO_PEERS};
 
 const USAGE: &str = "usage: controller_node CONFIG [--session NAME] [--set key.path=value]...";
 
@@ -43,17 +43,36 @@ fn main() {
             exit(2);
         }
     };
-    if let Err(e) = run(&config, session.as_deref(), &sets) {
-        eprintln!("controller_node (Rust): {}", e);
-        exit(1);
+    match run(&config, session.as_deref(), &sets) {
+        Ok(()) => {}
+        Err(Failure::NoPeers(e)) => {
+            eprintln!("controller_node (Rust): {}", e);
+            exit(EXIT_NO_PEERS);
+        }
+        Err(Failure::Run(e)) => {
+            eprintln!("controller_node (Rust): {}", e);
+            exit(1);
+        }
     }
 }
 
-fn run(config: &str, session: Option<&str>, sets: &[String]) -> Result<(), Error> {
+/// How a run ended early: its peers never showed up (exit 4), or anything else (exit 1).
+enum Failure {
+    NoPeers(Error),
+    Run(Error),
+}
+
+impl From<Error> for Failure {
+    fn from(e: Error) -> Failure {
+        Failure::Run(e)
+    }
+}
+
+fn run(config: &str, session: Option<&str>, sets: &[String]) -> Result<(), Failure> {
     let mut node = Node::open(config, session, sets, "controller_node")?;
     let mut controller = node.controller()?;
     let info = node.run_info()?;
-    node.start()?;
+    node.start().map_err(|e| if e.kind == ErrorKind::Timeout { Failure::NoPeers(e) } else { Failure::Run(e) })?;
     let mut tau = vec![0.0; info.q0.len()];
     let mut answered_t = 0.0; // the time of the state answered last (step k - 1)
     for k in 0..=info.steps {
@@ -67,7 +86,7 @@ fn run(config: &str, session: Option<&str>, sets: &[String]) -> Result<(), Error
                 node.write_joint_torque(k - 1, answered_t, &tau)?;
                 continue;
             }
-            return Err(lost("joint_state", state.k, k));
+            return Err(lost("joint_state", state.k, k).into());
         };
         if state.last {
             return Ok(());
@@ -78,7 +97,7 @@ fn run(config: &str, session: Option<&str>, sets: &[String]) -> Result<(), Error
                 break sp;
             }
             if sp.k > k {
-                return Err(lost("task_setpoint", sp.k, k));
+                return Err(lost("task_setpoint", sp.k, k).into());
             }
         };
         controller.update_setpoint_into(&state.q, &state.qd, &setpoint, &mut tau)?;
@@ -86,12 +105,12 @@ fn run(config: &str, session: Option<&str>, sets: &[String]) -> Result<(), Error
         answered_t = state.t;
         node.write_controller_status(k, state.t, &controller)?;
     }
-    Err(Error { kind: subtask::ErrorKind::Failed, message: "the plant sent more states than the run has steps".into() })
+    Err(Error { kind: ErrorKind::Failed, message: "the plant sent more states than the run has steps".into() }.into())
 }
 
 fn lost(topic: &str, got: i64, expected: i64) -> Error {
     Error {
-        kind: subtask::ErrorKind::Failed,
+        kind: ErrorKind::Failed,
         message: format!("{} {} arrived while step {} was expected: samples were lost", topic, got, expected),
     }
 }

@@ -27,3 +27,8 @@ pub use error::{Error, ErrorKind};
 pub use model::Model;
 pub use node::{JointState, JointTorque, Node, RunInfo};
 pub use setpoint::{PoseSetpoint, TaskSetpoint};
+
+/// The exit code of a node whose peers did not show up at start-up (`Node::start` failed with
+/// `ErrorKind::Timeout`; nothing has moved): `subtask run` starts its nodes again for it, as
+/// for the C++ nodes and Python's `subtask.node.EXIT_NO_PEERS`. Any other failure exits 1.
+pub const EXIT_NO_PEERS: i32 = 4;

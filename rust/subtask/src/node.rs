@@ -85,7 +85,9 @@ impl Node {
         Ok(node)
     }
 
-    /// Waits for the peers of its topics, then runs the start handshake.
+    /// Waits for the peers of its topics, then runs the start handshake. An error of kind
+    /// `ErrorKind::Timeout` means a peer did not show up within dds.peer_timeout: nothing has
+    /// moved, and a node then exits with `EXIT_NO_PEERS` as the C++ nodes do.
     pub fn start(&mut self) -> Result<(), Error> {
         // SAFETY: a live handle.
         check(unsafe { sys::subtask_node_start(self.raw) })
