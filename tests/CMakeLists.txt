@@ -135,6 +135,9 @@ endif()
 subtask_test(config_test config_test.cpp)
 target_link_libraries(config_test PRIVATE subtask::runtime)
 
+subtask_test(step_collector_test step_collector_test.cpp)
+target_link_libraries(step_collector_test PRIVATE subtask::dds)
+
 # Only the plant links Simbody: the controller and trajectory nodes know a plant by its topics.
 add_test(NAME nodes_link_simbody_only_in_the_plant COMMAND bash -c
   "ldd $<TARGET_FILE:plant_node> | grep -q libSimTK && ! ldd $<TARGET_FILE:controller_node> $<TARGET_FILE:trajectory_node> | grep libSimTK")

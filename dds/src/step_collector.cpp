@@ -140,15 +140,12 @@ void StepCollector::record_ready() {
     }
     if (!front_is(pstatus_q_, next_k_, "plant_status")) return;  // the rest of step k is on its way
     const msg::PlantStatus& ps = pstatus_q_.front();
-    // A lockstep step has all of its samples; realtime and safe-state steps take the newest, as
-    // do the last steps of a run that ended in the safe state (a node that died before it may
-    // have taken samples with it).
-    const bool newest = realtime_ || ps.safe_state().size() != 0 || (final_seen_ && tripped_seen_);
+    const bool safe = ps.safe_state().size() != 0;
+    const bool newest = takes_newest(safe);
     msg::TaskSetpoint setpoint;
     msg::JointTorque torque;
     msg::ControllerStatus cstatus;
-    // A realtime plant waits for the controller's first answer before its clock starts.
-    const bool first_answer_due = realtime_ && ps.safe_state().size() == 0;
+    const bool first_answer_due = waits_first_answer(safe);
     if (!newest && !(front_is(setpoint_q_, next_k_, "task_setpoint") && front_is(torque_q_, next_k_, "joint_torque") &&
                      front_is(cstatus_q_, next_k_, "controller_status"))) {
       return;  // the rest of step k is on its way
@@ -177,16 +174,29 @@ void StepCollector::record_ready() {
   }
 }
 
+bool StepCollector::takes_newest(bool safe_state) const {
+  return realtime_ || safe_state || (final_seen_ && tripped_seen_);
+}
+
+bool StepCollector::waits_first_answer(bool safe_state) const { return realtime_ && !safe_state; }
+
 std::string StepCollector::missing() const {
+  // What record_ready() waits for at step next_k_: its state and plant status, and the
+  // controller's samples unless the step takes the newest (then only a realtime plant's first
+  // answer). Before its plant status has come, a step is in the safe state if the plant has
+  // tripped: the safe state latches.
+  const bool safe = pstatus_q_.empty() ? tripped_seen_ : pstatus_q_.front().safe_state().size() != 0;
+  const bool own = !takes_newest(safe);
+  const bool first = waits_first_answer(safe) && !last_status_;
   std::string topics;
-  const auto add_if_empty = [&](bool empty, const char* topic) {
-    if (empty) topics += (topics.empty() ? "" : ", ") + std::string(topic);
+  const auto add_if = [&](bool absent, const char* topic) {
+    if (absent) topics += (topics.empty() ? "" : ", ") + std::string(topic);
   };
-  add_if_empty(state_q_.empty(), topic::kJointState);
-  add_if_empty(setpoint_q_.empty(), topic::kTaskSetpoint);
-  add_if_empty(torque_q_.empty(), topic::kJointTorque);
-  add_if_empty(cstatus_q_.empty(), topic::kControllerStatus);
-  add_if_empty(pstatus_q_.empty(), topic::kPlantStatus);
+  add_if(state_q_.empty(), topic::kJointState);
+  add_if(own && setpoint_q_.empty(), topic::kTaskSetpoint);
+  add_if(own && torque_q_.empty(), topic::kJointTorque);
+  add_if((own || first) && cstatus_q_.empty(), topic::kControllerStatus);
+  add_if(pstatus_q_.empty(), topic::kPlantStatus);
   return topics;
 }
 

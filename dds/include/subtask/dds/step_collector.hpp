@@ -34,8 +34,8 @@ class StepCollector {
   bool collect(Clock::time_point until);
 
   long steps_recorded() const { return next_k_; }
-  // For a message about a run cut short: the topics of which step steps_recorded() has no
-  // sample yet, as "joint_torque, controller_status".
+  // For a message about a run cut short: the topics step steps_recorded() waits for and has no
+  // sample of yet, as "joint_torque, controller_status".
   std::string missing() const;
   const runtime::SafetyReport& safety() const { return safety_; }
   // Real-time figures from plant_status: p50/p99/max period [us], stale commands, gaps.
@@ -49,6 +49,12 @@ class StepCollector {
   template <typename Msg>
   bool take(std::deque<Msg>& queue, std::optional<Msg>& last, long k, bool newest, bool wait_first, Msg& out);
   void note_safety(const msg::PlantStatus& ps, const msg::ControllerStatus& cs);
+  // A lockstep step has all of its samples; realtime and safe-state steps take the newest, as
+  // do the last steps of a run that ended in the safe state (a node that died before it may
+  // have taken samples with it). `safe_state`: the step's plant_status is in the safe state.
+  bool takes_newest(bool safe_state) const;
+  // A realtime plant waits for the controller's first answer before its clock starts.
+  bool waits_first_answer(bool safe_state) const;
 
   const runtime::RunConfig& config_;
   runtime::RunRecorder& recorder_;
