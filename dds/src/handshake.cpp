@@ -210,11 +210,7 @@ bool Handshake::start_as_plant() {
 
 bool Handshake::start_as_peer() {
   msg::RunStart start;
-  const Wait w = start_in_->take(start, peer_deadline(config_.dds));
-  if (w == Wait::timeout) {
-    throw PeersNotFound("plant_node sent no run_start within " + std::to_string(config_.dds.peer_timeout) + " s");
-  }
-  if (w != Wait::ok) return false;
+  if (!take_next<PeersNotFound>(*start_in_, start, config_.dds, "plant_node", topic::kRunStart)) return false;
   const std::vector<std::string> accepted = names(start);
   if (std::find(accepted.begin(), accepted.end(), name_) == accepted.end()) {
     throw NodeError("refused: this session's run already has its " + std::string(role_name(role_)) +

@@ -59,13 +59,14 @@ bool wait_for_peers(Endpoint& endpoint, int count, const runtime::DdsConfig& dds
 
 
 // The next sample `peer` publishes on `topic` (a topic name, or one and the step awaited);
-// NodeError naming both after dds.peer_timeout of silence. False if a stop was requested.
-template <typename Reader, typename Msg>
+// `Error` (NodeError, or PeersNotFound before the first step) naming both after
+// dds.peer_timeout of silence. False if a stop was requested.
+template <typename Error = NodeError, typename Reader, typename Msg>
 bool take_next(Reader& reader, Msg& out, const runtime::DdsConfig& dds, const std::string& peer,
                const std::string& topic) {
   const Wait w = reader.take(out, peer_deadline(dds));
   if (w == Wait::timeout) {
-    throw NodeError(peer + " sent no " + topic + " within " + std::to_string(dds.peer_timeout) + " s");
+    throw Error(peer + " sent no " + topic + " within " + std::to_string(dds.peer_timeout) + " s");
   }
   return w == Wait::ok;
 }
