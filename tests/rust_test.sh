@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # The Rust controller node (rust/subtask/examples/controller_node.rs) in place of the C++ one in
 # lockstep runs, the pose task's too: every step, and the in-process run's state_sha256 (the
-# same C++ update runs underneath); alone, it exits 4 (no peers).  usage: rust_test.sh BUILD_DIR SOURCE_DIR DOMAIN
+# same C++ update runs underneath); alone, it exits 4 (no peers).
+# usage: rust_test.sh BUILD_DIR SOURCE_DIR DOMAIN
 set -uo pipefail
 build=$1
 src=$2
