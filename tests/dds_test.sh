@@ -121,9 +121,12 @@ watchdog_lockstep|watchdog_realtime)
       [ "$victim/$mode" = trajectory_node/realtime ] && timeout=1
       # Realtime on UDP: over shared memory a victim stopped while it holds its port's lock
       # blocks the plant's loop with it, so the plant never sees the silence (docs/safety.md;
-      # seen once in a sanitized CI run: exit 0, longest period 508 ms).
+      # seen once in a sanitized CI run: exit 0, longest period 508 ms). A kill on UDP too: a
+      # victim killed while it held the launcher's port lock left the launcher blind for the
+      # rest of the run (seen once in a CI run: the plant held the arm and exited 3, the
+      # launcher recorded nothing after step 521 and ended with exit 1).
       transport=()
-      [ "$mode" = realtime ] && transport=(--set dds.profile=udp_loopback)
+      [ "$mode" = realtime ] || [ "$sig" = KILL ] && transport=(--set dds.profile=udp_loopback)
       "$bin/subtask" run "$cfg" --set mode="$mode" --set duration=$duration --set plant.command_timeout=$timeout \
         "${transport[@]}" "${dds[@]}" --out "$out" >"$out.json" 2>"$out.err" &
       launcher=$!
