@@ -122,9 +122,9 @@ watchdog_lockstep|watchdog_realtime)
       # Realtime on UDP: over shared memory a victim stopped while it holds its port's lock
       # blocks the plant's loop with it, so the plant never sees the silence (docs/safety.md;
       # seen once in a sanitized CI run: exit 0, longest period 508 ms). A kill on UDP too: a
-      # victim killed while it held the launcher's port lock left the launcher blind for the
-      # rest of the run (seen once in a CI run: the plant held the arm and exited 3, the
-      # launcher recorded nothing after step 521 and ended with exit 1).
+      # controller killed mid-run (most likely while it held the launcher's port lock) left the
+      # launcher blind for the rest of the run (once in a CI run: the plant held the arm and
+      # exited 3, the launcher recorded nothing after step 521 and ended with exit 1).
       transport=()
       [ "$mode" = realtime ] || [ "$sig" = KILL ] && transport=(--set dds.profile=udp_loopback)
       "$bin/subtask" run "$cfg" --set mode="$mode" --set duration=$duration --set plant.command_timeout=$timeout \
