@@ -57,40 +57,66 @@ void SafetySupervisor::trip(long k, const std::string& reason) {
   tripped_at_ = k;
 }
 
-PlantStepStatus SafetySupervisor::step(Plant& plant, const VectorN& tau) {
-  if (tripped()) return safe_step(plant);
-  const long k = plant.step_index();
-  const PlantStepStatus s = plant.step(tau);
-  if (s.fault || s.diverged) {  // nothing was integrated: the safe state takes this step
-    trip(k, "step " + std::to_string(k) + ": " +
-                (s.fault ? "refused a torque that was not finite" : "the integration diverged (the step was undone)"));
-    PlantStepStatus safe = safe_step(plant);
-    safe.fault = s.fault;
-    safe.diverged = s.diverged;
+bool SafetySupervisor::leaves_limits(const VectorN& q, const VectorN& qd, const VectorN& tau) const {
+  for (int i = 0; i < model_.dof; ++i) {
+    const JointLimits& l = model_.joint(i).limits;
+    if (!(std::abs(tau[i]) <= l.effort) || q[i] < l.lower || q[i] > l.upper || std::abs(qd[i]) > l.velocity) return true;
+  }
+  return false;
+}
+
+const SafeCommand& SafetySupervisor::command(long k, const Arm& arm, const VectorN& tau) {
+  if (!tripped()) {
+    if (tau.size() == model_.dof && tau.allFinite()) {
+      command_.brake = false;
+      command_.tau = tau;
+      return command_;
+    }
+    trip(k, "step " + std::to_string(k) + ": refused a torque that was not finite" +
+                (tau.size() == model_.dof ? "" : " (" + std::to_string(tau.size()) + " values for " +
+                                                     std::to_string(model_.dof) + " joints)"));
+  }
+  command_.brake = state_ == SafeState::brake;
+  if (!command_.brake) command_.tau = hold_(arm.q(), arm.qd());
+  return command_;
+}
+
+PlantStepStatus SafetySupervisor::apply(Arm& arm, long k, const SafeCommand& c) {
+  const bool safe = tripped();
+  const PlantStepStatus s = c.brake ? arm.step_braked() : arm.step(c.tau);
+  if (s.diverged && safe) {
+    throw std::runtime_error("step " + std::to_string(k) + ": the plant diverged holding the arm");
+  }
+  return s;
+}
+
+PlantStepStatus SafetySupervisor::step(Arm& arm, long k, const VectorN& tau) {
+  const bool commanded = !tripped();
+  PlantStepStatus s = apply(arm, k, command(k, arm, tau));
+  if (commanded && tripped()) {  // refused: the safe state took this step
+    s.fault = true;
+    return s;
+  }
+  if (!commanded) return s;
+  if (s.diverged) {  // undone: the safe state takes this step
+    trip(k, "step " + std::to_string(k) + ": the integration diverged (the step was undone)");
+    PlantStepStatus safe = apply(arm, k, command(k, arm, tau));
+    safe.diverged = true;
     return safe;
   }
-  if (s.clamped || s.outside_limits || s.over_speed) {
+  if (leaves_limits(arm.q(), arm.qd(), tau)) {
     if (first_violation_.empty()) {
-      first_violation_ = "step " + std::to_string(k) + ": " + limit_report(model_, plant.q(), plant.qd(), tau);
+      first_violation_ = "step " + std::to_string(k) + ": " + limit_report(model_, arm.q(), arm.qd(), tau);
     }
     if (params_.enforce_limits) trip(k, first_violation_);
   }
   return s;
 }
 
-PlantStepStatus SafetySupervisor::safe_step(Plant& plant) {
-  if (state_ == SafeState::brake) return plant.step_braked();
-  const PlantStepStatus s = plant.step(hold_(plant.q(), plant.qd()));
-  if (s.diverged) {
-    throw std::runtime_error("step " + std::to_string(plant.step_index()) + ": the plant diverged holding the arm");
-  }
-  return s;
-}
-
-bool SafetySupervisor::safe_phase_over(const Plant& plant) const {
+bool SafetySupervisor::safe_phase_over(long k, const VectorN& qd) const {
   if (!tripped()) return false;
-  const bool at_rest = (plant.qd().array().abs() <= kRestSpeed).all();
-  return at_rest || static_cast<double>(plant.step_index() - tripped_at_) * dt_ >= kSafeStopTime;
+  const bool at_rest = (qd.array().abs() <= kRestSpeed).all();
+  return at_rest || static_cast<double>(k - tripped_at_) * dt_ >= kSafeStopTime;
 }
 
 }  // namespace subtask

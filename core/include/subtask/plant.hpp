@@ -39,19 +39,27 @@ struct PlantStepStatus {
   bool over_speed = false;      // after the step some joint is faster than its velocity limit
 };
 
-class Plant {
+// What the safety supervisor steps (subtask/safety.hpp): an arm, simulated or real, by its
+// measured state and one step under a command. A simulated arm integrates the step at once; a
+// real one sends the command for its next cycle, and its state is the newest measured.
+class Arm {
  public:
-  virtual ~Plant() = default;
+  virtual ~Arm() = default;
+  // One step under tau [N m].
+  virtual PlantStepStatus step(const VectorN& tau) = 0;
+  // One step with every joint locked by its brake: q stays, qd = 0, no torque.
+  virtual PlantStepStatus step_braked() = 0;
+  virtual const VectorN& q() const = 0;   // [rad]
+  virtual const VectorN& qd() const = 0;  // [rad/s]
+};
+
+// A simulated arm: steps of dt on a clock of its own.
+class Plant : public Arm {
+ public:
   // Starts at t = 0, step 0, at (q [rad], qd [rad/s]).
   virtual void reset(const VectorN& q, const VectorN& qd) = 0;
-  // One step of dt under tau [N m].
-  virtual PlantStepStatus step(const VectorN& tau) = 0;
-  // One step of dt with every joint locked by its brake: q stays, qd = 0, no torque.
-  virtual PlantStepStatus step_braked() = 0;
   virtual long step_index() const = 0;
   virtual double time() const = 0;                   // [s], exactly step_index * dt
-  virtual const VectorN& q() const = 0;              // [rad]
-  virtual const VectorN& qd() const = 0;             // [rad/s]
   virtual const VectorN& applied_torque() const = 0; // the last step's clamped torque [N m]
 };
 

@@ -57,16 +57,24 @@ class HoldTorque {
   VectorN tau_;
 };
 
-// Steps a plant under the commanded torques until a fault, and in the safe state after it.
+// What the supervisor lets through for one step.
+struct SafeCommand {
+  bool brake = false;  // every joint locked (the brake safe state)
+  VectorN tau;         // otherwise the torque [N m]: the one commanded, or the hold torque
+};
+
+// Steps an arm under the commanded torques until a fault, and in the safe state after it.
 class SafetySupervisor {
  public:
   SafetySupervisor(const RobotModel& model, const SafetyParams& params, double dt);
 
-  // One step of `plant`: under tau [N m] until a fault trips it, in the safe state after. A
-  // refused (non-finite) torque or a diverged step trips it, and the safe state takes that
-  // step; a step that leaves a limit trips it when enforce_limits (the next step is safe).
-  // Every call advances the plant by one step (std::runtime_error if holding diverges).
-  PlantStepStatus step(Plant& plant, const VectorN& tau);
+  // Step k of `arm`: under tau [N m] until a fault trips it, in the safe state after. A
+  // refused torque (not finite, or not one per joint) or a diverged step trips it, and the
+  // safe state takes that step; a step that leaves a limit (checked on the arm's state after
+  // it) trips it when enforce_limits (the next step is safe). std::runtime_error if holding
+  // diverges.
+  PlantStepStatus step(Arm& arm, long k, const VectorN& tau);
+  PlantStepStatus step(Plant& plant, const VectorN& tau) { return step(plant, plant.step_index(), tau); }
   // Goes to the safe state at step k because of `reason` (the first trip is kept).
   void trip(long k, const std::string& reason);
 
@@ -76,16 +84,22 @@ class SafetySupervisor {
   long tripped_at() const { return tripped_at_; }  // the step that tripped it; -1: none
   // The first limit left (also when only reported); "" if none.
   const std::string& first_violation() const { return first_violation_; }
-  // Tripped, and the arm at rest or kSafeStopTime after the trip: the run should end.
-  bool safe_phase_over(const Plant& plant) const;
+  // Tripped, and at step k the arm at rest (joint speeds qd [rad/s]) or kSafeStopTime after
+  // the trip: the run should end.
+  bool safe_phase_over(long k, const VectorN& qd) const;
+  bool safe_phase_over(const Plant& plant) const { return safe_phase_over(plant.step_index(), plant.qd()); }
 
  private:
-  PlantStepStatus safe_step(Plant& plant);  // one step in the safe state
+  const SafeCommand& command(long k, const Arm& arm, const VectorN& tau);  // tau, or the safe state's
+  PlantStepStatus apply(Arm& arm, long k, const SafeCommand& c);
+  // Whether (q, qd) after a step under tau leaves a limit (no allocation while inside them).
+  bool leaves_limits(const VectorN& q, const VectorN& qd, const VectorN& tau) const;
 
   const RobotModel& model_;
   SafetyParams params_;
   double dt_;
   HoldTorque hold_;
+  SafeCommand command_;
   SafeState state_ = SafeState::none;
   std::string reason_, first_violation_;
   long tripped_at_ = -1;
