@@ -135,6 +135,9 @@ endif()
 subtask_test(config_test config_test.cpp)
 target_link_libraries(config_test PRIVATE subtask::runtime)
 
+subtask_test(realtime_handoff_test realtime_handoff_test.cpp)
+target_link_libraries(realtime_handoff_test PRIVATE subtask::runtime)
+
 subtask_test(step_collector_test step_collector_test.cpp)
 target_link_libraries(step_collector_test PRIVATE subtask::dds)
 
