@@ -47,7 +47,7 @@ void read_robot(ObjectReader robot, const std::string& base_dir, RunConfig& c) {
   c.robot_digest = hex_sha256(text.str());
 }
 
-void read_plant(ObjectReader plant, int n, PlantParams& p, SafetyParams& safety) {
+void read_plant(ObjectReader plant, int n, PlantParams& p, SafetyParams& safety, LoopScheduling& loop) {
   p.engine = plant.choice("engine", p.engine, {"simbody", "core"});
   p.dt = plant.number("dt", p.dt, 1e-6, 0.1);
   p.integrator = plant.choice("integrator", p.integrator, {"rk4", "euler"});
@@ -60,6 +60,8 @@ void read_plant(ObjectReader plant, int n, PlantParams& p, SafetyParams& safety)
   const std::string on_loss = plant.choice("on_command_loss", safe_state_name(safety.on_command_loss), {"hold", "brake"});
   safety.on_command_loss = on_loss == "brake" ? SafeState::brake : SafeState::hold;
   safety.enforce_limits = plant.boolean("enforce_limits", safety.enforce_limits);
+  loop.priority = static_cast<int>(plant.integer("realtime_priority", loop.priority, 0, 99));
+  loop.lock_memory = plant.boolean("lock_memory", loop.lock_memory);
   plant.finish();
 }
 
@@ -159,7 +161,7 @@ RunConfig parse_run_config(const nlohmann::json& root_json, const std::string& s
   // The controller's task, which the trajectory's set points follow too.
   Task& task = c.controller.params.task;
   task_named(root.choice("task", task_name(task), {task_name(Task::position), task_name(Task::pose)}), task);
-  read_plant(root.object("plant"), n, c.plant, c.safety);
+  read_plant(root.object("plant"), n, c.plant, c.safety, c.loop);
   read_controller(root.object("controller"), n, c.controller);
   read_trajectory(root.object("trajectory"), c.trajectory);
   c.mode = root.choice("mode", c.mode, {"lockstep", "realtime"});

@@ -5,7 +5,7 @@
 //     "initial_q_deg": [7 numbers],         "duration": s,      "task": "position" | "pose",
 //     "plant":      { "engine", "dt", "integrator", "viscous", "coulomb", "coulomb_velocity",
 //                     "disturbance", "seed", "command_timeout", "on_command_loss",
-//                     "enforce_limits" },
+//                     "enforce_limits", "realtime_priority", "lock_memory" },
 //     "controller": { "subtask", "kp", "kv", "K_N", "k", "joint_limit_gain",
 //                     "coriolis_compensation", "null_space_law", "sigma_threshold",
 //                     "lambda_max" },
@@ -39,6 +39,13 @@ struct ControllerConfig {
   SubtaskGains gains;
 };
 
+// How a realtime plant's control loop is scheduled (docs/safety.md). Either is refused with a
+// message naming it where the process may not (no CAP_SYS_NICE, no rtprio or memlock limit).
+struct LoopScheduling {
+  int priority = 0;          // 0: the default scheduler; 1-99: SCHED_FIFO at this priority
+  bool lock_memory = false;  // mlockall(MCL_CURRENT | MCL_FUTURE) before the loop starts
+};
+
 struct RunConfig {
   std::string source;      // the file it came from
   std::string urdf_path;   // resolved against the config file's folder
@@ -51,6 +58,7 @@ struct RunConfig {
   double duration = 12.0;  // simulated time [s]
   PlantParams plant;
   SafetyParams safety;     // the plant's supervision (read from "plant")
+  LoopScheduling loop;     // the plant's control loop (read from "plant")
   ControllerConfig controller;
   ClosedCurveParams trajectory;
   std::string mode = "lockstep";  // "lockstep": the plant waits for each torque;
