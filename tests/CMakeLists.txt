@@ -33,7 +33,7 @@ target_link_libraries(panda_test PRIVATE subtask::urdf)
 # AddressSanitizer, which replaces malloc itself).
 if(NOT SUBTASK_SANITIZE)
   subtask_test(no_allocation_test no_allocation_test.cpp)
-  target_link_libraries(no_allocation_test PRIVATE subtask::urdf subtask::c)
+  target_link_libraries(no_allocation_test PRIVATE subtask::urdf subtask::c subtask::plant_node)
 endif()
 
 subtask_test(controller_test controller_test.cpp)
@@ -137,6 +137,9 @@ target_link_libraries(config_test PRIVATE subtask::runtime)
 
 subtask_test(realtime_handoff_test realtime_handoff_test.cpp)
 target_link_libraries(realtime_handoff_test PRIVATE subtask::runtime)
+
+subtask_test(realtime_loop_test realtime_loop_test.cpp)
+target_link_libraries(realtime_loop_test PRIVATE subtask::plant_node subtask::simbody)
 
 subtask_test(step_collector_test step_collector_test.cpp)
 target_link_libraries(step_collector_test PRIVATE subtask::dds)

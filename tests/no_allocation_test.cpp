@@ -5,6 +5,8 @@
 
 #include "subtask/dynamics.hpp"
 #include "subtask/manipulability.hpp"
+#include "subtask/plant_node/realtime_loop.hpp"
+#include "subtask/plant_node/simulated_arm.hpp"
 #include "subtask/subtask_controller.hpp"
 #include "subtask.h"
 #include "test_support.hpp"
@@ -126,6 +128,39 @@ TEST(HotPath, TheCAbiControllerUpdateDoesNotAllocate) {
   EXPECT_EQ(failures, 0);
   subtask_controller_free(controller);
   subtask_model_free(model);
+}
+
+// The realtime plant loop's ticks: the newest command from its LatestValue, the watchdog, the
+// supervisor, the simulated arm (the core's engine) and the tick into its SampleQueue.
+TEST(HotPath, TheRealtimePlantLoopDoesNotAllocate) {
+  const runtime::RunConfig c = runtime::load_run_config(
+      test::source_path("configs/paper_sim1.json"),
+      {"mode=realtime", "plant.engine=core", "plant.command_timeout=60", "duration=0.5"});
+  const runtime::PlantFactory core = [](const RobotModel& m, const PlantParams& p) -> std::unique_ptr<Plant> {
+    return std::make_unique<CorePlant>(m, p);
+  };
+  plant_node::SimulatedArm arm(c, core, false);  // paced by nothing: as fast as it steps
+  SafetySupervisor safety(c.model, c.safety, c.plant.dt);
+  runtime::LatestValue<runtime::JointTorque> commands;
+  runtime::SampleQueue<plant_node::PlantTick> ticks(1024);
+  plant_node::RealtimeLoop loop(arm, safety, c, commands, ticks, "controller_node");
+  HoldTorque hold(c.model, c.plant.dt);
+  const runtime::JointTorque first{0, 0.0, hold(c.q0, VectorN::Zero(c.model.dof))};  // the arm at rest
+  const runtime::JointState state0{0, 0.0, c.q0, VectorN::Zero(c.model.dof)};
+  long polls = 0;
+  const std::function<bool()> stop = [&] {
+    if (++polls % 10 == 0) commands.write(runtime::JointTorque{polls, 0.0, first.tau});  // a controller
+    return false;
+  };
+
+  const long before = g_allocations.load();
+  const plant_node::RealtimeReport r = loop.run(first, state0, stop);
+  const long during = g_allocations.load() - before;
+
+  EXPECT_EQ(during, 0);
+  EXPECT_EQ(r.ticks, 500);
+  EXPECT_EQ(r.unpublished, 0u);
+  EXPECT_FALSE(safety.tripped()) << safety.reason();
 }
 
 TEST(HotPath, TheCounterSeesAllocations) {

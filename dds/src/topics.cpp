@@ -112,6 +112,12 @@ DataWriterQos step_writer_qos(const runtime::DdsConfig& dds) {
   return qos;
 }
 
+DataWriterQos realtime_writer_qos(const runtime::DdsConfig& dds) {
+  DataWriterQos qos = step_writer_qos(dds);
+  qos.history().kind = KEEP_LAST_HISTORY_QOS;
+  return qos;
+}
+
 DataWriterQos answer_writer_qos(const runtime::DdsConfig& dds) {
   DataWriterQos qos = step_writer_qos(dds);
   block_at_most(qos, std::min(dds.peer_timeout, 1e-3));

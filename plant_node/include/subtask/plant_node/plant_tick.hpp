@@ -1,0 +1,35 @@
+// What the plant publishes for one step, as plain fixed-capacity data: the control loop fills it
+// in without allocating, and hands it to the thread that publishes it (plant_status k and
+// joint_state k + 1; docs/topics.md).
+#pragma once
+
+#include <array>
+#include <cstdint>
+
+#include "subtask/plant.hpp"
+#include "subtask/runtime/components.hpp"
+#include "subtask/safety.hpp"
+
+namespace subtask::plant_node {
+
+struct PlantTick {
+  std::int64_t k = 0;          // the step this tick took
+  double t = 0.0;              // its simulated time k dt [s]
+  PlantStepStatus step;        // what the step did
+  SafeState safe_state = SafeState::none;
+  bool tripped_now = false;    // the safe state began at this step
+  // The supervisor's reason once tripped, else the first limit left ("" if none), bounded as
+  // plant_status.message is (128 characters).
+  std::array<char, 129> message{};
+  std::uint64_t clamped_steps = 0;   // so far
+  std::uint64_t stale_commands = 0;  // realtime: so far
+  double period_us = 0.0;            // realtime: this tick's period [us]
+  double jitter_us = 0.0;            // realtime: |period - dt| [us]
+  VectorN tau;                       // the torque commanded for the step [N m]
+  runtime::JointState state;         // the state the step reached (k + 1)
+};
+
+// Fills in `tick` from the supervisor after step k (the other fields are the loop's).
+void describe_safety(const SafetySupervisor& safety, PlantTick& tick);
+
+}  // namespace subtask::plant_node

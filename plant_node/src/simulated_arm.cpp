@@ -1,0 +1,31 @@
+#include "subtask/plant_node/simulated_arm.hpp"
+
+#include <thread>
+
+namespace subtask::plant_node {
+
+SimulatedArm::SimulatedArm(const runtime::RunConfig& config, const runtime::PlantFactory& make_plant, bool realtime)
+    : plant_(make_plant(config.model, config.plant)), engine_(config.plant.engine), realtime_(realtime),
+      period_(std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(config.plant.dt))) {
+  plant_->reset(config.q0, VectorN::Zero(config.model.dof));
+}
+
+bool SimulatedArm::wait_cycle(Clock::time_point deadline) {
+  if (!realtime_) return true;
+  const Clock::time_point now = Clock::now();
+  if (next_ == Clock::time_point{}) next_ = now;  // the clock starts with the first cycle
+  next_ += period_;
+  if (next_ > deadline) return false;
+  std::this_thread::sleep_until(next_);
+  const Clock::time_point woke = Clock::now();
+  if (woke - next_ > period_) next_ = woke;
+  return true;
+}
+
+DeviceFactory simulated_arm(runtime::PlantFactory make_plant) {
+  return [make_plant = std::move(make_plant)](const runtime::RunConfig& config) -> std::unique_ptr<Device> {
+    return std::make_unique<SimulatedArm>(config, make_plant, config.mode == "realtime");
+  };
+}
+
+}  // namespace subtask::plant_node
