@@ -118,7 +118,7 @@ void StepCollector::decode() {
 void StepCollector::record_ready() {
   while (!done_ && !state_q_.empty()) {
     if (realtime_ && state_q_.front().k() > next_k_) {  // states lost on the way: counted
-      gaps_ += state_q_.front().k() - next_k_;
+      note_gap(next_k_, static_cast<long>(state_q_.front().k()) - 1);
       next_k_ = state_q_.front().k();
     }
     if (!front_is(state_q_, next_k_, "joint_state")) return;
@@ -132,7 +132,7 @@ void StepCollector::record_ready() {
     if (realtime_) {
       while (!pstatus_q_.empty() && pstatus_q_.front().k() < next_k_) pstatus_q_.pop_front();
       if (!pstatus_q_.empty() && pstatus_q_.front().k() > next_k_) {  // this step's status was lost
-        ++gaps_;
+        note_gap(next_k_, next_k_);
         state_q_.pop_front();
         ++next_k_;
         continue;
@@ -238,13 +238,23 @@ void StepCollector::note_safety(const msg::PlantStatus& ps, const msg::Controlle
   }
 }
 
+void StepCollector::note_gap(long first, long last) {
+  constexpr std::size_t kMaxGapRanges = 1000;  // a summary stays small whatever was lost
+  gaps_ += last - first + 1;
+  if (!gap_ranges_.empty() && gap_ranges_.back().second + 1 == first) {
+    gap_ranges_.back().second = last;
+  } else if (gap_ranges_.size() < kMaxGapRanges) {
+    gap_ranges_.emplace_back(first, last);
+  }
+}
+
 nlohmann::json StepCollector::realtime_summary() const {
   if (periods_us_.empty()) return nullptr;
   std::vector<double> sorted = periods_us_;
   std::sort(sorted.begin(), sorted.end());
   const auto pct = [&](double p) { return sorted[static_cast<std::size_t>(p * static_cast<double>(sorted.size() - 1))]; };
   return {{"period_p50_us", pct(0.5)}, {"period_p99_us", pct(0.99)}, {"period_max_us", sorted.back()},
-          {"stale_commands", stale_}, {"ticks", sorted.size()}, {"gaps", gaps_}};
+          {"stale_commands", stale_}, {"ticks", sorted.size()}, {"gaps", gaps_}, {"gap_steps", gap_ranges_}};
 }
 
 }  // namespace subtask::dds

@@ -78,6 +78,9 @@ class StepCollector {
   std::vector<double> periods_us_;
   std::uint64_t stale_ = 0;
   long gaps_ = 0;  // realtime: steps not recorded (samples lost on the way)
+  // realtime: which, as ranges [first, last] in order (the first kMaxGapRanges)
+  std::vector<std::pair<long, long>> gap_ranges_;
+  void note_gap(long first, long last);
 };
 
 }  // namespace subtask::dds
