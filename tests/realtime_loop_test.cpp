@@ -136,7 +136,8 @@ TEST(RealtimeLoop, TheSupervisorsBrakeReachesTheDevice) {
   EXPECT_LT(r.ticks, 500);  // at rest at once: the safe phase ends the run early
 }
 
-// Every tick reaches the queue in order with its state (k + 1) and its status (k).
+// Every tick reaches the queue in order with its state (k + 1) and its status (k); the last
+// one's state is the run's final state.
 TEST(RealtimeLoop, TicksCarryStepKsStatusAndStateKPlusOne) {
   Rig rig({"duration=0.05"});
   rig.run();
@@ -146,6 +147,7 @@ TEST(RealtimeLoop, TicksCarryStepKsStatusAndStateKPlusOne) {
     EXPECT_EQ(t.k, k);
     EXPECT_EQ(t.state.k, k + 1);
     EXPECT_DOUBLE_EQ(t.state.t, static_cast<double>(k + 1) * 1e-3);
+    EXPECT_EQ(t.final, k == 49);  // the run's final state, sent as joint_state.last
   }
   EXPECT_FALSE(rig.ticks.pop(t, Clock::now()));
 }

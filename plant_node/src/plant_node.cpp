@@ -81,7 +81,7 @@ class PlantNode {
     }
     int code = realtime_ ? realtime() : lockstep();
     if (code == kExitOk) code = safety_verdict();
-    if (code != kExitInterrupted) publish_state(tick_.state, true, tick_.tau);
+    if (code != kExitInterrupted && !final_published_) publish_state(tick_.state, true, tick_.tau);
     dds::wait_acknowledged(config_.dds.peer_timeout, state_, status_, ros2_states_);
     return code;
   }
@@ -193,7 +193,8 @@ class PlantNode {
         if (ticks_.pop(tick, done ? dds::Clock::now() : dds::Clock::now() + std::chrono::milliseconds(50))) {
           report_trip(tick);
           publish_status(tick);
-          publish_state(tick.state, false, tick.tau);
+          publish_state(tick.state, tick.final, tick.tau);
+          if (tick.final) final_published_.store(true, std::memory_order_release);
         } else if (done) {
           return;
         }
@@ -237,7 +238,7 @@ class PlantNode {
                  report.period_p50_us, report.period_p99_us, report.period_max_us,
                  static_cast<unsigned long long>(report.stale), report.ticks, 1e3 * report.longest_silence,
                  static_cast<unsigned long long>(report.unpublished));
-    // The final state is the last tick's (the loop's own copy is not shared with this thread).
+    // The final state, in case its tick found no room (the loop's copy is not this thread's).
     tick_.state = runtime::JointState{report.ticks, static_cast<double>(report.ticks) * config_.plant.dt,
                                       device_->q(), device_->qd()};
     tick_.tau = loop.held().tau;
@@ -258,6 +259,7 @@ class PlantNode {
   dds::Handshake handshake_;
   runtime::SampleQueue<PlantTick> ticks_;
   std::atomic<bool> loop_done_{false}, publisher_failed_{false};
+  std::atomic<bool> final_published_{false};  // realtime: the last tick carried the final state
   std::string publisher_error_;
   PlantTick tick_;  // lockstep: the step just taken; both: the state to publish next
   std::uint64_t states_resent_ = 0;

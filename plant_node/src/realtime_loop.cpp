@@ -47,6 +47,7 @@ RealtimeReport RealtimeLoop::run(const runtime::JointTorque& first, const runtim
     tick.period_us = microseconds(now - last);
     last = now;
     this->tick(k, now, tick);
+    tick.final = k + 1 >= config_.steps() || safety_.safe_phase_over(k + 1, device_.qd());
     periods_.push_back(tick.period_us);
     ticks_.try_push(tick);
   }

@@ -27,6 +27,7 @@ struct PlantTick {
   double jitter_us = 0.0;            // realtime: |period - dt| [us]
   VectorN tau;                       // the torque commanded for the step [N m]
   runtime::JointState state;         // the state the step reached (k + 1)
+  bool final = false;                // `state` is the run's final state (joint_state.last)
 };
 
 // Fills in `tick` from the supervisor after step k (the other fields are the loop's).
