@@ -192,8 +192,8 @@ class PlantNode {
         const bool done = loop_done_.load(std::memory_order_acquire);
         if (ticks_.pop(tick, done ? dds::Clock::now() : dds::Clock::now() + std::chrono::milliseconds(50))) {
           report_trip(tick);
+          publish_state(tick.state, tick.final, tick.tau);  // first: the controller waits for it
           publish_status(tick);
-          publish_state(tick.state, tick.final, tick.tau);
           if (tick.final) final_published_.store(true, std::memory_order_release);
         } else if (done) {
           return;
