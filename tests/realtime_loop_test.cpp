@@ -120,7 +120,12 @@ TEST(RealtimeLoop, ADeviceThatStopsCyclingEndsInTheSafeStateNamingIt) {
   rig.arm.silent_from = 30;
   const RealtimeReport r = rig.run();
   EXPECT_TRUE(r.device_lost);
-  EXPECT_EQ(r.ticks, 30);
+  EXPECT_EQ(r.ticks, 31);  // the 30 it cycled, and the one that names the trip
+  PlantTick t;
+  for (int i = 0; i < 31; ++i) ASSERT_TRUE(rig.ticks.pop(t, Clock::now()));
+  EXPECT_TRUE(t.final);
+  EXPECT_EQ(t.safe_state, SafeState::hold);
+  EXPECT_TRUE(t.tripped_now);
   ASSERT_TRUE(rig.safety.tripped());
   EXPECT_NE(rig.safety.reason().find("the scripted arm began no cycle"), std::string::npos) << rig.safety.reason();
 }

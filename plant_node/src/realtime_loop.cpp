@@ -41,6 +41,15 @@ RealtimeReport RealtimeLoop::run(const runtime::JointTorque& first, const runtim
                           std::to_string(microseconds(Clock::now() - last) / 1e3) + " ms" +
                           (fault.empty() ? "" : " (" + fault + ")"));
       report_.device_lost = true;
+      // Step k's status names the trip; the final state is the device's last measured one.
+      tick.k = k;
+      tick.t = static_cast<double>(k) * config_.plant.dt;
+      tick.step = PlantStepStatus{};
+      describe_safety(safety_, tick);
+      tick.state = runtime::JointState{k + 1, static_cast<double>(k + 1) * config_.plant.dt, device_.q(), device_.qd()};
+      tick.final = true;
+      ticks_.try_push(tick);
+      ++k;
       break;
     }
     const Clock::time_point now = Clock::now();
