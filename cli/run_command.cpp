@@ -35,6 +35,7 @@ struct RunOptions {
   std::string config_path, out_dir;
   std::vector<std::string> overrides;
   std::vector<std::string> local{"plant_node", "controller_node", "trajectory_node"};
+  std::string plant_program;  // --plant: started in plant_node's place (a driver on the kit)
   bool record = true;
   bool quiet = false;
 };
@@ -106,7 +107,10 @@ Outcome supervise(const runtime::RunConfig& config, const RunOptions& o) {
   ChildProcesses nodes;
   std::vector<std::string> node_args{"--config", o.config_path};
   for (const std::string& override : o.overrides) node_args.insert(node_args.end(), {"--set", override});
-  for (const std::string& node : o.local) nodes.start(node, executable_dir() + "/" + node, node_args);
+  for (const std::string& node : o.local) {
+    const bool driver = node == "plant_node" && !o.plant_program.empty();
+    nodes.start(node, driver ? o.plant_program : executable_dir() + "/" + node, node_args);
+  }
 
   ProgressLine progress(config.steps(), !o.quiet && isatty(STDERR_FILENO));
   const auto fail = [&](const std::string& why) {
@@ -253,6 +257,10 @@ Run run_command(CLI::App& app) {
       ->delimiter(',')
       ->type_name("NODE,...")
       ->check(CLI::IsMember({"plant_node", "controller_node", "trajectory_node"}));
+  app.add_option("--plant", o->plant_program,
+                 "start this program in plant_node's place, with the same arguments (a driver on the plant node kit: "
+                 "docs/drivers.md)")
+      ->type_name("PROGRAM");
   app.add_flag("--no-record", [o](std::int64_t) { o->record = false; }, "no run.mcap in DIR");
   app.add_flag("--quiet", o->quiet, "no progress on stderr (the 'stepping' line, and the progress line on a terminal)");
   return [o] { return launch(*o); };
