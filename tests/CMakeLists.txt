@@ -164,7 +164,7 @@ set_target_properties(ros2_subscriber PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAK
 set(dds_domain 40)
 foreach(case lockstep_matches_in_process transports_agree realtime watchdog_lockstep subtask_switch two_hosts
     nodes_by_hand concurrent_runs commands_in_order plant_memory_flat handshake start_race watchdog_realtime
-    watchdog_by_hand secure ros2_wire start_again)
+    watchdog_by_hand secure ros2_wire start_again udp_arm)
   add_test(NAME dds_${case} COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/dds_test.sh ${case}
     ${CMAKE_BINARY_DIR}/bin ${PROJECT_SOURCE_DIR} ${dds_domain})
   set_tests_properties(dds_${case} PROPERTIES TIMEOUT 400 SKIP_RETURN_CODE 77)
@@ -174,14 +174,14 @@ endforeach()
 set_tests_properties(dds_start_race PROPERTIES ENVIRONMENT SUBTASK_TEST_SPARE_DOMAINS=100,101,102,103)
 # Wall-clock timing, and a /dev/shm check: not beside other runs.
 set_tests_properties(dds_realtime dds_watchdog_lockstep dds_watchdog_realtime dds_watchdog_by_hand dds_nodes_by_hand
-  PROPERTIES RUN_SERIAL TRUE)
+  dds_udp_arm PROPERTIES RUN_SERIAL TRUE)
 if(SUBTASK_SANITIZE)  # AddressSanitizer holds freed memory in quarantine: resident size tells nothing
   set_tests_properties(dds_plant_memory_flat PROPERTIES DISABLED TRUE)
   set_tests_properties(dds_lockstep_matches_in_process PROPERTIES ENVIRONMENT SUBTASK_TEST_SANITIZED=1)
 endif()
 
 # Recordings (tests/recording_test.sh); each case in its own DDS domain.
-set(recording_domain 80)  # after the dds cases (40..56) and the python, C and Rust ones (60..64), the package (65);
+set(recording_domain 80)  # after the dds cases (40..57) and the python, C and Rust ones (60..64), the package (65);
                           # start_race's spare domains are 100..103
 foreach(case counts_match_steps paused_recorder killed_recorder bad_input damaged_files foxglove_reader plot_report
     disk_full sim_matches_run)

@@ -10,7 +10,7 @@ domain=$4
 # The cases that look for leftovers in /dev/shm get a /dev/shm of their own (a tmpfs in a
 # private mount namespace): what another suite or run on this host has there is not theirs.
 case $case_name in
-  watchdog_lockstep | watchdog_realtime | nodes_by_hand)
+  watchdog_lockstep | watchdog_realtime | nodes_by_hand | udp_arm)
     if [ -z "${SUBTASK_TEST_OWN_SHM:-}" ] && unshare -m true 2>/dev/null; then
       exec unshare -m --propagation private bash -c \
         'mount -t tmpfs -o size=512m,mode=1777 tmpfs /dev/shm && SUBTASK_TEST_OWN_SHM=1 exec bash "$@"' _ "$0" "$@"
@@ -182,6 +182,62 @@ PY
       esac
     done
   done
+  left=$(shm_left) && [ -z "$left" ] || fail "left in /dev/shm: $left"
+  pass ;;
+
+udp_arm)
+  # The example driver (examples/udp_arm): the arm in a process of its own, on its own clock,
+  # over UDP, as the run's plant under `subtask run --plant`. With 1 % of the datagrams lost
+  # either way, the run completes and the losses are counted; when the device process is
+  # killed mid-run, the driver puts the run in its safe state and exits 3 naming the device.
+  # Nothing is left in /dev/shm.
+  cfg=$src/configs/paper_sim2.json
+  segments_before=$(shm_segments)
+  port=$(/usr/bin/python3 -c "import socket; s = socket.socket(socket.AF_INET, socket.SOCK_DGRAM); s.bind(('127.0.0.1', 0)); print(s.getsockname()[1])")
+  export SUBTASK_UDP_ARM_PORT=$port
+  rt=(--set mode=realtime --set trajectory.duration=15 --set plant.command_timeout=1 --plant "$bin/udp_arm_node" "${dds[@]}")
+  "$bin/udp_arm_device" --config "$cfg" --port "$port" --loss 0.01 --seed 7 --lifetime 300 2>"$tmp/dev1.err" &
+  device=$!
+  children+=("$device")
+  timeout 120 "$bin/subtask" run "$cfg" --set duration=5 "${rt[@]}" >"$tmp/lossy.json" 2>"$tmp/lossy.err"
+  code=$?
+  kill -TERM "$device"
+  wait "$device"
+  echo "lossy: exit $code; $(grep -h 'udp_arm' "$tmp/lossy.err" "$tmp/dev1.err" | tr '\n' ' ')"
+  [ "$code" -eq 0 ] || [ "$code" -eq 3 ] || fail "lossy run: exit $code: $(cat "$tmp/lossy.err")"
+  grep -qE "udp_arm_node: [0-9]+ states received, [1-9][0-9]* never came" "$tmp/lossy.err" \
+    || fail "the driver did not count the lost states: $(cat "$tmp/lossy.err")"
+  grep -qE "lost on purpose: [1-9][0-9]* states, [1-9][0-9]* commands" "$tmp/dev1.err" || fail "device: $(cat "$tmp/dev1.err")"
+  /usr/bin/python3 - "$tmp/lossy.json" <<'PY' || fail "lossy run: $(cat "$tmp/lossy.err")"
+import json, sys
+s = json.load(open(sys.argv[1]))
+print("udp arm:", s["realtime"]["stale_commands"], "stale of", s["realtime"]["ticks"], "max error mm:", s["max_abs_error_mm"])
+if s["safety"]["ok"]:
+    assert s["steps"] == 5000, s["steps"]
+    if s["realtime"]["stale_commands"] < 0.2 * s["realtime"]["ticks"]:
+        assert max(s["max_abs_error_mm"]) < 1.5, s["max_abs_error_mm"]
+else:  # a starved machine: the limit left is named, the arm held
+    assert s["safety"]["safe_state"] == "hold" and s["safety"]["reason"], s["safety"]
+PY
+  "$bin/udp_arm_device" --config "$cfg" --port "$port" --lifetime 300 2>"$tmp/dev2.err" &
+  device=$!
+  children+=("$device")
+  "$bin/subtask" run "$cfg" --set duration=600 "${rt[@]}" --out "$tmp/killed" >"$tmp/killed.json" 2>"$tmp/killed.err" &
+  launcher=$!
+  children+=("$launcher")
+  wait_until 120 "$launcher" larger_than "$tmp/killed/run.mcap" 300000 || fail "the run did not start: $(cat "$tmp/killed.err")"
+  kill -9 "$device"
+  timeout 60 tail --pid="$launcher" -f /dev/null || fail "the launcher did not end within 60 s"
+  wait "$launcher"
+  code=$?
+  echo "device killed: exit $code: $(grep 'safe state' "$tmp/killed.err" | head -1)"
+  [ "$code" -eq 3 ] || fail "device killed: exit $code, expected 3: $(cat "$tmp/killed.err")"
+  /usr/bin/python3 - "$tmp/killed.json" "$port" <<'PY' || fail "device killed: $(cat "$tmp/killed.err")"
+import json, sys
+safety = json.load(open(sys.argv[1]))["safety"]
+assert safety["safe_state"] == "hold", safety
+assert f"the udp arm at 127.0.0.1:{sys.argv[2]} began no cycle" in safety["reason"], safety
+PY
   left=$(shm_left) && [ -z "$left" ] || fail "left in /dev/shm: $left"
   pass ;;
 
