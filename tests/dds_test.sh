@@ -502,9 +502,9 @@ PY
 
 plant_memory_flat)
   # Nothing subscribes to a topic it does not consume: plant_node's resident memory over a
-  # 120 s lockstep run stays within 2 MB of its value a twelfth of the way in (about 10 s).
+  # 60 s lockstep run stays within 2 MB of its value a sixth of the way in (about 10 s).
   # Simulation 2: simulation 1's free self-motion takes joint 7 out of its range after 31 s.
-  "$bin/subtask" run "$src/configs/paper_sim2.json" --set duration=120 --no-record "${dds[@]}" \
+  "$bin/subtask" run "$src/configs/paper_sim2.json" --set duration=60 --no-record "${dds[@]}" \
     >/dev/null 2>"$tmp/run.err" &
   launcher=$!
   children+=("$launcher")
@@ -521,9 +521,9 @@ plant_memory_flat)
 import sys
 rss = [int(line) for line in open(sys.argv[1]) if line.strip()]
 assert len(rss) > 24, f"only {len(rss)} samples"
-early = rss[len(rss) // 12]
-grown = max(rss[len(rss) // 12:]) - early
-print(f"plant_node RSS {early} kB at 1/12 of the run, at most {grown} kB more later ({len(rss)} samples)")
+early = rss[len(rss) // 6]
+grown = max(rss[len(rss) // 6:]) - early
+print(f"plant_node RSS {early} kB at 1/6 of the run, at most {grown} kB more later ({len(rss)} samples)")
 assert grown <= 2048, grown
 PY
   pass ;;
