@@ -15,6 +15,7 @@ packages=(
   openssl            # subtask security init
   clang libclang-rt-14-dev  # scripts/fuzz.sh: libFuzzer, AddressSanitizer, UBSan
   iproute2 procps    # the tests: network namespaces, pgrep
+  rt-tests           # bench/realtime_bench.py: cyclictest, the kernel's own wake-up latency
 )
 # The recording test reads MCAP files with npm packages; take Debian's Node.js only where no
 # node/npm is installed (another distribution's nodejs would conflict with Debian's npm).

@@ -180,8 +180,15 @@ if(SUBTASK_SANITIZE)  # AddressSanitizer holds freed memory in quarantine: resid
   set_tests_properties(dds_lockstep_matches_in_process PROPERTIES ENVIRONMENT SUBTASK_TEST_SANITIZED=1)
 endif()
 
+# The realtime bench (bench/realtime_bench.py) runs, briefly, and prints its one JSON line; its
+# figures are measured by hand (docs/performance.md), never asserted.
+add_test(NAME realtime_bench_runs COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/bench/realtime_bench.py ${CMAKE_BINARY_DIR}
+  --seconds 1 --domain 58)
+set_tests_properties(realtime_bench_runs PROPERTIES TIMEOUT 300 RUN_SERIAL TRUE
+  PASS_REGULAR_EXPRESSION "\"driver_paused_trip_ms\": [0-9]")
+
 # Recordings (tests/recording_test.sh); each case in its own DDS domain.
-set(recording_domain 80)  # after the dds cases (40..57) and the python, C and Rust ones (60..64), the package (65);
+set(recording_domain 80)  # after the dds cases (40..57), the realtime bench (58), the python, C and Rust ones (60..64), the package (65);
                           # start_race's spare domains are 100..103
 foreach(case counts_match_steps paused_recorder killed_recorder bad_input damaged_files foxglove_reader plot_report
     disk_full sim_matches_run)

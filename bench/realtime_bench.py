@@ -1,0 +1,130 @@
+#!/usr/bin/python3
+"""The realtime plant loop against the machine's own floor, side by side in one run, one JSON line.
+
+usage: /usr/bin/python3 bench/realtime_bench.py BUILD_DIR [--seconds S]
+
+In turn, on this machine: cyclictest at 1 kHz (Debian's rt-tests; the default scheduler, then
+SCHED_FIFO 80), the simulated plant's realtime run of simulation 2 over DDS with every topic
+recorded, and the same through the example driver (examples/udp_arm). Then, for the plant and
+the driver, the controller stopped (SIGSTOP) for 2 s over the default shared-memory profile:
+when the watchdog tripped (the silence it saw) and the longest period around it. Keys ending in
+_us are microseconds; lateness is the p99 period less the 1 ms period."""
+import argparse
+import json
+import os
+import re
+import signal
+import socket
+import subprocess
+import sys
+import tempfile
+import time
+
+SOURCE = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
+CONFIG = os.path.join(SOURCE, "configs", "paper_sim2.json")
+LINE = re.compile(r"realtime period p50 ([0-9.]+) us, p99 ([0-9.]+) us, max ([0-9.]+) us; ([0-9]+) stale commands of ([0-9]+)")
+TRIP = re.compile(r"no new joint_torque for ([0-9.]+) ms")
+
+
+def cyclictest(seconds, fifo):
+    """p50, p99 and max wake-up latency [us] from cyclictest's histogram."""
+    with tempfile.NamedTemporaryFile("r", suffix=".hist") as hist:
+        args = ["cyclictest", "-m", "-i", "1000", "-l", str(int(seconds * 1000)), "-q", "-h", "20000",
+                "--histfile=" + hist.name] + (["-p", "80"] if fifo else [])
+        subprocess.run(args, check=True, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL, timeout=seconds + 60)
+        counts, overflows, maximum = [], 0, 0
+        for line in open(hist.name):
+            if line.startswith("# Histogram Overflows:"):
+                overflows = int(line.split(":")[1])
+            elif line.startswith("# Max Latencies:"):
+                maximum = int(line.split(":")[1])
+            elif not line.startswith("#") and line.strip():
+                us, n = line.split()[:2]
+                counts.append((int(us), int(n)))
+    total = sum(n for _, n in counts) + overflows
+
+    def pct(p):
+        seen = 0
+        for us, n in counts:
+            seen += n
+            if seen >= p * total:
+                return us
+        return maximum
+
+    return pct(0.5), pct(0.99), maximum
+
+
+def free_port():
+    s = socket.socket(socket.AF_INET, socket.SOCK_DGRAM)
+    s.bind(("127.0.0.1", 0))
+    port = s.getsockname()[1]
+    s.close()
+    return port
+
+
+def run(build, seconds, domain, driver, pause=False):
+    """One realtime run under `subtask run`; the plant's last line, and the trip when paused."""
+    env = dict(os.environ)
+    device = None
+    args = [os.path.join(build, "bin", "subtask"), "run", CONFIG, "--set", "mode=realtime",
+            "--set", f"duration={seconds}", "--set", "trajectory.duration=15", "--set", f"dds.domain={domain}"]
+    if not pause:
+        args += ["--set", "plant.command_timeout=1"]
+    if driver:
+        port = free_port()
+        env["SUBTASK_UDP_ARM_PORT"] = str(port)
+        device = subprocess.Popen([os.path.join(build, "bin", "udp_arm_device"), "--config", CONFIG, "--port", str(port),
+                                   "--lifetime", str(seconds + 120)], stderr=subprocess.DEVNULL)
+        args += ["--plant", os.path.join(build, "bin", "udp_arm_node")]
+    with tempfile.TemporaryDirectory() as out:
+        launcher = subprocess.Popen(args + ["--out", out, "--quiet"], stdout=subprocess.DEVNULL, stderr=subprocess.PIPE,
+                                    text=True, env=env)
+        if pause:
+            controller = None
+            deadline = time.time() + 60
+            while controller is None and time.time() < deadline:
+                time.sleep(0.1)
+                found = subprocess.run(["pgrep", "-P", str(launcher.pid), "-f", "controller_node"], capture_output=True,
+                                       text=True).stdout.split()
+                if found and os.path.exists(os.path.join(out, "run.mcap")) and os.path.getsize(os.path.join(out, "run.mcap")) > 300000:
+                    controller = int(found[0])
+            if controller:
+                os.kill(controller, signal.SIGSTOP)
+                time.sleep(2.0)
+                os.kill(controller, signal.SIGCONT)
+        _, err = launcher.communicate(timeout=seconds + 120)
+    if device:
+        device.terminate()
+        device.wait(timeout=30)
+    line = LINE.search(err)
+    if not line:
+        sys.exit(f"realtime_bench: no realtime line from the plant:\n{err}")
+    p50, p99, mx, stale, ticks = (float(x) for x in line.groups())
+    trip = TRIP.search(err)
+    return {"p50_us": p50, "p99_us": p99, "max_us": mx, "stale_fraction": stale / ticks,
+            "trip_ms": float(trip.group(1)) if trip else None}
+
+
+def main():
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument("build")
+    parser.add_argument("--seconds", type=float, default=20.0)
+    parser.add_argument("--domain", type=int, default=90)
+    a = parser.parse_args()
+    other = cyclictest(a.seconds, False)
+    fifo = cyclictest(a.seconds, True)
+    out = {"cores": os.cpu_count(), "seconds": a.seconds,
+           "cyclictest_p50_us": other[0], "cyclictest_p99_us": other[1], "cyclictest_max_us": other[2],
+           "cyclictest_fifo_p50_us": fifo[0], "cyclictest_fifo_p99_us": fifo[1], "cyclictest_fifo_max_us": fifo[2]}
+    for name, driver in (("plant", False), ("driver", True)):
+        r = run(a.build, a.seconds, a.domain, driver)
+        paused = run(a.build, 5.0, a.domain, driver, pause=True)
+        out.update({f"{name}_period_p50_us": r["p50_us"], f"{name}_period_p99_us": r["p99_us"],
+                    f"{name}_period_max_us": r["max_us"], f"{name}_lateness_p99_us": round(r["p99_us"] - 1000.0, 1),
+                    f"{name}_stale_fraction": round(r["stale_fraction"], 4),
+                    f"{name}_paused_trip_ms": paused["trip_ms"], f"{name}_paused_max_period_us": paused["max_us"]})
+    print(json.dumps(out))
+
+
+if __name__ == "__main__":
+    main()
