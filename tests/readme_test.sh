@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
-# Every `sh` block of README.md, in order, as a user would type them, so the README cannot drift:
-# any command that fails (a background one included, at its block's `wait`) fails the test. The
-# two set-up commands (a `sh setup` block) are what CI itself runs, so they are not run here.
+# Every `sh` block of README.md and then of docs/*.md, in order, as a user would type them, so the
+# docs cannot drift: any command that fails (a background one included, at its block's `wait`)
+# fails the test. The two set-up commands (a `sh setup` block) are what CI itself runs, and a
+# `sh bench` block is run by a test of its own (briefly), so neither is run here.
 # The blocks run in a fresh folder holding copies of the repository's small folders and the
 # build, in namespaces of the test's own: a loopback-only network, and its own /dev/shm and /opt
 # (the README installs to /opt/subtask), so the README's default DDS domain meets no other run.
@@ -21,26 +22,29 @@ ln -s "$build" "$work/build"
 
 # Each block as a script: it stops at the first failing command; `wait` waits for every
 # background job of the block and fails if one did (bash's own forgets the exit codes).
-/usr/bin/python3 - "$src/README.md" "$work/blocks" <<'PY' || fail "README.md has no sh blocks"
-import sys
-lines, out = open(sys.argv[1]).read().split("\n"), sys.argv[2]
+/usr/bin/python3 - "$work/blocks" "$src/README.md" "$src"/docs/*.md <<'PY' || fail "README.md has no sh blocks"
+import os, sys
+out = sys.argv[1]
 preamble = """pids=()
 trap '[ -n "${!:-}" ] && pids+=("$!")' DEBUG
 wait() { local failed=0 p; for p in $(printf '%s\\n' "${pids[@]}" | sort -u); do builtin wait "$p" || failed=1; done; return $failed; }
 set -e
 """
 n, block = 0, None
-for number, line in enumerate(lines, 1):
-    if block is None and line.strip() == "```sh":
-        block, start = [], number
-    elif block is not None and line.startswith("```"):
-        n += 1
-        with open(f"{out}/{n:02d}.sh", "w") as f:
-            f.write(f"# README.md line {start}\n{preamble}" + "\n".join(block) + "\nwait\n")
-        block = None
-    elif block is not None:
-        block.append(line)
-assert n > 0 and block is None
+for path in sys.argv[2:]:
+    name = os.path.relpath(path, os.path.dirname(sys.argv[2]))
+    for number, line in enumerate(open(path).read().split("\n"), 1):
+        if block is None and line.strip() == "```sh":
+            block, start = [], number
+        elif block is not None and line.startswith("```"):
+            n += 1
+            with open(f"{out}/{n:02d}.sh", "w") as f:
+                f.write(f"# {name} line {start}\n{preamble}" + "\n".join(block) + "\nwait\n")
+            block = None
+        elif block is not None:
+            block.append(line)
+    assert block is None, path
+assert n > 0
 print(n, "blocks")
 PY
 
