@@ -189,17 +189,17 @@ udp_arm)
   # The example driver (examples/udp_arm): the arm in a process of its own, on its own clock,
   # over UDP, as the run's plant under `subtask run --plant`. With 1 % of the datagrams lost
   # either way, the run completes and the losses are counted; when the device process is
-  # killed mid-run, the driver puts the run in its safe state and exits 3 naming the device.
-  # Nothing is left in /dev/shm.
+  # killed mid-run, the driver puts the run in its safe state and exits 3 naming the device. The
+  # C driver on the C ABI's kit runs the same arm. Nothing is left in /dev/shm.
   cfg=$src/configs/paper_sim2.json
   segments_before=$(shm_segments)
   port=$(/usr/bin/python3 -c "import socket; s = socket.socket(socket.AF_INET, socket.SOCK_DGRAM); s.bind(('127.0.0.1', 0)); print(s.getsockname()[1])")
   export SUBTASK_UDP_ARM_PORT=$port
-  rt=(--set mode=realtime --set trajectory.duration=15 --set plant.command_timeout=1 --plant "$bin/udp_arm_node" "${dds[@]}")
+  rt=(--set mode=realtime --set trajectory.duration=15 --set plant.command_timeout=1 "${dds[@]}")
   "$bin/udp_arm_device" --config "$cfg" --port "$port" --loss 0.01 --seed 7 --lifetime 300 2>"$tmp/dev1.err" &
   device=$!
   children+=("$device")
-  timeout 120 "$bin/subtask" run "$cfg" --set duration=5 "${rt[@]}" >"$tmp/lossy.json" 2>"$tmp/lossy.err"
+  timeout 120 "$bin/subtask" run "$cfg" --set duration=5 "${rt[@]}" --plant "$bin/udp_arm_node" >"$tmp/lossy.json" 2>"$tmp/lossy.err"
   code=$?
   kill -TERM "$device"
   wait "$device"
@@ -219,10 +219,22 @@ if s["safety"]["ok"]:
 else:  # a starved machine: the limit left is named, the arm held
     assert s["safety"]["safe_state"] == "hold" and s["safety"]["reason"], s["safety"]
 PY
+  # The same arm through the C driver (examples/udp_arm/udp_arm_driver.c, the C ABI's kit).
+  "$bin/udp_arm_device" --config "$cfg" --port "$port" --lifetime 300 2>"$tmp/dev3.err" &
+  device=$!
+  children+=("$device")
+  timeout 120 "$bin/subtask" run "$cfg" --set duration=2 "${rt[@]}" --plant "$bin/udp_arm_driver" >"$tmp/c.json" 2>"$tmp/c.err"
+  code=$?
+  kill -TERM "$device"
+  wait "$device"
+  echo "C driver: exit $code"
+  [ "$code" -eq 0 ] || [ "$code" -eq 3 ] || fail "C driver: exit $code: $(cat "$tmp/c.err")"
+  [ "$(field "$tmp/c.json" "['steps']")" -gt 0 ] || fail "C driver: no steps: $(cat "$tmp/c.err")"
   "$bin/udp_arm_device" --config "$cfg" --port "$port" --lifetime 300 2>"$tmp/dev2.err" &
   device=$!
   children+=("$device")
-  "$bin/subtask" run "$cfg" --set duration=600 "${rt[@]}" --out "$tmp/killed" >"$tmp/killed.json" 2>"$tmp/killed.err" &
+  "$bin/subtask" run "$cfg" --set duration=600 "${rt[@]}" --plant "$bin/udp_arm_node" --out "$tmp/killed" \
+    >"$tmp/killed.json" 2>"$tmp/killed.err" &
   launcher=$!
   children+=("$launcher")
   wait_until 120 "$launcher" larger_than "$tmp/killed/run.mcap" 300000 || fail "the run did not start: $(cat "$tmp/killed.err")"

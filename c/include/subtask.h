@@ -204,6 +204,30 @@ int subtask_node_write_plant_status(subtask_node* node, long long k, double t, i
  * do before they exit, then leaves DDS. NULL is fine. */
 void subtask_node_close(subtask_node* node);
 
+/* ---- Drivers: the plant node kit around a device of the caller's (docs/drivers.md) --------- */
+
+/* A real arm as the kit steps it, by callbacks (each gets `user`). The kit calls them from one
+ * thread, its control loop, once a cycle: wait_cycle, then command. */
+typedef struct {
+  void* user;
+  const char* name; /* for messages ("my arm"); NULL: "the device" */
+  /* Blocks until the arm's next cycle begins, for at most timeout_s [s]; fills in the measured
+   * q [rad] and qd [rad/s] (the config's robot's number of joints). Returns 1 for a cycle, 0
+   * if the arm was silent (the kit then ends the run in its safe state, exit 3, naming it). */
+  int (*wait_cycle)(void* user, double timeout_s, double* q, double* qd);
+  /* This cycle's command, already through the safety supervisor: the torque tau [N m], or, for
+   * tau == NULL, every joint braked. Must not block. */
+  void (*command)(void* user, const double* tau);
+} subtask_device;
+
+/* Runs the plant node kit around `device` as the run's plant, realtime only, with the node's
+ * command line (argc, argv: --config FILE, --set key=value): endpoints, handshake, the
+ * realtime protocol, safety supervisor, command watchdog, telemetry and shutdown, as plant_node
+ * has them. The first wait_cycle (up to dds.peer_timeout) gives the state the run starts from.
+ * Returns the node's exit code: 0 done, 1 failed, 2 bad usage or config, 3 ended in the safe
+ * state, 4 peers not found, 130 interrupted. `subtask run --plant PROGRAM` starts it. */
+int subtask_plant_node_run(int argc, char** argv, const subtask_device* device);
+
 #ifdef __cplusplus
 }
 #endif

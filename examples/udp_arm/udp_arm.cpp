@@ -18,7 +18,7 @@ using plant_node::Clock;
 
 UdpArm::UdpArm(const runtime::RunConfig& config, int port)
     : port_(port), dof_(config.model.dof), q_(config.q0), qd_(VectorN::Zero(config.model.dof)) {
-  if (dof_ > kMaxJoints) throw std::runtime_error("the udp arm carries at most 16 joints");
+  if (dof_ > UDP_ARM_MAX_JOINTS) throw std::runtime_error("the udp arm carries at most 16 joints");
   fd_ = socket(AF_INET, SOCK_DGRAM | SOCK_NONBLOCK, 0);
   sockaddr_in device{};
   device.sin_family = AF_INET;
@@ -49,9 +49,9 @@ UdpArm::~UdpArm() {
 
 bool UdpArm::receive(Clock::time_point deadline) {
   for (;;) {
-    StateDatagram s;
+    udp_arm_state s{};
     const ssize_t n = recv(fd_, &s, sizeof s, 0);
-    if (n == static_cast<ssize_t>(sizeof s) && s.magic == kStateMagic && s.joints == static_cast<std::uint32_t>(dof_)) {
+    if (n == static_cast<ssize_t>(sizeof s) && s.magic == UDP_ARM_STATE_MAGIC && s.joints == static_cast<std::uint32_t>(dof_)) {
       if (s.seq <= newest_) continue;  // late or repeated
       if (first_ == 0) first_ = s.seq;
       newest_ = s.seq;
@@ -85,7 +85,8 @@ std::string UdpArm::fault() const {
 }
 
 void UdpArm::send(const VectorN* tau) {
-  CommandDatagram c;
+  udp_arm_command c{};
+  c.magic = UDP_ARM_COMMAND_MAGIC;
   c.joints = static_cast<std::uint32_t>(dof_);
   c.seq = ++sent_;
   c.brake = tau == nullptr;

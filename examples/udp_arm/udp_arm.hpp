@@ -8,7 +8,7 @@
 #include <string>
 
 #include "subtask/plant_node/device.hpp"
-#include "udp_arm_protocol.hpp"
+#include "udp_arm_protocol.h"
 
 namespace subtask::udp_arm {
 

@@ -24,7 +24,7 @@
 #include "subtask/runtime/exit_codes.hpp"
 #include "subtask/runtime/run_config.hpp"
 #include "subtask/simbody/simbody_plant.hpp"
-#include "udp_arm_protocol.hpp"
+#include "udp_arm_protocol.h"
 
 namespace {
 
@@ -72,7 +72,7 @@ int run(const Options& o) {
   std::uint64_t newest_command = 0, seq = 0, lost_states = 0, lost_commands = 0;
   long since_command = 0;
   VectorN tau = VectorN::Zero(c.model.dof);
-  std::deque<subtask::udp_arm::StateDatagram> delayed;
+  std::deque<udp_arm_state> delayed;
 
   const auto period = std::chrono::duration_cast<Clock::duration>(
       std::chrono::duration<double>(c.plant.dt * (1.0 + 1e-6 * o.drift_ppm)));
@@ -83,12 +83,15 @@ int run(const Options& o) {
     std::this_thread::sleep_until(next);
     if (Clock::now() - next > period) next = Clock::now();  // late: the servo clock starts again
     // The newest command of those that came this cycle.
-    subtask::udp_arm::CommandDatagram cmd;
+    udp_arm_command cmd{};
     sockaddr_in from{};
     socklen_t from_len = sizeof from;
     bool fresh = false;
     while (recvfrom(fd, &cmd, sizeof cmd, 0, reinterpret_cast<sockaddr*>(&from), &from_len) == sizeof cmd) {
-      if (cmd.magic != subtask::udp_arm::kCommandMagic || cmd.joints != static_cast<std::uint32_t>(c.model.dof)) continue;
+      // A brake needs no torques: a driver that has not heard the arm yet says hello with one.
+      if (cmd.magic != UDP_ARM_COMMAND_MAGIC || (!cmd.brake && cmd.joints != static_cast<std::uint32_t>(c.model.dof))) {
+        continue;
+      }
       if (lost(rng)) {
         ++lost_commands;
         continue;
@@ -115,7 +118,8 @@ int run(const Options& o) {
     } else {
       plant->step(tau);
     }
-    subtask::udp_arm::StateDatagram s;
+    udp_arm_state s{};
+    s.magic = UDP_ARM_STATE_MAGIC;
     s.joints = static_cast<std::uint32_t>(c.model.dof);
     s.seq = ++seq;
     s.braked = braked;
@@ -125,7 +129,7 @@ int run(const Options& o) {
     }
     delayed.push_back(s);
     while (static_cast<int>(delayed.size()) > o.delay_cycles) {
-      const subtask::udp_arm::StateDatagram& out = delayed.front();
+      const udp_arm_state& out = delayed.front();
       if (lost(rng)) {
         ++lost_states;
       } else if (have_driver) {
