@@ -37,8 +37,9 @@ RealtimeReport RealtimeLoop::run(const runtime::JointTorque& first, const runtim
     }
     if (!device_.wait_cycle(last + patience)) {
       const std::string fault = device_.fault();
-      safety_.trip(k, "step " + std::to_string(k) + ": " + device_.name() + " began no cycle for " +
-                          std::to_string(microseconds(Clock::now() - last) / 1e3) + " ms" +
+      char silent[32];
+      std::snprintf(silent, sizeof silent, "%.1f ms", microseconds(Clock::now() - last) / 1e3);
+      safety_.trip(k, "step " + std::to_string(k) + ": " + device_.name() + " began no cycle for " + silent +
                           (fault.empty() ? "" : " (" + fault + ")"));
       report_.device_lost = true;
       // Step k's status names the trip; the final state is the device's last measured one.
