@@ -27,11 +27,16 @@ TRIP = re.compile(r"no new joint_torque for ([0-9.]+) ms")
 
 
 def cyclictest(seconds, fifo):
-    """p50, p99 and max wake-up latency [us] from cyclictest's histogram."""
+    """p50, p99 and max wake-up latency [us] from cyclictest's histogram; None for SCHED_FIFO
+    where the process may not have it (no CAP_SYS_NICE)."""
     with tempfile.NamedTemporaryFile("r", suffix=".hist") as hist:
         args = ["cyclictest", "-m", "-i", "1000", "-l", str(int(seconds * 1000)), "-q", "-h", "20000",
                 "--histfile=" + hist.name] + (["-p", "80"] if fifo else [])
-        subprocess.run(args, check=True, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL, timeout=seconds + 60)
+        done = subprocess.run(args, stdout=subprocess.DEVNULL, stderr=subprocess.PIPE, text=True, timeout=seconds + 60)
+        if done.returncode != 0:
+            if fifo:
+                return None, None, None
+            sys.exit(f"realtime_bench: cyclictest failed: {done.stderr}")
         counts, overflows, maximum = [], 0, 0
         for line in open(hist.name):
             if line.startswith("# Histogram Overflows:"):
