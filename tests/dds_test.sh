@@ -202,18 +202,25 @@ udp_arm)
   port=$(/usr/bin/python3 -c "import socket; s = socket.socket(socket.AF_INET, socket.SOCK_DGRAM); s.bind(('127.0.0.1', 0)); print(s.getsockname()[1])")
   export SUBTASK_UDP_ARM_PORT=$port
   rt=(--set mode=realtime --set trajectory.duration=15 --set plant.command_timeout=1 "${dds[@]}")
-  "$bin/udp_arm_device" --config "$cfg" --port "$port" --loss 0.01 --seed 7 --lifetime 300 2>"$tmp/dev1.err" &
-  device=$!
-  children+=("$device")
-  timeout 120 "$bin/subtask" run "$cfg" --set duration=5 "${rt[@]}" --plant "$bin/udp_arm_node" >"$tmp/lossy.json" 2>"$tmp/lossy.err"
-  code=$?
-  kill -TERM "$device"
-  wait "$device"
-  echo "lossy: exit $code; $(grep -h 'udp_arm' "$tmp/lossy.err" "$tmp/dev1.err" | tr '\n' ' ')"
+  # arm_run OUT DRIVER DURATION [DEVICE ARGS...]: a run through DRIVER against a fresh device;
+  # the launcher's exit code in $code, its output in OUT.json and OUT.err, the device's in OUT.dev.
+  arm_run() {
+    local out=$1 driver=$2 duration=$3 device
+    shift 3
+    "$bin/udp_arm_device" --config "$cfg" --port "$port" --lifetime 300 "$@" 2>"$out.dev" &
+    device=$!
+    children+=("$device")
+    timeout 120 "$bin/subtask" run "$cfg" --set duration="$duration" "${rt[@]}" --plant "$driver" >"$out.json" 2>"$out.err"
+    code=$?
+    kill -TERM "$device"
+    wait "$device"
+  }
+  arm_run "$tmp/lossy" "$bin/udp_arm_node" 5 --loss 0.01 --seed 7
+  echo "lossy: exit $code; $(grep -h 'udp_arm' "$tmp/lossy.err" "$tmp/lossy.dev" | tr '\n' ' ')"
   [ "$code" -eq 0 ] || [ "$code" -eq 3 ] || fail "lossy run: exit $code: $(cat "$tmp/lossy.err")"
   grep -qE "udp_arm_node: [0-9]+ states received, [1-9][0-9]* never came" "$tmp/lossy.err" \
     || fail "the driver did not count the lost states: $(cat "$tmp/lossy.err")"
-  grep -qE "lost on purpose: [1-9][0-9]* states, [1-9][0-9]* commands" "$tmp/dev1.err" || fail "device: $(cat "$tmp/dev1.err")"
+  grep -qE "lost on purpose: [1-9][0-9]* states, [1-9][0-9]* commands" "$tmp/lossy.dev" || fail "device: $(cat "$tmp/lossy.dev")"
   /usr/bin/python3 - "$tmp/lossy.json" <<'PY' || fail "lossy run: $(cat "$tmp/lossy.err")"
 import json, sys
 s = json.load(open(sys.argv[1]))
@@ -226,13 +233,7 @@ else:  # a starved machine: the limit left is named, the arm held
     assert s["safety"]["safe_state"] == "hold" and s["safety"]["reason"], s["safety"]
 PY
   # The same arm through the C driver (examples/udp_arm/udp_arm_driver.c, the C ABI's kit).
-  "$bin/udp_arm_device" --config "$cfg" --port "$port" --lifetime 300 2>"$tmp/dev3.err" &
-  device=$!
-  children+=("$device")
-  timeout 120 "$bin/subtask" run "$cfg" --set duration=2 "${rt[@]}" --plant "$bin/udp_arm_driver" >"$tmp/c.json" 2>"$tmp/c.err"
-  code=$?
-  kill -TERM "$device"
-  wait "$device"
+  arm_run "$tmp/c" "$bin/udp_arm_driver" 2
   echo "C driver: exit $code"
   [ "$code" -eq 0 ] || [ "$code" -eq 3 ] || fail "C driver: exit $code: $(cat "$tmp/c.err")"
   [ "$(field "$tmp/c.json" "['steps']")" -gt 0 ] || fail "C driver: no steps: $(cat "$tmp/c.err")"
