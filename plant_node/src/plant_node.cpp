@@ -65,7 +65,7 @@ class PlantNode {
       throw runtime::ConfigError(device_->name() + " cannot step in lockstep: run it with mode realtime");
     }
     if (c.dds.ros2) ros2_states_.emplace(participant_, dds::kRos2JointStates, dds::ros2_joint_states_qos());
-    tick_.state = runtime::JointState{0, 0.0, device_->q(), device_->qd()};
+    tick_.state = measured_state(*device_, 0, c.plant.dt);
   }
 
   int run() {
@@ -143,18 +143,6 @@ class PlantNode {
     }
   }
 
-  // One lockstep step k under `tau`, into tick_.
-  void step(long k, const VectorN& tau) {
-    tick_.k = k;
-    tick_.t = static_cast<double>(k) * config_.plant.dt;
-    tick_.tau = tau;
-    tick_.step = safety_.step(*device_, k, tau);
-    tick_.clamped_steps += tick_.step.clamped;
-    describe_safety(safety_, tick_);
-    report_trip(tick_);
-    tick_.state = runtime::JointState{k + 1, static_cast<double>(k + 1) * config_.plant.dt, device_->q(), device_->qd()};
-  }
-
   int lockstep() {
     msg::JointTorque m;
     const auto start = dds::Clock::now();
@@ -164,7 +152,8 @@ class PlantNode {
       if (k > 0) publish_status(tick_);  // step k-1's, once step k is under way
       if (!safety_.tripped() && !wait_torque(k, m)) return kExitInterrupted;
       device_->wait_cycle(dds::Clock::time_point::max());
-      step(k, dds::from_msg(m).tau);  // in the safe state, the torque is not used
+      take_step(*device_, safety_, config_.plant.dt, k, dds::from_msg(m).tau, tick_);  // safe state: not used
+      report_trip(tick_);
     }
     if (k > 0) publish_status(tick_);
     const double wall = std::chrono::duration<double>(dds::Clock::now() - start).count();
@@ -200,8 +189,7 @@ class PlantNode {
         }
       }
     } catch (const std::exception& e) {
-      std::lock_guard<std::mutex> lock(intake_mutex_);
-      publisher_error_ = e.what();
+      publisher_error_ = e.what();  // read only after the thread is joined
       publisher_failed_.store(true, std::memory_order_release);
     }
   }
@@ -239,8 +227,7 @@ class PlantNode {
                  static_cast<unsigned long long>(report.stale), report.ticks, 1e3 * report.longest_silence,
                  static_cast<unsigned long long>(report.unpublished));
     // The final state, in case its tick found no room (the loop's copy is not this thread's).
-    tick_.state = runtime::JointState{report.ticks, static_cast<double>(report.ticks) * config_.plant.dt,
-                                      device_->q(), device_->qd()};
+    tick_.state = measured_state(*device_, report.ticks, config_.plant.dt);
     tick_.tau = loop.held().tau;
     return kExitOk;
   }

@@ -47,7 +47,7 @@ RealtimeReport RealtimeLoop::run(const runtime::JointTorque& first, const runtim
       tick.t = static_cast<double>(k) * config_.plant.dt;
       tick.step = PlantStepStatus{};
       describe_safety(safety_, tick);
-      tick.state = runtime::JointState{k + 1, static_cast<double>(k + 1) * config_.plant.dt, device_.q(), device_.qd()};
+      tick.state = measured_state(device_, k + 1, config_.plant.dt);
       tick.final = true;
       ticks_.try_push(tick);
       ++k;
@@ -93,18 +93,9 @@ void RealtimeLoop::tick(long k, Clock::time_point now, PlantTick& out) {
       safety_.trip(k, "step " + std::to_string(k) + ": " + text);
     }
   }
-  out.k = k;
-  out.t = static_cast<double>(k) * config_.plant.dt;
-  out.tau = held_.tau;
-  out.step = safety_.step(device_, k, held_.tau);
-  out.clamped_steps += out.step.clamped;
+  take_step(device_, safety_, config_.plant.dt, k, held_.tau, out);
   out.stale_commands += !fresh;
   out.jitter_us = std::abs(out.period_us - 1e6 * config_.plant.dt);
-  describe_safety(safety_, out);
-  out.state.k = k + 1;
-  out.state.t = static_cast<double>(k + 1) * config_.plant.dt;
-  out.state.q = device_.q();
-  out.state.qd = device_.qd();
 }
 
 }  // namespace subtask::plant_node

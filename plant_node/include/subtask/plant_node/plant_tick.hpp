@@ -7,6 +7,7 @@
 #include <cstdint>
 
 #include "subtask/plant.hpp"
+#include "subtask/plant_node/device.hpp"
 #include "subtask/runtime/components.hpp"
 #include "subtask/safety.hpp"
 
@@ -32,5 +33,11 @@ struct PlantTick {
 
 // Fills in `tick` from the supervisor after step k (the other fields are the loop's).
 void describe_safety(const SafetySupervisor& safety, PlantTick& tick);
+// Step k of `device` under tau [N m] through `safety`, with plant.dt `dt` [s], into `tick`: its
+// step, time, torque, status, clamped count, safety and the state reached (k + 1). The realtime
+// fields are the caller's. Both protocols step with it.
+void take_step(Device& device, SafetySupervisor& safety, double dt, long k, const VectorN& tau, PlantTick& tick);
+// The device's newest measured state as step k's (t = k dt).
+runtime::JointState measured_state(const Device& device, long k, double dt);
 
 }  // namespace subtask::plant_node
