@@ -14,7 +14,9 @@ seconds=${1:-60}
 build=build-sanitize
 # -O1 with line tables: what the sanitizers' reports need, at half the build time of -O2 -g;
 # without NDEBUG, so Eigen checks every size and index too.
-CC=clang CXX=clang++ cmake -S . -B "$build" -DCMAKE_BUILD_TYPE=RelWithDebInfo \
+generator=()  # as scripts/build.sh
+[ -f "$build/CMakeCache.txt" ] || generator=(-G Ninja)
+CC=clang CXX=clang++ cmake -S . -B "$build" "${generator[@]}" -DCMAKE_BUILD_TYPE=RelWithDebInfo \
   -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O1 -gline-tables-only" -DCMAKE_C_FLAGS_RELWITHDEBINFO="-O1 -gline-tables-only" \
   -DSUBTASK_SANITIZE=ON -DSUBTASK_FUZZ=ON -DSUBTASK_BUILD_BENCH=OFF >/dev/null
 cmake --build "$build" -j"$(nproc)"

@@ -3,7 +3,7 @@
 set -euo pipefail
 
 packages=(
-  cmake g++ make
+  cmake g++ make ninja-build
   libeigen3-dev liburdfdom-dev libtinyxml2-dev nlohmann-json3-dev libcli11-dev
   libsimbody-dev
   libfastrtps-dev libfastcdr-dev fastddsgen fastdds-tools
