@@ -54,6 +54,18 @@ function(subtask_add_library name)
   set_target_properties(subtask_${name} PROPERTIES POSITION_INDEPENDENT_CODE ON)
 endfunction()
 
+# subtask::plant_engines: every plant engine of the build (subtask/plant_engine.hpp), each
+# library linked whole so that its registration is not dropped. An engine's library adds itself
+# with subtask_add_plant_engine(NAME); a program that makes plants links subtask::plant_engines
+# and no engine library by name (the linker refuses one library linked both ways).
+add_library(subtask_plant_engines INTERFACE)
+add_library(subtask::plant_engines ALIAS subtask_plant_engines)
+function(subtask_add_plant_engine name)
+  target_link_libraries(subtask_plant_engines INTERFACE
+    "$<BUILD_INTERFACE:$<LINK_LIBRARY:WHOLE_ARCHIVE,subtask_${name}>>"
+    "$<INSTALL_INTERFACE:$<LINK_LIBRARY:WHOLE_ARCHIVE,subtask::${name}>>")
+endfunction()
+
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(urdfdom REQUIRED)
 find_package(Simbody REQUIRED)

@@ -77,7 +77,7 @@ void plant_step(benchmark::State& st) {
 void in_process_run(benchmark::State& st, const std::string& subtask) {
   const runtime::RunConfig c = config(subtask);
   double rtf = 0.0;
-  for (auto _ : st) rtf = runtime::run_in_process(c, simbody::make_plant, "")["real_time_factor"].get<double>();
+  for (auto _ : st) rtf = runtime::run_in_process(c, "")["real_time_factor"].get<double>();
   st.counters["real_time_factor"] = rtf;
 }
 

@@ -33,7 +33,6 @@
 #include "subtask/dds/topics.hpp"
 #include "subtask/recording/mcap_reader.hpp"
 #include "subtask/runtime/components.hpp"
-#include "subtask/simbody/simbody_plant.hpp"
 
 namespace subtask::bench {
 namespace {
@@ -206,7 +205,7 @@ std::vector<double> pipe_round_trips(int count) {
 
 double plant_step_us(int steps) {
   const runtime::RunConfig c = config(0);
-  runtime::PlantComponent plant(c, simbody::make_plant);
+  runtime::PlantComponent plant(c);
   runtime::JointTorque t{0, 0.0, VectorN::Constant(7, 0.5)};
   const auto start = Clock::now();
   for (int k = 0; k < steps; ++k) plant.apply(t);

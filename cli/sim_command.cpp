@@ -7,7 +7,6 @@
 #include <unistd.h>
 
 #include "subtask/dds/in_process_recorder.hpp"
-#include "subtask/simbody/simbody_plant.hpp"
 #include "arguments.hpp"
 #include "subtask/runtime/in_process_run.hpp"
 #include "subtask/runtime/run_recorder.hpp"
@@ -50,7 +49,7 @@ int simulate(const SimOptions& o) {
       std::filesystem::create_directories(o.out_dir);
       recording.emplace(config, o.out_dir + "/run.mcap");
     }
-    const nlohmann::json summary = runtime::run_in_process(config, simbody::make_plant, o.out_dir, progress,
+    const nlohmann::json summary = runtime::run_in_process(config, o.out_dir, progress,
                                                            recording ? &*recording : nullptr);
     std::cout << summary.dump(2) << "\n";
     if (recording && !recording->error().empty()) {

@@ -19,7 +19,6 @@
 #include "python_script.hpp"
 #include "subtask/runtime/exit_codes.hpp"
 #include "subtask/runtime/in_process_run.hpp"
-#include "subtask/simbody/simbody_plant.hpp"
 #include "sweep_grid.hpp"
 
 namespace subtask::cli {
@@ -186,7 +185,7 @@ int sweep(const SweepOptions& o) {
         try {
           const fs::path dir = fs::path(o.out) / p.name;
           fs::create_directories(dir);
-          runtime::run_in_process(configs[todo[t]], simbody::make_plant, dir.string());
+          runtime::run_in_process(configs[todo[t]], dir.string());
         } catch (const std::exception& e) {  // RunError, a folder that cannot be written
           error = e.what();
         }

@@ -6,6 +6,7 @@ subtask_add_library(core
   src/manipulability.cpp
   src/dynamics.cpp
   src/plant.cpp
+  src/plant_engine.cpp
   src/pseudo_inverse.cpp
   src/safety.cpp
   src/subtask.cpp

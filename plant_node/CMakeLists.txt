@@ -5,4 +5,4 @@ subtask_add_library(plant_node src/plant_tick.cpp src/realtime_loop.cpp src/simu
 target_link_libraries(subtask_plant_node PUBLIC subtask::dds subtask::runtime)
 
 add_executable(plant_node main.cpp)
-target_link_libraries(plant_node PRIVATE subtask::plant_node subtask::simbody subtask_warnings)
+target_link_libraries(plant_node PRIVATE subtask::plant_node subtask::plant_engines subtask_warnings)

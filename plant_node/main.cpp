@@ -6,10 +6,9 @@
 // holds or brakes the arm, says so in plant_status and on stderr, and exits 3.
 #include "subtask/plant_node/plant_node.hpp"
 #include "subtask/plant_node/simulated_arm.hpp"
-#include "subtask/simbody/simbody_plant.hpp"
 
 int main(int argc, char** argv) {
   return subtask::plant_node::run_plant_node(argc, argv, "plant_node",
-                                             "The simulated arm (Simbody) on DDS; it owns the run's clock.",
-                                             subtask::plant_node::simulated_arm(subtask::simbody::make_plant));
+                                             "The simulated arm on DDS; it owns the run's clock.",
+                                             subtask::plant_node::simulated_arm());
 }

@@ -44,13 +44,13 @@ subtask_test(reference_controller_test reference_controller_test.cpp reference_c
 target_link_libraries(reference_controller_test PRIVATE subtask::urdf subtask::simbody)
 
 subtask_test(safety_test safety_test.cpp)
-target_link_libraries(safety_test PRIVATE subtask::urdf subtask::simbody)
+target_link_libraries(safety_test PRIVATE subtask::urdf subtask::plant_engines)
 
 subtask_test(simulation_test simulation_test.cpp)
-target_link_libraries(simulation_test PRIVATE subtask::runtime subtask::simbody)
+target_link_libraries(simulation_test PRIVATE subtask::runtime subtask::plant_engines)
 
 subtask_test(pose_task_test pose_task_test.cpp)
-target_link_libraries(pose_task_test PRIVATE subtask::runtime subtask::urdf subtask::simbody)
+target_link_libraries(pose_task_test PRIVATE subtask::runtime subtask::urdf subtask::plant_engines)
 
 subtask_test(step_counter_test step_counter_test.cpp)
 target_link_libraries(step_counter_test PRIVATE subtask::recording)
@@ -139,7 +139,7 @@ subtask_test(realtime_handoff_test realtime_handoff_test.cpp)
 target_link_libraries(realtime_handoff_test PRIVATE subtask::runtime)
 
 subtask_test(realtime_loop_test realtime_loop_test.cpp)
-target_link_libraries(realtime_loop_test PRIVATE subtask::plant_node subtask::simbody)
+target_link_libraries(realtime_loop_test PRIVATE subtask::plant_node subtask::plant_engines)
 
 subtask_test(step_collector_test step_collector_test.cpp)
 target_link_libraries(step_collector_test PRIVATE subtask::dds)

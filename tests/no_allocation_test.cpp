@@ -136,10 +136,7 @@ TEST(HotPath, TheRealtimePlantLoopDoesNotAllocate) {
   const runtime::RunConfig c = runtime::load_run_config(
       test::source_path("configs/paper_sim1.json"),
       {"mode=realtime", "plant.engine=core", "plant.command_timeout=60", "duration=0.5"});
-  const runtime::PlantFactory core = [](const RobotModel& m, const PlantParams& p) -> std::unique_ptr<Plant> {
-    return std::make_unique<CorePlant>(m, p);
-  };
-  plant_node::SimulatedArm arm(c, core, false);  // paced by nothing: as fast as it steps
+  plant_node::SimulatedArm arm(c, false);  // paced by nothing: as fast as it steps
   SafetySupervisor safety(c.model, c.safety, c.plant.dt);
   runtime::LatestValue<runtime::JointTorque> commands;
   runtime::SampleQueue<plant_node::PlantTick> ticks(1024);

@@ -4,7 +4,6 @@
 #include <map>
 
 #include "subtask/runtime/in_process_run.hpp"
-#include "subtask/simbody/simbody_plant.hpp"
 #include "subtask/task.hpp"
 #include "subtask/trajectory.hpp"
 #include "test_support.hpp"
@@ -88,7 +87,7 @@ const nlohmann::json& pose_summary(const std::string& subtask) {
   if (it == cache.end()) {
     const runtime::RunConfig config = runtime::load_run_config(
         test::source_path("configs/" + config_of.at(subtask) + ".json"), {"controller.subtask=" + subtask});
-    it = cache.emplace(subtask, runtime::run_in_process(config, simbody::make_plant, "")).first;
+    it = cache.emplace(subtask, runtime::run_in_process(config, "")).first;
   }
   return it->second;
 }

@@ -8,7 +8,7 @@
 
 #include "subtask/plant_node/realtime_loop.hpp"
 #include "subtask/plant_node/simulated_arm.hpp"
-#include "subtask/simbody/simbody_plant.hpp"
+#include "subtask/plant_engine.hpp"
 #include "test_support.hpp"
 
 namespace subtask::plant_node {
@@ -160,8 +160,8 @@ TEST(RealtimeLoop, TicksCarryStepKsStatusAndStateKPlusOne) {
 // The simulated arm as a device steps exactly as the plant it wraps.
 TEST(SimulatedArm, StepsAsItsPlant) {
   const runtime::RunConfig c = runtime::load_run_config(test::source_path("configs/paper_sim1.json"));
-  SimulatedArm arm(c, simbody::make_plant, false);
-  auto plant = simbody::make_plant(c.model, c.plant);
+  SimulatedArm arm(c, false);
+  auto plant = make_plant(c.model, c.plant);
   plant->reset(c.q0, VectorN::Zero(c.model.dof));
   const VectorN tau = VectorN::Constant(c.model.dof, 0.5);
   for (int i = 0; i < 10; ++i) {

@@ -5,7 +5,7 @@
 #include <cmath>
 #include <limits>
 
-#include "subtask/simbody/simbody_plant.hpp"
+#include "subtask/plant_engine.hpp"
 #include "test_support.hpp"
 
 namespace subtask {
@@ -18,7 +18,7 @@ constexpr double kDt = 1e-3;
 std::unique_ptr<Plant> simbody_plant() {
   PlantParams params;
   params.dt = kDt;
-  return simbody::make_plant(lwa4d(), params);
+  return make_plant(lwa4d(), params);
 }
 
 // A pose well inside the limits (the paper's initial pose, in rad).

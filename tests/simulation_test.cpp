@@ -6,6 +6,7 @@
 #include <sstream>
 
 #include "subtask/kinematics.hpp"
+#include "subtask/plant_engine.hpp"
 #include "subtask/runtime/components.hpp"
 #include "subtask/runtime/in_process_run.hpp"
 #include "subtask/runtime/sha256.hpp"
@@ -24,7 +25,7 @@ RunConfig paper_config(int simulation, const std::vector<std::string>& overrides
 
 // An in-process run on the config's plant engine.
 nlohmann::json simulate(const RunConfig& config, const std::string& out_dir = "") {
-  return run_in_process(config, simbody::make_plant, out_dir);
+  return run_in_process(config, out_dir);
 }
 
 // The three paper runs at 1 kHz, run once for all the claims below.
@@ -394,7 +395,7 @@ TEST_P(PlantEngines, CoreAndSimbodyAgreeOnThePapersRunsWithin1e8Rad) {
     const RunConfig& config;
     TrajectoryComponent trajectory{config};
     ControllerComponent controller{config};
-    PlantComponent plant{config, simbody::make_plant};
+    PlantComponent plant{config};
     JointState step() {
       const JointState state = plant.state();
       JointTorque torque;
@@ -418,10 +419,25 @@ INSTANTIATE_TEST_SUITE_P(BothArms, PlantEngines,
                          ::testing::Values("paper_sim1", "paper_sim2", "paper_sim3", "panda_sim1", "panda_sim2",
                                            "panda_sim3", "pose_sim3"));
 
+// Each engine registered itself (subtask/plant_engine.hpp): this program links them all.
+TEST(PlantEngineRegistry, HoldsEveryLinkedEngineAndNamesThemForAnother) {
+  EXPECT_EQ(plant_engine_names(), (std::vector<std::string>{"core", "simbody"}));
+  PlantParams params;
+  params.engine = "mujoco";
+  try {
+    make_plant(test::lwa4d(), params);
+    FAIL() << "an engine this program lacks was made";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_STREQ(e.what(), "plant engine 'mujoco' is not in this program (it has core, simbody)");
+  }
+  params.engine = "core";
+  EXPECT_NE(dynamic_cast<CorePlant*>(make_plant(test::lwa4d(), params).get()), nullptr);
+}
+
 // The torque is never integrated: the safe state (hold) takes the step instead.
 TEST(Plant, RefusesANonFiniteTorqueAndHoldsTheArm) {
   const RunConfig config = paper_config(1);
-  PlantComponent plant(config, simbody::make_plant);
+  PlantComponent plant(config);
   const JointState before = plant.state();
   JointTorque bad{0, 0.0, VectorN::Zero(7)};
   bad.tau[2] = std::numeric_limits<double>::infinity();

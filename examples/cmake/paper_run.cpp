@@ -7,7 +7,6 @@
 
 #include "subtask/runtime/in_process_run.hpp"
 #include "subtask/runtime/run_config.hpp"
-#include "subtask/simbody/simbody_plant.hpp"
 
 int main(int argc, char** argv) {
   if (argc < 2) {
@@ -16,7 +15,7 @@ int main(int argc, char** argv) {
   }
   try {
     const subtask::runtime::RunConfig config = subtask::runtime::load_run_config(argv[1], {argv + 2, argv + argc});
-    const nlohmann::json summary = subtask::runtime::run_in_process(config, subtask::simbody::make_plant, "");
+    const nlohmann::json summary = subtask::runtime::run_in_process(config, "");
     double worst = 0.0;  // [mm], over the three axes
     for (const auto& e : summary["max_abs_error_mm"]) worst = std::max(worst, e.get<double>());
     std::printf("%ld steps, max |e| %.4f mm, state_sha256 %s\n", summary["steps"].get<long>(), worst,

@@ -23,7 +23,7 @@
 #include "subtask/runtime/command_line.hpp"
 #include "subtask/runtime/exit_codes.hpp"
 #include "subtask/runtime/run_config.hpp"
-#include "subtask/simbody/simbody_plant.hpp"
+#include "subtask/plant_engine.hpp"
 #include "udp_arm_protocol.h"
 
 namespace {
@@ -48,7 +48,7 @@ struct Options {
 int run(const Options& o) {
   using namespace subtask;
   const runtime::RunConfig c = runtime::load_run_config(o.config_path, o.overrides);
-  std::unique_ptr<Plant> plant = simbody::make_plant(c.model, c.plant);
+  std::unique_ptr<Plant> plant = make_plant(c.model, c.plant);
   plant->reset(c.q0, VectorN::Zero(c.model.dof));
 
   const int fd = socket(AF_INET, SOCK_DGRAM | SOCK_NONBLOCK, 0);

@@ -2,9 +2,11 @@
 
 #include <thread>
 
+#include "subtask/plant_engine.hpp"
+
 namespace subtask::plant_node {
 
-SimulatedArm::SimulatedArm(const runtime::RunConfig& config, const runtime::PlantFactory& make_plant, bool realtime)
+SimulatedArm::SimulatedArm(const runtime::RunConfig& config, bool realtime)
     : plant_(make_plant(config.model, config.plant)), engine_(config.plant.engine), realtime_(realtime),
       period_(std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(config.plant.dt))) {
   plant_->reset(config.q0, VectorN::Zero(config.model.dof));
@@ -22,9 +24,9 @@ bool SimulatedArm::wait_cycle(Clock::time_point deadline) {
   return true;
 }
 
-DeviceFactory simulated_arm(runtime::PlantFactory make_plant) {
-  return [make_plant = std::move(make_plant)](const runtime::RunConfig& config) -> std::unique_ptr<Device> {
-    return std::make_unique<SimulatedArm>(config, make_plant, config.mode == "realtime");
+DeviceFactory simulated_arm() {
+  return [](const runtime::RunConfig& config) -> std::unique_ptr<Device> {
+    return std::make_unique<SimulatedArm>(config, config.mode == "realtime");
   };
 }
 

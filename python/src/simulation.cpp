@@ -4,7 +4,6 @@
 
 #include "bindings.hpp"
 #include "subtask/runtime/in_process_run.hpp"
-#include "subtask/simbody/simbody_plant.hpp"
 
 namespace subtask::python {
 namespace {
@@ -70,7 +69,7 @@ py::object simulate(const std::string& config_path, const py::dict& set) {
   nlohmann::json summary;
   {
     py::gil_scoped_release unlocked;
-    summary = runtime::run_in_process(config, simbody::make_plant, "", {}, &keep);
+    summary = runtime::run_in_process(config, "", {}, &keep);
   }
   py::object result = py::module_::import("types").attr("SimpleNamespace")();
   result.attr("summary") = py::module_::import("json").attr("loads")(summary.dump());

@@ -1,6 +1,7 @@
 #include "subtask/runtime/components.hpp"
 
 #include "subtask/kinematics.hpp"
+#include "subtask/plant_engine.hpp"
 
 namespace subtask::runtime {
 namespace {
@@ -49,7 +50,7 @@ void ControllerComponent::set_subtask(const std::string& name) {
   controller_.set_subtask(subtask_named(config_, name));
 }
 
-PlantComponent::PlantComponent(const RunConfig& config, const PlantFactory& make_plant)
+PlantComponent::PlantComponent(const RunConfig& config)
     : plant_(make_plant(config.model, config.plant)), safety_(config.model, config.safety, config.plant.dt) {
   plant_->reset(config.q0, VectorN::Zero(config.model.dof));
 }

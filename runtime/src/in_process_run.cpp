@@ -7,12 +7,11 @@
 
 namespace subtask::runtime {
 
-nlohmann::json run_in_process(const RunConfig& config, const PlantFactory& make_plant,
-                              const std::string& out_dir, const Progress& progress,
+nlohmann::json run_in_process(const RunConfig& config, const std::string& out_dir, const Progress& progress,
                               RunObserver* observer) {
   TrajectoryComponent trajectory(config);
   ControllerComponent controller(config);
-  PlantComponent plant(config, make_plant);
+  PlantComponent plant(config);
   RunRecorder recorder(config, out_dir);
 
   const long steps = config.steps();

@@ -1,8 +1,7 @@
 #include "subtask/simbody/simbody_plant.hpp"
 
-#include <stdexcept>
-
 #include "simbody_system.hpp"
+#include "subtask/plant_engine.hpp"
 
 namespace subtask::simbody {
 
@@ -39,10 +38,9 @@ void SimbodyPlant::forward_dynamics(const VectorN& q, const VectorN& qd, const V
   for (int i = 0; i < n; ++i) qdd[i] = p.udot[i];
 }
 
-std::unique_ptr<Plant> make_plant(const RobotModel& model, const PlantParams& params) {
-  if (params.engine == "simbody") return std::make_unique<SimbodyPlant>(model, params);
-  if (params.engine == "core") return std::make_unique<CorePlant>(model, params);
-  throw std::invalid_argument("plant engine '" + params.engine + "' is not one of simbody, core");
-}
+namespace {
+const PlantEngineRegistration simbody_engine{
+    "simbody", [](const RobotModel& m, const PlantParams& p) { return std::make_unique<SimbodyPlant>(m, p); }};
+}  // namespace
 
 }  // namespace subtask::simbody

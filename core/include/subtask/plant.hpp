@@ -17,7 +17,7 @@
 namespace subtask {
 
 struct PlantParams {
-  std::string engine = "simbody";  // forward dynamics: "simbody" or "core" (make_plant())
+  std::string engine = "simbody";  // forward dynamics: "simbody" or "core" (subtask/plant_engine.hpp)
   double dt = 1e-3;                // step [s]
   std::string integrator = "rk4";  // "rk4" (classic Runge-Kutta) or "euler" (semi-implicit)
   // Friction is integrated explicitly: keep b_i dt / I_i below about 2.5 (I_i the inertia seen

@@ -1,4 +1,4 @@
-// The simulated arm as a device (device.hpp): a Plant (plant.engine) that starts at the config's
+// The simulated arm as a device (device.hpp): the plant of plant.engine (subtask/plant_engine.hpp) that starts at the config's
 // q0, at rest. In lockstep each cycle is one step, taken at once; in realtime a cycle begins
 // every plant.dt of wall time, and a cycle more than a period late starts the clock again from
 // then: like a drive, the arm never runs cycles back to back to catch up (the lateness is
@@ -13,7 +13,7 @@ namespace subtask::plant_node {
 class SimulatedArm final : public Device {
  public:
   // `realtime`: paced by the wall clock; otherwise by the steps.
-  SimulatedArm(const runtime::RunConfig& config, const runtime::PlantFactory& make_plant, bool realtime);
+  SimulatedArm(const runtime::RunConfig& config, bool realtime);
 
   std::string name() const override { return "the simulated arm (" + engine_ + ")"; }
   bool can_lockstep() const override { return true; }
@@ -31,7 +31,7 @@ class SimulatedArm final : public Device {
   Clock::time_point next_{};  // the next cycle's start; zero before the first
 };
 
-// The factory of the simulated arm on `make_plant`'s engines.
-DeviceFactory simulated_arm(runtime::PlantFactory make_plant);
+// The factory of the simulated arm: paced by the wall clock in realtime mode.
+DeviceFactory simulated_arm();
 
 }  // namespace subtask::plant_node

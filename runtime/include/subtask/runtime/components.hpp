@@ -6,8 +6,6 @@
 #include <cstdint>
 #include <memory>
 
-#include <functional>
-
 #include "subtask/plant.hpp"
 #include "subtask/runtime/run_config.hpp"
 
@@ -60,15 +58,12 @@ class ControllerComponent {
   SubtaskController controller_;
 };
 
-// Makes the plant a config names (plant.engine). The runtime knows a plant only by its
-// interface; subtask::simbody's make_plant() is the factory with every engine.
-using PlantFactory = std::function<std::unique_ptr<Plant>(const RobotModel& model, const PlantParams& params)>;
-
 // Owns the arm and its clock, under its safety supervisor (subtask/safety.hpp); starts it at
-// the config's q0, at rest.
+// the config's q0, at rest. The arm is the plant.engine of the program's engines
+// (subtask/plant_engine.hpp).
 class PlantComponent {
  public:
-  PlantComponent(const RunConfig& config, const PlantFactory& make_plant);
+  explicit PlantComponent(const RunConfig& config);
   JointState state() const;
   // One step under `torque`, or in the safe state once a fault has tripped it.
   PlantStepStatus apply(const JointTorque& torque);

@@ -40,10 +40,9 @@ class RunObserver {
   virtual void end(const JointState&) {}          // the run's final state, after the last step
 };
 
-// Runs config.steps() steps on the plant `make_plant` makes; writes out_dir/summary.json and
-// timeseries.csv unless out_dir is empty. Returns the summary.
-nlohmann::json run_in_process(const RunConfig& config, const PlantFactory& make_plant,
-                              const std::string& out_dir, const Progress& progress = {},
+// Runs config.steps() steps on the plant of plant.engine (subtask/plant_engine.hpp); writes
+// out_dir/summary.json and timeseries.csv unless out_dir is empty. Returns the summary.
+nlohmann::json run_in_process(const RunConfig& config, const std::string& out_dir, const Progress& progress = {},
                               RunObserver* observer = nullptr);
 
 }  // namespace subtask::runtime

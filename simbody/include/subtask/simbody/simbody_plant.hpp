@@ -1,6 +1,7 @@
 // The simulated arm on Simbody's forward dynamics (its articulated-body operator,
 // calcAccelerationIgnoringConstraints, with its gravity force element), stepped by the shared
-// fixed-step loop of FixedStepPlant (subtask/plant.hpp). make_plant() makes either engine.
+// fixed-step loop of FixedStepPlant (subtask/plant.hpp); registered as the engine "simbody"
+// (subtask/plant_engine.hpp).
 //
 // The fixed-step loop is ours rather than a SimTK::Integrator: on Debian's Simbody (built with
 // its checks on) stepping its Integrator and applying torque through DiscreteForces cost more
@@ -27,8 +28,5 @@ class SimbodyPlant final : public FixedStepPlant {
   struct Impl;
   std::unique_ptr<Impl> impl_;
 };
-
-// The plant of params.engine ("simbody" or "core"); throws std::invalid_argument for another.
-std::unique_ptr<Plant> make_plant(const RobotModel& model, const PlantParams& params);
 
 }  // namespace subtask::simbody
