@@ -13,7 +13,8 @@ endif()
 function(subtask_test name)
   add_executable(${name} ${ARGN})
   target_link_libraries(${name} PRIVATE GTest::gtest_main subtask_warnings)
-  target_compile_definitions(${name} PRIVATE SUBTASK_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  target_compile_definitions(${name} PRIVATE SUBTASK_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+    $<$<BOOL:${SUBTASK_SANITIZE}>:SUBTASK_TEST_SANITIZED>)
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)
 endfunction()
 

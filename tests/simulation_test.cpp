@@ -407,12 +407,13 @@ TEST_P(PlantEngines, CoreAndSimbodyAgreeOnThePapersRunsWithin1e8Rad) {
   };
   Loop simbody{simbody_config}, core{core_config};
   double worst = 0.0;
-  for (long k = 0; k < simbody_config.steps(); ++k) {
+  const long steps = test::kSanitized ? 2000 : simbody_config.steps();  // 2 s there, 12 s here
+  for (long k = 0; k < steps; ++k) {
     worst = std::max(worst, (simbody.step().q - core.step().q).cwiseAbs().maxCoeff());
   }
   // Measured: 2.0e-12, 2.9e-15 and 1.4e-15 rad on the LWA 4D, 2.1e-12, 4.2e-15 and 1.7e-15 on the
   // Panda (the two dynamics agree to roundoff).
-  EXPECT_LT(worst, 1e-8) << "largest joint difference [rad] over 12 s";
+  EXPECT_LT(worst, 1e-8) << "largest joint difference [rad] over " << steps << " steps";
 }
 
 INSTANTIATE_TEST_SUITE_P(BothArms, PlantEngines,

@@ -16,6 +16,14 @@ inline std::string source_path(const std::string& relative) {
   return std::string(SUBTASK_SOURCE_DIR) + "/" + relative;
 }
 
+// Whether this build runs under the sanitizers, where a test may shorten a long numeric run:
+// that pass looks for memory errors, which the first seconds of a run already exercise.
+#ifdef SUBTASK_TEST_SANITIZED
+inline constexpr bool kSanitized = true;
+#else
+inline constexpr bool kSanitized = false;
+#endif
+
 inline const RobotModel& lwa4d() {
   static const RobotModel model = load_urdf(source_path("robots/lwa4d.urdf"));
   return model;
