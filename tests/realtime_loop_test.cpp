@@ -1,11 +1,13 @@
 // The realtime plant loop without middleware (plant_node/realtime_loop.hpp), on scripted
 // devices: the watchdog counts wall time, not ticks; the loop's own stall does not trip it while
 // the controller answers; a publisher that takes nothing never holds the loop up; a device that
-// stops cycling ends in the safe state naming it; the supervisor's brake reaches the device.
+// stops cycling ends in the safe state naming it; the supervisor's brake reaches the device; a
+// device of callbacks (the other languages' drivers) refuses a state that is not finite.
 #include <gtest/gtest.h>
 
 #include <thread>
 
+#include "subtask/plant_node/callback_device.hpp"
 #include "subtask/plant_node/realtime_loop.hpp"
 #include "subtask/plant_node/simulated_arm.hpp"
 #include "subtask/plant_engine.hpp"
@@ -172,6 +174,43 @@ TEST(SimulatedArm, StepsAsItsPlant) {
   EXPECT_EQ(arm.q(), plant->q());
   EXPECT_EQ(arm.qd(), plant->qd());
   EXPECT_TRUE(arm.can_lockstep());
+}
+
+// A driver's callbacks: the first cycle comes in the constructor; a measured state that is not
+// finite is not taken and ends the cycles, naming why; a brake reaches the driver as nullptr.
+TEST(CallbackDevice, RefusesAStateThatIsNotFiniteAndKeepsTheLastFinite) {
+  const runtime::RunConfig c = config({"dds.peer_timeout=0.1"});
+  double measured = 0.5;
+  std::vector<bool> braked;
+  CallbackDevice arm(
+      "the callback arm",
+      [&](double, VectorN& q, VectorN& qd) {
+        q.setConstant(measured);
+        qd.setZero();
+        return true;
+      },
+      [&](const VectorN* tau) { braked.push_back(tau == nullptr); }, c);
+  EXPECT_EQ(arm.q(), VectorN::Constant(c.model.dof, 0.5));
+  arm.step(VectorN::Zero(c.model.dof));
+  arm.step_braked();
+  EXPECT_EQ(braked, (std::vector<bool>{false, true}));
+  measured = std::numeric_limits<double>::quiet_NaN();
+  EXPECT_FALSE(arm.wait_cycle(Clock::now()));
+  EXPECT_EQ(arm.fault(), "measured a state that is not finite");
+  EXPECT_EQ(arm.q(), VectorN::Constant(c.model.dof, 0.5));
+  measured = 0.25;
+  EXPECT_FALSE(arm.wait_cycle(Clock::now())) << "a device that measured garbage stays silent";
+}
+
+TEST(CallbackDevice, ADriverThatNeverCyclesIsNamedWithItsTimeout) {
+  const runtime::RunConfig c = config({"dds.peer_timeout=0.1"});
+  try {
+    CallbackDevice arm(
+        "the callback arm", [](double, VectorN&, VectorN&) { return false; }, [](const VectorN*) {}, c);
+    FAIL() << "a device without a first cycle was made";
+  } catch (const std::runtime_error& e) {
+    EXPECT_STREQ(e.what(), "the callback arm began no cycle within dds.peer_timeout (0.100000 s)");
+  }
 }
 
 }  // namespace

@@ -212,12 +212,12 @@ typedef struct {
   void* user;
   const char* name; /* for messages ("my arm"); NULL: "the device" */
   /* Blocks until the arm's next cycle begins, for at most timeout_s [s]; fills in the measured
-   * q [rad] and qd [rad/s] (the config's robot's number of joints). Returns 1 for a cycle, 0
+   * q [rad] and qd [rad/s], `joints` of each (the config's robot's). Returns 1 for a cycle, 0
    * if the arm was silent (the kit then ends the run in its safe state, exit 3, naming it). */
-  int (*wait_cycle)(void* user, double timeout_s, double* q, double* qd);
-  /* This cycle's command, already through the safety supervisor: the torque tau [N m], or, for
-   * tau == NULL, every joint braked. Must not block. */
-  void (*command)(void* user, const double* tau);
+  int (*wait_cycle)(void* user, double timeout_s, int joints, double* q, double* qd);
+  /* This cycle's command, already through the safety supervisor: the torque tau [N m] of
+   * `joints` joints, or, for tau == NULL, every joint braked. Must not block. */
+  void (*command)(void* user, int joints, const double* tau);
 } subtask_device;
 
 /* Runs the plant node kit around `device` as the run's plant, realtime only, with the node's
