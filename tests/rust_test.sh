@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # The Rust controller node (rust/subtask/examples/controller_node.rs) in place of the C++ one in
 # lockstep runs, the pose task's too: every step, and the in-process run's state_sha256 (the
-# same C++ update runs underneath); alone, it exits 4 (no peers).
+# same C++ update runs underneath); alone, it exits 4 (no peers). Then the Rust driver of the
+# example arm as the plant.
 # usage: rust_test.sh BUILD_DIR SOURCE_DIR DOMAIN
 set -uo pipefail
 build=$1
@@ -43,4 +44,43 @@ code=$?
 [ "$code" = 4 ] || fail "the Rust node without peers exited $code, not 4: $(cat "$tmp/alone.err")"
 grep -q "timed out waiting for the peers of its joint_state" "$tmp/alone.err" || fail "alone: $(cat "$tmp/alone.err")"
 echo "without peers: exit 4"
+
+# The example arm's driver in Rust (rust/subtask/examples/udp_arm_driver.rs, on the kit through
+# subtask::run_plant_node) as the run's plant: a realtime run completes, and when the device
+# process is killed the kit ends the run in its safe state, exit 3, naming the Rust driver's arm.
+/usr/bin/cargo build --offline --release --example udp_arm_driver --manifest-path "$src/rust/Cargo.toml" \
+  2>"$tmp/cargo.err" || fail "cargo build: $(cat "$tmp/cargo.err")"
+driver=$build/rust-target/release/examples/udp_arm_driver
+cfg=$src/configs/paper_sim2.json
+SUBTASK_UDP_ARM_PORT=$(/usr/bin/python3 -c "import socket; s = socket.socket(socket.AF_INET, socket.SOCK_DGRAM); s.bind(('127.0.0.1', 0)); print(s.getsockname()[1])")
+export SUBTASK_UDP_ARM_PORT
+# Through the runner: the driver loads the sanitized library where the suite is sanitized.
+printf '#!/bin/sh\nexec %s %s "$@"\n' "$runner" "$driver" >"$tmp/driver" && chmod +x "$tmp/driver"
+rt=(--set mode=realtime --set trajectory.duration=15 --set plant.command_timeout=1 "${dds[@]}")
+for part in completes killed; do
+  "$build/bin/udp_arm_device" --config "$cfg" --port "$SUBTASK_UDP_ARM_PORT" --lifetime 300 2>"$tmp/dev.err" &
+  device=$!
+  duration=2
+  [ $part = killed ] && duration=600
+  timeout 120 "$build/bin/subtask" run "$cfg" --set duration=$duration "${rt[@]}" --plant "$tmp/driver" \
+    --out "$tmp/$part" >"$tmp/$part.json" 2>"$tmp/$part.err" &
+  run_pid=$!
+  if [ $part = killed ]; then
+    wait_until 120 "$run_pid" larger_than "$tmp/$part/run.mcap" 300000 || fail "the run did not start: $(cat "$tmp/$part.err")"
+    kill -9 "$device"
+  fi
+  wait "$run_pid"
+  code=$?
+  run_pid=""
+  kill -9 "$device" 2>/dev/null
+  wait "$device" 2>/dev/null
+  if [ $part = completes ]; then
+    [ "$code" -eq 0 ] || [ "$code" -eq 3 ] || fail "the Rust driver: exit $code: $(cat "$tmp/$part.err")"
+    [ "$(field "$tmp/$part.json" "['steps']")" -gt 0 ] || fail "the Rust driver: no steps: $(cat "$tmp/$part.err")"
+  else
+    [ "$code" -eq 3 ] || fail "device killed under the Rust driver: exit $code, expected 3: $(cat "$tmp/$part.err")"
+    grep -q "the udp arm (Rust driver) began no cycle" "$tmp/$part.json" || fail "device killed: $(cat "$tmp/$part.json")"
+  fi
+  echo "the Rust driver, $part: exit $code"
+done
 echo "1 passed, 0 failed"

@@ -2,7 +2,7 @@
 //! the safe interface). Units are SI, positions in the arm's base frame B, matrices row-major.
 #![allow(non_camel_case_types, non_snake_case)] // the names of subtask.h
 
-use std::os::raw::{c_char, c_double, c_int};
+use std::os::raw::{c_char, c_double, c_int, c_void};
 
 pub const SUBTASK_OK: c_int = 0;
 pub const SUBTASK_E_ARGUMENT: c_int = -1;
@@ -106,6 +106,16 @@ pub struct subtask_run_info {
     pub task: c_int,
 }
 
+/// A real arm as the plant node kit steps it, by callbacks (docs/drivers.md).
+#[repr(C)]
+pub struct subtask_device {
+    pub user: *mut c_void,
+    pub name: *const c_char,
+    pub wait_cycle:
+        Option<unsafe extern "C" fn(user: *mut c_void, timeout_s: c_double, joints: c_int, q: *mut c_double, qd: *mut c_double) -> c_int>,
+    pub command: Option<unsafe extern "C" fn(user: *mut c_void, joints: c_int, tau: *const c_double)>,
+}
+
 extern "C" {
     pub fn subtask_last_error() -> *const c_char;
 
@@ -201,4 +211,6 @@ extern "C" {
         outside_limits: c_int,
     ) -> c_int;
     pub fn subtask_node_close(node: *mut subtask_node);
+
+    pub fn subtask_plant_node_run(argc: c_int, argv: *mut *mut c_char, device: *const subtask_device) -> c_int;
 }

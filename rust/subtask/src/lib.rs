@@ -17,12 +17,14 @@
 #![allow(rustdoc::broken_intra_doc_links)]
 
 mod controller;
+mod device;
 mod error;
 mod model;
 mod node;
 mod setpoint;
 
 pub use controller::{Controller, ControllerParams, NullSpaceLaw, Status, Task};
+pub use device::{run_plant_node, Device};
 pub use error::{Error, ErrorKind};
 pub use model::Model;
 pub use node::{JointState, JointTorque, Node, RunInfo};
