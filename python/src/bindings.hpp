@@ -48,5 +48,6 @@ void bind_controller(py::module_& m);
 void bind_simulation(py::module_& m);
 void bind_recording(py::module_& m);
 void bind_participant(py::module_& m);
+void bind_driver(py::module_& m);
 
 }  // namespace subtask::python

@@ -24,4 +24,5 @@ PYBIND11_MODULE(_core, m) {
   subtask::python::bind_simulation(m);
   subtask::python::bind_recording(m);
   subtask::python::bind_participant(m);
+  subtask::python::bind_driver(m);
 }

@@ -5,14 +5,16 @@ python_nodes."""
 import json
 import os
 import re
+import socket
 import subprocess
 import sys
+import time
 
 import numpy as np
 import pytest
 
 import subtask
-from conftest import CLI, SOURCE, config, set_args
+from conftest import BIN, CLI, SOURCE, config, set_args
 
 EXAMPLES = os.path.join(SOURCE, "examples", "python")
 DEADLINE = 300  # [s] for any one process: generous for a loaded two-core machine
@@ -282,3 +284,49 @@ def test_python_plant_node_takes_the_plant_role(dds):
     assert node.returncode == 0, said(node, err)
     assert code == 0, err
     assert summary["steps"] == 1000 and max(summary["max_abs_error_mm"]) < 0.5, summary["max_abs_error_mm"]
+
+
+def test_a_python_driver_is_the_runs_plant_and_a_lost_arm_ends_the_run(dds, tmp_path):
+    """examples/udp_arm/udp_arm_driver.py on subtask.run_plant_node as the plant of realtime
+    runs of the example arm: one completes; in the other the device process is killed mid-run
+    and the kit ends the run in its safe state, exit 3, naming the Python driver's arm."""
+    with socket.socket(socket.AF_INET, socket.SOCK_DGRAM) as s:
+        s.bind(("127.0.0.1", 0))
+        port = s.getsockname()[1]
+    env = {**os.environ, "SUBTASK_UDP_ARM_PORT": str(port)}
+    driver = os.path.join(SOURCE, "examples", "udp_arm", "udp_arm_driver.py")
+    cfg = config(2)
+    realtime = {**dds, "mode": "realtime", "trajectory.duration": 15, "plant.command_timeout": 1}
+
+    def device():
+        return subprocess.Popen([os.path.join(BIN, "udp_arm_device"), "--config", cfg, "--port", str(port),
+                                 "--lifetime", "300"], stderr=subprocess.DEVNULL)
+
+    arm = device()
+    try:
+        run = subprocess.run([CLI, "run", cfg, "--plant", driver] + set_args({**realtime, "duration": 2}),
+                             capture_output=True, text=True, env=env, timeout=DEADLINE)
+    finally:
+        arm.kill()
+        arm.wait()
+    assert run.returncode in (0, 3), run.stderr  # 3: a starved machine's limit, named
+    assert json.loads(run.stdout)["steps"] > 0, run.stderr
+
+    arm = device()
+    run = subprocess.Popen([CLI, "run", cfg, "--plant", driver, "--out", str(tmp_path)] +
+                           set_args({**realtime, "duration": 600}),
+                           stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True, env=env)
+    try:
+        recording = tmp_path / "run.mcap"
+        deadline = time.monotonic() + DEADLINE
+        while run.poll() is None and time.monotonic() < deadline and \
+                not (recording.exists() and recording.stat().st_size > 300000):
+            time.sleep(0.1)
+        arm.kill()
+        out, err = run.communicate(timeout=DEADLINE)
+    finally:
+        run.kill()
+        arm.kill()
+        arm.wait()
+    assert run.returncode == 3, err
+    assert "the udp arm (Python driver) began no cycle" in json.loads(out)["safety"]["reason"], err
