@@ -109,9 +109,7 @@ endif()
 # preloaded, which no reader of the README does.
 add_test(NAME readme_commands COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/readme_test.sh ${CMAKE_BINARY_DIR}
   ${PROJECT_SOURCE_DIR})
-# Alone: it compiles C and Rust and runs a dozen simulations, a load under which other cases'
-# runs stalled (dds_commands_in_order: its launcher acknowledged nothing for 10 s).
-set_tests_properties(readme_commands PROPERTIES TIMEOUT 900 SKIP_RETURN_CODE 77 RUN_SERIAL TRUE)
+set_tests_properties(readme_commands PROPERTIES TIMEOUT 900 SKIP_RETURN_CODE 77)
 if(SUBTASK_SANITIZE)
   set_tests_properties(readme_commands PROPERTIES DISABLED TRUE)
 endif()
@@ -173,9 +171,6 @@ foreach(case lockstep_matches_in_process transports_agree realtime watchdog_lock
 endforeach()
 # start_race's five concurrent runs each have a domain of their own: its own and these.
 set_tests_properties(dds_start_race PROPERTIES ENVIRONMENT SUBTASK_TEST_SPARE_DOMAINS=100,101,102,103)
-# Wall-clock timing, and a /dev/shm check: not beside other runs.
-set_tests_properties(dds_realtime dds_watchdog_lockstep dds_watchdog_realtime dds_watchdog_by_hand dds_nodes_by_hand
-  dds_udp_arm PROPERTIES RUN_SERIAL TRUE)
 if(SUBTASK_SANITIZE)  # AddressSanitizer holds freed memory in quarantine: resident size tells nothing
   set_tests_properties(dds_plant_memory_flat PROPERTIES DISABLED TRUE)
   set_tests_properties(dds_lockstep_matches_in_process PROPERTIES ENVIRONMENT SUBTASK_TEST_SANITIZED=1)
@@ -215,3 +210,15 @@ if(TARGET subtask_python)
     "set -e; d=$(mktemp -d); trap 'rm -rf $d' EXIT; ${CMAKE_COMMAND} --install ${CMAKE_BINARY_DIR} --component python --prefix $d >/dev/null; cd $d; PYTHONPATH=$d/${SUBTASK_PYTHON_INSTALL_DIR} ${SUBTASK_PYTHON} -c \"import subtask, sys; assert subtask.__file__.startswith('$d'), subtask.__file__; r = subtask.simulate('${PROJECT_SOURCE_DIR}/configs/paper_sim1.json', set={'duration': 0.01}); assert r.q.shape == (10, 7); help(subtask)\" >/dev/null")
   set_tests_properties(python_install PROPERTIES ENVIRONMENT "${preload}")
 endif()
+
+# A new build folder has no test timings yet (ctest keeps them in Testing/Temporary): the longest
+# cases start first, so that none of them runs alone at the end. Rough seconds on two cores.
+foreach(case_cost readme_commands:200 dds_plant_memory_flat:120 dds_lockstep_matches_in_process:110
+    python_nodes:85 rust_crates:60 recording_plot_report:50 recording_killed_recorder:45 cmake_package:35)
+  string(REPLACE ":" ";" case_cost ${case_cost})
+  list(GET case_cost 0 case)
+  list(GET case_cost 1 cost)
+  if(TEST ${case})
+    set_tests_properties(${case} PROPERTIES COST ${cost})
+  endif()
+endforeach()
