@@ -1,6 +1,7 @@
 // The realtime loop's handoffs (runtime/latest_value.hpp, sample_queue.hpp) and its command
 // watchdog (command_watchdog.hpp): neither handoff ever makes its realtime side wait, whatever
-// the other side does, and the watchdog counts wall time.
+// the other side does, a side that chooses to wait does so until its deadline only, and the
+// watchdog counts wall time.
 #include <gtest/gtest.h>
 
 #include <array>
@@ -40,6 +41,21 @@ TEST(LatestValue, ReadsNothingUntilWrittenThenTheNewestOnce) {
   value.write(4);
   ASSERT_TRUE(value.read(out));
   EXPECT_EQ(out, 4);
+}
+
+// A consumer may wait for the next write until a deadline: a write wakes it (another thread's,
+// within a generous 10 s), and without one it returns false at the deadline, not before.
+TEST(LatestValue, AWaitEndsAtAWriteOrAtItsDeadline) {
+  LatestValue<int> value;
+  const Clock::time_point start = Clock::now();
+  EXPECT_FALSE(value.wait(start + std::chrono::milliseconds(20)));
+  EXPECT_GE(Clock::now() - start, std::chrono::milliseconds(20));
+  std::thread producer([&] { value.write(7); });
+  int out = 0;
+  ASSERT_TRUE(value.wait(Clock::now() + std::chrono::seconds(10)));
+  ASSERT_TRUE(value.read(out));
+  EXPECT_EQ(out, 7);
+  producer.join();
 }
 
 // A producer writing as fast as it can and a consumer reading as fast as it can: every value

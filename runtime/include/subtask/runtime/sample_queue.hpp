@@ -2,19 +2,17 @@
 // without its lock): a single-producer, single-consumer ring allocated once. The producer never
 // waits: a sample that finds the ring full is dropped and counted, so a publisher held up by
 // the middleware (a reader that lags, a peer's shared-memory port lock) costs the loop nothing.
-// The consumer waits for samples on a semaphore with a deadline (sem_post, the producer's only
+// The consumer waits for samples on a semaphore with a deadline (its post, the producer's only
 // system call, never blocks).
 #pragma once
 
-#include <semaphore.h>
-
 #include <atomic>
-#include <cerrno>
 #include <chrono>
 #include <cstdint>
-#include <ctime>
 #include <stdexcept>
 #include <vector>
+
+#include "subtask/runtime/semaphore.hpp"
 
 namespace subtask::runtime {
 
@@ -24,9 +22,7 @@ class SampleQueue {
   // Room for `capacity` samples (>= 1), allocated here and never after.
   explicit SampleQueue(std::size_t capacity) : slots_(capacity + 1) {
     if (capacity == 0) throw std::invalid_argument("SampleQueue: capacity must be at least 1");
-    sem_init(&queued_, 0, 0);
   }
-  ~SampleQueue() { sem_destroy(&queued_); }
   SampleQueue(const SampleQueue&) = delete;
   SampleQueue& operator=(const SampleQueue&) = delete;
 
@@ -40,19 +36,14 @@ class SampleQueue {
     }
     slots_[tail] = sample;
     tail_.store(next, std::memory_order_release);
-    sem_post(&queued_);
+    queued_.post();
     return true;
   }
 
   // Consumer: the oldest sample into `out`, waiting for one until `deadline`; false if none
   // came by then.
   bool pop(T& out, std::chrono::steady_clock::time_point deadline) {
-    const auto ns = std::chrono::duration_cast<std::chrono::nanoseconds>(deadline.time_since_epoch()).count();
-    const timespec until{static_cast<std::time_t>(ns / 1'000'000'000), static_cast<long>(ns % 1'000'000'000)};
-    // steady_clock is CLOCK_MONOTONIC on Linux.
-    while (sem_clockwait(&queued_, CLOCK_MONOTONIC, &until) != 0) {
-      if (errno != EINTR) return false;
-    }
+    if (!queued_.wait_until(deadline)) return false;
     const std::size_t head = head_.load(std::memory_order_relaxed);
     out = slots_[head];
     head_.store((head + 1) % slots_.size(), std::memory_order_release);
@@ -67,7 +58,7 @@ class SampleQueue {
   alignas(64) std::atomic<std::size_t> head_{0};  // the consumer's next slot
   alignas(64) std::atomic<std::size_t> tail_{0};  // the producer's next slot
   std::atomic<std::uint64_t> dropped_{0};
-  sem_t queued_;  // counts the samples queued and not yet popped
+  Semaphore queued_;  // counts the samples queued and not yet popped
 };
 
 }  // namespace subtask::runtime
