@@ -1,7 +1,8 @@
 // The realtime plant loop without middleware (plant_node/realtime_loop.hpp), on scripted
 // devices: the watchdog counts wall time, not ticks; the loop's own stall does not trip it while
 // the controller answers; a publisher that takes nothing never holds the loop up; a device that
-// stops cycling ends in the safe state naming it; the supervisor's brake reaches the device; a
+// stops cycling ends in the safe state naming it; the supervisor's brake reaches the device; an
+// answer within the window drives its own state's cycle; a
 // device of callbacks (the other languages' drivers) refuses a state that is not finite.
 #include <gtest/gtest.h>
 
@@ -141,6 +142,27 @@ TEST(RealtimeLoop, TheSupervisorsBrakeReachesTheDevice) {
   EXPECT_GT(rig.arm.braked_steps, 0);
   EXPECT_EQ(rig.arm.torque_steps + rig.arm.braked_steps, r.ticks);
   EXPECT_LT(r.ticks, 500);  // at rest at once: the safe phase ends the run early
+}
+
+// A real arm's state comes with its cycle: the loop publishes it and waits, until the answer
+// window closes (18 of the 20 ms here, generous on a busy machine), for the controller that
+// answers only what it was sent. Each answer then drives the cycle of its own state.
+TEST(RealtimeLoop, AnAnswerWithinTheWindowDrivesTheCycleOfItsState) {
+  Rig rig({"plant.dt=0.02", "plant.answer_window=0.9", "plant.command_timeout=1", "duration=0.4"},
+          std::chrono::microseconds(20000));
+  rig.arm.answering = false;
+  std::thread controller([&] {
+    PlantTick t;
+    do {
+      if (!rig.ticks.pop(t, Clock::now() + std::chrono::seconds(30))) return;
+      rig.commands.write(runtime::JointTorque{t.state.k, t.state.t, VectorN::Zero(rig.c.model.dof)});
+    } while (!t.final);
+  });
+  const RealtimeReport r = rig.run();
+  controller.join();
+  EXPECT_EQ(r.ticks, 20);
+  EXPECT_EQ(r.stale, 0u);
+  EXPECT_FALSE(rig.safety.tripped()) << rig.safety.reason();
 }
 
 // Every tick reaches the queue in order with its state (k + 1) and its status (k); the last

@@ -62,6 +62,7 @@ void read_plant(ObjectReader plant, int n, PlantParams& p, SafetyParams& safety,
   safety.enforce_limits = plant.boolean("enforce_limits", safety.enforce_limits);
   loop.priority = static_cast<int>(plant.integer("realtime_priority", loop.priority, 0, 99));
   loop.lock_memory = plant.boolean("lock_memory", loop.lock_memory);
+  loop.answer_window = plant.number("answer_window", loop.answer_window, 0.0, 0.95);
   plant.finish();
 }
 

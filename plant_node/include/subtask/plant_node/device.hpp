@@ -7,9 +7,11 @@
 // One cycle, in the order the node calls it:
 //   wait_cycle(deadline)          the device's next cycle begins (a real arm: its state packet or
 //                                 bus cycle; the simulated arm: the wall clock's next period in
-//                                 realtime, at once in lockstep)
-//   step(tau) or step_braked()    this cycle's command, through the supervisor (Arm's interface)
-//   q(), qd(), status()           the newest measured state, published as the next step's
+//                                 realtime, at once in lockstep); q(), qd() are the state
+//                                 measured then, which the node publishes
+//   step(tau) or step_braked()    this cycle's command, through the supervisor (Arm's interface):
+//                                 in realtime the answer to that state if it comes within
+//                                 plant.answer_window, the last command otherwise
 #pragma once
 
 #include <chrono>
@@ -30,6 +32,10 @@ class Device : public Arm {
   virtual std::string name() const = 0;
   // Whether the device can wait for each command (a simulator, in lockstep); a real arm cannot.
   virtual bool can_lockstep() const = 0;
+  // Whether step() leaves the next cycle's state in q(), qd() at once (a simulator integrates
+  // the step when commanded), so that the node can publish it a cycle early; a real arm's next
+  // state comes with its next cycle.
+  virtual bool state_follows_step() const { return false; }
   // Realtime: blocks until the device's next cycle begins, or until `deadline`; false if the
   // device was silent until then (it has stopped cycling: the node exits kExitUnsafe naming
   // it). Lockstep: returns true at once. Never called from more than one thread.

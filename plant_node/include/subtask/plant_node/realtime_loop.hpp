@@ -1,12 +1,17 @@
-// The realtime plant's control loop, without middleware: it takes the newest command from a
-// LatestValue, checks the command watchdog on the wall clock, steps the device through the
-// safety supervisor and hands each tick to a SampleQueue. Nothing in a tick waits on another
-// thread or allocates (a test counts its allocations), so neither a peer that stalls nor a
-// publisher thread held up in the middleware can delay it: only the device paces it.
+// The realtime plant's control loop, without middleware: each cycle it hands the state of step
+// k to a SampleQueue (with step k - 1's tick), takes the answer to it from a LatestValue, checks
+// the command watchdog on the wall clock and steps the device through the safety supervisor.
+// Nothing in a cycle locks, allocates (a test counts its allocations) or waits on another
+// thread beyond the answer window, so neither a peer that stalls nor a publisher thread held
+// up in the middleware can delay it: only the device paces it.
 //
-// A command is fresh if it answers the state of the step it drives (its k is the tick's k);
-// otherwise the newest one is held, as a drive holds its last setpoint, and the tick is stale.
-// No new command for plant.command_timeout of wall time trips the supervisor's safe state.
+// A command is fresh if it answers the state of the step it drives (its k is the tick's k).
+// The loop waits for it until plant.answer_window after the cycle began (libfranka's shape: a
+// real arm's state comes with its cycle, and the answer must reach it before the next one);
+// then the newest command is held, as a drive holds its last setpoint, and the tick is stale.
+// A simulator's state is known when it steps (Device::state_follows_step), so it is published
+// a cycle early and its answer has the whole period. No new command for plant.command_timeout
+// of wall time trips the supervisor's safe state.
 #pragma once
 
 #include <cstdint>
@@ -48,7 +53,9 @@ class RealtimeLoop {
   const runtime::JointTorque& held() const { return held_; }  // the last command given
 
  private:
-  void tick(long k, Clock::time_point now, PlantTick& out);
+  void tick(long k, Clock::time_point cycle_start, PlantTick& out);
+  void publish(PlantTick& tick, long k, bool final);  // `tick` with the state of step k
+  void lost(long k, Clock::time_point last, PlantTick& tick);  // the device began no cycle k
 
   Device& device_;
   SafetySupervisor& safety_;
@@ -57,6 +64,7 @@ class RealtimeLoop {
   runtime::SampleQueue<PlantTick>& ticks_;
   std::string who_;
   runtime::CommandWatchdog watchdog_;
+  Clock::duration answer_window_;
   runtime::JointTorque held_, newest_;
   std::vector<double> periods_;  // [us], reserved for every tick
   RealtimeReport report_;

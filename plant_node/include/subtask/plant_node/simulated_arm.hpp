@@ -17,6 +17,7 @@ class SimulatedArm final : public Device {
 
   std::string name() const override { return "the simulated arm (" + engine_ + ")"; }
   bool can_lockstep() const override { return true; }
+  bool state_follows_step() const override { return true; }
   bool wait_cycle(Clock::time_point deadline) override;
   PlantStepStatus step(const VectorN& tau) override { return plant_->step(tau); }
   PlantStepStatus step_braked() override { return plant_->step_braked(); }

@@ -5,7 +5,8 @@
 //     "initial_q_deg": [7 numbers],         "duration": s,      "task": "position" | "pose",
 //     "plant":      { "engine", "dt", "integrator", "viscous", "coulomb", "coulomb_velocity",
 //                     "disturbance", "seed", "command_timeout", "on_command_loss",
-//                     "enforce_limits", "realtime_priority", "lock_memory" },
+//                     "enforce_limits", "realtime_priority", "lock_memory",
+//                     "answer_window" },
 //     "controller": { "subtask", "kp", "kv", "K_N", "k", "joint_limit_gain",
 //                     "coriolis_compensation", "null_space_law", "sigma_threshold",
 //                     "lambda_max" },
@@ -39,11 +40,15 @@ struct ControllerConfig {
   SubtaskGains gains;
 };
 
-// How a realtime plant's control loop is scheduled (docs/safety.md). Either is refused with a
-// message naming it where the process may not (no CAP_SYS_NICE, no rtprio or memlock limit).
+// How a realtime plant's control loop is scheduled (docs/safety.md, docs/drivers.md). The
+// priority and the lock are refused with a message naming them where the process may not (no
+// CAP_SYS_NICE, no rtprio or memlock limit).
 struct LoopScheduling {
   int priority = 0;          // 0: the default scheduler; 1-99: SCHED_FIFO at this priority
   bool lock_memory = false;  // mlockall(MCL_CURRENT | MCL_FUTURE) before the loop starts
+  // How long into each cycle the loop waits for the answer to the state it has just published
+  // before it holds the last command, as a fraction of plant.dt. 0: it never waits.
+  double answer_window = 0.5;
 };
 
 struct RunConfig {
