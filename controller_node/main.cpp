@@ -20,6 +20,12 @@
 namespace subtask::dds {
 namespace {
 
+// In realtime the answers are held to the plant loop's rule: no reader that lags (a recorder)
+// can make a write wait; it loses the oldest samples for itself alone (topics.hpp).
+eprosima::fastdds::dds::DataWriterQos answer_qos(const runtime::RunConfig& c) {
+  return c.mode == "realtime" ? realtime_writer_qos(c.dds) : answer_writer_qos(c.dds);
+}
+
 class ControllerNode {
  public:
   explicit ControllerNode(const runtime::RunConfig& c)
@@ -27,8 +33,8 @@ class ControllerNode {
         states_(participant_, topic::kJointState, lockstep_reader_qos(c.dds), [this] { on_arrival(); }),
         setpoints_(participant_, topic::kTaskSetpoint, step_reader_qos(c.dds), [this] { on_arrival(); }),
         commands_(participant_, topic::kControllerCommand, command_reader_qos()),
-        torque_(participant_, topic::kJointTorque, answer_writer_qos(c.dds), c.dds.peer_timeout),
-        status_(participant_, topic::kControllerStatus, answer_writer_qos(c.dds), c.dds.peer_timeout),
+        torque_(participant_, topic::kJointTorque, answer_qos(c), c.dds.peer_timeout),
+        status_(participant_, topic::kControllerStatus, answer_qos(c), c.dds.peer_timeout),
         applied_(participant_, topic::kAppliedCommand, event_writer_qos(c.dds)),
         handshake_(participant_, c, Role::controller),
         controller_(c), subtask_(c.controller.subtask),
