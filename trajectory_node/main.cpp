@@ -23,8 +23,9 @@ int run(const runtime::RunConfig& c) {
   Participant participant(c.dds, "trajectory_node");
   Reader<msg::JointState, msg::JointStatePubSubType> states(participant, topic::kJointState,
                                                             lockstep_reader_qos(c.dds), 0);
-  Writer<msg::TaskSetpoint, msg::TaskSetpointPubSubType> setpoints(participant, topic::kTaskSetpoint,
-                                                                   step_writer_qos(c.dds));
+  // In realtime no reader that lags (a recorder) may hold the stream up (topics.hpp).
+  Writer<msg::TaskSetpoint, msg::TaskSetpointPubSubType> setpoints(
+      participant, topic::kTaskSetpoint, c.mode == "realtime" ? realtime_writer_qos(c.dds) : step_writer_qos(c.dds));
   Handshake handshake(participant, c, Role::trajectory);
   const runtime::TrajectoryComponent trajectory(c);
   const std::int64_t window =

@@ -81,8 +81,8 @@ int step_subscribers(const std::string& topic, const runtime::DdsConfig& dds);
 
 // A writer blocks at most dds.peer_timeout on a full history.
 eprosima::fastdds::dds::DataWriterQos step_writer_qos(const runtime::DdsConfig& dds);
-// The step QoS for a realtime plant's writers and the controller's realtime answers, but
-// KEEP_LAST: the writer never waits on a reader. A reliable reader 1024 samples behind (a recorder stalled for a second at 1 kHz)
+// The step QoS for every node's writers in realtime (the plant's, the controller's answers,
+// the trajectory's setpoints), but KEEP_LAST: the writer never waits on a reader. A reliable reader 1024 samples behind (a recorder stalled for a second at 1 kHz)
 // loses the oldest, for itself alone, and its recording names the steps it lacks; in lockstep
 // nothing may be lost, and the KEEP_ALL writers wait instead.
 eprosima::fastdds::dds::DataWriterQos realtime_writer_qos(const runtime::DdsConfig& dds);
