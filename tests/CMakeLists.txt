@@ -186,7 +186,7 @@ set_tests_properties(realtime_bench_runs PROPERTIES TIMEOUT 300 RUN_SERIAL TRUE
 # Recordings (tests/recording_test.sh); each case in its own DDS domain.
 set(recording_domain 80)  # after the dds cases (40..57), the realtime bench (58), the python, C and Rust ones (60..64), the package (65);
                           # start_race's spare domains are 100..103
-foreach(case counts_match_steps paused_recorder killed_recorder bad_input damaged_files foxglove_reader plot_report
+foreach(case counts_match_steps paused_recorder paused_recorder_realtime killed_recorder bad_input damaged_files foxglove_reader plot_report
     disk_full sim_matches_run)
   add_test(NAME recording_${case} COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/recording_test.sh ${case}
     ${CMAKE_BINARY_DIR}/bin ${PROJECT_SOURCE_DIR} ${recording_domain} ${CMAKE_BINARY_DIR})

@@ -107,9 +107,10 @@ PY
   pass ;;
 
 watchdog_lockstep|watchdog_realtime)
-  # SIGKILL, and SIGSTOP for 0.5 s, of each node mid-run. Lockstep: a paused node only pauses
-  # the run (the same state_sha256 as in-process); a killed controller or trajectory leaves the
-  # plant holding the arm (exit 3, the summary says why); a killed plant ends the run at once.
+  # SIGKILL (over UDP), and SIGSTOP for 0.5 s (over shared memory and, in realtime, over UDP),
+  # of each node mid-run. Lockstep: a paused node only pauses the run (the same state_sha256 as
+  # in-process); a killed controller or trajectory leaves the plant holding the arm (exit 3,
+  # the summary says why); a killed plant ends the run at once.
   # Realtime: a silent controller makes the plant hold the arm within plant.command_timeout, a
   # silent trajectory makes the controller hold it; the arm stays inside its velocity limits.
   # Nothing is left behind, in the process table or in /dev/shm.
@@ -118,9 +119,11 @@ watchdog_lockstep|watchdog_realtime)
   segments_before=$(shm_segments)
   [ "$mode" = lockstep ] && ref=$(sim_hash "$cfg" --set duration=3)
   for victim in controller_node trajectory_node plant_node; do
-    for sig in KILL STOP; do
+    for how in KILL STOP STOP@udp; do
+      sig=${how%@udp}
       [ "$victim/$sig/$mode" = "plant_node/STOP/realtime" ] && continue  # the plant's own clock
-      out=$tmp/$victim-$sig
+      [ "$how/$mode" = STOP@udp/lockstep ] && continue  # a pause only pauses lockstep, on any profile
+      out=$tmp/$victim-$how
       duration=3
       [ "$sig/$mode" = KILL/lockstep ] && duration=600  # killed long before its end
       # Realtime: 50 ms, not the default 20 ms a busy machine can miss by itself (the plant
@@ -132,36 +135,36 @@ watchdog_lockstep|watchdog_realtime)
       # Kills on UDP: a node killed while it holds the launcher's shared-memory port lock can
       # leave the launcher blind for the rest of the run (once in a CI run: the plant held the
       # arm and exited 3, the launcher recorded nothing after step 521 and ended with exit 1;
-      # docs/safety.md). Pauses on the default profile: a paused peer's port lock must not
-      # hold the plant's realtime loop, whose watchdog then trips on time.
+      # docs/safety.md). Pauses on both profiles: on the default one a paused peer's port lock
+      # must not hold the plant's realtime loop, whose watchdog then trips on time.
       transport=()
-      [ "$sig" = KILL ] && transport=(--set dds.profile=udp_loopback)
+      [ "$how" != STOP ] && transport=(--set dds.profile=udp_loopback)
       "$bin/subtask" run "$cfg" --set mode="$mode" --set duration=$duration --set plant.command_timeout=$timeout \
         "${transport[@]}" "${dds[@]}" --out "$out" >"$out.json" 2>"$out.err" &
       launcher=$!
       children+=("$launcher")
       # Mid-run: once the recording has a few hundred steps (it is flushed every 250 ms).
       wait_until 120 "$launcher" larger_than "$out/run.mcap" 300000 \
-        || fail "$victim/$sig: the run ended early or did not start: $(cat "$out.err")"
+        || fail "$victim/$how: the run ended early or did not start: $(cat "$out.err")"
       pids=$(pgrep -P "$launcher" | tr '\n' ' ')
       target=$(pgrep -P "$launcher" -f "$victim") || fail "$victim is not running"
       kill -"$sig" "$target"
       if [ "$sig" = STOP ]; then sleep 0.5; kill -CONT "$target"; fi
-      timeout 60 tail --pid="$launcher" -f /dev/null || fail "$victim/$sig: the launcher did not end within 60 s"
+      timeout 60 tail --pid="$launcher" -f /dev/null || fail "$victim/$how: the launcher did not end within 60 s"
       wait "$launcher"
       code=$?
-      echo "$mode $victim SIG$sig: exit $code: $(tail -1 "$out.err")"
+      echo "$mode $victim SIG$how: exit $code: $(tail -1 "$out.err")"
       expect_code=3
       case $victim/$sig/$mode in
         */STOP/lockstep) expect_code=0 ;;
         plant_node/KILL/*) expect_code=1 ;;
       esac
-      [ "$code" -eq "$expect_code" ] || fail "$victim/$sig: exit $code, expected $expect_code: $(cat "$out.err")"
-      for p in $pids; do kill -0 "$p" 2>/dev/null && fail "$victim/$sig: process $p is left behind"; done
+      [ "$code" -eq "$expect_code" ] || fail "$victim/$how: exit $code, expected $expect_code: $(cat "$out.err")"
+      for p in $pids; do kill -0 "$p" 2>/dev/null && fail "$victim/$how: process $p is left behind"; done
       case $expect_code in
-        0) [ "$(field "$out.json" "['state_sha256']")" = "$ref" ] || fail "$victim/$sig: the paused run differs" ;;
-        1) grep -q "plant_node was killed by signal 9" "$out.err" || fail "$victim/$sig: $(cat "$out.err")" ;;
-        3) /usr/bin/python3 - "$out.json" "$victim" "$mode" <<'PY' || fail "$victim/$sig: summary: $(cat "$out.err")"
+        0) [ "$(field "$out.json" "['state_sha256']")" = "$ref" ] || fail "$victim/$how: the paused run differs" ;;
+        1) grep -q "plant_node was killed by signal 9" "$out.err" || fail "$victim/$how: $(cat "$out.err")" ;;
+        3) /usr/bin/python3 - "$out.json" "$victim" "$mode" <<'PY' || fail "$victim/$how: summary: $(cat "$out.err")"
 import json, sys
 s, victim, mode = json.load(open(sys.argv[1])), sys.argv[2], sys.argv[3]
 safety = s["safety"]

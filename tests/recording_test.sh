@@ -116,6 +116,38 @@ paused_recorder)
   every_step_once "$tmp/p.mcap" 8000 || fail "samples were lost while the recorder was paused"
   pass ;;
 
+paused_recorder_realtime)
+  # Realtime: the run's own recorder (the launcher) stopped for 2 s (SIGSTOP). The plant never
+  # waits for it: the run goes on without a safe state, every step is taken, and the summary
+  # names exactly the steps whose plant samples the recording lacks (realtime.gap_steps).
+  "$bin/subtask" run "$cfg" --set mode=realtime --set duration=8 --set trajectory.duration=15 \
+    --set plant.command_timeout=1 "${dds[@]}" --out "$tmp/rt" >"$tmp/rt.json" 2>"$tmp/err" &
+  run=$!
+  children+=("$run")
+  wait_until 120 "$run" larger_than "$tmp/rt/run.mcap" 300000 || fail "the run ended early or did not start: $(cat "$tmp/err")"
+  kill -STOP "$run"
+  sleep 2  # the pause under test: twice the plant's 1024-sample history at 1 kHz
+  kill -CONT "$run"
+  wait "$run" || fail "run: $(cat "$tmp/err")"
+  "$bin/subtask" export "$tmp/rt/run.mcap" --csv "$tmp/csv" >/dev/null || fail "export of the paused recording"
+  /usr/bin/python3 - "$tmp/rt.json" "$tmp/csv" <<'PY' || fail "paused in realtime: $(cat "$tmp/err")"
+import csv, glob, json, sys
+s = json.load(open(sys.argv[1]))
+rt = s["realtime"]
+print("paused recorder, realtime:", rt["gaps"], "of 8000 steps missing:", rt["gap_steps"][:4])
+assert s["safety"]["ok"], s["safety"]
+assert s["steps"] + rt["gaps"] == 8000, (s["steps"], rt)  # the steps recorded and those it lacks
+named = {k for a, b in rt["gap_steps"] for k in range(a, b + 1)}
+assert len(named) == rt["gaps"], rt
+def steps(topic):
+    return {int(r["k"]) for r in csv.DictReader(open(glob.glob(f"{sys.argv[2]}/*{topic}.csv")[0]))}
+# A step is in the file with the plant's samples of it (joint_state k, plant_status k): the
+# named steps are exactly the others.
+recorded = steps("joint_state") & steps("plant_status") & set(range(8000))
+assert set(range(8000)) - recorded == named, sorted((set(range(8000)) - recorded) ^ named)[:10]
+PY
+  pass ;;
+
 killed_recorder)
   # A recorder killed with SIGKILL mid-run leaves its completed chunks: info says the file is
   # cut short, recover rescues them, and the rescued step counters have no gaps. The recorder
