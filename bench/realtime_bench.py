@@ -1,14 +1,15 @@
 #!/usr/bin/python3
 """The realtime plant loop against the machine's own floor, side by side in one run, one JSON line.
 
-usage: /usr/bin/python3 bench/realtime_bench.py BUILD_DIR [--seconds S]
+usage: /usr/bin/python3 bench/realtime_bench.py BUILD_DIR [--seconds S] [--set KEY=VALUE]...
 
 In turn, on this machine: cyclictest at 1 kHz (Debian's rt-tests; the default scheduler, then
 SCHED_FIFO 80), the simulated plant's realtime run of simulation 2 over DDS with every topic
 recorded, and the same through the example driver (examples/udp_arm). Then, for the plant and
 the driver, the controller stopped (SIGSTOP) for 2 s over the default shared-memory profile:
 when the watchdog tripped (the silence it saw) and the longest period around it. Keys ending in
-_us are microseconds; lateness is the p99 period less the 1 ms period."""
+_us are microseconds; lateness is the p99 period less the 1 ms period; max_error_mm is the
+worst axis's tracking error. --set applies to every run (plant.answer_window=0, say)."""
 import argparse
 import json
 import os
@@ -67,12 +68,15 @@ def free_port():
     return port
 
 
-def run(build, seconds, domain, driver, pause=False):
-    """One realtime run under `subtask run`; the plant's last line, and the trip when paused."""
+def run(build, seconds, domain, driver, sets, pause=False):
+    """One realtime run under `subtask run`; the plant's last line, its tracking, and the trip
+    when paused."""
     env = dict(os.environ)
     device = None
     args = [os.path.join(build, "bin", "subtask"), "run", CONFIG, "--set", "mode=realtime",
             "--set", f"duration={seconds}", "--set", "trajectory.duration=15", "--set", f"dds.domain={domain}"]
+    for s in sets:
+        args += ["--set", s]
     if not pause:
         args += ["--set", "plant.command_timeout=1"]
     if driver:
@@ -82,7 +86,7 @@ def run(build, seconds, domain, driver, pause=False):
                                    "--lifetime", str(seconds + 120)], stderr=subprocess.DEVNULL)
         args += ["--plant", os.path.join(build, "bin", "udp_arm_node")]
     with tempfile.TemporaryDirectory() as out:
-        launcher = subprocess.Popen(args + ["--out", out, "--quiet"], stdout=subprocess.DEVNULL, stderr=subprocess.PIPE,
+        launcher = subprocess.Popen(args + ["--out", out, "--quiet"], stdout=subprocess.PIPE, stderr=subprocess.PIPE,
                                     text=True, env=env)
         if pause:
             controller = None
@@ -97,7 +101,7 @@ def run(build, seconds, domain, driver, pause=False):
                 os.kill(controller, signal.SIGSTOP)
                 time.sleep(2.0)
                 os.kill(controller, signal.SIGCONT)
-        _, err = launcher.communicate(timeout=seconds + 120)
+        summary, err = launcher.communicate(timeout=seconds + 120)
     if device:
         device.terminate()
         device.wait(timeout=30)
@@ -106,7 +110,11 @@ def run(build, seconds, domain, driver, pause=False):
         sys.exit(f"realtime_bench: no realtime line from the plant:\n{err}")
     p50, p99, mx, stale, ticks = (float(x) for x in line.groups())
     trip = TRIP.search(err)
-    return {"p50_us": p50, "p99_us": p99, "max_us": mx, "stale_fraction": stale / ticks,
+    try:
+        error_mm = round(max(json.loads(summary)["max_abs_error_mm"]), 3)
+    except (ValueError, KeyError):  # a run that ended in its safe state prints no summary
+        error_mm = None
+    return {"p50_us": p50, "p99_us": p99, "max_us": mx, "stale_fraction": stale / ticks, "error_mm": error_mm,
             "trip_ms": float(trip.group(1)) if trip else None}
 
 
@@ -115,6 +123,7 @@ def main():
     parser.add_argument("build")
     parser.add_argument("--seconds", type=float, default=20.0)
     parser.add_argument("--domain", type=int, default=90)
+    parser.add_argument("--set", action="append", default=[], metavar="KEY=VALUE")
     a = parser.parse_args()
     other = cyclictest(a.seconds, False)
     fifo = cyclictest(a.seconds, True)
@@ -122,11 +131,11 @@ def main():
            "cyclictest_p50_us": other[0], "cyclictest_p99_us": other[1], "cyclictest_max_us": other[2],
            "cyclictest_fifo_p50_us": fifo[0], "cyclictest_fifo_p99_us": fifo[1], "cyclictest_fifo_max_us": fifo[2]}
     for name, driver in (("plant", False), ("driver", True)):
-        r = run(a.build, a.seconds, a.domain, driver)
-        paused = run(a.build, 5.0, a.domain, driver, pause=True)
+        r = run(a.build, a.seconds, a.domain, driver, a.set)
+        paused = run(a.build, 5.0, a.domain, driver, a.set, pause=True)
         out.update({f"{name}_period_p50_us": r["p50_us"], f"{name}_period_p99_us": r["p99_us"],
                     f"{name}_period_max_us": r["max_us"], f"{name}_lateness_p99_us": round(r["p99_us"] - 1000.0, 1),
-                    f"{name}_stale_fraction": round(r["stale_fraction"], 4),
+                    f"{name}_stale_fraction": round(r["stale_fraction"], 4), f"{name}_max_error_mm": r["error_mm"],
                     f"{name}_paused_trip_ms": paused["trip_ms"], f"{name}_paused_max_period_us": paused["max_us"]})
     print(json.dumps(out))
 
