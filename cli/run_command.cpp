@@ -89,10 +89,6 @@ struct Outcome {
 // Starts the local nodes, records the run and watches it.
 Outcome supervise(const runtime::RunConfig& config, const RunOptions& o) {
   Outcome outcome;
-  const auto ending = [&](int code) {
-    outcome.code = code;
-    return outcome;
-  };
   runtime::RunRecorder summary(config, o.out_dir);
   dds::StepCollector collector(config, summary);
   // One set of readers for the collector and the MCAP file: a second reader process costs
@@ -105,6 +101,12 @@ Outcome supervise(const runtime::RunConfig& config, const RunOptions& o) {
   const auto now = [] { return dds::Clock::now(); };
   const auto launched = now();
   ChildProcesses nodes;
+  // However the run ends, a node that died of a signal left its shared memory behind.
+  const auto ending = [&](int code) {
+    for (const auto& c : nodes.children()) outcome.killed |= c.signal != 0;
+    outcome.code = code;
+    return outcome;
+  };
   std::vector<std::string> node_args{"--config", o.config_path};
   for (const std::string& override : o.overrides) node_args.insert(node_args.end(), {"--set", override});
   for (const std::string& node : o.local) {
@@ -117,7 +119,6 @@ Outcome supervise(const runtime::RunConfig& config, const RunOptions& o) {
     progress.end();
     std::fprintf(stderr, "subtask run: %s\n", why.c_str());
     outcome.killed |= nodes.stop_all(config.dds.peer_timeout + kStopGrace);
-    for (const auto& c : nodes.children()) outcome.killed |= c.signal != 0;
     recorder.finish(dds::peer_deadline(config.dds));
     return ending(1);
   };
