@@ -107,8 +107,7 @@ PY
   pass ;;
 
 watchdog_lockstep|watchdog_realtime)
-  # SIGKILL (over UDP), and SIGSTOP for 0.5 s (over shared memory and, in realtime, over UDP),
-  # of each node mid-run. Lockstep: a paused node only pauses the run (the same state_sha256 as
+  # SIGKILL and SIGSTOP for 0.5 s of each node mid-run, over UDP and over shared memory. Lockstep: a paused node only pauses the run (the same state_sha256 as
   # in-process); a killed controller or trajectory leaves the plant holding the arm (exit 3,
   # the summary says why); a killed plant ends the run at once.
   # Realtime: a silent controller makes the plant hold the arm within plant.command_timeout, a
@@ -119,10 +118,12 @@ watchdog_lockstep|watchdog_realtime)
   segments_before=$(shm_segments)
   [ "$mode" = lockstep ] && ref=$(sim_hash "$cfg" --set duration=3)
   for victim in controller_node trajectory_node plant_node; do
-    for how in KILL STOP STOP@udp; do
+    for how in KILL@udp KILL STOP STOP@udp; do
       sig=${how%@udp}
       [ "$victim/$sig/$mode" = "plant_node/STOP/realtime" ] && continue  # the plant's own clock
-      [ "$how/$mode" = STOP@udp/lockstep ] && continue  # a pause only pauses lockstep, on any profile
+      # Lockstep: a pause only pauses the run, and a kill ends it, on either profile.
+      [ "$how/$mode" = STOP@udp/lockstep ] || [ "$how/$mode" = KILL/lockstep ] && continue
+      [ "$victim/$how" = plant_node/KILL ] && continue  # the launcher's readers: see below
       out=$tmp/$victim-$how
       duration=3
       [ "$sig/$mode" = KILL/lockstep ] && duration=600  # killed long before its end
@@ -132,13 +133,14 @@ watchdog_lockstep|watchdog_realtime)
       # a timeout a busy machine cannot reach.
       timeout=0.05
       [ "$victim/$mode" = trajectory_node/realtime ] && timeout=1
-      # Kills on UDP: a node killed while it holds the launcher's shared-memory port lock can
-      # leave the launcher blind for the rest of the run (once in a CI run: the plant held the
-      # arm and exited 3, the launcher recorded nothing after step 521 and ended with exit 1;
-      # docs/safety.md). Pauses on both profiles: on the default one a paused peer's port lock
-      # must not hold the plant's realtime loop, whose watchdog then trips on time.
+      # The plant is killed over UDP only: a node killed while it holds the launcher's
+      # shared-memory port lock can leave the launcher blind for the rest of the run (docs/
+      # safety.md). In realtime the controller and the trajectory are killed and paused over
+      # both profiles: on the default one a dead or paused peer's port lock must not hold the
+      # plant's loop, whose watchdog then trips on time, and the launcher removes what a killed
+      # node left in /dev/shm.
       transport=()
-      [ "$how" != STOP ] && transport=(--set dds.profile=udp_loopback)
+      [ "${how#*@}" = udp ] && transport=(--set dds.profile=udp_loopback)
       "$bin/subtask" run "$cfg" --set mode="$mode" --set duration=$duration --set plant.command_timeout=$timeout \
         "${transport[@]}" "${dds[@]}" --out "$out" >"$out.json" 2>"$out.err" &
       launcher=$!
