@@ -23,7 +23,7 @@ namespace {
 // In realtime the answers are held to the plant loop's rule: no reader that lags (a recorder)
 // can make a write wait; it loses the oldest samples for itself alone (topics.hpp).
 eprosima::fastdds::dds::DataWriterQos answer_qos(const runtime::RunConfig& c) {
-  return c.mode == "realtime" ? realtime_writer_qos(c.dds) : answer_writer_qos(c.dds);
+  return mode_writer_qos(c.mode, c.dds, answer_writer_qos(c.dds));
 }
 
 class ControllerNode {

@@ -25,7 +25,7 @@ int run(const runtime::RunConfig& c) {
                                                             lockstep_reader_qos(c.dds), 0);
   // In realtime no reader that lags (a recorder) may hold the stream up (topics.hpp).
   Writer<msg::TaskSetpoint, msg::TaskSetpointPubSubType> setpoints(
-      participant, topic::kTaskSetpoint, c.mode == "realtime" ? realtime_writer_qos(c.dds) : step_writer_qos(c.dds));
+      participant, topic::kTaskSetpoint, mode_writer_qos(c.mode, c.dds, step_writer_qos(c.dds)));
   Handshake handshake(participant, c, Role::trajectory);
   const runtime::TrajectoryComponent trajectory(c);
   const std::int64_t window =

@@ -118,6 +118,10 @@ DataWriterQos realtime_writer_qos(const runtime::DdsConfig& dds) {
   return qos;
 }
 
+DataWriterQos mode_writer_qos(const std::string& mode, const runtime::DdsConfig& dds, const DataWriterQos& lockstep) {
+  return mode == "realtime" ? realtime_writer_qos(dds) : lockstep;
+}
+
 DataWriterQos answer_writer_qos(const runtime::DdsConfig& dds) {
   DataWriterQos qos = step_writer_qos(dds);
   block_at_most(qos, std::min(dds.peer_timeout, 1e-3));

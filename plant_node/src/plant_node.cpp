@@ -88,7 +88,7 @@ class PlantNode {
 
  private:
   static eprosima::fastdds::dds::DataWriterQos writer_qos(const runtime::RunConfig& c) {
-    return c.mode == "realtime" ? dds::realtime_writer_qos(c.dds) : dds::step_writer_qos(c.dds);
+    return dds::mode_writer_qos(c.mode, c.dds, dds::step_writer_qos(c.dds));
   }
 
   // kExitUnsafe, with the reason on stderr, if the supervisor tripped or a limit was left.
