@@ -4,11 +4,15 @@
 
 # Coverage for the readers the targets call, and only for them: the whole project instrumented
 # made the sanitized test suite 3.5 times slower (a paper simulation took 7.2 s, not 2.0 s).
-set_source_files_properties(src/urdf_loader.cpp src/bounded_read.cpp DIRECTORY ${PROJECT_SOURCE_DIR}/core
+# The paths are absolute: relative ones name files of this folder, whatever DIRECTORY says.
+set(core ${PROJECT_SOURCE_DIR}/core/src)
+set(runtime ${PROJECT_SOURCE_DIR}/runtime/src)
+set(recording ${PROJECT_SOURCE_DIR}/recording/src)
+set_source_files_properties(${core}/urdf_loader.cpp ${core}/bounded_read.cpp DIRECTORY ${PROJECT_SOURCE_DIR}/core
   PROPERTIES COMPILE_OPTIONS -fsanitize=fuzzer-no-link)
-set_source_files_properties(src/config_reader.cpp src/run_config.cpp DIRECTORY ${PROJECT_SOURCE_DIR}/runtime
+set_source_files_properties(${runtime}/config_reader.cpp ${runtime}/run_config.cpp DIRECTORY ${PROJECT_SOURCE_DIR}/runtime
   PROPERTIES COMPILE_OPTIONS -fsanitize=fuzzer-no-link)
-set_source_files_properties(src/mcap_format.cpp src/mcap_reader.cpp src/cdr_decoder.cpp
+set_source_files_properties(${recording}/mcap_format.cpp ${recording}/mcap_reader.cpp ${recording}/cdr_decoder.cpp
   DIRECTORY ${PROJECT_SOURCE_DIR}/recording PROPERTIES COMPILE_OPTIONS -fsanitize=fuzzer-no-link)
 foreach(target urdf config mcap cdr)
   add_executable(fuzz_${target} fuzz_${target}.cpp)
