@@ -89,6 +89,14 @@ check "sim refuses an unknown key" 2 'controller.gain: unknown key' -- "$subtask
 echo '{"plant": {"dt": -1}}' >"$tmp/range.json"
 check "sim refuses an out-of-range value" 2 'plant.dt: -1 is outside the allowed range \[1e-06, 0.1\]' -- \
   "$subtask" sim "$tmp/range.json"
+# Nesting 100,000 deep (under the 1 MiB cap) is refused by every program that reads a config,
+# before anything walks it (it crashed the serializer once).
+/usr/bin/python3 -c 'print("{\"x\": " + "[" * 100000 + "]" * 100000 + "}")' >"$tmp/deep.json"
+bin=$(dirname "$subtask")
+for program in "$subtask sim" "$subtask run" "$subtask set-subtask none --config" "$subtask record --out $tmp/deep.mcap --config" \
+               "$bin/plant_node --config" "$bin/controller_node --config" "$bin/trajectory_node --config"; do
+  check "${program##*/} refuses a config nested too deep" 2 'deep.json: nested deeper than 32 levels' -- $program "$tmp/deep.json"
+done
 check "sim refuses a missing config" 2 'cannot open the config file' -- "$subtask" sim "$tmp/none.json"
 check "sim runs and writes its files" 0 '"state_sha256"' -- \
   "$subtask" sim "$src/configs/paper_sim3.json" --set duration=0.2 --out "$tmp/run"

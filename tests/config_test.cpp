@@ -80,6 +80,8 @@ TEST(RunConfig, NamesABadRobotFile) {
 
 TEST(RunConfig, RefusesMalformedJsonAndMissingFiles) {
   EXPECT_EQ(error_of("{").rfind("run.json: not valid JSON", 0), 0u);
+  EXPECT_EQ(error_of(R"({"duration": 1e400})").rfind("run.json: not valid JSON ([json.exception.out_of_range.406] number overflow", 0), 0u)
+      << error_of(R"({"duration": 1e400})");
   try {
     load_run_config("/nonexistent.json");
     FAIL();
@@ -92,6 +94,41 @@ TEST(RunConfig, RefusesMalformedJsonAndMissingFiles) {
   } catch (const ConfigError& e) {
     EXPECT_STREQ(e.what(), "/dev/zero: more than 1 MiB: not a config file");
   }
+}
+
+// `levels` nested arrays in an unknown key: refused for its depth past kMaxJsonDepth (up to a
+// 1 MiB file, 100 times past it and more), for its key within.
+std::string nested(int levels) {
+  return R"({"x": )" + std::string(static_cast<std::size_t>(levels), '[') + std::string(static_cast<std::size_t>(levels), ']') + "}";
+}
+
+TEST(RunConfig, RefusesNestingPastTheLimitBeforeReadingAnyKey) {
+  EXPECT_EQ(error_of(nested(kMaxJsonDepth - 1)).rfind("run.json: x: unknown key", 0), 0u);
+  for (const int levels : {kMaxJsonDepth, 10 * kMaxJsonDepth, 100 * kMaxJsonDepth, 500'000}) {
+    EXPECT_EQ(error_of(nested(levels)), "run.json: nested deeper than 32 levels") << levels;
+  }
+  std::string objects;  // {"a": {"a": ... 0}}, 100,000 deep
+  for (int i = 0; i < 100'000; ++i) objects += R"({"a": )";
+  EXPECT_EQ(error_of(objects + "0" + std::string(100'000, '}')), "run.json: nested deeper than 32 levels");
+}
+
+TEST(RunConfig, OverridesStayWithinTheNestingLimit) {
+  nlohmann::json root = nlohmann::json::object();
+  std::string deep_key = "a";
+  for (int i = 1; i < 100'000; ++i) deep_key += ".a";
+  try {
+    apply_override(root, deep_key + "=1");
+    FAIL();
+  } catch (const ConfigError& e) {
+    EXPECT_NE(std::string(e.what()).find("the key is nested deeper than 32 levels"), std::string::npos) << e.what();
+  }
+  EXPECT_THROW(apply_override(root, "plant.x=" + std::string(31, '[') + std::string(31, ']')), ConfigError);
+  apply_override(root, "plant.x=" + std::string(30, '[') + std::string(30, ']'));
+  EXPECT_EQ(error_of(root).rfind("run.json: plant.x: unknown key", 0), 0u) << error_of(root);
+  apply_override(root, "duration=1e400");  // not JSON (past a double's range): a string
+  EXPECT_EQ(root["duration"], "1e400");
+  nlohmann::json null_config;
+  EXPECT_THROW(apply_override(null_config, "duration=1"), ConfigError);
 }
 
 TEST(RunConfig, OverridesSetNestedKeys) {

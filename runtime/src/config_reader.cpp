@@ -160,10 +160,28 @@ void ObjectReader::finish() const {
   }
 }
 
+namespace {
+
+// Throws nlohmann's exception for text that is not JSON (parse_error, or out_of_range for a number
+// past a double's range), ConfigError for nesting deeper than
+// `max_depth`: refused while parsing (which is iterative), before anything recursive (the
+// serializer, the readers) walks the tree.
+nlohmann::json parse_nested_at_most(const std::string& text, int max_depth, const std::string& source) {
+  using Event = nlohmann::json::parse_event_t;
+  return nlohmann::json::parse(text, [&](int depth, Event event, nlohmann::json&) {
+    if ((event == Event::object_start || event == Event::array_start) && depth >= max_depth) {
+      throw ConfigError(source + ": nested deeper than " + std::to_string(kMaxJsonDepth) + " levels");
+    }
+    return true;
+  });
+}
+
+}  // namespace
+
 nlohmann::json parse_json(const std::string& text, const std::string& source) {
   try {
-    return nlohmann::json::parse(text);
-  } catch (const nlohmann::json::parse_error& e) {
+    return parse_nested_at_most(text, kMaxJsonDepth, source);
+  } catch (const nlohmann::json::exception& e) {
     throw ConfigError(source + ": not valid JSON (" + e.what() + ")");
   }
 }
@@ -175,16 +193,26 @@ void apply_override(nlohmann::json& root, const std::string& assignment) {
   }
   const std::string path = assignment.substr(0, eq);
   const std::string text = assignment.substr(eq + 1);
-  nlohmann::json value = nlohmann::json::parse(text, nullptr, false);
-  if (value.is_discarded()) value = text;
+  std::vector<std::string> keys;
+  std::stringstream key_path(path);
+  for (std::string key; std::getline(key_path, key, '.');) keys.push_back(key);
+  if (keys.size() >= static_cast<std::size_t>(kMaxJsonDepth)) {
+    throw ConfigError("--set " + path.substr(0, 40) + "...: the key is nested deeper than " + std::to_string(kMaxJsonDepth) + " levels");
+  }
+  nlohmann::json value;
+  try {  // the key path's objects and the value together stay within the limit
+    value = parse_nested_at_most(text, kMaxJsonDepth - static_cast<int>(keys.size()), "--set " + path);
+  } catch (const nlohmann::json::exception&) {
+    value = text;
+  }
+  if (!root.is_object()) throw ConfigError("--set " + path + ": the config is " + describe(root) + ", not a JSON object");
   nlohmann::json* node = &root;
-  std::stringstream keys(path);
-  for (std::string key; std::getline(keys, key, '.');) {
+  for (const std::string& key : keys) {
     if (node->is_null()) *node = nlohmann::json::object();  // a section the file leaves out
     if (!node->is_object()) throw ConfigError("--set " + path + ": '" + key + "' is inside a non-object");
     node = &(*node)[key];
   }
-  *node = value;
+  *node = std::move(value);
 }
 
 }  // namespace subtask::runtime

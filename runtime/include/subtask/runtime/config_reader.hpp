@@ -79,10 +79,14 @@ class ObjectReader {
   KeyLog* log_;
 };
 
-// Parses `text` (JSON) or throws ConfigError naming `source`.
+// How deep a config's objects and arrays may nest (a config needs 3): deeper text is refused.
+constexpr int kMaxJsonDepth = 32;
+
+// Parses `text` (JSON, nested at most kMaxJsonDepth) or throws ConfigError naming `source`.
 nlohmann::json parse_json(const std::string& text, const std::string& source);
 
-// Applies one "a.b.c=value" override (value as JSON, or as a string if it is not JSON).
+// Applies one "a.b.c=value" override (value as JSON, or as a string if it is not JSON); the key
+// path and the value together nest at most kMaxJsonDepth.
 void apply_override(nlohmann::json& root, const std::string& assignment);
 
 }  // namespace subtask::runtime
