@@ -139,6 +139,11 @@ TEST(UrdfLoader, RefusesJointsItCannotHandle) {
             "arm.urdf: joint 'j1' is continuous; only revolute and fixed joints are supported");
 }
 
+TEST(UrdfLoader, RefusesAJointWithoutAName) {
+  EXPECT_EQ(error_of(replace(kArm, R"(<joint name="j2")", R"(<joint name="")")),
+            "arm.urdf: a revolute joint of the chain has an empty name");
+}
+
 TEST(UrdfLoader, RefusesNonPositiveMass) {
   const std::string zero = replace(kArm, R"(<mass value="0.5"/>)", R"(<mass value="-0.5"/>)");
   EXPECT_EQ(error_of(zero), "arm.urdf: link 'l2' has non-positive mass -0.500000");

@@ -146,6 +146,8 @@ class ChainBuilder {
       if (moving + 1 >= kMaxJoints) {
         fail("the chain has more than " + std::to_string(kMaxJoints) + " revolute joints");
       }
+      // A joint is named in messages, the config's per-joint keys and every recorded column.
+      if (joint->name.empty()) fail("a revolute joint of the chain has an empty name");
       ++moving;
       JointModel& out = model.joints[static_cast<std::size_t>(moving)];
       const Transform X = pending * origin;
