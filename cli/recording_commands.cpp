@@ -10,6 +10,7 @@
 #include "subtask/recording/cdr_decoder.hpp"
 #include "subtask/recording/csv_export.hpp"
 #include "subtask/recording/mcap_reader.hpp"
+#include "subtask/recording/recovery.hpp"
 #include "subtask/recording/step_counter.hpp"
 #include "subtask/runtime/exit_codes.hpp"
 
@@ -80,23 +81,10 @@ int export_to(const std::string& path, const std::string& dir) {
 
 int recover(const std::string& in_path, const std::string& out_path) {
   try {
-    const McapContents in = read_mcap(in_path, ReadMode::recover);
-    McapWriter out(out_path);
-    std::map<std::uint16_t, std::uint16_t> schema_ids, channel_ids;
-    for (const auto& [id, s] : in.schemas) schema_ids[id] = out.add_schema(s.name, s.encoding, s.data);
-    for (const auto& [id, c] : in.channels) {
-      channel_ids[id] = out.add_channel(schema_ids.count(c.schema_id) ? schema_ids[c.schema_id] : 0, c.topic,
-                                        c.message_encoding, c.metadata);
-    }
-    for (const McapAttachment& a : in.attachments) out.add_attachment(a);
-    for (const McapMetadata& m : in.metadata) out.add_metadata(m);
-    for (const McapMessage& m : in.messages) {
-      out.write(channel_ids.at(m.channel_id), m.log_time, m.publish_time, m.data.data(), m.data.size());
-    }
-    out.close();
-    for (const std::string& d : in.damaged) std::fprintf(stderr, "subtask recover: %s\n", d.c_str());
-    std::fprintf(stderr, "subtask recover: %zu messages from %zu complete chunks%s%s\n", in.messages.size(), in.chunks,
-                 in.truncation.empty() && in.damaged.empty() ? " (the file was complete)" : "; ", in.truncation.c_str());
+    const Recovery r = recover_mcap(in_path, out_path);
+    for (const std::string& note : r.notes) std::fprintf(stderr, "subtask recover: %s\n", note.c_str());
+    std::fprintf(stderr, "subtask recover: %zu messages from %zu complete chunks%s\n", r.messages, r.chunks,
+                 r.was_complete ? " (the file was complete)" : "");
   } catch (const std::exception& e) {
     return usage_error("recover", e.what());
   }

@@ -7,6 +7,7 @@ subtask_add_library(recording
   src/cdr_decoder.cpp
   src/cdr_encoder.cpp
   src/csv_export.cpp
+  src/recovery.cpp
   src/robot_description.cpp
   src/frame_transforms.cpp)
 find_package(ZLIB REQUIRED)  # CRC-32

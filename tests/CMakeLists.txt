@@ -62,6 +62,9 @@ target_link_libraries(cdr_decoder_test PRIVATE subtask::recording)
 subtask_test(robot_description_test robot_description_test.cpp)
 target_link_libraries(robot_description_test PRIVATE subtask::recording)
 
+subtask_test(recovery_test recovery_test.cpp)
+target_link_libraries(recovery_test PRIVATE subtask::recording)
+
 subtask_test(cdr_encoder_test cdr_encoder_test.cpp)
 target_link_libraries(cdr_encoder_test PRIVATE subtask::recording subtask::idl)
 

@@ -5,7 +5,9 @@ KIND: chunk_byte      one byte of the middle chunk's records flipped (its CRC fa
       chunk_length    the middle chunk's record length far past the end of the file
       chunk_size      the middle chunk's declared uncompressed size wrong by one
       message_length  a message's length inside the middle chunk past the chunk's end (CRC zeroed)
-      summary_byte    one byte of the summary section flipped (the footer's CRC fails)
+      summary_byte    one byte of a chunk index in the summary flipped (the footer's CRC fails)
+      summary_schema  one byte of the name of the summary's first schema flipped (the summary's
+                      copy differs from the data section's)
       summary_offset  the footer's summary start moved by one byte
 Prints the byte offset of the damaged record.
 """
@@ -49,19 +51,18 @@ elif kind == "message_length":
     inner = next(r for r in records(data, records_at) if r[1] == 0x05)
     struct.pack_into("<Q", data, inner[0] + 1, 1 << 40)
     at = inner[0]
-elif kind in ("summary_byte", "summary_offset"):
+elif kind in ("summary_byte", "summary_schema", "summary_offset"):
     footer = next(r for r in top if r[1] == 0x02)
     (summary_start,) = struct.unpack_from("<Q", data, footer[2])
     if kind == "summary_byte":
-        # Inside the text of the first summary record (a schema: id, name, encoding, data), so
-        # that its structure stays readable and only the CRC can tell.
-        assert data[summary_start] == 0x03, "the summary starts with a schema"
-        p = summary_start + 9 + 2
-        for _ in range(2):
-            (n,) = struct.unpack_from("<I", data, p)
-            p += 4 + n
-        at = p + 4 + 10
+        # The start time of the summary's first chunk index, which no reader checks but the CRC.
+        index = next(r for r in records(data, summary_start) if r[1] == 0x08)
+        at = index[2]
         data[at] ^= 0x01
+    elif kind == "summary_schema":
+        assert data[summary_start] == 0x03, "the summary starts with a schema"
+        at = summary_start + 9 + 2 + 4 + 3  # the 4th character of its name
+        data[at] ^= 0x20
     else:
         at = footer[0]
         struct.pack_into("<Q", data, footer[2], summary_start + 1)

@@ -220,8 +220,8 @@ damaged_files)
   total=$("$bin/subtask" info "$good" | field /dev/stdin "['messages']") || fail "info on the good file"
   declare -A expected=([chunk_byte]="fails its CRC" [chunk_length]="cut short" [chunk_size]="is malformed"
                         [message_length]="malformed record" [summary_byte]="the summary fails its CRC"
-                        [summary_offset]="the footer puts the summary at byte")
-  for kind in chunk_byte chunk_length chunk_size message_length summary_byte summary_offset; do
+                        [summary_schema]="differs from its first record" [summary_offset]="the footer puts the summary at byte")
+  for kind in chunk_byte chunk_length chunk_size message_length summary_byte summary_schema summary_offset; do
     bad=$tmp/$kind.bin
     /usr/bin/python3 "$src/tests/mcap_damage.py" "$good" "$bad" "$kind" >/dev/null || fail "damage $kind"
     for cmd in info export; do
@@ -234,6 +234,7 @@ damaged_files)
     "$bin/subtask" recover "$bad" "$tmp/fixed_$kind.mcap" 2>"$tmp/err" || fail "recover $kind: $(cat "$tmp/err")"
     grep -qF "${expected[$kind]}" "$tmp/err" || fail "recover $kind does not say what it skipped: $(cat "$tmp/err")"
     "$bin/subtask" info "$tmp/fixed_$kind.mcap" >"$tmp/info.json" || fail "info on the file recovered from $kind"
+    "$bin/subtask" export "$tmp/fixed_$kind.mcap" --csv "$tmp/fixed_csv_$kind" || fail "export of the file recovered from $kind"
     /usr/bin/python3 - "$tmp/info.json" "$kind" "$total" <<'PY' || fail "recovered contents of $kind"
 import json, sys
 info, kind, total = json.load(open(sys.argv[1])), sys.argv[2], int(sys.argv[3])
@@ -247,6 +248,13 @@ else:
         assert state["step_counter"]["missing"] > 0 and state["step_counter"]["last"] == 3000, state
 PY
   done
+  # Nothing to keep (the file cut before its first chunk): an error, and no file a reader refuses.
+  head -c 200 "$good" >"$tmp/no_chunk.mcap"
+  "$bin/subtask" recover "$tmp/no_chunk.mcap" "$tmp/fixed_none.mcap" 2>"$tmp/err"
+  code=$?
+  [ $code -eq 2 ] || fail "recover of a file without a chunk exited $code"
+  grep -qF "no message can be recovered" "$tmp/err" || fail "recover without a chunk: $(cat "$tmp/err")"
+  [ ! -e "$tmp/fixed_none.mcap" ] && [ ! -e "$tmp/fixed_none.mcap.part" ] || fail "a failed recovery left a file"
   pass ;;
 
 foxglove_reader)

@@ -139,16 +139,8 @@ class Parser {
       }
       try {
         switch (op) {
-          case mcap::kSchema: {
-            McapSchema s = parse_schema(body);
-            out_.schemas[s.id] = s;
-            break;
-          }
-          case mcap::kChannel: {
-            McapChannel c = parse_channel(body);
-            out_.channels[c.id] = c;
-            break;
-          }
+          case mcap::kSchema: declare(out_.schemas, parse_schema(body), "schema", at); break;
+          case mcap::kChannel: declare(out_.channels, parse_channel(body), "channel", at); break;
           case mcap::kMessage: add(parse_message(body)); break;
           case mcap::kAttachment: {
             bool crc_ok = false;
@@ -238,6 +230,17 @@ class Parser {
     out_.damaged.push_back(what);
   }
 
+  // The summary repeats each schema and channel: the first record of an id is the one kept, and
+  // a later one must say the same (a recovery would otherwise take a damaged copy).
+  template <class Record>
+  void declare(std::map<std::uint16_t, Record>& known, Record record, const char* what, std::size_t at) {
+    const auto [first, added] = known.emplace(record.id, record);
+    if (!added && !(first->second == record)) {
+      damage(path_ + ": " + what + " " + std::to_string(record.id) + " at byte " + std::to_string(at) +
+             " differs from its first record (the file is damaged)");
+    }
+  }
+
   void add(McapMessage m) {
     if (!out_.channels.count(m.channel_id)) {
       throw McapError(path_ + ": a message on channel " + std::to_string(m.channel_id) + " that was never declared");
@@ -287,8 +290,8 @@ class Parser {
       damage(where + " holds a malformed record (a length past the chunk's end)");
       return;
     }
-    out_.schemas.insert(parsed.schemas.begin(), parsed.schemas.end());
-    out_.channels.insert(parsed.channels.begin(), parsed.channels.end());
+    for (auto& [id, s] : parsed.schemas) declare(out_.schemas, std::move(s), "schema", at);
+    for (auto& [id, c] : parsed.channels) declare(out_.channels, std::move(c), "channel", at);
     for (McapMessage& m : parsed.messages) add(std::move(m));
     ++out_.chunks;
   }

@@ -43,6 +43,15 @@ Out metadata_content(const McapMetadata& m) {
 
 }  // namespace
 
+bool operator==(const McapSchema& a, const McapSchema& b) {
+  return a.id == b.id && a.name == b.name && a.encoding == b.encoding && a.data == b.data;
+}
+
+bool operator==(const McapChannel& a, const McapChannel& b) {
+  return a.id == b.id && a.schema_id == b.schema_id && a.topic == b.topic && a.message_encoding == b.message_encoding &&
+         a.metadata == b.metadata;
+}
+
 McapWriter::McapWriter(const std::string& path, std::size_t chunk_bytes)
     : path_(path), chunk_bytes_(chunk_bytes) {
   file_ = std::fopen(path.c_str(), "wb");

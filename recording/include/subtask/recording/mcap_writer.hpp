@@ -21,6 +21,7 @@ struct McapSchema {
   std::string encoding;  // e.g. "omgidl"
   std::string data;      // e.g. the IDL text
 };
+bool operator==(const McapSchema& a, const McapSchema& b);
 
 struct McapChannel {
   std::uint16_t id = 0;
@@ -29,6 +30,7 @@ struct McapChannel {
   std::string message_encoding;  // e.g. "cdr"
   std::map<std::string, std::string> metadata;
 };
+bool operator==(const McapChannel& a, const McapChannel& b);
 
 // A file kept in the recording (an MCAP attachment), e.g. the robot's URDF.
 struct McapAttachment {
