@@ -2,9 +2,10 @@
 # The sanitizers and the fuzzers: builds the project with clang, AddressSanitizer and UBSan into
 # build-sanitize/, runs the whole test suite there, then each libFuzzer target of fuzz/ for
 # SECONDS (default 60; one per core at a time) from its seed corpus (fuzz/corpus/TARGET and the
-# project's own files of that kind). A finding fails it, with the input saved as
+# project's own files of that kind) with its dictionary (fuzz/dict/TARGET.dict), on inputs of up
+# to 1 MiB (the config and URDF readers' cap). A finding fails it, with the input saved as
 # build-sanitize/crash-*. With --build-only it only builds (scripts/test.sh runs that beside
-# the Release suite).
+# the Release suite). docs/development.md says how to run one target for longer.
 # usage: scripts/fuzz.sh [--build-only] [SECONDS]
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -42,6 +43,7 @@ fuzz_one() {
   work=$(mktemp -d)
   # The first directory collects what the run finds; the seeds are only read.
   (cd "$build" && LD_PRELOAD=$runtime "bin/fuzz_$target" -max_total_time="$seconds" -timeout=10 -rss_limit_mb=2048 -print_final_stats=1 \
+    -max_len=1048576 -dict="$OLDPWD/fuzz/dict/$target.dict" \
     "$work" "$OLDPWD/fuzz/corpus/$target" ${seeds[$target]:+"$OLDPWD/${seeds[$target]}"}) >"$build/fuzz_$target.log" 2>&1 \
     || code=$?
   rm -rf "$work"
@@ -56,8 +58,16 @@ wait
 found=()
 for target in "${targets[@]}"; do
   echo "== fuzz_$target"
-  tail -12 "$build/fuzz_$target.log"
-  [ "$(cat "$build/fuzz_$target.code")" = 0 ] || found+=("fuzz_$target")
+  log=$build/fuzz_$target.log
+  if [ "$(cat "$build/fuzz_$target.code")" = 0 ]; then
+    tail -6 "$log"
+    continue
+  fi
+  found+=("fuzz_$target")
+  # The whole report (a stack is longer than a tail), and the input: CI keeps no artifacts.
+  sed -n '/ERROR: \|==[0-9]*== \|deadly signal\|in LLVMFuzzerTestOneInput/,$p' "$log" | head -150
+  artifact=$(sed -n "s/.*Test unit written to \(.*\)/\1/p" "$log" | tail -1)
+  [ -n "$artifact" ] && [ -f "$build/$artifact" ] && { echo "-- the input (base64):"; head -c 8192 "$build/$artifact" | base64; }
 done
 [ ${#found[@]} -eq 0 ] || { echo "a finding in ${found[*]} (see above)"; exit 1; }
 echo "fuzz: every target ran $seconds s without a finding"
