@@ -1,6 +1,8 @@
 // `subtask run CONFIG [--out DIR] [--set key=value]...`: the three nodes as separate processes.
 #include <cstdio>
 #include <algorithm>
+#include <cctype>
+#include <cstring>
 #include <iostream>
 #include <memory>
 #include <optional>
@@ -216,6 +218,29 @@ Outcome supervise(const runtime::RunConfig& config, const RunOptions& o) {
   return ending(dds::kExitUnsafe);
 }
 
+// `word` as one word of a POSIX shell's command line.
+std::string shell_word(const std::string& word) {
+  const bool plain = !word.empty() && std::all_of(word.begin(), word.end(), [](char c) {
+    return std::isalnum(static_cast<unsigned char>(c)) || std::strchr("_-.,=/:+@%", c);
+  });
+  if (plain) return word;
+  std::string quoted = "'";
+  for (const char c : word) quoted += c == '\'' ? std::string("'\\''") : std::string(1, c);
+  return quoted + "'";
+}
+
+// What a node started elsewhere joins with: the session, the recorders, and this launcher's own
+// --set arguments (the handshake refuses a node that runs another experiment).
+std::string join_arguments(const runtime::RunConfig& config, const std::vector<std::string>& overrides) {
+  std::string args = "--session " + shell_word(config.dds.session) + " --set dds.recorders=" +
+                     std::to_string(config.dds.recorders);
+  for (const std::string& o : overrides) {
+    if (o.rfind("dds.session=", 0) == 0 || o.rfind("dds.recorders=", 0) == 0) continue;
+    args += " --set " + shell_word(o);
+  }
+  return args;
+}
+
 int launch(RunOptions o) {
   o.record = o.record && !o.out_dir.empty();
   // The launcher's readers (its step collector and MCAP recorder share them); first, so that a
@@ -232,8 +257,8 @@ int launch(RunOptions o) {
     config.dds.session = (config.dds.ros2 ? "run_" : "run-") + std::to_string(getpid());  // ROS 2 names have no '-'
     o.overrides.push_back("dds.session=" + config.dds.session);
   }
-  std::fprintf(stderr, "subtask run: session %s (a node started elsewhere joins with --session %s --set dds.recorders=%d)\n",
-               config.dds.session.c_str(), config.dds.session.c_str(), config.dds.recorders);
+  std::fprintf(stderr, "subtask run: session %s (a node started elsewhere joins with %s)\n", config.dds.session.c_str(),
+               join_arguments(config, o.overrides).c_str());
   dds::install_stop_handlers();
   // Nodes started elsewhere cannot be started again from here.
   const bool all_local = std::set<std::string>(o.local.begin(), o.local.end()).size() == 3;

@@ -637,6 +637,20 @@ handshake)
     || fail "the second plant_node was not refused: $(cat "$tmp/p2.err")"
   wait $launcher || fail "the run: $(cat "$tmp/run.err")"
   [ "$(field "$tmp/run.json" "['state_sha256']")" = "$want" ] || fail "the run was disturbed"
+  # A trajectory started elsewhere with exactly the arguments the launcher prints, its own
+  # --set ones included (one of them needs the shell's quotes), joins and completes the run.
+  sets=(--set duration=1 --set "trajectory.tilt_axis=[0, 1, 0]")
+  want=$(sim_hash "$cfg" "${sets[@]}") || fail "sim"
+  timeout 300 "$bin/subtask" run "$cfg" --local plant_node,controller_node "${sets[@]}" "${dds[@]}" \
+    >"$tmp/run.json" 2>"$tmp/run.err" &
+  launcher=$!
+  children+=($launcher)
+  printed() { grep -q "joins with" "$tmp/run.err"; }
+  wait_until 60 $launcher printed || fail "no 'joins with' line: $(cat "$tmp/run.err")"
+  args=$(sed -n 's/.*joins with \(.*\))$/\1/p' "$tmp/run.err")
+  eval "timeout 300 \"\$bin/trajectory_node\" --config \"\$cfg\" $args" 2>"$tmp/t.err" || fail "trajectory_node $args: $(cat "$tmp/t.err")"
+  wait $launcher || fail "the run the trajectory joined: $(cat "$tmp/run.err")"
+  [ "$(field "$tmp/run.json" "['state_sha256']")" = "$want" ] || fail "the joined run differs from sim"
   pass ;;
 
 start_race)
