@@ -1,4 +1,4 @@
-// `subtask model URDF [--q a,b,...] [--deg] [--base LINK] [--tip LINK]`
+// `subtask model URDF [--q a,b,...] [--deg] [--base LINK] [--tip LINK] [--tool-offset x,y,z]`
 #include <cmath>
 #include <cstdio>
 #include <iostream>
@@ -8,6 +8,7 @@
 #include "commands.hpp"
 #include "subtask/kinematics.hpp"
 #include "subtask/manipulability.hpp"
+#include "subtask/task.hpp"
 #include "subtask/runtime/exit_codes.hpp"
 #include "subtask/urdf_loader.hpp"
 
@@ -18,6 +19,7 @@ struct ModelOptions {
   std::string path;
   std::vector<double> q;  // [rad], or [deg] with `degrees`
   bool degrees = false;
+  std::vector<double> tool_offset;  // [m], in the tip link's frame
   UrdfChainOptions chain;
 };
 
@@ -25,7 +27,13 @@ int print_model(const ModelOptions& o) {
   RobotModel model;
   VectorN q;
   try {
-    model = load_urdf(o.path, o.chain);
+    UrdfChainOptions chain = o.chain;
+    if (!o.tool_offset.empty()) {
+      if (o.tool_offset.size() != 3) throw std::invalid_argument("--tool-offset takes 3 values, x,y,z [m]");
+      chain.p_TE = Vector3(o.tool_offset[0], o.tool_offset[1], o.tool_offset[2]);
+      if (!chain.p_TE.allFinite()) throw std::invalid_argument("--tool-offset is not finite");
+    }
+    model = load_urdf(o.path, chain);
     q.setZero(model.dof);
     if (!o.q.empty() && static_cast<int>(o.q.size()) != model.dof) {
       throw std::invalid_argument("--q has " + std::to_string(o.q.size()) + " values; the chain has " +
@@ -33,7 +41,7 @@ int print_model(const ModelOptions& o) {
     }
     for (std::size_t i = 0; i < o.q.size(); ++i) {
       if (!std::isfinite(o.q[i])) throw std::invalid_argument("--q: value " + std::to_string(i + 1) + " is not finite");
-      q[static_cast<int>(i)] = o.degrees ? o.q[i] * M_PI / 180.0 : o.q[i];
+      q[static_cast<int>(i)] = o.degrees ? o.q[i] * (M_PI / 180.0) : o.q[i];  // as the config's initial_q_deg
     }
   } catch (const std::exception& e) {
     std::fprintf(stderr, "subtask model: %s\n", e.what());
@@ -64,6 +72,9 @@ int print_model(const ModelOptions& o) {
   out["ee_position"] = {kin.p_BE.x(), kin.p_BE.y(), kin.p_BE.z()};
   for (int r = 0; r < 3; ++r)
     for (int c = 0; c < 3; ++c) out["ee_rotation"].push_back(kin.R_BE(r, c));
+  // R_BE as the trajectory's start orientation R0 (docs/topics.md, "The trajectory's arithmetic").
+  const Eigen::Vector4d quaternion = wxyz(Eigen::Quaterniond(kin.R_BE).normalized());
+  out["ee_quaternion_wxyz"] = {quaternion[0], quaternion[1], quaternion[2], quaternion[3]};
   out["manipulability"] = manip.measure;
   std::cout << out.dump(2) << "\n";
   return runtime::kExitOk;
@@ -80,6 +91,9 @@ Run model_command(CLI::App& app) {
   app.add_flag("--deg", o->degrees, "--q is in degrees");
   app.add_option("--base", o->chain.base_link, "the chain's first link (default: the URDF's root)")->type_name("LINK");
   app.add_option("--tip", o->chain.tip_link, "the chain's last link (default: its only leaf)")->type_name("LINK");
+  app.add_option("--tool-offset", o->tool_offset, "E in the tip link's frame, as the config's robot.tool_offset [m]")
+      ->delimiter(',')
+      ->type_name("X,Y,Z");
   return [o] { return print_model(*o); };
 }
 

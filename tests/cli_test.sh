@@ -32,6 +32,20 @@ p = d["ee_position"]
 assert abs(p[0] + 0.4897) < 1e-4 and abs(p[1]) < 1e-4 and abs(p[2] - 0.7400) < 1e-4, p
 assert d["joints"][0] == "arm_1_joint" and len(d["ee_rotation"]) == 9 and d["manipulability"] > 0
 PY
+# The start pose docs/topics.md gives a trajectory node in another language, to the bit.
+"$subtask" sim "$src/configs/paper_sim1.json" --set duration=0.002 --out "$tmp/p0" >/dev/null 2>&1 ||
+  { echo "FAIL: sim for p0"; failures=$((failures + 1)); }
+/usr/bin/python3 - "$tmp/out" "$src/docs/topics.md" "$tmp/p0/timeseries.csv" <<'PY' || failures=$((failures + 1))
+import csv, json, re, sys
+d = json.load(open(sys.argv[1]))
+doc = open(sys.argv[2]).read()
+p0 = [float(v) for v in re.search(r"p0 = \((.*)\) m", doc).group(1).split(",")]
+R0 = [float(v) for v in re.search(r"R0 = \((.*)\)   \(w, x, y, z\)", doc).group(1).split(",")]
+assert d["ee_position"] == p0, (d["ee_position"], p0)
+assert d["ee_quaternion_wxyz"] == R0, (d["ee_quaternion_wxyz"], R0)
+row = next(csv.DictReader(open(sys.argv[3])))
+assert [float(row[f"x_d_{i}"]) for i in range(3)] == p0, row   # the trajectory's set point 0
+PY
 check "model refuses a missing URDF" 2 'nowhere.urdf: cannot open the URDF file' -- \
   "$subtask" model "$tmp/nowhere.urdf"
 echo '<robot name="x"><link' >"$tmp/bad.urdf"
