@@ -13,8 +13,7 @@ namespace {
 
 // Samples a reliable reader may lag behind: then a KEEP_ALL writer waits, a KEEP_LAST one drops
 // the oldest. All of them are allocated when the endpoint is made, so a reader that lags does
-// not grow the writer's memory: with 256 allocated, plant_node grew 1.5 MB once the launcher
-// had been stopped for 0.6 s (3 MB in a loaded CI run), 0.4 MB with 1024.
+// not grow the writer's memory (dds_plant_memory_flat).
 constexpr int kDepth = 1024;
 
 template <typename Qos>
@@ -46,12 +45,8 @@ void command_qos(Qos& qos) {
   qos.data_sharing().off();
 }
 
-// Fast DDS's default heartbeat of 3 s is how long a sample lost on the way (a shared-memory
-// port overflows while its reader is descheduled) waits for its repair, and how long a KEEP_ALL
-// writer's history and a client waiting for acknowledgements are held up: lockstep ran 3240,
-// 3072, 2712 steps/s with it, 3282, 3419, 3503 with 30 ms. 10 ms was no faster, and after a
-// refused second plant had matched a run's endpoints it sometimes slowed the run to a few
-// steps per second (the readers spent their time in GAP messages; 0 of 24 tries with 30 ms).
+// Fast DDS's default heartbeat of 3 s is how long a lost sample waits for its repair and a
+// KEEP_ALL writer's history for its acknowledgements; 30 ms and why: docs/topics.md, "Topics".
 void heartbeat_often(DataWriterQos& qos) {
   qos.reliable_writer_qos().times.heartbeatPeriod = eprosima::fastrtps::Duration_t(0, 30'000'000);
   qos.reliable_writer_qos().disable_heartbeat_piggyback = true;

@@ -1,28 +1,7 @@
 // The run's topics, their types and their QoS. Names get the run's prefix (DdsConfig::prefix).
-//
-// QoS, chosen per topic (docs/topics.md gives the same for authors of other nodes):
-// - Step data (joint_state, joint_torque, task_setpoint, controller_status, plant_status):
-//   RELIABLE, KEEP_ALL within 1024 samples, VOLATILE, writer heartbeat 30 ms; data sharing only
-//   if dds.data_sharing (no faster here, and its segments are world-readable).
-//   KEEP_ALL is the flow control: a writer whose oldest sample some reader (a recorder on a
-//   busy machine) has not acknowledged waits, up to dds.peer_timeout, instead of dropping it,
-//   so nothing is ever lost. KEEP_LAST 1024 lost samples to a launcher that fell a third of a
-//   second behind on a loaded machine. The 30 ms heartbeat brings the acknowledgements that
-//   free the history long before it fills (topics.cpp); every consumer still checks the step
-//   counters.
-//   VOLATILE is enough because nothing is written before step 0 and the start handshake
-//   orders it: a node announces only once each of its step endpoints has matched its peers
-//   from its own side, so when the plant has every announcement, every pair is matched from
-//   both sides. (A reader that matches a writer after the writer's first sample loses that
-//   sample: the VOLATILE start race that once hung runs at step 0.)
-// - Events (announce, run_start, applied_command): RELIABLE, KEEP_LAST 1024, TRANSIENT_LOCAL,
-//   writer heartbeat 30 ms, data sharing off: a node or recorder that joins late still gets
-//   all of them.
-// - controller_command: RELIABLE, KEEP_LAST 64, TRANSIENT_LOCAL, writer heartbeat 30 ms, data
-//   sharing off. A client cannot tell the controller's reader from a recorder's among its
-//   matches, so it writes at once and keeps its history until controller_status echoes the
-//   command's id: a reader that matches late still gets it. Each command is applied once (the
-//   controller remembers ids).
+// The QoS of each topic, and why, is written once, for the authors of other nodes too:
+// docs/topics.md, "Topics". Step data is reliable KEEP_ALL within 1024 samples and VOLATILE (the
+// start handshake orders the matches); events and commands are TRANSIENT_LOCAL for late joiners.
 #pragma once
 
 #include <cstdint>
