@@ -276,7 +276,7 @@ int launch(RunOptions o) {
 Run run_command(CLI::App& app) {
   auto o = std::make_shared<RunOptions>();
   app.footer(kDescription);
-  app.add_option("CONFIG", o->config_path, "the run config (JSON; configs/README.md lists every key)")->required();
+  app.add_option("CONFIG", o->config_path, "the run config (JSON; docs/configuration.md lists every key)")->required();
   app.add_option("--out", o->out_dir, "write summary.json, timeseries.csv and run.mcap here")->type_name("DIR");
   runtime::add_config_overrides(app, o->overrides);
   app.add_option("--local", o->local, "start only these nodes here (default: all three)")

@@ -76,7 +76,7 @@ Run sim_command(CLI::App& app) {
                   "with --out, writes DIR/summary.json, DIR/timeseries.csv and DIR/run.mcap (the topics\n"
                   "`subtask run` records, log times in simulated time). A run whose plant went to its\n"
                   "safe state, or that left a joint limit, exits 3 (the summary's \"safety\" says why).");
-  app.add_option("CONFIG", o->config_path, "the run config (JSON; configs/README.md lists every key)")->required();
+  app.add_option("CONFIG", o->config_path, "the run config (JSON; docs/configuration.md lists every key)")->required();
   app.add_option("--out", o->out_dir, "write summary.json, timeseries.csv and run.mcap here")->type_name("DIR");
   runtime::add_set_option(app, o->overrides);
   app.add_flag("--no-record", [o](std::int64_t) { o->record = false; }, "no run.mcap in DIR");

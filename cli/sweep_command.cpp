@@ -34,7 +34,7 @@ struct SweepOptions {
   bool quiet = false;
 };
 
-// The columns taken from each point's summary.json (its fields are documented in the README):
+// The columns taken from each point's summary.json (docs/recording.md lists its fields):
 // a number, or the largest element of an array (max_abs_error_mm: x, y, z).
 struct Metric {
   const char* column;
@@ -230,7 +230,7 @@ Run sweep_command(CLI::App& app) {
       "DIR/sweep_METRIC.png against the first swept key. Run again, it skips the finished points.\n"
       "A point that left its limits is a result (safe: no); exit 1 if a point could not run.\n"
       "Needs /usr/bin/python3 with numpy and matplotlib for the figures.");
-  app.add_option("CONFIG", o->config_path, "the run config (JSON; configs/README.md lists every key)")->required();
+  app.add_option("CONFIG", o->config_path, "the run config (JSON; docs/configuration.md lists every key)")->required();
   app.add_option("--set", o->sets, "a key and its values, e.g. --set controller.k=0,50,500 (repeatable)")
       ->type_name("KEY=V1,V2,...")
       ->required();

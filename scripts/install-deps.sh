@@ -16,6 +16,7 @@ packages=(
   clang libclang-rt-14-dev  # scripts/fuzz.sh: libFuzzer, AddressSanitizer, UBSan
   iproute2 procps    # the tests: network namespaces, pgrep
   rt-tests           # bench/realtime_bench.py: cyclictest, the kernel's own wake-up latency
+  mkdocs             # the documentation site (mkdocs.yml; the test docs_site)
 )
 # The recording test reads MCAP files with npm packages; take Debian's Node.js only where no
 # node/npm is installed (another distribution's nodejs would conflict with Debian's npm).

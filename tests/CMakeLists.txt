@@ -107,14 +107,20 @@ if(SUBTASK_SANITIZE)  # the example links the sanitized libraries (CMake takes C
     "CXX=${CMAKE_CXX_COMPILER};LDFLAGS=-fsanitize=address,undefined -shared-libsan -Wl,-rpath,${runtime_dir}")
 endif()
 
-# Every `sh` block of README.md in order, in namespaces of its own (tests/readme_test.sh). Not
-# under the sanitizers: the README's C program, cargo's and Python would need their runtime
-# preloaded, which no reader of the README does.
+# Every `sh` block of README.md and the docs' pages in order, in namespaces of its own
+# (tests/readme_test.sh). Not under the sanitizers: the pages' C program, cargo's and Python
+# would need their runtime preloaded, which no reader of them does.
 add_test(NAME readme_commands COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/readme_test.sh ${CMAKE_BINARY_DIR}
   ${PROJECT_SOURCE_DIR})
 set_tests_properties(readme_commands PROPERTIES TIMEOUT 900 SKIP_RETURN_CODE 77)
 if(SUBTASK_SANITIZE)
   set_tests_properties(readme_commands PROPERTIES DISABLED TRUE)
+endif()
+
+# The documentation site builds without a warning (a broken link among them).
+find_program(MKDOCS mkdocs)
+if(MKDOCS)
+  add_test(NAME docs_site COMMAND bash -c "d=$(mktemp -d) && ${MKDOCS} build --strict --quiet -f ${PROJECT_SOURCE_DIR}/mkdocs.yml -d $d/site; code=$?; rm -rf $d; exit $code")
 endif()
 
 # The core's answers for the Rust crate's tests (rust/subtask/tests/against_cpp.rs).

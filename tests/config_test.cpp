@@ -230,7 +230,7 @@ TEST(RunConfigKeys, TheSubtaskKeyAllowsExactlyTheRegistrysSubtasks) {
 }
 
 TEST(RunConfigKeys, EveryAcceptedKeyIsDocumentedInTheConfigsReadme) {
-  std::ifstream file(test::source_path("configs/README.md"));
+  std::ifstream file(test::source_path("docs/configuration.md"));
   std::ostringstream text;
   text << file.rdbuf();
   int checked = 0;
@@ -238,7 +238,7 @@ TEST(RunConfigKeys, EveryAcceptedKeyIsDocumentedInTheConfigsReadme) {
     if (key.kind == "object") continue;
     ++checked;
     EXPECT_TRUE(text.str().find("`" + key.path + "`") != std::string::npos)
-        << key.path << " is missing from configs/README.md";
+        << key.path << " is missing from docs/configuration.md";
   }
   EXPECT_GE(checked, 30);
 }

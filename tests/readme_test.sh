@@ -1,11 +1,12 @@
 #!/usr/bin/env bash
-# Every `sh` block of README.md and then of docs/*.md, in order, as a user would type them, so the
-# docs cannot drift: any command that fails (a background one included, at its block's `wait`)
-# fails the test. The two set-up commands (a `sh setup` block) are what CI itself runs, and a
-# `sh bench` block is run by a test of its own (briefly), so neither is run here.
+# Every `sh` block of README.md and then of the documentation's pages in the order of the site's
+# navigation (mkdocs.yml), as a user would type them, so the docs cannot drift: any command that
+# fails (a background one included, at its block's `wait`) fails the test. Every page of docs/
+# must be in the navigation. The two set-up commands (a `sh setup` block) are what CI itself
+# runs, and a `sh bench` block is run by a test of its own (briefly), so neither is run here.
 # The blocks run in a fresh folder holding copies of the repository's small folders and the
 # build, in namespaces of the test's own: a loopback-only network, and its own /dev/shm and /opt
-# (the README installs to /opt/subtask), so the README's default DDS domain meets no other run.
+# (Getting started installs to /opt/subtask), so the default DDS domain meets no other run.
 #   usage: readme_test.sh BUILD_DIR SOURCE_DIR
 set -uo pipefail
 build=$1
@@ -22,17 +23,21 @@ ln -s "$build" "$work/build"
 
 # Each block as a script: it stops at the first failing command; `wait` waits for every
 # background job of the block and fails if one did (bash's own forgets the exit codes).
-/usr/bin/python3 - "$work/blocks" "$src/README.md" "$src"/docs/*.md <<'PY' || fail "README.md has no sh blocks"
-import os, sys
-out = sys.argv[1]
+/usr/bin/python3 - "$work/blocks" "$src" <<'PY' || fail "the pages' sh blocks"
+import glob, os, re, sys
+out, src = sys.argv[1], sys.argv[2]
+nav = re.findall(r"^\s*- (?:[^:\n]+: )?([\w./-]+\.md)\s*$", open(f"{src}/mkdocs.yml").read(), re.M)
+pages = [f"{src}/docs/{page}" for page in nav]
+missing = sorted(set(glob.glob(f"{src}/docs/*.md")) - set(pages))
+assert not missing, f"pages not in mkdocs.yml's nav: {missing}"
 preamble = """pids=()
 trap '[ -n "${!:-}" ] && pids+=("$!")' DEBUG
 wait() { local failed=0 p; for p in $(printf '%s\\n' "${pids[@]}" | sort -u); do builtin wait "$p" || failed=1; done; return $failed; }
 set -e
 """
 n, block = 0, None
-for path in sys.argv[2:]:
-    name = os.path.relpath(path, os.path.dirname(sys.argv[2]))
+for path in [f"{src}/README.md"] + pages:
+    name = os.path.relpath(path, src)
     for number, line in enumerate(open(path).read().split("\n"), 1):
         if block is None and line.strip() == "```sh":
             block, start = [], number

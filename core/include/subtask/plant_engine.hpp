@@ -24,7 +24,7 @@ class PlantEngineRegistration {
 };
 
 // The plant of params.engine; std::invalid_argument naming the engines this program has for a
-// name it lacks (the config reader knows every name the project has: configs/README.md).
+// name it lacks (the config reader knows every name the project has: docs/configuration.md).
 std::unique_ptr<Plant> make_plant(const RobotModel& model, const PlantParams& params);
 
 // The engines this program has, in name order.

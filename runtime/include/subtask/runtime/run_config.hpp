@@ -17,7 +17,7 @@
 //
 // Every key is optional (defaults are the paper's values, its position task among them; robot.urdf defaults to the project's
 // robots/lwa4d.urdf, and a relative path is taken from the config file's folder). Unknown keys,
-// wrong types and out-of-range values are refused with the key's path. configs/README.md lists
+// wrong types and out-of-range values are refused with the key's path. docs/configuration.md lists
 // every field.
 #pragma once
 
