@@ -1,7 +1,14 @@
-// `subtask security init DIR`: the files of a secure run (dds.security = DIR), made with Debian's
-// openssl: a CA, one identity per role, the governance document and one permissions document
-// per role, both signed by the CA (S/MIME).
+// `subtask security init DIR [--ca CA_DIR] [--owner ROLE=USER]...`: the files of a secure run
+// (dds.security = DIR), made with Debian's openssl: one identity per role, the governance
+// document and one permissions document per role, signed by a CA whose private key stays in
+// CA_DIR, out of the runtime folder (docs/safety.md, "Keys and roles").
+#include <algorithm>
+#include <cerrno>
 #include <cstdio>
+#include <cstring>
+#include <map>
+#include <pwd.h>
+#include <unistd.h>
 #include <fcntl.h>
 #include <filesystem>
 #include <fstream>
@@ -22,10 +29,13 @@ namespace subtask::cli {
 namespace {
 
 constexpr const char* kDescription =
-    "Makes DIR/ca.pem (and its key), DIR/ROLE.cert.pem and DIR/ROLE.key.pem for the roles plant,\n"
-    "controller, trajectory, recorder and operator, DIR/governance.p7s and DIR/ROLE.permissions.p7s,\n"
-    "signed by the CA. A run with --set dds.security=DIR authenticates every participant,\n"
-    "encrypts every topic and lets each role publish only its own topics (docs/safety.md).";
+    "Makes DIR/ROLE.cert.pem and DIR/ROLE.key.pem for the roles plant, controller, trajectory,\n"
+    "recorder and operator, DIR/governance.p7s and DIR/ROLE.permissions.p7s, signed by the CA of\n"
+    "CA_DIR (made there if it has none; its key never enters DIR: keep CA_DIR offline), and\n"
+    "DIR/ca.pem, the CA's certificate. --owner gives a role's key to the user its nodes run as\n"
+    "(as root), so that no other user can take that role. A run with --set dds.security=DIR\n"
+    "authenticates every participant, encrypts every topic and lets each role publish only its\n"
+    "own topics (docs/safety.md).";
 
 // Who may publish and subscribe what: the topic contract's publishers (docs/topics.md). Every
 // role announces itself and reads the start (the handshake); a recorder reads everything.
@@ -118,21 +128,60 @@ void write_file(const std::filesystem::path& path, const std::string& text) {
   if (!out) throw std::runtime_error(path.string() + ": cannot write");
 }
 
-void init(const std::filesystem::path& dir) {
+struct InitOptions {
+  std::string dir, ca_dir;                   // ca_dir: DIR-ca unless given
+  std::vector<std::string> owners;           // ROLE=USER
+};
+
+// The users given keys by --owner, by role; throws for an unknown role or user, or without root.
+std::map<std::string, uid_t> key_owners(const std::vector<std::string>& owners) {
+  std::map<std::string, uid_t> by_role;
+  for (const std::string& o : owners) {
+    const auto eq = o.find('=');
+    const std::string role = o.substr(0, eq), user = eq == std::string::npos ? "" : o.substr(eq + 1);
+    const bool known = std::any_of(grants().begin(), grants().end(), [&](const Grant& g) { return role == g.role; });
+    if (!known || user.empty()) throw std::invalid_argument("--owner " + o + ": expected ROLE=USER, ROLE one of the five roles");
+    const passwd* pw = ::getpwnam(user.c_str());
+    if (!pw) throw std::invalid_argument("--owner " + o + ": no user '" + user + "' on this host");
+    by_role[role] = pw->pw_uid;
+  }
+  if (!by_role.empty() && ::geteuid() != 0) throw std::invalid_argument("--owner gives keys to other users: run as root");
+  return by_role;
+}
+
+void init(const InitOptions& o) {
+  const std::map<std::string, uid_t> owners = key_owners(o.owners);
+  const std::filesystem::path dir = o.dir, ca_dir = o.ca_dir.empty() ? o.dir + "-ca" : o.ca_dir;
+  ::umask(077);  // private keys: readable by their owner only
+  std::filesystem::create_directories(ca_dir);
   std::filesystem::create_directories(dir);
-  ::umask(077);  // the private keys are the identities: readable by this user only
+  // Everything in DIR but the keys is public; every role's user must be able to read it.
+  std::filesystem::permissions(dir, std::filesystem::perms::owner_all | std::filesystem::perms::group_read |
+                                        std::filesystem::perms::group_exec | std::filesystem::perms::others_read |
+                                        std::filesystem::perms::others_exec);
   const auto at = [&](const std::string& name) { return (dir / name).string(); };
-  const std::string log = at("openssl.log");
+  const std::string ca_key = (ca_dir / "ca.key.pem").string(), ca_cert = (ca_dir / "ca.pem").string();
+  const std::string log = (ca_dir / "openssl.log").string();
   const std::vector<std::string> ec_key{"-newkey", "ec", "-pkeyopt", "ec_paramgen_curve:prime256v1", "-nodes"};
-  std::vector<std::string> ca{"req", "-x509", "-days", "3650", "-subj", "/CN=subtask CA", "-keyout", at("ca.key.pem"),
-                              "-out", at("ca.pem")};
-  ca.insert(ca.end(), ec_key.begin(), ec_key.end());
-  openssl(ca, log);
+  if (!std::filesystem::exists(ca_key) || !std::filesystem::exists(ca_cert)) {
+    std::vector<std::string> ca{"req", "-x509", "-days", "3650", "-subj", "/CN=subtask CA", "-keyout", ca_key,
+                                "-out", ca_cert};
+    ca.insert(ca.end(), ec_key.begin(), ec_key.end());
+    openssl(ca, log);
+  }
+  const auto make_public = [](const std::string& path) {
+    std::filesystem::permissions(path, std::filesystem::perms::owner_read | std::filesystem::perms::owner_write |
+                                           std::filesystem::perms::group_read | std::filesystem::perms::others_read);
+  };
+  std::filesystem::copy_file(ca_cert, at("ca.pem"), std::filesystem::copy_options::overwrite_existing);
+  make_public(at("ca.pem"));
   const auto sign = [&](const std::string& xml, const std::string& signed_name) {
     write_file(dir / (signed_name + ".xml"), xml);
     openssl({"smime", "-sign", "-text", "-in", at(signed_name + ".xml"), "-out", at(signed_name + ".p7s"), "-signer",
-             at("ca.pem"), "-inkey", at("ca.key.pem")},
+             ca_cert, "-inkey", ca_key},
             log);
+    make_public(at(signed_name + ".xml"));
+    make_public(at(signed_name + ".p7s"));
   };
   sign(governance(), "governance");
   for (const Grant& g : grants()) {
@@ -141,11 +190,18 @@ void init(const std::filesystem::path& dir) {
                                      at(role + ".csr")};
     request.insert(request.end(), ec_key.begin(), ec_key.end());
     openssl(request, log);
-    openssl({"x509", "-req", "-days", "3650", "-in", at(role + ".csr"), "-CA", at("ca.pem"), "-CAkey",
-             at("ca.key.pem"), "-CAcreateserial", "-out", at(role + ".cert.pem")},
+    openssl({"x509", "-req", "-days", "3650", "-in", at(role + ".csr"), "-CA", ca_cert, "-CAkey", ca_key,
+             "-CAcreateserial", "-out", at(role + ".cert.pem")},
             log);
     std::filesystem::remove(at(role + ".csr"));
+    make_public(at(role + ".cert.pem"));
     sign(permissions(g), role + ".permissions");
+    if (const auto owner = owners.find(role); owner != owners.end()) {
+      if (::chown(at(role + ".key.pem").c_str(), owner->second, static_cast<gid_t>(-1)) != 0) {
+        throw std::runtime_error(at(role + ".key.pem") + ": cannot give it to user " + std::to_string(owner->second) +
+                                 " (" + std::strerror(errno) + ")");
+      }
+    }
   }
   std::filesystem::remove(log);
 }
@@ -153,19 +209,27 @@ void init(const std::filesystem::path& dir) {
 }  // namespace
 
 Run security_command(CLI::App& app) {
-  auto dir = std::make_shared<std::string>();
+  auto o = std::make_shared<InitOptions>();
   app.require_subcommand(1);
-  CLI::App* init_command = app.add_subcommand("init", "make a CA, the identities and the signed documents");
+  CLI::App* init_command = app.add_subcommand("init", "make the identities and the signed documents, and a CA");
   init_command->footer(kDescription);
-  init_command->add_option("DIR", *dir, "the folder to make them in")->required();
-  return [dir] {
+  init_command->add_option("DIR", o->dir, "the runtime folder to make them in (dds.security)")->required();
+  init_command->add_option("--ca", o->ca_dir, "the CA's folder (default DIR-ca): its key signs, and stays there")
+      ->type_name("CA_DIR");
+  init_command->add_option("--owner", o->owners, "give ROLE's private key to USER (as root; repeatable)")
+      ->type_name("ROLE=USER");
+  return [o] {
     try {
-      init(*dir);
+      init(*o);
+    } catch (const std::invalid_argument& e) {
+      std::fprintf(stderr, "subtask security init: %s\n", e.what());
+      return runtime::kExitUsage;
     } catch (const std::exception& e) {
       std::fprintf(stderr, "subtask security init: %s\n", e.what());
       return runtime::kExitFailure;
     }
-    std::fprintf(stderr, "subtask security init: %s: a CA, 5 identities, governance and permissions\n", dir->c_str());
+    std::fprintf(stderr, "subtask security init: %s: 5 identities, governance and permissions, signed by the CA of %s\n",
+                 o->dir.c_str(), (o->ca_dir.empty() ? o->dir + "-ca" : o->ca_dir).c_str());
     return runtime::kExitOk;
   };
 }

@@ -103,6 +103,10 @@ check "sim refuses an unknown key" 2 'controller.gain: unknown key' -- "$subtask
 echo '{"plant": {"dt": -1}}' >"$tmp/range.json"
 check "sim refuses an out-of-range value" 2 'plant.dt: -1 is outside the allowed range \[1e-06, 0.1\]' -- \
   "$subtask" sim "$tmp/range.json"
+check "security init refuses an unknown role" 2 "--owner pilot=root: expected ROLE=USER" -- \
+  "$subtask" security init "$tmp/sec" --owner pilot=root
+check "security init refuses an unknown user" 2 "no user 'no-such-user' on this host" -- \
+  "$subtask" security init "$tmp/sec" --owner plant=no-such-user
 # Nesting 100,000 deep (under the 1 MiB cap) is refused by every program that reads a config,
 # before anything walks it (it crashed the serializer once).
 /usr/bin/python3 -c 'print("{\"x\": " + "[" * 100000 + "]" * 100000 + "}")' >"$tmp/deep.json"

@@ -308,6 +308,27 @@ secure)
     [ -s "$tmp/sec/$f" ] || fail "security init made no $f"
   done
   [ "$(stat -c %a "$tmp/sec/plant.key.pem")" = 600 ] || fail "plant.key.pem is readable by others"
+  [ "$(stat -c %a "$tmp/sec/plant.cert.pem")" = 644 ] || fail "plant.cert.pem is not readable by every role's user"
+  # The CA's key signs, and stays out of the runtime folder.
+  [ ! -e "$tmp/sec/ca.key.pem" ] && [ -s "$tmp/sec-ca/ca.key.pem" ] || fail "the CA's key is in the runtime folder"
+  [ "$(stat -c %a "$tmp/sec-ca/ca.key.pem")" = 600 ] || fail "ca.key.pem is readable by others"
+  # A role is protected by its key's owner: a process of another user can neither read the key
+  # nor start as that role, and says which role it cannot take. (Needs root to set up.)
+  if [ "$(id -u)" = 0 ] && command -v setpriv >/dev/null && getent passwd daemon >/dev/null; then
+    chmod 755 "$tmp"
+    "$bin/subtask" security init "$tmp/owned" --owner controller=daemon 2>"$tmp/owned.err" \
+      || fail "security init --owner: $(cat "$tmp/owned.err")"
+    [ "$(stat -c %U "$tmp/owned/controller.key.pem")" = daemon ] || fail "--owner did not give the key away"
+    as_daemon=(setpriv --reuid=daemon --regid=daemon --clear-groups)
+    "${as_daemon[@]}" cat "$tmp/owned/controller.key.pem" >/dev/null || fail "daemon cannot read its own key"
+    ! "${as_daemon[@]}" cat "$tmp/owned/plant.key.pem" >/dev/null 2>&1 || fail "daemon can read the plant's key"
+    if "${as_daemon[@]}" test -x "$bin/plant_node" -a -r "$cfg"; then  # not where a folder above is private
+      "${as_daemon[@]}" "$bin/plant_node" --config "$cfg" --set dds.security="$tmp/owned" "${dds[@]}" 2>"$tmp/unowned.err"
+      code=$?
+      [ $code -eq 1 ] && grep -q "plant.key.pem: not readable by this user, so it cannot take the role 'plant'" \
+        "$tmp/unowned.err" || fail "a plant_node of another user (exit $code): $(cat "$tmp/unowned.err")"
+    fi
+  fi
   ref=$(sim_hash "$cfg" --set duration=4)
   secure=(--set dds.security="$tmp/sec" --session secure)
   "$bin/subtask" run "$cfg" --set duration=4 --set dds.peer_timeout=60 "${secure[@]}" "${dds[@]}" >"$tmp/run.json" \

@@ -9,6 +9,7 @@
 #include <filesystem>
 #include <memory>
 #include <sstream>
+#include <unistd.h>
 
 #include "subtask/dds/step_filter.hpp"
 
@@ -46,19 +47,25 @@ std::string identity_of(const std::string& name) {
 // DDS Security's built-in plugins with `identity`'s files in `dir`: PKI-DH authentication,
 // access control by the signed governance and permissions documents, AES-GCM-GMAC encryption.
 void secure(eprosima::fastdds::dds::DomainParticipantQos& qos, const std::string& dir, const std::string& identity) {
-  const auto file = [&](const std::string& name) {
-    const std::filesystem::path path = std::filesystem::path(dir) / name;
+  const auto path_of = [&](const std::string& name) {
+    const std::filesystem::path path = std::filesystem::absolute(std::filesystem::path(dir) / name);
     if (!std::filesystem::exists(path)) {
       throw DdsError(path.string() + ": missing (dds.security names a folder `subtask security init` made)");
     }
-    return "file://" + std::filesystem::absolute(path).string();
+    return path.string();
   };
+  const auto file = [&](const std::string& name) { return "file://" + path_of(name); };
   auto& p = qos.properties().properties();
   const std::string auth = "dds.sec.auth.builtin.PKI-DH.", access = "dds.sec.access.builtin.Access-Permissions.";
   p.emplace_back("dds.sec.auth.plugin", "builtin.PKI-DH");
   p.emplace_back(auth + "identity_ca", file("ca.pem"));
   p.emplace_back(auth + "identity_certificate", file(identity + ".cert.pem"));
-  p.emplace_back(auth + "private_key", file(identity + ".key.pem"));
+  const std::string key = path_of(identity + ".key.pem");
+  if (::access(key.c_str(), R_OK) != 0) {  // `security init --owner` gave the role to another user
+    throw DdsError(key + ": not readable by this user, so it cannot take the role '" + identity +
+                   "' (subtask security init --owner; docs/safety.md)");
+  }
+  p.emplace_back(auth + "private_key", "file://" + key);
   p.emplace_back("dds.sec.access.plugin", "builtin.Access-Permissions");
   p.emplace_back(access + "permissions_ca", file("ca.pem"));
   p.emplace_back(access + "governance", file("governance.p7s"));
