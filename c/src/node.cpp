@@ -113,7 +113,11 @@ int subtask_node_open(const char* config_path, const char* session, const char* 
     } catch (const std::exception& e) {  // ConfigError, ModelError
       return fail(SUBTASK_E_FILE, std::string(f) + ": " + e.what());
     }
-    if (session) node->config.dds.session = session;
+    if (session) {
+      const std::string problem = subtask::runtime::session_problem(session, node->config.dds.ros2);
+      if (!problem.empty()) return fail(SUBTASK_E_ARGUMENT, std::string(f) + ": session " + problem);
+      node->config.dds.session = session;
+    }
     node->role = *r;
     const subtask::runtime::DdsConfig& c = node->config.dds;
     node->participant.emplace(c, role);

@@ -43,6 +43,10 @@ py::array_t<double> to_numpy(const Matrix& m, bool as_vector = false) {
 // as `--set` takes them); ConfigError (ValueError) names what is wrong.
 runtime::RunConfig load_config(const std::string& path, const py::dict& set);
 
+// Raises subtask.UnknownTopic (a ValueError and a KeyError: bad input, and a name a mapping does
+// not hold) with `message`.
+[[noreturn]] void raise_unknown_topic(const std::string& message);
+
 void bind_model(py::module_& m);
 void bind_controller(py::module_& m);
 void bind_simulation(py::module_& m);

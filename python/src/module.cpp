@@ -12,6 +12,15 @@ runtime::RunConfig load_config(const std::string& path, const py::dict& set) {
   return runtime::load_run_config(path, overrides);
 }
 
+namespace {
+PyObject* unknown_topic = nullptr;  // made once, with the module
+}  // namespace
+
+void raise_unknown_topic(const std::string& message) {
+  PyErr_SetString(unknown_topic, message.c_str());
+  throw py::error_already_set();
+}
+
 }  // namespace subtask::python
 
 PYBIND11_MODULE(_core, m) {
@@ -19,6 +28,10 @@ PYBIND11_MODULE(_core, m) {
   // A model or config that cannot be built is bad input.
   pybind11::register_exception<subtask::ModelError>(m, "ModelError", PyExc_ValueError);
   pybind11::register_exception<subtask::runtime::ConfigError>(m, "ConfigError", PyExc_ValueError);
+  pybind11::object bases = pybind11::make_tuple(pybind11::handle(PyExc_ValueError), pybind11::handle(PyExc_KeyError));
+  subtask::python::unknown_topic = PyErr_NewExceptionWithDoc(
+      "subtask._core.UnknownTopic", "A topic name that is not the project's, or not in a recording.", bases.ptr(), nullptr);
+  m.add_object("UnknownTopic", pybind11::handle(subtask::python::unknown_topic));
   subtask::python::bind_model(m);
   subtask::python::bind_controller(m);
   subtask::python::bind_simulation(m);

@@ -148,12 +148,25 @@ dds::Role role_named(const std::string& role) {
   throw py::value_error("unknown role '" + role + "' (roles: plant_node, controller_node, trajectory_node, recorder)");
 }
 
+// The project topic `topic`; UnknownTopic naming the known ones otherwise.
+const dds::TopicInfo& known_topic(const std::string& topic) {
+  try {
+    return dds::find_topic(topic);
+  } catch (const dds::DdsError& e) {
+    raise_unknown_topic(e.what());
+  }
+}
+
 class Participant {
  public:
   Participant(const std::string& config_path, const std::optional<std::string>& session, const py::dict& set,
               const std::string& name)
       : config_(load_config(config_path, set)) {
-    if (session) config_.dds.session = *session;
+    if (session) {
+      const std::string problem = runtime::session_problem(*session, config_.dds.ros2);
+      if (!problem.empty()) throw py::value_error("session " + problem);
+      config_.dds.session = *session;
+    }
     py::gil_scoped_release unlocked;
     participant_ = std::make_shared<dds::Participant>(config_.dds, name);
   }
@@ -218,7 +231,7 @@ class Participant {
     r["recorders"] = config_.dds.recorders;
     return r;
   }
-  std::string topic_name(const std::string& topic) const { return config_.dds.topic_name(dds::find_topic(topic).topic); }
+  std::string topic_name(const std::string& topic) const { return config_.dds.topic_name(known_topic(topic).topic); }
 
  private:
   void open() const {
@@ -227,7 +240,7 @@ class Participant {
   template <typename E>
   std::shared_ptr<E> add(const std::string& topic) {
     open();
-    const dds::TopicInfo& info = dds::find_topic(topic);
+    const dds::TopicInfo& info = known_topic(topic);
     if (topic == dds::topic::kAnnounce || topic == dds::topic::kRunStart) {
       throw py::value_error("'" + topic + "' belongs to the start handshake: use announce()");
     }

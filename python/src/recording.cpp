@@ -146,7 +146,7 @@ class Recording {
     if (it == tables_.end()) {
       std::string known;
       for (const auto& [n, t] : tables_) known += (known.empty() ? "" : ", ") + n;
-      throw py::key_error("'" + name + "' is not a topic of " + path_ + " (it has: " + known + ")");
+      raise_unknown_topic("'" + name + "' is not a topic of " + path_ + " (it has: " + known + ")");
     }
     const auto found = cache_.find(it->first);
     if (found != cache_.end()) return found->second;

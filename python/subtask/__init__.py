@@ -10,8 +10,8 @@ message; a run or DDS failure raises RuntimeError, and PeersNotFound (a RuntimeE
 Participant.announce() finds no peers within dds.peer_timeout.
 """
 from ._core import (ConfigError, Controller, DdsError, DecodeError, Model, ModelError, Participant, PeersNotFound,
-                    Reader, Recording, RecordingError, Writer, run_plant_node, simulate, subtasks)
+                    Reader, Recording, RecordingError, UnknownTopic, Writer, run_plant_node, simulate, subtasks)
 
 __all__ = ["ConfigError", "Controller", "DdsError", "DecodeError", "Model", "ModelError", "Participant",
-           "PeersNotFound", "Reader", "Recording", "RecordingError", "Writer", "run_plant_node", "simulate",
-           "subtasks"]
+           "PeersNotFound", "Reader", "Recording", "RecordingError", "UnknownTopic", "Writer", "run_plant_node",
+           "simulate", "subtasks"]

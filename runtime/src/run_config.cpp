@@ -102,10 +102,6 @@ void read_dds(ObjectReader dds, const std::string& base_dir, DdsConfig& d) {
   d.domain = static_cast<int>(dds.integer("domain", d.domain, 0, 232));
   d.prefix = dds.string("prefix", d.prefix);
   d.session = dds.string("session", d.session);
-  const bool session_ok = d.session.size() <= 64 && std::all_of(d.session.begin(), d.session.end(), [](char ch) {
-    return std::isalnum(static_cast<unsigned char>(ch)) || ch == '_' || ch == '-';
-  });
-  if (!session_ok) dds.fail("session", "'" + d.session + "' must be at most 64 letters, digits, '_' or '-'");
   d.peer_timeout = dds.number("peer_timeout", d.peer_timeout, 0.1, 3600.0);
   d.resend_period = dds.number("resend_period", d.resend_period, 0.001, 1.0);
   d.recorders = static_cast<int>(dds.integer("recorders", d.recorders, 0, 16));
@@ -115,10 +111,8 @@ void read_dds(ObjectReader dds, const std::string& base_dir, DdsConfig& d) {
     if (!std::regex_match(d.prefix, std::regex(R"(([A-Za-z_]\w*/)*)"))) {
       dds.fail("prefix", "'" + d.prefix + "' is not a ROS 2 namespace (dds.ros2): tokens of letters, digits and '_', each ending in '/'");
     }
-    if (!std::regex_match(d.session, std::regex(R"(([A-Za-z_]\w*)?)"))) {
-      dds.fail("session", "'" + d.session + "' is not a ROS 2 name (dds.ros2): letters, digits and '_', not starting with a digit");
-    }
   }
+  if (const std::string problem = session_problem(d.session, d.ros2); !problem.empty()) dds.fail("session", problem);
   d.security = dds.string("security", d.security);
   if (!d.security.empty() && std::filesystem::path(d.security).is_relative()) {
     d.security = (std::filesystem::path(base_dir) / d.security).lexically_normal().string();
@@ -128,6 +122,17 @@ void read_dds(ObjectReader dds, const std::string& base_dir, DdsConfig& d) {
 }
 
 }  // namespace
+
+std::string session_problem(const std::string& session, bool ros2) {
+  const bool plain = session.size() <= 64 && std::all_of(session.begin(), session.end(), [](char ch) {
+    return std::isalnum(static_cast<unsigned char>(ch)) || ch == '_' || ch == '-';
+  });
+  if (!plain) return "'" + session + "' must be at most 64 letters, digits, '_' or '-'";
+  if (ros2 && !std::regex_match(session, std::regex(R"(([A-Za-z_]\w*)?)"))) {
+    return "'" + session + "' is not a ROS 2 name (dds.ros2): letters, digits and '_', not starting with a digit";
+  }
+  return "";
+}
 
 constexpr std::size_t kMaxConfigBytes = std::size_t{1} << 20;
 

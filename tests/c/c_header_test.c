@@ -38,6 +38,9 @@ static void node_checks(const char* config, const char* domain) {
   EXPECT(subtask_node_open("/nonexistent.json", NULL, overrides, 3, "controller_node", &node) == SUBTASK_E_FILE);
   EXPECT(subtask_node_open(config, NULL, overrides, 3, "planner", &node) == SUBTASK_E_ARGUMENT && node == NULL);
   EXPECT(strstr(subtask_last_error(), "unknown role 'planner'") != NULL);
+  /* A session is held to the config's rule (docs/safety.md, "What each front end returns"). */
+  EXPECT(subtask_node_open(config, "two words", overrides, 3, "controller_node", &node) == SUBTASK_E_ARGUMENT && node == NULL);
+  EXPECT(strstr(subtask_last_error(), "session 'two words' must be at most 64 letters") != NULL);
   EXPECT(subtask_node_open(config, "c_test", overrides, 3, "controller_node", &node) == SUBTASK_OK);
   EXPECT(subtask_node_run_info(node, &info) == SUBTASK_OK && info.n == 7 && info.steps == 12000);
   EXPECT(info.dt == 0.001 && info.peer_timeout == 0.2 && strcmp(info.subtask, "none") == 0);

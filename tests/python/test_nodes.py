@@ -209,8 +209,10 @@ def test_a_plant_that_hears_no_torque_is_named_by_the_controller(dds):
 
 def test_participant_refuses_bad_input(dds):
     with subtask.Participant(config(1), session="bad", set=dds) as p:
-        with pytest.raises(RuntimeError, match="unknown topic 'joint_stat'"):
-            p.reader("joint_stat")
+        for make in (p.reader, p.writer, p.topic_name):  # bad input, and a name no mapping holds
+            with pytest.raises(subtask.UnknownTopic, match="unknown topic 'joint_stat'") as raised:
+                make("joint_stat")
+            assert isinstance(raised.value, ValueError) and isinstance(raised.value, KeyError)
         with pytest.raises(ValueError, match="start handshake"):
             p.writer("announce")
         w = p.writer("task_setpoint")
@@ -230,6 +232,10 @@ def test_participant_refuses_bad_input(dds):
         r.take(timeout=0.05)
     with pytest.raises(ValueError, match="dds.peer_timeout"):
         subtask.Participant(config(1), set={"dds.peer_timeout": -1})
+    # A session is held to the config's rule, however it is given.
+    for session in ("two words", "x" * 65, "a/b"):
+        with pytest.raises(ValueError, match="session '.*' must be at most 64 letters, digits, '_' or '-'"):
+            subtask.Participant(config(1), session=session, set=dds)
 
 
 def test_participants_talk_in_both_directions(dds):

@@ -152,7 +152,7 @@ def test_recording_columns_have_the_idl_types(recorded):
     assert np.array_equal(states["q"][:-1], r.q) and np.array_equal(states["qd"][:-1], r.qd)
     assert rec["controller_status"]["subtask"][0] == "manipulability"
     assert "joint_state" in rec and "nothing" not in rec
-    with pytest.raises(KeyError, match="'nothing' is not a topic"):
+    with pytest.raises(subtask.UnknownTopic, match="'nothing' is not a topic"):  # a KeyError and a ValueError
         rec["nothing"]
 
 

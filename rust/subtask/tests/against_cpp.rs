@@ -5,7 +5,7 @@
 use std::path::PathBuf;
 use std::process::Command;
 
-use subtask::{Controller, ControllerParams, ErrorKind, Model, NullSpaceLaw, PoseSetpoint, Task, TaskSetpoint};
+use subtask::{Controller, ControllerParams, ErrorKind, Model, Node, NullSpaceLaw, PoseSetpoint, Task, TaskSetpoint};
 
 fn build_dir() -> PathBuf {
     std::env::var("SUBTASK_BUILD_DIR")
@@ -146,4 +146,9 @@ fn errors_come_back_with_the_cpp_message() {
     let bad = controller.update_into(&q, &q, &[f64::INFINITY, 0.0, 0.0], &[0.0; 3], &[0.0; 3], &mut tau);
     assert_eq!(bad.err().unwrap().kind, ErrorKind::NotFinite);
     assert_eq!(tau, [0.0; 7]);
+    // A session is held to the config's rule, before any participant is made.
+    let config = PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("../../configs/paper_sim1.json");
+    let session = Node::open(&config.to_string_lossy(), Some("two words"), &[], "controller_node").err().unwrap();
+    assert_eq!(session.kind, ErrorKind::Argument);
+    assert!(session.message.contains("session 'two words' must be at most 64 letters"), "{}", session.message);
 }

@@ -33,4 +33,9 @@ struct DdsConfig {
                                      // (plant_node: plant, ...; recorders: recorder; tools: operator)
 };
 
+// What is wrong with `session` as a session name ("" if nothing): at most 64 letters, digits,
+// '_' or '-'; with ROS 2's conventions, a ROS 2 name. Every way of naming a session (the config,
+// --session, the front ends' arguments) is held to it.
+std::string session_problem(const std::string& session, bool ros2);
+
 }  // namespace subtask::runtime
