@@ -309,7 +309,8 @@ Intake recorder_throughput(int domain, int count, double rate_per_s = 0.0) {
   if (child == 0) {
     const std::string d = "dds.domain=" + std::to_string(domain);
     execl(SUBTASK_BIN_DIR "/subtask", "subtask", "record", "--config", SUBTASK_SOURCE_DIR "/configs/paper_sim1.json",
-          "--set", d.c_str(), "--set", "dds.prefix=bench/", "--topics", "joint_torque", "--out", file.c_str(), nullptr);
+          "--set", d.c_str(), "--set", "dds.prefix=bench/", "--topics", "joint_torque", "--follow", "--out", file.c_str(),
+          nullptr);  // --follow: these writers are no run, and it records until told to stop
     _exit(127);
   }
   Intake intake;

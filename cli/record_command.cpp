@@ -1,6 +1,7 @@
 // `subtask record [--config CONFIG] [--set key=value]... --out FILE.mcap [--topics a,b] [--follow]`
 #include <chrono>
 #include <cstdio>
+#include <filesystem>
 #include <memory>
 #include <thread>
 
@@ -18,8 +19,10 @@ constexpr const char* kDescription =
     "project's IDL as each schema. Stops once the run's final joint_state is in (with --follow,\n"
     "only on SIGINT/SIGTERM: several runs of one session in one file); either way it first\n"
     "records until the run's nodes have left (they leave once their samples are acknowledged),\n"
-    "at most dds.peer_timeout. CONFIG supplies the DDS settings; --session joins a run's session\n"
-    "(the one `subtask run` prints; none: the hand-started nodes').";
+    "at most dds.peer_timeout. Without --follow, a run not found within dds.peer_timeout exits 4\n"
+    "(no file), and one whose nodes all leave before its final state exits 1 (the file kept).\n"
+    "CONFIG supplies the DDS settings; --session joins a run's session (the one `subtask run`\n"
+    "prints; none: the hand-started nodes').";
 
 struct RecordOptions {
   std::string config_path, out;
@@ -42,8 +45,23 @@ int record(const RecordOptions& o) {
     dds::Participant participant(config.dds, "subtask_record");
     dds::Recorder recorder(participant, o.topics, o.out);
     if (!o.config_path.empty()) recorder.describe_robot(config);  // the defaults may not be the run's arm
+    // Without --follow every wait has a deadline: the run appears within dds.peer_timeout, and
+    // ends with its final state or when its nodes have all left.
+    const dds::Clock::time_point find_by = dds::peer_deadline(config.dds);
+    bool left_early = false;
     while (!dds::stop_requested() && !(!o.follow && recorder.saw_last_state()) && recorder.error().empty()) {
       const bool announced = recorder.announce_when_matched(config);  // a recorder the plant counts
+      if (!o.follow && !announced && dds::Clock::now() >= find_by) {
+        recorder.close();
+        std::filesystem::remove(o.out);  // it holds nothing
+        std::fprintf(stderr, "subtask record: no run in session '%s' within dds.peer_timeout (%g s): start it first, "
+                     "or record with --follow\n", config.dds.session.c_str(), config.dds.peer_timeout);
+        return runtime::kExitNoPeers;
+      }
+      if (!o.follow && announced && !recorder.step_writers_present()) {
+        left_early = true;
+        break;
+      }
       std::this_thread::sleep_for(announced ? dds::Recorder::kFlushPeriod : kMatchPoll);
       recorder.flush();
     }
@@ -62,6 +80,10 @@ int record(const RecordOptions& o) {
     for (const auto& [topic, n] : recorder.counts()) counts += (counts.empty() ? "" : ", ") + topic + " " + std::to_string(n);
     std::fprintf(stderr, "subtask record: %s: %llu messages (%s)\n", o.out.c_str(),
                  static_cast<unsigned long long>(recorder.total()), counts.c_str());
+    if (left_early) {
+      std::fprintf(stderr, "subtask record: the run's nodes left before its final state\n");
+      return runtime::kExitFailure;
+    }
   } catch (const std::exception& e) {
     std::fprintf(stderr, "subtask record: %s\n", e.what());
     return 1;

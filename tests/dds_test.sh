@@ -337,7 +337,7 @@ secure)
   children+=("$launcher")
   wait_until 180 "$launcher" grep -q "^subtask run: stepping" "$tmp/run.err" \
     || fail "the secure run did not start: $(cat "$tmp/run.err")"
-  "$bin/subtask" record --session secure "${dds[@]}" --out "$tmp/eavesdrop.mcap" 2>"$tmp/eavesdrop.err" &
+  "$bin/subtask" record --follow --session secure "${dds[@]}" --out "$tmp/eavesdrop.mcap" 2>"$tmp/eavesdrop.err" &
   eavesdropper=$!
   forged=(--config "$cfg" --set dds.peer_timeout=5 "${dds[@]}")
   "$bin/controller_node" "${forged[@]}" "${secure[@]}" --set dds.identity=trajectory >"$tmp/as_trajectory.out" \

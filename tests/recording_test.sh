@@ -210,6 +210,13 @@ bad_input)
       grep -qF "${expected[$f]}" "$tmp/err" || fail "$1 on $f.mcap: expected '${expected[$f]}': $(cat "$tmp/err")"
     done
   done
+  # A recorder that finds no run ends at dds.peer_timeout, exit 4, without a file.
+  "$bin/subtask" record --out "$tmp/no_run.mcap" --session nobody_here --set dds.peer_timeout=1 "${dds[@]}" \
+    2>"$tmp/err"
+  code=$?
+  [ $code -eq 4 ] && grep -q "no run in session 'nobody_here' within dds.peer_timeout (1 s)" "$tmp/err" \
+    || fail "a recorder without a run (exit $code): $(cat "$tmp/err")"
+  [ ! -e "$tmp/no_run.mcap" ] || fail "a recorder without a run left a file"
   pass ;;
 
 damaged_files)

@@ -79,6 +79,8 @@ class Recorder {
 
   // Whether the final joint_state (last = true) has been recorded.
   bool saw_last_state() const { return saw_last_.load(); }
+  // Whether any recorded step topic has a publisher (the run's nodes are there).
+  bool step_writers_present() const;
   // Messages recorded per topic (in project_topics() order of the recorded topics).
   std::vector<std::pair<std::string, std::uint64_t>> counts() const;
   std::uint64_t total() const;
@@ -86,7 +88,6 @@ class Recorder {
  private:
   class Channel;
   bool writers_matched() const;
-  bool step_writers_present() const;
   void write(Channel& channel, const std::vector<std::uint8_t>& bytes, std::int64_t source_ns);
 
   Participant& participant_;
