@@ -43,8 +43,14 @@ int simulate(const SimOptions& o) {
                    100.0 * fraction, 1e3 * error);
     }
   };
+  std::optional<dds::InProcessRecorder> recording;
+  // run.mcap's own failure, which a failure of the other files must not hide.
+  const auto recording_failed = [&] {
+    if (!recording || recording->error().empty()) return false;
+    std::fprintf(stderr, "subtask sim: %s/run.mcap: %s\n", o.out_dir.c_str(), recording->error().c_str());
+    return true;
+  };
   try {
-    std::optional<dds::InProcessRecorder> recording;
     if (o.record && !o.out_dir.empty()) {
       std::filesystem::create_directories(o.out_dir);
       recording.emplace(config, o.out_dir + "/run.mcap");
@@ -52,17 +58,15 @@ int simulate(const SimOptions& o) {
     const nlohmann::json summary = runtime::run_in_process(config, o.out_dir, progress,
                                                            recording ? &*recording : nullptr);
     std::cout << summary.dump(2) << "\n";
-    if (recording && !recording->error().empty()) {
-      std::fprintf(stderr, "subtask sim: %s/run.mcap: %s\n", o.out_dir.c_str(), recording->error().c_str());
-      return runtime::kExitFailure;
-    }
+    if (recording_failed()) return runtime::kExitFailure;
     const nlohmann::json& safety = summary["safety"];
     if (!safety["ok"].get<bool>()) {
       std::fprintf(stderr, "subtask sim: %s: %s\n", o.config_path.c_str(), safety["message"].get<std::string>().c_str());
       return runtime::kExitUnsafe;
     }
-  } catch (const std::runtime_error& e) {  // RunError, or run.mcap could not be made
+  } catch (const std::runtime_error& e) {  // RunError, a file of --out could not be made or written
     std::fprintf(stderr, "subtask sim: %s: %s\n", o.config_path.c_str(), e.what());
+    recording_failed();
     return runtime::kExitFailure;
   }
   return runtime::kExitOk;

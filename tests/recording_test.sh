@@ -43,12 +43,15 @@ disk_full)
   # A recording that fills its disk (a 3 MiB tmpfs, in mount and network namespaces of the
   # test's own) stops with exit 1 and a message saying so, and the file keeps every chunk
   # written before, with its summary: `subtask info` reads it whole.
-  mkdir "$tmp/disk"
+  mkdir "$tmp/disk" "$tmp/simdisk"
   unshare -rnm bash -c '
     ip link set lo up && mount -t tmpfs -o size=3m tmpfs "$1/disk" || exit 77
     "$2" run "$3" --set duration=3 --out "$1/disk/run" "${@:4}" >/dev/null 2>"$1/err"
     echo $? >"$1/code"
-    "$2" info "$1/disk/run/run.mcap" >"$1/info.json" 2>>"$1/err"' _ "$tmp" "$bin/subtask" "$cfg" "${dds[@]}"
+    "$2" info "$1/disk/run/run.mcap" >"$1/info.json" 2>>"$1/err"
+    mount -t tmpfs -o size=1m tmpfs "$1/simdisk" || exit 77
+    "$2" sim "$3" --set duration=3 --out "$1/simdisk/sim" >/dev/null 2>"$1/sim.err"  # fills it mid-run
+    echo $? >"$1/sim.code"' _ "$tmp" "$bin/subtask" "$cfg" "${dds[@]}"
   [ $? -eq 77 ] && { echo "no mount namespace here"; exit 77; }
   code=$(cat "$tmp/code")
   [ "$code" -eq 1 ] || fail "exit $code: $(cat "$tmp/err")"
@@ -56,6 +59,11 @@ disk_full)
     "$tmp/err" || fail "message: $(cat "$tmp/err")"
   messages=$(field "$tmp/info.json" "['messages']") || fail "info: $(cat "$tmp/err")"
   [ "$messages" -gt 1000 ] || fail "only $messages messages kept"
+  # sim on a disk that fills mid-run names every file it could not write, not only the last.
+  [ "$(cat "$tmp/sim.code")" -eq 1 ] || fail "sim on a full disk exited $(cat "$tmp/sim.code")"
+  for f in timeseries.csv summary.json run.mcap; do
+    grep -q "sim/$f" "$tmp/sim.err" || fail "sim on a full disk does not name $f: $(cat "$tmp/sim.err")"
+  done
   echo "kept $messages messages in $(field "$tmp/info.json" "['chunks']") chunks"
   pass ;;
 

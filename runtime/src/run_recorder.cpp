@@ -1,5 +1,8 @@
 #include "subtask/runtime/run_recorder.hpp"
 
+#include <cerrno>
+#include <cstring>
+
 #include <charconv>
 #include <cmath>
 #include <filesystem>
@@ -174,7 +177,12 @@ nlohmann::json RunRecorder::finish(double wall_s, const SafetyReport& safety, co
     csv_.close();
     std::ofstream out(dir_ + "/summary.json");
     out << s.dump(2) << "\n";
-    if (!out) throw std::runtime_error(dir_ + "/summary.json: cannot write");
+    out.close();
+    // Each file that did not reach the disk whole is named (a full disk cuts them all short).
+    std::string failed;
+    if (!csv_) failed += dir_ + "/timeseries.csv";
+    if (!out) failed += (failed.empty() ? "" : ", ") + dir_ + "/summary.json";
+    if (!failed.empty()) throw std::runtime_error(failed + ": cannot write (" + std::strerror(errno) + ")");
   }
   return s;
 }
