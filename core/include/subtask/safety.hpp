@@ -27,11 +27,9 @@ inline constexpr double kRestSpeed = 1e-3;         // at rest below this joint s
 inline constexpr double kSafeStopTime = 1.0;       // the longest safe phase before the run ends [s]
 
 struct SafetyParams {
-  // Realtime: the longest wall time without a new torque before the safe state [s]. Franka's
-  // robots stop after 20 missed 1 ms commands on a real-time kernel; without one, healthy runs
-  // here waited up to 27 ms for a torque (docs/safety.md), hence 50 ms. Lockstep: the simulated
-  // clock waits for every torque, so a late one cannot move the arm; a controller silent for
-  // dds.peer_timeout is lost.
+  // Realtime: the longest wall time without a new torque before the safe state [s]; why 50 ms
+  // without a real-time kernel: docs/safety.md. Lockstep: the simulated clock waits for every
+  // torque, so a late one cannot move the arm; a controller silent for dds.peer_timeout is lost.
   double command_timeout = 0.05;
   SafeState on_command_loss = SafeState::hold;  // the safe state for every fault
   bool enforce_limits = true;  // false: a limit left is reported (summary, exit code) only

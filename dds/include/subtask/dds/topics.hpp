@@ -61,9 +61,10 @@ int step_subscribers(const std::string& topic, const runtime::DdsConfig& dds);
 // A writer blocks at most dds.peer_timeout on a full history.
 eprosima::fastdds::dds::DataWriterQos step_writer_qos(const runtime::DdsConfig& dds);
 // The step QoS for every node's writers in realtime (the plant's, the controller's answers,
-// the trajectory's setpoints), but KEEP_LAST: the writer never waits on a reader. A reliable reader 1024 samples behind (a recorder stalled for a second at 1 kHz)
-// loses the oldest, for itself alone, and its recording names the steps it lacks; in lockstep
-// nothing may be lost, and the KEEP_ALL writers wait instead.
+// the trajectory's setpoints), but KEEP_LAST: the writer never waits on a reader. A reliable
+// reader 1024 samples behind (a recorder stalled for a second at 1 kHz) loses the oldest, for
+// itself alone, and its recording names the steps it lacks; in lockstep nothing may be lost,
+// and the KEEP_ALL writers wait instead.
 eprosima::fastdds::dds::DataWriterQos realtime_writer_qos(const runtime::DdsConfig& dds);
 // A node's step writer in `mode` (the config's "lockstep" or "realtime"): realtime_writer_qos in
 // realtime, `lockstep` otherwise.
@@ -78,8 +79,8 @@ eprosima::fastdds::dds::DataWriterQos mode_writer_qos(const std::string& mode, c
 eprosima::fastdds::dds::DataWriterQos answer_writer_qos(const runtime::DdsConfig& dds);
 eprosima::fastdds::dds::DataReaderQos step_reader_qos(const runtime::DdsConfig& dds);
 // The lockstep loop's own readers (the controller's and the trajectory's joint_state, the
-// plant's joint_torque): step QoS but BEST_EFFORT. The reliable protocol cost 40-70 us of each
-// round trip (dds_bench's round trip variants); the step counters do its work instead: the
+// plant's joint_torque): step QoS but BEST_EFFORT, as the reliable protocol is slower (the
+// measurements: docs/topics.md, "Lockstep readers"); the step counters do its work instead: the
 // plant sends state k again when torque k is late (dds.resend_period), the controller answers
 // a repeated state with the same torque, and every reader passes over repeated steps.
 // Recorders keep reliable readers of the same (reliable) writers, so they still miss nothing
