@@ -4,6 +4,7 @@
 #include <sstream>
 
 #include "subtask/runtime/run_config.hpp"
+#include "temp_path.hpp"
 #include "test_support.hpp"
 
 namespace subtask::runtime {
@@ -76,6 +77,25 @@ TEST(RunConfig, NamesABadRobotFile) {
   EXPECT_EQ(error_of(R"({"robot": {"urdf": "missing.urdf"}})"),
             "run.json: robot: " + test::source_path("configs/missing.urdf") +
                 ": cannot open the URDF file");
+}
+
+// The second body's mass lies on its joint's axis (no rotational inertia, its centre on z):
+// the chain loads, but its mass matrix is singular, so no plant could integrate it.
+TEST(RunConfig, RefusesAnArmWhoseMassMatrixIsSingularAtTheStart) {
+  const std::string urdf = test::temp_path("point_mass.urdf");
+  std::ofstream(urdf) << R"(<robot name="arm"><link name="base"/>
+  <joint name="j1" type="revolute"><parent link="base"/><child link="l1"/><axis xyz="0 0 1"/>
+    <limit lower="-1" upper="1" velocity="1" effort="10"/></joint>
+  <link name="l1"><inertial><origin xyz="0.1 0 0"/><mass value="1"/>
+    <inertia ixx="0.01" ixy="0" ixz="0" iyy="0.01" iyz="0" izz="0.01"/></inertial></link>
+  <joint name="j2" type="revolute"><origin xyz="0 0 0.2"/><parent link="l1"/><child link="l2"/><axis xyz="0 0 1"/>
+    <limit lower="-1" upper="1" velocity="1" effort="10"/></joint>
+  <link name="l2"><inertial><origin xyz="0 0 0.1"/><mass value="0.5"/>
+    <inertia ixx="0" ixy="0" ixz="0" iyy="0" iyz="0" izz="0"/></inertial></link></robot>)";
+  const std::string message = error_of(nlohmann::json{{"robot", {{"urdf", urdf}}}});
+  EXPECT_NE(message.find("robot: the mass matrix at initial_q_deg is singular"), std::string::npos) << message;
+  EXPECT_NE(message.find("joint 'j2' moves no inertia there"), std::string::npos) << message;
+  std::remove(urdf.c_str());
 }
 
 TEST(RunConfig, RefusesMalformedJsonAndMissingFiles) {

@@ -9,7 +9,10 @@
 #include <regex>
 #include <sstream>
 
+#include <Eigen/Eigenvalues>
+
 #include "subtask/bounded_read.hpp"
+#include "subtask/dynamics.hpp"
 #include "subtask/runtime/data_files.hpp"
 #include "subtask/runtime/sha256.hpp"
 #include "subtask/urdf_loader.hpp"
@@ -121,6 +124,27 @@ void read_dds(ObjectReader dds, const std::string& base_dir, DdsConfig& d) {
   dds.finish();
 }
 
+// A mass matrix that is singular at q0 (a joint that moves no inertia there: its bodies' mass on
+// its axis) is an arm no plant can integrate: refused, naming the joint, before any run.
+void require_inertia_at_start(const RunConfig& c) {
+  Kinematics kin;
+  update_kinematics(c.model, c.q0, kin);
+  Dynamics dynamics;
+  dynamics.update(c.model, kin);
+  MatrixN M;
+  dynamics.mass_matrix(kin, M);
+  const Eigen::SelfAdjointEigenSolver<MatrixN> eig(M);
+  const double smallest = eig.eigenvalues()[0], largest = eig.eigenvalues()[c.model.dof - 1];
+  if (smallest > 1e-9 * largest) return;
+  int joint = 0;
+  eig.eigenvectors().col(0).cwiseAbs().maxCoeff(&joint);
+  std::ostringstream text;
+  text << c.source << ": robot: the mass matrix at initial_q_deg is singular (eigenvalues " << smallest << " to "
+       << largest << " kg m^2): joint '" << c.model.joint(joint).name
+       << "' moves no inertia there, so no plant can simulate the arm (check its links' <inertial>)";
+  throw ConfigError(text.str());
+}
+
 }  // namespace
 
 std::string session_problem(const std::string& session, bool ros2) {
@@ -163,6 +187,7 @@ RunConfig parse_run_config(const nlohmann::json& root_json, const std::string& s
                     "' range " + range.str());
     }
   }
+  require_inertia_at_start(c);
   c.duration = root.number("duration", c.duration, 1e-3, 3600.0);
   // The controller's task, which the trajectory's set points follow too.
   Task& task = c.controller.params.task;
