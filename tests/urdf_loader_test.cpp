@@ -178,15 +178,18 @@ TEST(UrdfLoader, RefusesANumberThatIsNotFiniteNamingWhere) {
             R"(arm.urdf: joint 'j2': <limit velocity="fast">: not a finite number)");
 }
 
-// TinyXML, under urdfdom, recursed until the stack overflowed at 40,000 levels.
+// TinyXML, under urdfdom, recursed until the stack overflowed at 40,000 levels; tinyxml2 refuses
+// more than 100 (TINYXML2_MAX_ELEMENT_DEPTH), checked first: 10 and 100 times past it, and more.
 TEST(UrdfLoader, RefusesDeepNesting) {
-  std::string deep = "<robot name=\"arm\">";
-  for (int i = 0; i < 40000; ++i) deep += "<a>";
-  for (int i = 0; i < 40000; ++i) deep += "</a>";
-  deep += "</robot>";
-  const std::string message = error_of(deep);
-  EXPECT_EQ(message.rfind("arm.urdf: not valid XML", 0), 0u) << message;
-  EXPECT_NE(message.find("nesting is too deep"), std::string::npos) << message;
+  for (const int levels : {1000, 10000, 40000}) {
+    std::string deep = "<robot name=\"arm\">";
+    for (int i = 0; i < levels; ++i) deep += "<a>";
+    for (int i = 0; i < levels; ++i) deep += "</a>";
+    deep += "</robot>";
+    const std::string message = error_of(deep);
+    EXPECT_EQ(message.rfind("arm.urdf: not valid XML", 0), 0u) << message;
+    EXPECT_NE(message.find("nesting is too deep"), std::string::npos) << levels << ": " << message;
+  }
 }
 
 TEST(UrdfLoader, RefusesAFileOver16MiB) {
