@@ -2,6 +2,7 @@
 #include <cmath>
 #include <memory>
 #include <optional>
+#include <sstream>
 
 #include "model.hpp"
 #include "subtask/subtask_controller.hpp"
@@ -99,18 +100,18 @@ class Controller {
 void bind_controller(py::module_& m) {
   py::class_<Controller>(m, "Controller", R"(The general subtask controller (Eq. 9 with Eq. 14).
 
-Controller(model, subtask="manipulability", kp=100, kv=100, K_N=100, k=50,
+Controller(model, subtask="none", kp=100, kv=100, K_N=100, k=50,
            joint_limit_gain=1, coriolis_compensation=False, null_space_law="paper", task="position")
     kp [1/s^2] and kv [1/s]: task gains (Kp = kp I, Kv = kv I); K_N [1/s]: null-space gain, a
     number or one per joint; k: gain of the manipulability subtask f = k det(J J^T);
     joint_limit_gain: gain of the joint-limit subtask; coriolis_compensation: N = G + C qd
     instead of G; null_space_law: "paper" (Eq. 14 as published) or "exact" (with the term
     P Jdot+ J qd its proof drops); task: "position" (E's position, m = 3) or "pose" (position
-    and orientation, m = 6). The defaults are the paper's. Keeps `model` alive and uses its
-    chain.)")
+    and orientation, m = 6). The defaults are a run config's: the paper's gains, no subtask
+    (simulation 1). Keeps `model` alive and uses its chain.)")
       .def(py::init<Model&, const std::string&, double, double, const py::object&, double, double, bool,
                     const std::string&, const std::string&>(),
-           py::arg("model"), py::arg("subtask") = "manipulability", py::arg("kp") = 100.0, py::arg("kv") = 100.0,
+           py::arg("model"), py::arg("subtask") = runtime::ControllerConfig{}.subtask, py::arg("kp") = 100.0, py::arg("kv") = 100.0,
            py::arg("K_N") = kPaperNullSpaceGain, py::arg("k") = SubtaskGains{}.manipulability,
            py::arg("joint_limit_gain") = SubtaskGains{}.joint_limits, py::arg("coriolis_compensation") = false,
            py::arg("null_space_law") = "paper", py::arg("task") = "position", py::keep_alive<1, 2>())
@@ -144,7 +145,13 @@ orientation error e_o [rad]), ed = xd_d - J qd, eN_dot = P (g - qd) [rad/s], the
           [](Controller& c, double v) { c.params().kp = gain(v, "kp"); }, "task stiffness [1/s^2]")
       .def_property(
           "kv", [](Controller& c) { return c.params().kv; },
-          [](Controller& c, double v) { c.params().kv = gain(v, "kv"); }, "task damping [1/s]");
+          [](Controller& c, double v) { c.params().kv = gain(v, "kv"); }, "task damping [1/s]")
+      .def("__repr__", [](Controller& c) {
+        std::ostringstream text;
+        text << "<subtask.Controller subtask='" << c.subtask() << "', task='" << c.task() << "', kp=" << c.params().kp
+             << ", kv=" << c.params().kv << ">";
+        return text.str();
+      });
   m.def("subtasks", &subtask_names, "the subtasks a Controller takes, by name");
 }
 

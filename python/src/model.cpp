@@ -119,6 +119,12 @@ wrong shape or a value that is not finite. Not thread-safe: one Model per thread
           "from_config", [](const std::string& config, const py::dict& set) { return Model(load_config(config, set).model); },
           py::arg("config"), py::arg("set") = py::dict(), "the chain a run config names (with its tool offset)")
       .def_property_readonly("dof", [](const Model& self) { return self.model().dof; }, "number of joints n")
+      .def("__repr__",
+           [](const Model& self) {
+             const RobotModel& chain = self.model();
+             return "<subtask.Model '" + chain.name + "': " + std::to_string(chain.dof) + " joints, " +
+                    chain.base_link + " to " + chain.tip_link + ">";
+           })
       .def_property_readonly(
           "joint_names",
           [](const Model& self) {

@@ -1,6 +1,7 @@
 // subtask._core: the C++ core for Python (the package `subtask` re-exports it).
 #include "bindings.hpp"
 #include "subtask/robot_model.hpp"
+#include "subtask/runtime/command_line.hpp"
 #include "subtask/runtime/config_reader.hpp"
 
 namespace subtask::python {
@@ -25,6 +26,7 @@ void raise_unknown_topic(const std::string& message) {
 
 PYBIND11_MODULE(_core, m) {
   m.doc() = "The general subtask controller's C++ core: models, the controller, runs, recordings, DDS.";
+  m.attr("__version__") = subtask::runtime::version();
   // A model or config that cannot be built is bad input.
   pybind11::register_exception<subtask::ModelError>(m, "ModelError", PyExc_ValueError);
   pybind11::register_exception<subtask::runtime::ConfigError>(m, "ConfigError", PyExc_ValueError);

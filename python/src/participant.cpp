@@ -232,6 +232,10 @@ class Participant {
     return r;
   }
   std::string topic_name(const std::string& topic) const { return config_.dds.topic_name(known_topic(topic).topic); }
+  std::string repr() const {
+    return "<subtask.Participant domain " + std::to_string(config_.dds.domain) + ", topics " +
+           config_.dds.topic_name("...") + (participant_ ? "" : ", closed") + ">";
+  }
 
  private:
   void open() const {
@@ -285,7 +289,10 @@ that does not fit it.)")
 Participant(config, session=None, set={}, name="python")
     config: a run config (its dds section gives the profile, domain, topic prefix and
     peer_timeout); session: the run's session, as `subtask run --session` (None: the config's,
-    "" unless set, which is what nodes started by hand use); set: overrides as in simulate().
+    "" unless set, which is what nodes started by hand use); set: overrides as in simulate();
+    name: the DDS participant's name, which DDS tools show and which, with DDS Security, picks
+    the identity as the C++ programs' names do (plant_node: plant, ...; others: operator, or
+    dds.identity). The start handshake announces the role's node name, ROLE[PID@HOST].
 
 p.reader(topic) / p.writer(topic): endpoints on a project topic (joint_state, joint_torque,
 task_setpoint, controller_status, plant_status, controller_command, applied_command), with
@@ -301,6 +308,7 @@ nodes do, until every sample written is acknowledged.)")
       .def("writer", &Participant::writer, py::arg("topic"))
       .def("announce", &Participant::announce, py::arg("role"))
       .def("close", &Participant::close)
+      .def("__repr__", &Participant::repr)
       .def_property_readonly("run", &Participant::run, "what the config runs: dt [s], steps, duration [s], mode, q0 [rad], ...")
       .def("topic_name", &Participant::topic_name, py::arg("topic"), "the DDS topic name (prefix and session)")
       .def("__enter__", [](Participant& p) -> Participant& { return p; }, py::return_value_policy::reference)

@@ -9,9 +9,10 @@ arm's base frame B, SI units (m, rad, s, N m). Bad input raises ValueError with 
 message; a run or DDS failure raises RuntimeError, and PeersNotFound (a RuntimeError) when
 Participant.announce() finds no peers within dds.peer_timeout.
 """
+from ._core import __version__
 from ._core import (ConfigError, Controller, DdsError, DecodeError, Model, ModelError, Participant, PeersNotFound,
                     Reader, Recording, RecordingError, UnknownTopic, Writer, run_plant_node, simulate, subtasks)
 
-__all__ = ["ConfigError", "Controller", "DdsError", "DecodeError", "Model", "ModelError", "Participant",
+__all__ = ["__version__", "ConfigError", "Controller", "DdsError", "DecodeError", "Model", "ModelError", "Participant",
            "PeersNotFound", "Reader", "Recording", "RecordingError", "UnknownTopic", "Writer", "run_plant_node",
            "simulate", "subtasks"]

@@ -19,6 +19,8 @@ std::string command_path(const CLI::App& app) {
 
 }  // namespace
 
+const char* version() { return kVersion; }
+
 std::string version_text(const std::string& program) {
   std::string text = program + " " + kVersion;
   if (*kGitRevision) text += std::string(" (git ") + kGitRevision + ")";

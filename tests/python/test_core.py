@@ -144,3 +144,12 @@ def test_tool_offset_moves_the_end_effector(model):
     expected = model.ee_position(q) + model.ee_rotation(q) @ [0, 0, 0.1]
     np.testing.assert_allclose(shifted.ee_position(q), expected, atol=1e-15)
     np.testing.assert_allclose(subtask.Model(URDF, tool_offset=T).ee_position(q), expected, atol=1e-15)
+
+
+def test_version_and_reprs_say_what_they_are(model):
+    # The version is the programs' (`subtask --version`: "subtask 0.1.0 (git ...)").
+    printed = subprocess.run([CLI, "--version"], capture_output=True, text=True, check=True).stdout
+    assert printed.split()[1] == subtask.__version__
+    assert repr(model) == "<subtask.Model 'lwa4d': 7 joints, arm_base_link to arm_flange_link>"
+    # A Controller's defaults are a run config's: no subtask, the paper's gains.
+    assert repr(subtask.Controller(model)) == "<subtask.Controller subtask='none', task='position', kp=100, kv=100>"

@@ -14,6 +14,8 @@ namespace subtask::runtime {
 
 // "subtask 0.1.0 (git 1a2b3c4)": the CMake project version and, built from git, the revision.
 std::string version_text(const std::string& program);
+// "0.1.0": the CMake project version alone (Python's subtask.__version__).
+const char* version();
 
 // --set key.path=value (repeatable) into `overrides`, in the order given.
 void add_set_option(CLI::App& app, std::vector<std::string>& overrides);
