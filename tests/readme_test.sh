@@ -15,6 +15,10 @@ tmp=$(mktemp -d)
 trap 'rm -rf "$tmp"' EXIT
 . "$(dirname "$0")/common.sh"
 
+# The README is the front door: what, a picture, two commands, links; the rest is in docs/.
+lines=$(wc -l <"$src/README.md")
+[ "$lines" -le 200 ] || fail "README.md has $lines lines (at most 200: move the rest to docs/)"
+
 work=$tmp/work
 mkdir -p "$work/blocks"
 for d in configs robots examples c; do cp -r "$src/$d" "$work/"; done
