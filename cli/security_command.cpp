@@ -131,6 +131,7 @@ void write_file(const std::filesystem::path& path, const std::string& text) {
 struct InitOptions {
   std::string dir, ca_dir;                   // ca_dir: DIR-ca unless given
   std::vector<std::string> owners;           // ROLE=USER
+  std::string ca() const { return ca_dir.empty() ? dir + "-ca" : ca_dir; }
 };
 
 // The users given keys by --owner, by role; throws for an unknown role or user, or without root.
@@ -140,18 +141,22 @@ std::map<std::string, uid_t> key_owners(const std::vector<std::string>& owners) 
     const auto eq = o.find('=');
     const std::string role = o.substr(0, eq), user = eq == std::string::npos ? "" : o.substr(eq + 1);
     const bool known = std::any_of(grants().begin(), grants().end(), [&](const Grant& g) { return role == g.role; });
-    if (!known || user.empty()) throw std::invalid_argument("--owner " + o + ": expected ROLE=USER, ROLE one of the five roles");
+    if (!known || user.empty()) {
+      throw std::invalid_argument("--owner " + o + ": expected ROLE=USER, ROLE one of the five roles");
+    }
     const passwd* pw = ::getpwnam(user.c_str());
     if (!pw) throw std::invalid_argument("--owner " + o + ": no user '" + user + "' on this host");
     by_role[role] = pw->pw_uid;
   }
-  if (!by_role.empty() && ::geteuid() != 0) throw std::invalid_argument("--owner gives keys to other users: run as root");
+  if (!by_role.empty() && ::geteuid() != 0) {
+    throw std::invalid_argument("--owner gives keys to other users: run as root");
+  }
   return by_role;
 }
 
 void init(const InitOptions& o) {
   const std::map<std::string, uid_t> owners = key_owners(o.owners);
-  const std::filesystem::path dir = o.dir, ca_dir = o.ca_dir.empty() ? o.dir + "-ca" : o.ca_dir;
+  const std::filesystem::path dir = o.dir, ca_dir = o.ca();
   ::umask(077);  // private keys: readable by their owner only
   std::filesystem::create_directories(ca_dir);
   std::filesystem::create_directories(dir);
@@ -229,7 +234,7 @@ Run security_command(CLI::App& app) {
       return runtime::kExitFailure;
     }
     std::fprintf(stderr, "subtask security init: %s: 5 identities, governance and permissions, signed by the CA of %s\n",
-                 o->dir.c_str(), (o->ca_dir.empty() ? o->dir + "-ca" : o->ca_dir).c_str());
+                 o->dir.c_str(), o->ca().c_str());
     return runtime::kExitOk;
   };
 }

@@ -100,8 +100,9 @@ TEST(RunConfig, RefusesAnArmWhoseMassMatrixIsSingularAtTheStart) {
 
 TEST(RunConfig, RefusesMalformedJsonAndMissingFiles) {
   EXPECT_EQ(error_of("{").rfind("run.json: not valid JSON", 0), 0u);
-  EXPECT_EQ(error_of(R"({"duration": 1e400})").rfind("run.json: not valid JSON ([json.exception.out_of_range.406] number overflow", 0), 0u)
-      << error_of(R"({"duration": 1e400})");
+  const std::string overflow = error_of(R"({"duration": 1e400})");
+  EXPECT_EQ(overflow.rfind("run.json: not valid JSON ([json.exception.out_of_range.406] number overflow", 0), 0u)
+      << overflow;
   try {
     load_run_config("/nonexistent.json");
     FAIL();
@@ -119,7 +120,8 @@ TEST(RunConfig, RefusesMalformedJsonAndMissingFiles) {
 // `levels` nested arrays in an unknown key: refused for its depth past kMaxJsonDepth (up to a
 // 1 MiB file, 100 times past it and more), for its key within.
 std::string nested(int levels) {
-  return R"({"x": )" + std::string(static_cast<std::size_t>(levels), '[') + std::string(static_cast<std::size_t>(levels), ']') + "}";
+  const auto n = static_cast<std::size_t>(levels);
+  return R"({"x": )" + std::string(n, '[') + std::string(n, ']') + "}";
 }
 
 TEST(RunConfig, RefusesNestingPastTheLimitBeforeReadingAnyKey) {

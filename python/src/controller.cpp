@@ -111,7 +111,8 @@ Controller(model, subtask="none", kp=100, kv=100, K_N=100, k=50,
     (simulation 1). Keeps `model` alive and uses its chain.)")
       .def(py::init<Model&, const std::string&, double, double, const py::object&, double, double, bool,
                     const std::string&, const std::string&>(),
-           py::arg("model"), py::arg("subtask") = runtime::ControllerConfig{}.subtask, py::arg("kp") = 100.0, py::arg("kv") = 100.0,
+           py::arg("model"), py::arg("subtask") = runtime::ControllerConfig{}.subtask, py::arg("kp") = 100.0,
+           py::arg("kv") = 100.0,
            py::arg("K_N") = kPaperNullSpaceGain, py::arg("k") = SubtaskGains{}.manipulability,
            py::arg("joint_limit_gain") = SubtaskGains{}.joint_limits, py::arg("coriolis_compensation") = false,
            py::arg("null_space_law") = "paper", py::arg("task") = "position", py::keep_alive<1, 2>())

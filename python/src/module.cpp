@@ -31,8 +31,9 @@ PYBIND11_MODULE(_core, m) {
   pybind11::register_exception<subtask::ModelError>(m, "ModelError", PyExc_ValueError);
   pybind11::register_exception<subtask::runtime::ConfigError>(m, "ConfigError", PyExc_ValueError);
   pybind11::object bases = pybind11::make_tuple(pybind11::handle(PyExc_ValueError), pybind11::handle(PyExc_KeyError));
-  subtask::python::unknown_topic = PyErr_NewExceptionWithDoc(
-      "subtask._core.UnknownTopic", "A topic name that is not the project's, or not in a recording.", bases.ptr(), nullptr);
+  subtask::python::unknown_topic =
+      PyErr_NewExceptionWithDoc("subtask._core.UnknownTopic",
+                                "A topic name that is not the project's, or not in a recording.", bases.ptr(), nullptr);
   m.add_object("UnknownTopic", pybind11::handle(subtask::python::unknown_topic));
   subtask::python::bind_model(m);
   subtask::python::bind_controller(m);

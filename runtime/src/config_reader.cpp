@@ -197,7 +197,8 @@ void apply_override(nlohmann::json& root, const std::string& assignment) {
   std::stringstream key_path(path);
   for (std::string key; std::getline(key_path, key, '.');) keys.push_back(key);
   if (keys.size() >= static_cast<std::size_t>(kMaxJsonDepth)) {
-    throw ConfigError("--set " + path.substr(0, 40) + "...: the key is nested deeper than " + std::to_string(kMaxJsonDepth) + " levels");
+    throw ConfigError("--set " + path.substr(0, 40) + "...: the key is nested deeper than " +
+                      std::to_string(kMaxJsonDepth) + " levels");
   }
   nlohmann::json value;
   try {  // the key path's objects and the value together stay within the limit
@@ -205,7 +206,9 @@ void apply_override(nlohmann::json& root, const std::string& assignment) {
   } catch (const nlohmann::json::exception&) {
     value = text;
   }
-  if (!root.is_object()) throw ConfigError("--set " + path + ": the config is " + describe(root) + ", not a JSON object");
+  if (!root.is_object()) {
+    throw ConfigError("--set " + path + ": the config is " + describe(root) + ", not a JSON object");
+  }
   nlohmann::json* node = &root;
   for (const std::string& key : keys) {
     if (node->is_null()) *node = nlohmann::json::object();  // a section the file leaves out
