@@ -9,6 +9,7 @@ nav:
   - Home: index.md
   - Getting started: getting-started.md
   - Guides:
+      - Your own arm: your-arm.md
       - Running the DDS system: running.md
       - Replacing a node: replacing-a-node.md
       - Writing a driver: drivers.md
@@ -16,6 +17,7 @@ nav:
   - Reference:
       - The topic contract: topics.md
       - Configuration: configuration.md
+      - The command line: cli.md
       - Python: python.md
       - C and Rust: c-and-rust.md
       - Safety: safety.md
