@@ -30,12 +30,6 @@ int run(const runtime::RunConfig& c) {
   const runtime::TrajectoryComponent trajectory(c);
   const std::int64_t window =
       c.mode == "lockstep" ? kWindow : std::clamp<std::int64_t>(std::lround(kRealtimeLead / c.plant.dt), kWindow, kMaxWindow);
-  if (!wait_for_peers(states, 1, c.dds, "a plant_node (publisher of joint_state)") ||
-      !wait_for_peers(setpoints, step_subscribers(topic::kTaskSetpoint, c.dds), c.dds,
-                      "the subscribers of task_setpoint (controller_node and recorders)") ||
-      !handshake.start()) {
-    return kExitInterrupted;
-  }
   std::int64_t next = 0;  // the first step not published yet
   const auto publish_until = [&](std::int64_t end) {
     for (; next < std::min<std::int64_t>(end, c.steps()); ++next) {
@@ -45,7 +39,14 @@ int run(const runtime::RunConfig& c) {
     // The state that calls for the next refill, or once all are out, the final one.
     states.pass_from(next < c.steps() ? next - window / 2 : c.steps());
   };
-  publish_until(window);
+  // The first window goes out before this node confirms the start, so that a realtime plant,
+  // which steps on the wall clock from then on, never outruns it (docs/topics.md).
+  if (!wait_for_peers(states, 1, c.dds, "a plant_node (publisher of joint_state)") ||
+      !wait_for_peers(setpoints, step_subscribers(topic::kTaskSetpoint, c.dds), c.dds,
+                      "the subscribers of task_setpoint (controller_node and recorders)") ||
+      !handshake.start([&] { publish_until(window); })) {
+    return kExitInterrupted;
+  }
   msg::JointState state;
   int code = kExitOk;
   for (;;) {

@@ -108,11 +108,11 @@ Handshake::Handshake(Participant& participant, const runtime::RunConfig& config,
   }
 }
 
-bool Handshake::start() {
+bool Handshake::start(const std::function<void()>& accepted) {
   msg::NodeAnnounce a = announcement(config_, role_, name_);
   if (!announce_.write(a)) throw NodeError("could not publish its announcement");
   if (role_ == Role::recorder) return true;
-  return role_ == Role::plant ? start_as_plant() : start_as_peer();
+  return role_ == Role::plant ? start_as_plant() : start_as_peer(accepted);
 }
 
 void Handshake::refuse_if_other_plant(const msg::NodeAnnounce& a) const {
@@ -208,7 +208,7 @@ bool Handshake::start_as_plant() {
   return true;
 }
 
-bool Handshake::start_as_peer() {
+bool Handshake::start_as_peer(const std::function<void()>& on_accepted) {
   msg::RunStart start;
   if (!take_next<PeersNotFound>(*start_in_, start, config_.dds, "plant_node", topic::kRunStart)) return false;
   const std::vector<std::string> accepted = names(start);
@@ -217,6 +217,7 @@ bool Handshake::start_as_peer() {
                     " (accepted: " + joined(accepted) + ")");
   }
   if (!start.go()) throw NodeError("the plant " + start.reason().to_string());
+  if (on_accepted) on_accepted();
   msg::NodeAnnounce confirmed = announcement(config_, role_, name_);
   confirmed.plant(accepted.front());
   if (!announce_.write(confirmed)) throw NodeError("could not confirm the start");

@@ -11,6 +11,8 @@
 // naming both nodes and the field that differs.
 #pragma once
 
+#include <functional>
+
 #include <optional>
 #include <string>
 
@@ -36,14 +38,16 @@ class Handshake {
   // waits for one controller, one trajectory and dds.recorders recorders (within
   // dds.peer_timeout), checks them and publishes RunStart; the controller and trajectory wait
   // for the plant's RunStart; a recorder returns at once. Throws NodeError for a refused run or a
-  // mismatch, PeersNotFound for a timeout; false if a stop was requested.
-  bool start();
+  // mismatch, PeersNotFound for a timeout; false if a stop was requested. A controller or
+  // trajectory calls `accepted` once the plant has accepted it, before it confirms: the plant
+  // steps only after that (the trajectory publishes its first set points there).
+  bool start(const std::function<void()>& accepted = {});
 
   const std::string& node_name() const { return name_; }
 
  private:
   bool start_as_plant();
-  bool start_as_peer();
+  bool start_as_peer(const std::function<void()>& accepted);
   // Throws NodeError if `a` shows another plant in this session (its own announcement, or a
   // node that names it as its plant).
   void refuse_if_other_plant(const msg::NodeAnnounce& a) const;
