@@ -165,12 +165,13 @@ def test_recording_bad_files(tmp_path, recorded):
         subtask.Recording(str(junk))
     data = (recorded / "run.mcap").read_bytes()
     cut = tmp_path / "cut.mcap"
-    cut.write_bytes(data[: len(data) // 2])
+    cut.write_bytes(data[: len(data) - 100])  # into the summary: every chunk is whole
     with pytest.raises(ValueError):
         subtask.Recording(str(cut))
     rescued = subtask.Recording(str(cut), recover=True)
-    subprocess.run([CLI, "recover", str(cut), str(tmp_path / "rescued.mcap")], capture_output=True)
-    assert not rescued.complete
+    done = subprocess.run([CLI, "recover", str(cut), str(tmp_path / "rescued.mcap")], capture_output=True, text=True)
+    assert done.returncode == 0, done.stderr
+    assert not rescued.complete and sum(rescued.topics.values()) > 0
     assert rescued.topics == subtask.Recording(str(tmp_path / "rescued.mcap")).topics
 
 
