@@ -128,6 +128,26 @@ TEST(UrdfLoader, RefusesATreeThatIsNotAChain) {
   EXPECT_EQ(error_of(kArm, options), "arm.urdf: link 'l1' is not below link 'l2'");
 }
 
+// Found by fuzz_urdf in an hour: urdfdom links a link once per joint that names it as the child,
+// and the walks over such a graph took exponential time (a loop would never end).
+TEST(UrdfLoader, RefusesALinkWithTwoParentsAndALoop) {
+  const std::string second_parent = replace(kArm, "</robot>", R"(<joint name="again" type="fixed">
+    <parent link="base"/><child link="l2"/></joint></robot>)");
+  const std::string message = error_of(second_parent);
+  EXPECT_NE(message.find("link 'l2' is the child of joints '"), std::string::npos) << message;
+  EXPECT_NE(message.find("a URDF is a tree"), std::string::npos) << message;
+  // a and b hang from each other, beside the tree from `base`.
+  const std::string loop = replace(kArm, "</robot>", R"(<link name="a"/><link name="b"/>
+    <joint name="ab" type="fixed"><parent link="a"/><child link="b"/></joint>
+    <joint name="ba" type="fixed"><parent link="b"/><child link="a"/></joint></robot>)");
+  UrdfChainOptions from_a;
+  from_a.base_link = "a";
+  EXPECT_NE(error_of(loop, from_a).find("the links below 'a' form a loop"), std::string::npos) << error_of(loop, from_a);
+  UrdfChainOptions to_b;
+  to_b.tip_link = "b";
+  EXPECT_NE(error_of(loop, to_b).find("link 'b' is not below link 'base'"), std::string::npos) << error_of(loop, to_b);
+}
+
 TEST(UrdfLoader, RefusesJointsItCannotHandle) {
   const std::string prismatic =
       replace(kArm, R"(<joint name="j2" type="revolute">)", R"(<joint name="j2" type="prismatic">)");

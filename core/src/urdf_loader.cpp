@@ -8,6 +8,7 @@
 #include <cstring>
 #include <console_bridge/console.h>
 #include <map>
+#include <set>
 #include <sstream>
 #include <tinyxml2.h>
 #include <urdf_parser/urdf_parser.h>
@@ -119,6 +120,7 @@ class ChainBuilder {
       : urdf_(urdf), source_(std::move(source)) {}
 
   RobotModel build(const UrdfChainOptions& options) {
+    require_tree();
     const std::string base = options.base_link.empty() ? root_name() : options.base_link;
     const std::string tip = options.tip_link.empty() ? single_leaf(base) : options.tip_link;
     require_link(base, "base");
@@ -192,14 +194,32 @@ class ChainBuilder {
     if (!urdf_.getLink(name)) fail(std::string("unknown ") + role + " link '" + name + "'");
   }
 
+  // urdfdom links a link into the tree once for every joint that names it as the child: a link
+  // with two parents makes a graph that the walks below would visit exponentially often, and a
+  // loop one they would never leave. One parent each, and every walk stays within the links.
+  void require_tree() const {
+    std::map<std::string, std::string> parent_joint;  // by child link
+    for (const auto& [name, joint] : urdf_.joints_) {
+      const auto [first, added] = parent_joint.emplace(joint->child_link_name, name);
+      if (!added) {
+        fail("link '" + joint->child_link_name + "' is the child of joints '" + first->second + "' and '" + name +
+             "': a URDF is a tree");
+      }
+    }
+  }
+
   // The only leaf below `base`; several leaves need an explicit tip.
   std::string single_leaf(const std::string& base) const {
     require_link(base, "base");
     std::vector<std::string> leaves;
+    std::set<std::string> seen;
     std::vector<urdf::LinkConstSharedPtr> stack{urdf_.getLink(base)};
     while (!stack.empty()) {
       const urdf::LinkConstSharedPtr link = stack.back();
       stack.pop_back();
+      if (!seen.insert(link->name).second) {
+        fail("the links below '" + base + "' form a loop through '" + link->name + "'");
+      }
       if (link->child_links.empty()) leaves.push_back(link->name);
       for (const auto& child : link->child_links) stack.push_back(child);
     }
@@ -217,7 +237,9 @@ class ChainBuilder {
     std::vector<const urdf::Joint*> joints;
     for (urdf::LinkConstSharedPtr link = urdf_.getLink(tip); link->name != base;) {
       const urdf::JointSharedPtr parent_joint = link->parent_joint;
-      if (!parent_joint) fail("link '" + tip + "' is not below link '" + base + "'");
+      if (!parent_joint || joints.size() >= urdf_.links_.size()) {  // no parent, or a loop
+        fail("link '" + tip + "' is not below link '" + base + "'");
+      }
       joints.push_back(parent_joint.get());
       link = urdf_.getLink(parent_joint->parent_link_name);
     }
