@@ -207,7 +207,7 @@ endforeach()
 # each in its own DDS domain.
 if(TARGET subtask_python)
   set(python_domain 60)
-  foreach(part core runs nodes)
+  foreach(part core runs nodes docs)
     add_test(NAME python_${part} COMMAND ${SUBTASK_PYTHON} -m pytest -q -p no:cacheprovider
       ${CMAKE_CURRENT_SOURCE_DIR}/python/test_${part}.py)
     set_tests_properties(python_${part} PROPERTIES TIMEOUT 900 ENVIRONMENT
