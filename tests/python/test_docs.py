@@ -1,5 +1,6 @@
-"""The figures docs/results.md states are what the runs give: each table row's run, every number
-as the table rounds it (a table whose numbers drift from the code fails here)."""
+"""The figures the docs' result tables state are what the runs give: each row's run, every number
+as the table rounds it (a table whose numbers drift from the code fails here). docs/results.md
+whole, and the null-space laws' table of docs/controller.md."""
 import os
 import re
 
@@ -12,10 +13,10 @@ RESULTS = os.path.join(SOURCE, "docs", "results.md")
 CONFIGS = os.path.join(SOURCE, "configs")
 
 
-def tables():
-    """Every table of the page: (its header cells, its rows of cells)."""
+def tables(page=RESULTS):
+    """Every table of `page`: (its header cells, its rows of cells)."""
     found, rows = [], []
-    for line in open(RESULTS).read().split("\n") + [""]:
+    for line in open(page).read().split("\n") + [""]:
         if line.startswith("|"):
             rows.append([c.strip() for c in re.split(r"(?<!\\)\|", line.strip())[1:-1]])
         elif rows:
@@ -101,3 +102,19 @@ def test_a_row_of_docs_results_is_its_run(header, row, sweep_config):
 
 def test_every_table_of_the_page_is_checked():
     assert len(CASES) == 6 + 3 + 4 + 7 + 7
+
+
+LAWS = [t for t in tables(os.path.join(SOURCE, "docs", "controller.md")) if t[0][0] == "dt"]
+
+
+@pytest.mark.parametrize("law", ["paper", "exact"])
+def test_the_null_space_laws_table_is_its_runs(law):
+    # Simulation 2 with N = G + C qd: max |eN_dot| [rad/s] at each dt, per law.
+    (header, rows), = LAWS
+    row = next(r for r in rows if r[0] == law)
+    for column, cell in zip(header[1:], row[1:]):
+        dt = float(column.split()[0]) * 1e-3  # "1 ms"
+        sets = {"controller.coriolis_compensation": True, "plant.dt": dt, "controller.null_space_law": law}
+        value = subtask.simulate(os.path.join(CONFIGS, "paper_sim2.json"), set=sets).summary["max_eN_norm"]
+        assert close(cell, value), f"{law} at dt {column}: the page says {cell}, the run gives {value}"
+
