@@ -223,7 +223,7 @@ endif()
 # A new build folder has no test timings yet (ctest keeps them in Testing/Temporary): the longest
 # cases start first, so that none of them runs alone at the end. Rough seconds on two cores.
 foreach(case_cost readme_commands:200 dds_plant_memory_flat:120 dds_lockstep_matches_in_process:110
-    python_nodes:85 rust_crates:60 recording_plot_report:50 recording_killed_recorder:45 cmake_package:35)
+    python_nodes:85 python_docs:70 rust_crates:60 recording_plot_report:50 recording_killed_recorder:45 cmake_package:35)
   string(REPLACE ":" ";" case_cost ${case_cost})
   list(GET case_cost 0 case)
   list(GET case_cost 1 cost)
