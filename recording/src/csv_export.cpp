@@ -21,6 +21,11 @@ ChannelTypes::ChannelTypes(const McapContents& file) {
   }
 }
 
+bool is_frame_transforms(const McapContents& file, std::uint16_t channel_id) {
+  const auto schema = file.schemas.find(file.channels.at(channel_id).schema_id);
+  return schema != file.schemas.end() && schema->second.name == kFrameTransformsSchema;
+}
+
 const IdlStruct* ChannelTypes::of(std::uint16_t channel_id) const {
   const auto it = channels_.find(channel_id);
   return it == channels_.end() ? nullptr : it->second;
@@ -31,11 +36,6 @@ namespace {
 std::string csv_path(const std::string& dir, std::string topic) {
   std::replace(topic.begin(), topic.end(), '/', '_');
   return dir + "/" + topic + ".csv";
-}
-
-bool is_frame_transforms(const McapContents& file, std::uint16_t channel_id) {
-  const auto schema = file.schemas.find(file.channels.at(channel_id).schema_id);
-  return schema != file.schemas.end() && schema->second.name == kFrameTransformsSchema;
 }
 
 // One row per transform: the message's times, its index in the message, then the transform.

@@ -11,16 +11,11 @@
 namespace subtask::recording {
 namespace {
 
-bool is_frame_transforms(const McapContents& file, const McapChannel& channel) {
-  const auto schema = file.schemas.find(channel.schema_id);
-  return schema != file.schemas.end() && schema->second.name == kFrameTransformsSchema;
-}
-
 // Decodes `m` as export_csv does; DecodeError if it does not.
 void decode(const McapContents& file, const ChannelTypes& types, const McapMessage& m) {
   if (const IdlStruct* type = types.of(m.channel_id)) {
     decode_cdr(*type, m.data);
-  } else if (is_frame_transforms(file, file.channels.at(m.channel_id))) {
+  } else if (is_frame_transforms(file, m.channel_id)) {
     decode_frame_transforms(m.data);
   } else {
     throw DecodeError("channel " + file.channels.at(m.channel_id).topic + " has no decodable schema");

@@ -25,6 +25,9 @@ class ChannelTypes {
   std::map<std::uint16_t, const IdlStruct*> channels_;
 };
 
+// Whether channel `channel_id` carries foxglove::FrameTransforms (frame_transforms.hpp).
+bool is_frame_transforms(const McapContents& file, std::uint16_t channel_id);
+
 // Throws DecodeError for a message it cannot decode, std::runtime_error for I/O.
 void export_csv(const McapContents& file, const std::string& dir);
 
