@@ -108,11 +108,11 @@ Handshake::Handshake(Participant& participant, const runtime::RunConfig& config,
   }
 }
 
-bool Handshake::start(const std::function<void()>& accepted) {
+bool Handshake::start(const std::function<void()>& on_accepted) {
   msg::NodeAnnounce a = announcement(config_, role_, name_);
   if (!announce_.write(a)) throw NodeError("could not publish its announcement");
   if (role_ == Role::recorder) return true;
-  return role_ == Role::plant ? start_as_plant() : start_as_peer(accepted);
+  return role_ == Role::plant ? start_as_plant() : start_as_peer(on_accepted);
 }
 
 void Handshake::refuse_if_other_plant(const msg::NodeAnnounce& a) const {

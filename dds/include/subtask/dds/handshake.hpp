@@ -39,9 +39,9 @@ class Handshake {
   // dds.peer_timeout), checks them and publishes RunStart; the controller and trajectory wait
   // for the plant's RunStart; a recorder returns at once. Throws NodeError for a refused run or a
   // mismatch, PeersNotFound for a timeout; false if a stop was requested. A controller or
-  // trajectory calls `accepted` once the plant has accepted it, before it confirms: the plant
+  // trajectory calls `on_accepted` once the plant has accepted it, before it confirms: the plant
   // steps only after that (the trajectory publishes its first set points there).
-  bool start(const std::function<void()>& accepted = {});
+  bool start(const std::function<void()>& on_accepted = {});
 
   const std::string& node_name() const { return name_; }
 
