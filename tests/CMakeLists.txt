@@ -123,6 +123,14 @@ if(MKDOCS)
   add_test(NAME docs_site COMMAND bash -c "d=$(mktemp -d) && ${MKDOCS} build --strict --quiet -f ${PROJECT_SOURCE_DIR}/mkdocs.yml -d $d/site; code=$?; rm -rf $d; exit $code")
 endif()
 
+# The figures of docs/results.md are this build's (tests/docs_figures_test.sh). Not under the
+# sanitizers: matplotlib's Python would need their runtime preloaded.
+if(NOT SUBTASK_SANITIZE)
+  add_test(NAME docs_figures COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/docs_figures_test.sh
+    ${CMAKE_BINARY_DIR}/bin ${PROJECT_SOURCE_DIR})
+  set_tests_properties(docs_figures PROPERTIES TIMEOUT 600)
+endif()
+
 # The core's answers for the Rust crate's tests (rust/subtask/tests/against_cpp.rs).
 add_executable(subtask_reference c/reference_dump.cpp)
 target_link_libraries(subtask_reference PRIVATE subtask::urdf subtask_warnings)
@@ -223,7 +231,7 @@ endif()
 # A new build folder has no test timings yet (ctest keeps them in Testing/Temporary): the longest
 # cases start first, so that none of them runs alone at the end. Rough seconds on two cores.
 foreach(case_cost readme_commands:200 dds_plant_memory_flat:120 dds_lockstep_matches_in_process:110
-    python_nodes:85 python_docs:70 rust_crates:60 recording_plot_report:50 recording_killed_recorder:45 cmake_package:35)
+    python_nodes:85 python_docs:70 docs_figures:60 rust_crates:60 recording_plot_report:50 recording_killed_recorder:45 cmake_package:35)
   string(REPLACE ":" ";" case_cost ${case_cost})
   list(GET case_cost 0 case)
   list(GET case_cost 1 cost)
