@@ -14,6 +14,7 @@ nav:
       - Replacing a node: replacing-a-node.md
       - Writing a driver: drivers.md
       - Recording and analysis: recording.md
+      - Security: security.md
   - Reference:
       - The topic contract: topics.md
       - Configuration: configuration.md
