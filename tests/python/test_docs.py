@@ -118,3 +118,25 @@ def test_the_null_space_laws_table_is_its_runs(law):
         value = subtask.simulate(os.path.join(CONFIGS, "paper_sim2.json"), set=sets).summary["max_eN_norm"]
         assert close(cell, value), f"{law} at dt {column}: the page says {cell}, the run gives {value}"
 
+
+
+SAFETY = os.path.join(SOURCE, "docs", "safety.md")
+PROBES = [rows for header, rows in tables(SAFETY) if header[0] == "override"]
+
+
+@pytest.mark.parametrize("row", PROBES[0] if PROBES else [], ids=lambda row: row[0])
+def test_a_supervision_probe_of_docs_safety_trips_as_the_page_says(row):
+    sets = {}
+    for item in re.findall(r"`([^`=]+)=([^`]+)`", row[0]):
+        key, text = item
+        try:
+            sets[key] = float(text)
+        except ValueError:
+            sets[key] = text
+    safety = subtask.simulate(os.path.join(CONFIGS, "paper_sim1.json"), set=sets).summary["safety"]
+    assert not safety["ok"] and safety["safe_state"] == "hold", safety
+    assert safety["reason"] == row[1], f"the page says {row[1]!r}, the run gives {safety['reason']!r}"
+
+
+def test_the_supervision_probes_table_is_there():
+    assert len(PROBES) == 1 and len(PROBES[0]) == 3, PROBES
