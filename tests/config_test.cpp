@@ -1,4 +1,5 @@
 // Bad configs are refused with the key's path and what is allowed.
+#include <cmath>
 #include <fstream>
 #include <map>
 #include <sstream>
@@ -245,6 +246,60 @@ TEST(RunConfigKeys, SafetyRelevantRangesAreTheDocumentedOnes) {
     EXPECT_EQ(key.hi, it->second.second) << key.path;
   }
   EXPECT_EQ(found, static_cast<int>(spec.size()));
+}
+
+// Every field read_controller() fills, for comparing two controllers' configs.
+void expect_same_controller(const ControllerConfig& a, const ControllerConfig& b, const std::string& what) {
+  EXPECT_EQ(a.subtask, b.subtask) << what;
+  EXPECT_EQ(a.params.kp, b.params.kp) << what;
+  EXPECT_EQ(a.params.kv, b.params.kv) << what;
+  EXPECT_EQ(a.params.K_N, b.params.K_N) << what;
+  EXPECT_EQ(a.params.coriolis_compensation, b.params.coriolis_compensation) << what;
+  EXPECT_EQ(a.params.null_space_law, b.params.null_space_law) << what;
+  EXPECT_EQ(a.params.task, b.params.task) << what;
+  EXPECT_EQ(a.params.damping.sigma_threshold, b.params.damping.sigma_threshold) << what;
+  EXPECT_EQ(a.params.damping.lambda_max, b.params.damping.lambda_max) << what;
+  EXPECT_EQ(a.gains.manipulability, b.gains.manipulability) << what;
+  EXPECT_EQ(a.gains.joint_limits, b.gains.joint_limits) << what;
+}
+
+// A running controller's gains (the C ABI's subtask_controller_set_gain) are the config's keys:
+// setting each numeric key of "controller" gives what a config with that value reads.
+TEST(RunConfigKeys, EveryControllerGainSetsWhatTheConfigWouldRead) {
+  const RunConfig base = parse_run_config(nlohmann::json::object(), "run.json", test::source_path("configs"));
+  int checked = 0;
+  for (const KeyInfo& key : run_config_keys()) {
+    if (key.path.rfind("controller.", 0) != 0 || !numeric(key)) continue;
+    ++checked;
+    const std::string name = key.path.substr(std::string("controller.").size());
+    const double value = key.lo + 0.37 * std::min(key.hi - key.lo, 10.0);
+    ControllerConfig set = base.controller;
+    const bool subtask_gain = set_controller_gain(set, name, VectorN::Constant(1, value), 7);
+    EXPECT_EQ(subtask_gain, name == "k" || name == "joint_limit_gain") << name;
+    expect_same_controller(set, parse_run_config(config_with(key, value), "run.json", test::source_path("configs")).controller,
+                           key.path);
+    if (key.kind == "per_joint") {
+      VectorN per_joint(7);
+      per_joint << 1, 2, 3, 4, 5, 6, 7;
+      set_controller_gain(set, name, per_joint, 7);
+      nlohmann::json root = nlohmann::json::object();
+      apply_override(root, key.path + "=[1,2,3,4,5,6,7]");
+      expect_same_controller(set, parse_run_config(root, "run.json", test::source_path("configs")).controller, key.path);
+    }
+    EXPECT_THROW(set_controller_gain(set, name, VectorN::Constant(1, key.hi * 2 + 1), 7), ConfigError) << name;
+    EXPECT_THROW(set_controller_gain(set, name, VectorN::Constant(1, std::nan("")), 7), ConfigError) << name;
+    EXPECT_THROW(set_controller_gain(set, name, VectorN::Constant(2, value), 7), ConfigError) << name;
+  }
+  EXPECT_EQ(checked, 7);
+  ControllerConfig c = base.controller;
+  for (const char* not_a_gain : {"subtask", "coriolis_compensation", "null_space_law", "kq"}) {
+    EXPECT_THROW(set_controller_gain(c, not_a_gain, VectorN::Constant(1, 1.0), 7), ConfigError) << not_a_gain;
+  }
+  try {
+    set_controller_gain(c, "kp", VectorN::Constant(1, 2e6), 7);
+  } catch (const ConfigError& e) {
+    EXPECT_STREQ(e.what(), "controller.kp: 2e+06 is outside the allowed range [0, 1e+06]");
+  }
 }
 
 TEST(RunConfigKeys, TheSubtaskKeyAllowsExactlyTheRegistrysSubtasks) {

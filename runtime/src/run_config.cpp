@@ -215,6 +215,30 @@ const KeyInfo& config_key(const std::string& key_path) {
   throw ConfigError(key_path + ": not a config key");
 }
 
+bool set_controller_gain(ControllerConfig& c, const std::string& name, const VectorN& values, int dof) {
+  const KeyInfo& key = config_key("controller." + name);
+  const bool per_joint = key.kind == "per_joint";
+  if (key.kind != "number" && !per_joint) throw ConfigError(key.path + ": not a gain");
+  if (values.size() != 1 && !(per_joint && values.size() == dof)) {
+    throw ConfigError(key.path + ": takes 1 value" + (per_joint ? " or " + std::to_string(dof) : std::string()) +
+                      ", got " + std::to_string(values.size()));
+  }
+  for (const double v : values) key.check(v);
+  // The fields read_controller() fills, by key.
+  if (per_joint) {  // K_N, the only per-joint gain
+    c.params.K_N = values.size() == 1 ? VectorN::Constant(dof, values[0]) : values;
+    return false;
+  }
+  const double v = values[0];
+  if (name == "kp") c.params.kp = v;
+  if (name == "kv") c.params.kv = v;
+  if (name == "sigma_threshold") c.params.damping.sigma_threshold = v;
+  if (name == "lambda_max") c.params.damping.lambda_max = v;
+  if (name == "k") c.gains.manipulability = v;
+  if (name == "joint_limit_gain") c.gains.joint_limits = v;
+  return name == "k" || name == "joint_limit_gain";
+}
+
 RunConfig load_run_config(const std::string& path, const std::vector<std::string>& overrides) {
   std::string text;
   try {

@@ -86,4 +86,11 @@ KeyLog run_config_keys();
 // The key at `key_path` ("controller.kp"); throws ConfigError if the config has none.
 const KeyInfo& config_key(const std::string& key_path);
 
+// Sets the gain `name` of a running controller, a numeric key of the config's "controller"
+// section ("kp", "K_N", "k", "sigma_threshold", ...: docs/configuration.md), to `values`: one
+// value, or for a per-joint key one or `dof` (one sets every joint). Held to the config's range;
+// throws ConfigError naming the key otherwise. Returns true when the gain is the subtask's (it
+// takes effect once the subtask is made again from `c.gains`).
+bool set_controller_gain(ControllerConfig& c, const std::string& name, const VectorN& values, int dof);
+
 }  // namespace subtask::runtime
