@@ -71,7 +71,7 @@ target_link_libraries(cdr_encoder_test PRIVATE subtask::recording subtask::idl)
 # The C ABI (c/): against the core bit for bit; as a C99 program sees it, under AddressSanitizer
 # (nothing leaks); and the C example.
 subtask_test(c_abi_test c/c_abi_test.cpp)
-target_link_libraries(c_abi_test PRIVATE subtask::c subtask::urdf)
+target_link_libraries(c_abi_test PRIVATE subtask::c subtask::urdf subtask::runtime)
 add_executable(c_header_test c/c_header_test.c)
 target_link_libraries(c_header_test PRIVATE subtask::c)
 set_target_properties(c_header_test PROPERTIES C_STANDARD 99 C_STANDARD_REQUIRED ON C_EXTENSIONS OFF)

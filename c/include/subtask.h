@@ -43,6 +43,11 @@ typedef struct subtask_model subtask_model;
 /* Loads the chain from base_link (NULL: the URDF's root) to tip_link (NULL: the single leaf).
  * SUBTASK_E_FILE for a missing or invalid file, with the file and the problem in the message. */
 int subtask_model_load(const char* urdf_path, const char* base_link, const char* tip_link, subtask_model** out);
+/* The model of a run config (docs/configuration.md): its robot section's URDF, chain and tool
+ * offset, the model every node of that run uses. `overrides` are `count` "key=value" strings,
+ * as the programs' --set (NULL when count is 0). SUBTASK_E_FILE names the file and the key of
+ * a config that does not read. */
+int subtask_model_from_config(const char* config_path, const char* const* overrides, int count, subtask_model** out);
 void subtask_model_free(subtask_model* model); /* NULL is fine */
 /* Number of joints n, or SUBTASK_E_ARGUMENT for NULL. */
 int subtask_model_dof(const subtask_model* model);
@@ -102,8 +107,10 @@ typedef struct {
 #define SUBTASK_TASK_POSITION 0
 #define SUBTASK_TASK_POSE 1
 
-/* The paper's values: manipulability, kp = kv = 100, K_N = 100, k = 50, no Coriolis term, the
- * paper's null-space law, the position task. */
+/* The config's defaults: no subtask ("none", as a config without one), the paper's gains
+ * kp = kv = 100, K_N = 100 and k = 50, no Coriolis term, the paper's null-space law, the
+ * position task. The gains these fields lack are the config's defaults too; set them with
+ * subtask_controller_set_gain(), or build from a config. */
 void subtask_controller_params_default(subtask_controller_params* params);
 
 typedef struct {
@@ -122,7 +129,18 @@ typedef struct {
  * an unknown subtask or a gain that is negative or not finite. */
 int subtask_controller_new(const subtask_model* model, const subtask_controller_params* params,
                            subtask_controller** out);
+/* The controller a run config describes, the one controller_node runs: its robot (tool offset
+ * included), task, every gain of its "controller" section and its subtask, with `overrides` as
+ * in subtask_model_from_config(). No DDS. */
+int subtask_controller_from_config(const char* config_path, const char* const* overrides, int count,
+                                   subtask_controller** out);
 void subtask_controller_free(subtask_controller* controller); /* NULL is fine */
+/* Sets a gain by its key in a config's "controller" section, with that key's range
+ * (docs/configuration.md), from the next update: "kp" [1/s^2], "kv" [1/s], "k",
+ * "joint_limit_gain", "sigma_threshold", "lambda_max" take count = 1 value; "K_N" [1/s] 1 (every
+ * joint) or n (one per joint). SUBTASK_E_ARGUMENT names an unknown key, a wrong count or a value
+ * out of range, and leaves every gain as it was. */
+int subtask_controller_set_gain(subtask_controller* controller, const char* name, const double* values, int count);
 /* One control step of a position-task controller: tau [N m] (n values) for q [rad], qd [rad/s]
  * and the desired position x_d [m], velocity xd_d [m/s] and acceleration xdd_d [m/s^2] of E in
  * B. SUBTASK_E_NOT_FINITE (and zero torque) if an input is not finite; SUBTASK_E_ARGUMENT for a

@@ -1,5 +1,9 @@
 #include "boundary.hpp"
 
+#include <vector>
+
+#include "subtask/runtime/run_config.hpp"
+
 namespace subtask::c_abi {
 namespace {
 thread_local std::string last_error;
@@ -11,6 +15,23 @@ int fail(int code, const std::string& message) {
   } catch (...) {  // no memory for the message: the code still says what kind of failure
   }
   return code;
+}
+
+int load_config(const char* function, const char* path, const char* const* overrides, int count,
+                runtime::RunConfig& out) {
+  if (!path) return null_argument(function, "config_path");
+  if (count > 0 && !overrides) return null_argument(function, "overrides");
+  std::vector<std::string> sets;
+  for (int i = 0; i < count; ++i) {
+    if (!overrides[i]) return null_argument(function, "an override");
+    sets.emplace_back(overrides[i]);
+  }
+  try {
+    out = runtime::load_run_config(path, sets);
+  } catch (const std::exception& e) {  // ConfigError, ModelError
+    return fail(SUBTASK_E_FILE, std::string(function) + ": " + e.what());
+  }
+  return SUBTASK_OK;
 }
 
 }  // namespace subtask::c_abi

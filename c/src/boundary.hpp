@@ -10,6 +10,10 @@
 #include "subtask/robot_model.hpp"
 #include "subtask/types.hpp"
 
+namespace subtask::runtime {
+struct RunConfig;
+}  // namespace subtask::runtime
+
 namespace subtask::c_abi {
 
 // Records `message` as the thread's last error; returns `code`.
@@ -45,5 +49,10 @@ int read_values(int n, const double* values, Vector& out, const char* function, 
   if (!out.allFinite()) return fail(SUBTASK_E_NOT_FINITE, std::string(function) + ": " + what + " is not finite");
   return SUBTASK_OK;
 }
+
+// The config at `path` with `count` overrides ("key=value", as --set): SUBTASK_E_ARGUMENT for
+// a NULL, SUBTASK_E_FILE (naming the file and key) for a config that does not read.
+int load_config(const char* function, const char* path, const char* const* overrides, int count,
+                runtime::RunConfig& out);
 
 }  // namespace subtask::c_abi

@@ -9,6 +9,7 @@
 
 using subtask::c_abi::fail;
 using subtask::c_abi::guarded;
+using subtask::c_abi::load_config;
 using subtask::c_abi::null_argument;
 using subtask::c_abi::read_values;
 
@@ -53,7 +54,7 @@ extern "C" {
 void subtask_controller_params_default(subtask_controller_params* params) {
   if (!params) return;
   const subtask::ControllerParams core;
-  *params = subtask_controller_params{"manipulability", core.kp, core.kv, subtask::kPaperNullSpaceGain,
+  *params = subtask_controller_params{"none", core.kp, core.kv, subtask::kPaperNullSpaceGain,
                                       subtask::SubtaskGains{}.manipulability, core.coriolis_compensation ? 1 : 0,
                                       SUBTASK_NULL_SPACE_LAW_PAPER, SUBTASK_TASK_POSITION};
 }
@@ -96,7 +97,45 @@ int subtask_controller_new(const subtask_model* model, const subtask_controller_
   });
 }
 
+int subtask_controller_from_config(const char* config_path, const char* const* overrides, int count,
+                                   subtask_controller** out) {
+  constexpr const char* f = "subtask_controller_from_config";
+  if (!out) return null_argument(f, "out");
+  *out = nullptr;
+  return guarded(f, [&]() -> int {
+    subtask::runtime::RunConfig config;
+    if (const int code = load_config(f, config_path, overrides, count, config); code != SUBTASK_OK) return code;
+    *out = new subtask_controller(config);
+    return SUBTASK_OK;
+  });
+}
+
 void subtask_controller_free(subtask_controller* controller) { delete controller; }
+
+int subtask_controller_set_gain(subtask_controller* controller, const char* name, const double* values, int count) {
+  constexpr const char* f = "subtask_controller_set_gain";
+  if (!controller) return null_argument(f, "controller");
+  if (!name) return null_argument(f, "name");
+  if (!values) return null_argument(f, "values");
+  if (count < 1 || count > SUBTASK_MAX_JOINTS) {
+    return fail(SUBTASK_E_ARGUMENT, std::string(f) + ": count must be 1 or the joints' number, got " + std::to_string(count));
+  }
+  return guarded(f, [&]() -> int {
+    subtask::SubtaskController& core = controller->controller;
+    subtask::runtime::ControllerConfig c{core.subtask().name(), core.params(), controller->gains};
+    bool subtask_gain = false;
+    try {
+      subtask_gain = subtask::runtime::set_controller_gain(c, name, Eigen::Map<const Eigen::VectorXd>(values, count),
+                                                           controller->model.dof);
+    } catch (const subtask::runtime::ConfigError& e) {
+      return fail(SUBTASK_E_ARGUMENT, std::string(f) + ": " + e.what());
+    }
+    core.params() = c.params;
+    controller->gains = c.gains;
+    if (subtask_gain) core.set_subtask(subtask::make_subtask(c.subtask, c.gains));
+    return SUBTASK_OK;
+  });
+}
 
 int subtask_controller_update(subtask_controller* c, const double* q, const double* qd, const double x_d[3],
                               const double xd_d[3], const double xdd_d[3], double* tau,

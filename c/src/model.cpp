@@ -2,10 +2,12 @@
 // its own (fixed-capacity vectors: no allocation after loading).
 #include "boundary.hpp"
 #include "model.hpp"
+#include "subtask/runtime/run_config.hpp"
 #include "subtask/urdf_loader.hpp"
 
 using subtask::c_abi::fail;
 using subtask::c_abi::guarded;
+using subtask::c_abi::load_config;
 using subtask::c_abi::null_argument;
 using subtask::c_abi::read_values;
 
@@ -39,6 +41,18 @@ int subtask_model_load(const char* urdf_path, const char* base_link, const char*
     options.base_link = base_link ? base_link : "";
     options.tip_link = tip_link ? tip_link : "";
     *out = new subtask_model(subtask::load_urdf(urdf_path, options));
+    return SUBTASK_OK;
+  });
+}
+
+int subtask_model_from_config(const char* config_path, const char* const* overrides, int count, subtask_model** out) {
+  constexpr const char* f = "subtask_model_from_config";
+  if (!out) return null_argument(f, "out");
+  *out = nullptr;
+  return guarded(f, [&]() -> int {
+    subtask::runtime::RunConfig config;
+    if (const int code = load_config(f, config_path, overrides, count, config); code != SUBTASK_OK) return code;
+    *out = new subtask_model(std::move(config.model));
     return SUBTASK_OK;
   });
 }

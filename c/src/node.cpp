@@ -37,6 +37,7 @@ struct subtask_node {
 
 using subtask::c_abi::fail;
 using subtask::c_abi::guarded;
+using subtask::c_abi::load_config;
 using subtask::c_abi::null_argument;
 
 namespace {
@@ -91,10 +92,8 @@ extern "C" {
 int subtask_node_open(const char* config_path, const char* session, const char* const* overrides, int count,
                       const char* role, subtask_node** out) {
   constexpr const char* f = "subtask_node_open";
-  if (!config_path) return null_argument(f, "config_path");
   if (!role) return null_argument(f, "role");
   if (!out) return null_argument(f, "out");
-  if (count > 0 && !overrides) return null_argument(f, "overrides");
   *out = nullptr;
   const std::optional<sdds::Role> r = role_named(role);
   if (!r) {
@@ -102,17 +101,8 @@ int subtask_node_open(const char* config_path, const char* session, const char* 
                                         "' (roles: plant_node, controller_node, trajectory_node)");
   }
   return guarded(f, [&]() -> int {
-    std::vector<std::string> sets;
-    for (int i = 0; i < count; ++i) {
-      if (!overrides[i]) return null_argument(f, "an override");
-      sets.emplace_back(overrides[i]);
-    }
     auto node = std::make_unique<subtask_node>();
-    try {
-      node->config = subtask::runtime::load_run_config(config_path, sets);
-    } catch (const std::exception& e) {  // ConfigError, ModelError
-      return fail(SUBTASK_E_FILE, std::string(f) + ": " + e.what());
-    }
+    if (const int code = load_config(f, config_path, overrides, count, node->config); code != SUBTASK_OK) return code;
     if (session) {
       const std::string problem = subtask::runtime::session_problem(session, node->config.dds.ros2);
       if (!problem.empty()) return fail(SUBTASK_E_ARGUMENT, std::string(f) + ": session " + problem);
@@ -195,9 +185,8 @@ int subtask_node_controller(const subtask_node* node, subtask_controller** out) 
   if (!out) return null_argument(f, "out");
   *out = nullptr;
   return guarded(f, [&]() -> int {
-    const subtask::runtime::ControllerConfig& c = node->config.controller;
-    *out = new subtask_controller(node->config.model, c.params, c.gains, subtask::make_subtask(c.subtask, c.gains));
-    return SUBTASK_OK;  // the config reader checked the subtask's name
+    *out = new subtask_controller(node->config);
+    return SUBTASK_OK;
   });
 }
 

@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "subtask.h"
+#include "subtask/runtime/run_config.hpp"
 #include "subtask/subtask_controller.hpp"
 #include "../test_support.hpp"
 
@@ -130,6 +131,104 @@ TEST(CAbi, ControllerEqualsTheCoreBitForBit) {
   }
 }
 
+// Runs `c` and the C++ controller a config describes side by side on seeded states: the same
+// torques and status, bit for bit. Returns how many steps were damped.
+int expect_equal_to_configs(subtask_controller* c, const runtime::RunConfig& config, const std::string& what) {
+  const runtime::ControllerConfig& cc = config.controller;
+  SubtaskController reference(config.model, cc.params, make_subtask(cc.subtask, cc.gains));
+  int damped = 0;
+  for (const auto& [q, qd] : states(100)) {
+    Kinematics kin;
+    update_kinematics(config.model, q, kin);
+    const Vector3 x_d = kin.p_BE + Vector3(0.01, -0.02, 0.005), xd_d(0.1, 0.0, -0.1), xdd_d(0.0, 0.5, 0.0);
+    VectorN tau_ref;
+    ControllerStatus s_ref;
+    EXPECT_TRUE(reference.update(q, qd, TaskSetpoint{x_d, xd_d, xdd_d}, tau_ref, s_ref));
+    std::vector<double> tau(7);
+    subtask_controller_status s;
+    EXPECT_EQ(subtask_controller_update(c, q.data(), qd.data(), x_d.data(), xd_d.data(), xdd_d.data(), tau.data(), &s),
+              SUBTASK_OK);
+    EXPECT_TRUE(equal_row_major(tau_ref, tau)) << what;
+    EXPECT_EQ(s.eN_dot[6], s_ref.eN_dot[6]) << what;
+    damped += s.damped;
+  }
+  return damped;
+}
+
+// Settings the C ABI's params struct cannot hold, each away from its default.
+const std::vector<std::vector<const char*>> kUnusualConfigs{
+    {"controller.subtask=joint_limits", "controller.joint_limit_gain=3", "controller.sigma_threshold=0.3",
+     "controller.lambda_max=0.05", "controller.K_N=[10,20,30,40,50,60,70]", "robot.tool_offset=[0,0,0.12]",
+     "controller.null_space_law=exact"},
+    {"controller.subtask=manipulability", "controller.k=500", "controller.kp=300", "controller.kv=40",
+     "controller.coriolis_compensation=true"}};
+
+TEST(CAbi, AConfigsControllerIsTheOneControllerNodeRunsBitForBit) {
+  const std::string path = test::source_path("configs/paper_sim1.json");
+  for (const auto& sets : kUnusualConfigs) {
+    const runtime::RunConfig config = runtime::load_run_config(path, {sets.begin(), sets.end()});
+    subtask_controller* c = nullptr;
+    ASSERT_EQ(subtask_controller_from_config(path.c_str(), sets.data(), static_cast<int>(sets.size()), &c), SUBTASK_OK)
+        << subtask_last_error();
+    const int damped = expect_equal_to_configs(c, config, sets[0]);
+    subtask_controller_free(c);
+    if (config.controller.params.damping.sigma_threshold == 0.3) {
+      EXPECT_GT(damped, 0);  // the damping is exercised
+    }
+
+    subtask_model* model = nullptr;
+    ASSERT_EQ(subtask_model_from_config(path.c_str(), sets.data(), static_cast<int>(sets.size()), &model), SUBTASK_OK);
+    const VectorN q = states(1)[0].first;
+    Kinematics kin;
+    update_kinematics(config.model, q, kin);
+    std::vector<double> p(3);
+    ASSERT_EQ(subtask_model_ee_position(model, q.data(), p.data()), SUBTASK_OK);
+    EXPECT_TRUE(equal_row_major(kin.p_BE, p));  // the tool offset included
+    subtask_model_free(model);
+  }
+}
+
+TEST(CAbi, SetGainReachesEveryGainOfTheConfig) {
+  const std::string path = test::source_path("configs/paper_sim1.json");
+  const auto& sets = kUnusualConfigs[0];
+  subtask_controller* c = nullptr;
+  const char* tool[] = {"robot.tool_offset=[0,0,0.12]", "controller.null_space_law=exact"};
+  ASSERT_EQ(subtask_controller_from_config(path.c_str(), tool, 2, &c), SUBTASK_OK) << subtask_last_error();
+  const double K_N[7] = {10, 20, 30, 40, 50, 60, 70}, three = 3, threshold = 0.3, lambda = 0.05;
+  EXPECT_EQ(subtask_controller_set_gain(c, "joint_limit_gain", &three, 1), SUBTASK_OK) << subtask_last_error();
+  EXPECT_EQ(subtask_controller_set_gain(c, "sigma_threshold", &threshold, 1), SUBTASK_OK);
+  EXPECT_EQ(subtask_controller_set_gain(c, "lambda_max", &lambda, 1), SUBTASK_OK);
+  EXPECT_EQ(subtask_controller_set_gain(c, "K_N", K_N, 7), SUBTASK_OK);
+  EXPECT_EQ(subtask_controller_set_subtask(c, "joint_limits"), SUBTASK_OK);
+  expect_equal_to_configs(c, runtime::load_run_config(path, {sets.begin(), sets.end()}), "set one by one");
+
+  // Refused, naming the key and the range, and nothing changes.
+  const double big = 2e6, two[2] = {1, 2}, nan = std::nan("");
+  EXPECT_EQ(subtask_controller_set_gain(c, "kp", &big, 1), SUBTASK_E_ARGUMENT);
+  EXPECT_STREQ(subtask_last_error(), "subtask_controller_set_gain: controller.kp: 2e+06 is outside the allowed range [0, 1e+06]");
+  EXPECT_EQ(subtask_controller_set_gain(c, "K_N", &nan, 1), SUBTASK_E_ARGUMENT);
+  EXPECT_EQ(subtask_controller_set_gain(c, "kv", two, 2), SUBTASK_E_ARGUMENT);
+  EXPECT_STREQ(subtask_last_error(), "subtask_controller_set_gain: controller.kv: takes 1 value, got 2");
+  EXPECT_EQ(subtask_controller_set_gain(c, "K_N", two, 2), SUBTASK_E_ARGUMENT);
+  EXPECT_EQ(subtask_controller_set_gain(c, "kq", &three, 1), SUBTASK_E_ARGUMENT);
+  EXPECT_STREQ(subtask_last_error(), "subtask_controller_set_gain: controller.kq: not a config key");
+  EXPECT_EQ(subtask_controller_set_gain(c, "subtask", &three, 1), SUBTASK_E_ARGUMENT);
+  EXPECT_EQ(subtask_controller_set_gain(c, "kp", nullptr, 1), SUBTASK_E_ARGUMENT);
+  EXPECT_EQ(subtask_controller_set_gain(c, "kp", &three, 0), SUBTASK_E_ARGUMENT);
+  expect_equal_to_configs(c, runtime::load_run_config(path, {sets.begin(), sets.end()}), "after the refusals");
+  subtask_controller_free(c);
+
+  subtask_controller* none = reinterpret_cast<subtask_controller*>(1);
+  EXPECT_EQ(subtask_controller_from_config("/nonexistent/run.json", nullptr, 0, &none), SUBTASK_E_FILE);
+  EXPECT_EQ(none, nullptr);
+  EXPECT_NE(std::string(subtask_last_error()).find("/nonexistent/run.json"), std::string::npos) << subtask_last_error();
+  const char* bad[] = {"controller.kp=-1"};
+  EXPECT_EQ(subtask_controller_from_config(path.c_str(), bad, 1, &none), SUBTASK_E_FILE);
+  EXPECT_NE(std::string(subtask_last_error()).find("controller.kp"), std::string::npos) << subtask_last_error();
+  EXPECT_EQ(subtask_controller_from_config(path.c_str(), nullptr, 1, &none), SUBTASK_E_ARGUMENT);
+  EXPECT_EQ(subtask_controller_from_config(nullptr, nullptr, 0, &none), SUBTASK_E_ARGUMENT);
+}
+
 // The pose task through subtask_controller_update_setpoint(): the C++ controller's torques and
 // errors, bit for bit; a position-task controller takes the same struct's position rows.
 TEST(CAbi, PoseTaskControllerEqualsTheCore) {
@@ -139,6 +238,7 @@ TEST(CAbi, PoseTaskControllerEqualsTheCore) {
     subtask_controller_params_default(&params);
     EXPECT_EQ(params.task, SUBTASK_TASK_POSITION);
     params.task = task;
+    params.subtask = "manipulability";
     subtask_controller* c = nullptr;
     ASSERT_EQ(subtask_controller_new(h.model, &params, &c), SUBTASK_OK) << subtask_last_error();
     ControllerParams core;
@@ -225,7 +325,7 @@ TEST(CAbi, ErrorsComeBackAsCodesWithMessages) {
 
   subtask_controller_params params;
   subtask_controller_params_default(&params);
-  EXPECT_STREQ(params.subtask, "manipulability");
+  EXPECT_STREQ(params.subtask, "none");  // the config's default
   EXPECT_EQ(params.kp, 100.0);
   EXPECT_EQ(params.K_N, 100.0);
   EXPECT_EQ(params.k, 50.0);

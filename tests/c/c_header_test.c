@@ -64,6 +64,26 @@ static void node_checks(const char* config, const char* domain) {
   subtask_node_close(NULL);
 }
 
+/* A config's model and controller, and a gain set by its key. */
+static void config_checks(const char* config) {
+  const char* sets[] = {"robot.tool_offset=[0,0,0.1]", "controller.subtask=joint_limits"};
+  const double K_N[7] = {1, 2, 3, 4, 5, 6, 7}, big = 1e7;
+  double q[SUBTASK_MAX_JOINTS] = {0.0}, qd[SUBTASK_MAX_JOINTS] = {0.0}, p[3], zero[3] = {0.0, 0.0, 0.0};
+  double tau[SUBTASK_MAX_JOINTS];
+  subtask_model* model = NULL;
+  subtask_controller* controller = NULL;
+  EXPECT(subtask_model_from_config(config, sets, 2, &model) == SUBTASK_OK);
+  EXPECT(subtask_model_ee_position(model, q, p) == SUBTASK_OK && fabs(p[2] - (0.9734 + 0.1)) < 1e-4);
+  EXPECT(subtask_controller_from_config(config, sets, 2, &controller) == SUBTASK_OK);
+  EXPECT(subtask_controller_set_gain(controller, "K_N", K_N, subtask_model_dof(model)) == SUBTASK_OK);
+  EXPECT(subtask_controller_set_gain(controller, "kp", &big, 1) == SUBTASK_E_ARGUMENT);
+  EXPECT(strstr(subtask_last_error(), "controller.kp") != NULL);
+  EXPECT(subtask_controller_update(controller, q, qd, p, zero, zero, tau, NULL) == SUBTASK_OK);
+  subtask_controller_free(controller);
+  subtask_model_free(model);
+  EXPECT(subtask_controller_from_config(config, NULL, 1, &controller) == SUBTASK_E_ARGUMENT && controller == NULL);
+}
+
 int main(int argc, char** argv) {
   subtask_model* model = NULL;
   subtask_controller* controller = NULL;
@@ -109,6 +129,7 @@ int main(int argc, char** argv) {
   EXPECT(subtask_controller_set_subtask(controller, "none") == SUBTASK_OK);
   EXPECT(subtask_controller_update(controller, q, qd, p, zero, zero, tau, NULL) == SUBTASK_OK);
   subtask_controller_free(controller);
+  config_checks(argv[2]);
   node_checks(argv[2], argv[3]);
   if (failures == 0) printf("c_header_test: all checks passed\n");
   return failures == 0 ? 0 : 1;

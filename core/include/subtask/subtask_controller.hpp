@@ -79,6 +79,7 @@ class SubtaskController {
 
   // Takes effect at the next update(); the caller owns the allocation (not the hot path).
   void set_subtask(std::unique_ptr<Subtask> subtask) { subtask_ = std::move(subtask); }
+  const Subtask& subtask() const { return *subtask_; }
   ControllerParams& params() { return params_; }
 
  private:
