@@ -135,6 +135,10 @@ int subtask_controller_new(const subtask_model* model, const subtask_controller_
 int subtask_controller_from_config(const char* config_path, const char* const* overrides, int count,
                                    subtask_controller** out);
 void subtask_controller_free(subtask_controller* controller); /* NULL is fine */
+/* The number of joints n of the controller's model. */
+int subtask_controller_dof(const subtask_controller* controller);
+/* The subtask in force, by name; valid until the next call on `controller` (NULL for NULL). */
+const char* subtask_controller_subtask(subtask_controller* controller);
 /* Sets a gain by its key in a config's "controller" section, with that key's range
  * (docs/configuration.md), from the next update: "kp" [1/s^2], "kv" [1/s], "k",
  * "joint_limit_gain", "sigma_threshold", "lambda_max" take count = 1 value; "K_N" [1/s] 1 (every

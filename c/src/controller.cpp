@@ -112,6 +112,20 @@ int subtask_controller_from_config(const char* config_path, const char* const* o
 
 void subtask_controller_free(subtask_controller* controller) { delete controller; }
 
+int subtask_controller_dof(const subtask_controller* controller) {
+  return controller ? controller->model.dof : null_argument("subtask_controller_dof", "controller");
+}
+
+const char* subtask_controller_subtask(subtask_controller* controller) {
+  if (!controller) return nullptr;
+  try {
+    controller->subtask_name = controller->controller.subtask().name();
+  } catch (...) {  // no memory for the copy
+    return nullptr;
+  }
+  return controller->subtask_name.c_str();
+}
+
 int subtask_controller_set_gain(subtask_controller* controller, const char* name, const double* values, int count) {
   constexpr const char* f = "subtask_controller_set_gain";
   if (!controller) return null_argument(f, "controller");

@@ -26,4 +26,5 @@ struct subtask_controller {
   subtask::VectorN q, qd, tau;
   subtask::TaskSetpoint setpoint;
   subtask::ControllerStatus status;
+  std::string subtask_name;  // what subtask_controller_subtask() returned last
 };

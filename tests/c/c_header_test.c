@@ -75,6 +75,7 @@ static void config_checks(const char* config) {
   EXPECT(subtask_model_from_config(config, sets, 2, &model) == SUBTASK_OK);
   EXPECT(subtask_model_ee_position(model, q, p) == SUBTASK_OK && fabs(p[2] - (0.9734 + 0.1)) < 1e-4);
   EXPECT(subtask_controller_from_config(config, sets, 2, &controller) == SUBTASK_OK);
+  EXPECT(subtask_controller_dof(controller) == 7 && strcmp(subtask_controller_subtask(controller), "joint_limits") == 0);
   EXPECT(subtask_controller_set_gain(controller, "K_N", K_N, subtask_model_dof(model)) == SUBTASK_OK);
   EXPECT(subtask_controller_set_gain(controller, "kp", &big, 1) == SUBTASK_E_ARGUMENT);
   EXPECT(strstr(subtask_last_error(), "controller.kp") != NULL);
