@@ -133,7 +133,7 @@ endif()
 
 # The core's answers for the Rust crate's tests (rust/subtask/tests/against_cpp.rs).
 add_executable(subtask_reference c/reference_dump.cpp)
-target_link_libraries(subtask_reference PRIVATE subtask::urdf subtask_warnings)
+target_link_libraries(subtask_reference PRIVATE subtask::urdf subtask::runtime subtask_warnings)
 target_compile_definitions(subtask_reference PRIVATE SUBTASK_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 # The Rust crates (rust/) with Debian's cargo and rustc, offline, against this build.
 if(EXISTS /usr/bin/cargo AND EXISTS /usr/bin/rustc AND EXISTS /usr/bin/rustdoc)

@@ -6,12 +6,16 @@
 //   SUBTASK/exact ...                                        (the same with the exact law)
 //   pose q[n] qd[n] x_d[3] xd_d[6] xdd_d[6] R_d[4: w x y z] tau[n] e[6]
 //                                                            (100 states, manipulability)
+//   config q[n] qd[n] x_d[3] xd_d[3] xdd_d[3] tau[n]          (100 states, the controller of
+//                                                            configs/paper_sim1.json with kSets)
 // usage: subtask_reference URDF
 #include <cinttypes>
 #include <cstdio>
 #include <cstring>
 #include <string>
+#include <vector>
 
+#include "subtask/runtime/run_config.hpp"
 #include "subtask/subtask_controller.hpp"
 #include "subtask/urdf_loader.hpp"
 #include "../test_support.hpp"
@@ -32,6 +36,30 @@ template <typename Matrix>
 void put_row_major(const Matrix& m) {
   for (int r = 0; r < m.rows(); ++r) {
     for (int c = 0; c < m.cols(); ++c) put(&m.coeffRef(r, c), 1);
+  }
+}
+
+// The settings a config's controller has beyond subtask_controller_params (the Rust test builds
+// its controller with the same).
+const std::vector<std::string> kSets{"controller.subtask=joint_limits", "controller.joint_limit_gain=3",
+                                     "controller.sigma_threshold=0.3",  "controller.lambda_max=0.05",
+                                     "controller.K_N=[10,20,30,40,50,60,70]", "robot.tool_offset=[0,0,0.12]"};
+
+// One "TAG q qd x_d xd_d xdd_d tau" line per state of `random`.
+void put_position_task(const char* tag, SubtaskController& controller, const RobotModel& model, test::RandomStates& random) {
+  Kinematics kin;
+  for (int s = 0; s < 100; ++s) {
+    const VectorN q = random.q(), qd = random.qd();
+    update_kinematics(model, q, kin);
+    const Vector3 x_d = kin.p_BE + 0.01 * Vector3(qd[0], qd[1], qd[2]), xd_d(0.1, -0.05, 0.02), xdd_d(0.0, 0.3, -0.2);
+    VectorN tau;
+    ControllerStatus status;
+    controller.update(q, qd, TaskSetpoint{x_d, xd_d, xdd_d}, tau, status);
+    std::printf("%s", tag);
+    for (const auto* v : {&q, &qd}) put(v->data(), v->size());
+    for (const auto* v : {&x_d, &xd_d, &xdd_d}) put(v->data(), 3);
+    put(tau.data(), tau.size());
+    std::printf("\n");
   }
 }
 
@@ -65,19 +93,7 @@ int main(int argc, char** argv) {
     const std::size_t slash = name.find('/');
     if (slash != std::string::npos) params.null_space_law = NullSpaceLaw::exact;
     SubtaskController controller(model, params, make_subtask(name.substr(0, slash), SubtaskGains{}));
-    for (int s = 0; s < 100; ++s) {
-      const VectorN q = random.q(), qd = random.qd();
-      update_kinematics(model, q, kin);
-      const Vector3 x_d = kin.p_BE + 0.01 * Vector3(qd[0], qd[1], qd[2]), xd_d(0.1, -0.05, 0.02), xdd_d(0.0, 0.3, -0.2);
-      VectorN tau;
-      ControllerStatus status;
-      controller.update(q, qd, TaskSetpoint{x_d, xd_d, xdd_d}, tau, status);
-      std::printf("%s", name.c_str());
-      for (const auto* v : {&q, &qd}) put(v->data(), v->size());
-      for (const auto* v : {&x_d, &xd_d, &xdd_d}) put(v->data(), 3);
-      put(tau.data(), tau.size());
-      std::printf("\n");
-    }
+    put_position_task(name.c_str(), controller, model, random);
   }
   ControllerParams pose;
   pose.task = Task::pose;
@@ -103,5 +119,9 @@ int main(int argc, char** argv) {
     put(status.e.data(), 6);
     std::printf("\n");
   }
+  const runtime::RunConfig config = runtime::load_run_config(SUBTASK_SOURCE_DIR "/configs/paper_sim1.json", kSets);
+  const runtime::ControllerConfig& c = config.controller;
+  SubtaskController from_config(config.model, c.params, make_subtask(c.subtask, c.gains));
+  put_position_task("config", from_config, config.model, random);
   return 0;
 }

@@ -148,7 +148,28 @@ extern "C" {
     ) -> c_int;
     pub fn subtask_model_manipulability(model: *mut subtask_model, q: *const c_double, w: *mut c_double) -> c_int;
 
+    pub fn subtask_model_from_config(
+        config_path: *const c_char,
+        overrides: *const *const c_char,
+        count: c_int,
+        out: *mut *mut subtask_model,
+    ) -> c_int;
+
     pub fn subtask_controller_params_default(params: *mut subtask_controller_params);
+    pub fn subtask_controller_from_config(
+        config_path: *const c_char,
+        overrides: *const *const c_char,
+        count: c_int,
+        out: *mut *mut subtask_controller,
+    ) -> c_int;
+    pub fn subtask_controller_dof(controller: *const subtask_controller) -> c_int;
+    pub fn subtask_controller_subtask(controller: *mut subtask_controller) -> *const c_char;
+    pub fn subtask_controller_set_gain(
+        controller: *mut subtask_controller,
+        name: *const c_char,
+        values: *const c_double,
+        count: c_int,
+    ) -> c_int;
     pub fn subtask_controller_new(
         model: *const subtask_model,
         params: *const subtask_controller_params,

@@ -6,9 +6,12 @@ use std::ptr;
 use crate::error::{check, Error};
 use crate::model::Model;
 use crate::setpoint::TaskSetpoint;
+use crate::strings::{c_string, Overrides};
 use subtask_sys as sys;
 
-/// The controller's gains and subtask; `Default` gives the paper's values.
+/// The controller's common gains and its subtask; `Default` gives a config's defaults (no
+/// subtask, the paper's gains). `Controller::set_gain` and `Controller::from_config` reach the
+/// rest.
 #[derive(Clone, Debug, PartialEq)]
 pub struct ControllerParams {
     /// "none", "min_motion", "manipulability" or "joint_limits".
@@ -154,7 +157,7 @@ unsafe impl Send for Controller {}
 impl Controller {
     /// `ErrorKind::Argument` for an unknown subtask or a gain that is negative or not finite.
     pub fn new(model: &Model, params: &ControllerParams) -> Result<Controller, Error> {
-        let name = CString::new(params.subtask.as_str()).map_err(|_| Error::argument("the subtask name holds a NUL byte".into()))?;
+        let name = c_string(&params.subtask, "the subtask name")?;
         let p = sys::subtask_controller_params {
             subtask: name.as_ptr(),
             kp: params.kp,
@@ -171,10 +174,44 @@ impl Controller {
         Ok(Controller { raw, dof: model.dof(), subtask: name, status: empty_status() })
     }
 
+    /// The controller a run config describes, the one controller_node runs: its robot (tool
+    /// offset included), task, every gain of its "controller" section and its subtask;
+    /// `overrides` as --set ("key.path=value"). No DDS. `ErrorKind::File` names the file and key
+    /// of a config that does not read.
+    pub fn from_config(config: &str, overrides: &[String]) -> Result<Controller, Error> {
+        let config = c_string(config, "config")?;
+        let sets = Overrides::new(overrides)?;
+        let mut raw = ptr::null_mut();
+        // SAFETY: a C string and an array of `count` of them that outlive the call, an out pointer.
+        check(unsafe { sys::subtask_controller_from_config(config.as_ptr(), sets.as_ptr(), sets.count(), &mut raw) })?;
+        // SAFETY: a handle the call just made; the name is copied at once.
+        let (dof, subtask) = unsafe {
+            let name = std::ffi::CStr::from_ptr(sys::subtask_controller_subtask(raw));
+            (sys::subtask_controller_dof(raw) as usize, name.to_string_lossy().into_owned())
+        };
+        Ok(Controller::from_raw(raw, dof, &subtask))
+    }
+
+    /// Sets a gain by its key in a config's "controller" section, within that key's range
+    /// (docs/configuration.md), from the next update: "kp" [1/s^2], "kv" [1/s], "k",
+    /// "joint_limit_gain", "sigma_threshold", "lambda_max" take one value; "K_N" [1/s] one (every
+    /// joint) or n. `ErrorKind::Argument` names an unknown key, a wrong count or a value out of
+    /// range, and every gain stays as it was.
+    pub fn set_gain(&mut self, name: &str, values: &[f64]) -> Result<(), Error> {
+        let name = c_string(name, "the gain's name")?;
+        // SAFETY: a live handle, a C string, `values.len()` values.
+        check(unsafe { sys::subtask_controller_set_gain(self.raw, name.as_ptr(), values.as_ptr(), values.len() as i32) })
+    }
+
     /// Takes a handle the C ABI made (subtask_node_controller()).
     pub(crate) fn from_raw(raw: *mut sys::subtask_controller, dof: usize, subtask: &str) -> Controller {
         let subtask = CString::new(subtask).unwrap_or_default();
         Controller { raw, dof, subtask, status: empty_status() }
+    }
+
+    /// Number of joints n of the controller's model.
+    pub fn dof(&self) -> usize {
+        self.dof
     }
 
     /// The subtask in force, by name.
@@ -275,7 +312,7 @@ impl Controller {
 
     /// Switches the subtask from the next update.
     pub fn set_subtask(&mut self, name: &str) -> Result<(), Error> {
-        let name = CString::new(name).map_err(|_| Error::argument("the subtask name holds a NUL byte".into()))?;
+        let name = c_string(name, "the subtask name")?;
         // SAFETY: a live handle and a C string.
         check(unsafe { sys::subtask_controller_set_subtask(self.raw, name.as_ptr()) })?;
         self.subtask = name;

@@ -22,6 +22,7 @@ mod error;
 mod model;
 mod node;
 mod setpoint;
+mod strings;
 
 pub use controller::{Controller, ControllerParams, NullSpaceLaw, Status, Task};
 pub use device::{run_plant_node, Device};

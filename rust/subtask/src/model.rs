@@ -1,8 +1,9 @@
 //! A serial chain of revolute joints from URDF, with the core's kinematics and dynamics.
-use std::ffi::{CStr, CString};
+use std::ffi::CStr;
 use std::ptr;
 
 use crate::error::{check, Error};
+use crate::strings::{c_string, Overrides};
 use subtask_sys as sys;
 
 /// A URDF chain (`robots/lwa4d.urdf`, `robots/panda.urdf`, or any serial one). Queries take joint positions q [rad] of
@@ -14,10 +15,6 @@ pub struct Model {
 
 // SAFETY: a model handle may move between threads; it is used by one at a time (&mut).
 unsafe impl Send for Model {}
-
-fn c_string(s: &str, what: &str) -> Result<CString, Error> {
-    CString::new(s).map_err(|_| Error::argument(format!("{} holds a NUL byte", what)))
-}
 
 impl Model {
     /// Loads the chain from `base_link` (None: the URDF's root) to `tip_link` (None: the single
@@ -37,6 +34,20 @@ impl Model {
             )
         })?;
         // SAFETY: a handle the load just made.
+        let dof = unsafe { sys::subtask_model_dof(raw) } as usize;
+        Ok(Model { raw, dof })
+    }
+
+    /// The model of a run config (docs/configuration.md): its robot section's URDF, chain and
+    /// tool offset, the model every node of that run uses; `overrides` as --set
+    /// ("key.path=value"). `ErrorKind::File` names the file and key of a config that does not read.
+    pub fn from_config(config: &str, overrides: &[String]) -> Result<Model, Error> {
+        let config = c_string(config, "config")?;
+        let sets = Overrides::new(overrides)?;
+        let mut raw = ptr::null_mut();
+        // SAFETY: a C string and an array of `count` of them that outlive the call, an out pointer.
+        check(unsafe { sys::subtask_model_from_config(config.as_ptr(), sets.as_ptr(), sets.count(), &mut raw) })?;
+        // SAFETY: a handle the call just made.
         let dof = unsafe { sys::subtask_model_dof(raw) } as usize;
         Ok(Model { raw, dof })
     }

@@ -1,12 +1,13 @@
 //! A run's DDS topics for a node written in Rust, through the C++ nodes' own DDS layer: the
 //! same transports, QoS, session and start handshake, so a Rust node can take any role.
-use std::ffi::{CStr, CString};
+use std::ffi::CStr;
 use std::ptr;
 use std::time::Duration;
 
 use crate::controller::{Controller, Task};
 use crate::error::{check, Error};
 use crate::setpoint::TaskSetpoint;
+use crate::strings::{c_string, Overrides};
 use subtask_sys as sys;
 
 /// What the run's config says.
@@ -55,27 +56,22 @@ pub struct Node {
 // SAFETY: a node handle may move between threads; it is used by one at a time (&mut).
 unsafe impl Send for Node {}
 
-fn c_string(s: &str) -> Result<CString, Error> {
-    CString::new(s).map_err(|_| Error::argument(format!("'{}' holds a NUL byte", s)))
-}
-
 impl Node {
     /// `config`: a run config (JSON); `session`: the run's (None: the config's); `overrides`:
     /// "key.path=value" as --set.
     pub fn open(config: &str, session: Option<&str>, overrides: &[String], role: &str) -> Result<Node, Error> {
-        let config = c_string(config)?;
-        let session = session.map(c_string).transpose()?;
-        let sets = overrides.iter().map(|s| c_string(s)).collect::<Result<Vec<_>, _>>()?;
-        let set_ptrs: Vec<_> = sets.iter().map(|s| s.as_ptr()).collect();
-        let role = c_string(role)?;
+        let config = c_string(config, "config")?;
+        let session = session.map(|s| c_string(s, "session")).transpose()?;
+        let sets = Overrides::new(overrides)?;
+        let role = c_string(role, "role")?;
         let mut raw = ptr::null_mut();
         // SAFETY: C strings that outlive the call, an array of `count` of them, an out pointer.
         check(unsafe {
             sys::subtask_node_open(
                 config.as_ptr(),
                 session.as_ref().map_or(ptr::null(), |s| s.as_ptr()),
-                set_ptrs.as_ptr(),
-                set_ptrs.len() as i32,
+                sets.as_ptr(),
+                sets.count(),
                 role.as_ptr(),
                 &mut raw,
             )

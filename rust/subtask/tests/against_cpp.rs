@@ -89,11 +89,65 @@ fn controller_gives_the_cpp_torques_bit_for_bit() {
     }
 }
 
+fn config() -> String {
+    PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("../../configs/paper_sim1.json").to_string_lossy().into_owned()
+}
+
+/// The settings of the reference's "config" lines (kSets in tests/c/reference_dump.cpp).
+const SETS: [&str; 6] = [
+    "controller.subtask=joint_limits",
+    "controller.joint_limit_gain=3",
+    "controller.sigma_threshold=0.3",
+    "controller.lambda_max=0.05",
+    "controller.K_N=[10,20,30,40,50,60,70]",
+    "robot.tool_offset=[0,0,0.12]",
+];
+
+/// `controller`'s torques on the reference's "config" states, bit for bit.
+fn expect_configs_torques(controller: &mut Controller, what: &str) {
+    let n = controller.dof();
+    let mut checked = 0;
+    for (_, v) in reference().iter().filter(|(tag, _)| tag == "config") {
+        let vec3 = |at: usize| [v[at], v[at + 1], v[at + 2]];
+        let (tau, _) = controller.update(&v[..n], &v[n..2 * n], &vec3(2 * n), &vec3(2 * n + 3), &vec3(2 * n + 6)).unwrap();
+        assert!(same_bits(&tau, &v[2 * n + 9..]), "{} state {}: {:?} vs {:?}", what, checked, tau, &v[2 * n + 9..]);
+        checked += 1;
+    }
+    assert_eq!(checked, 100, "{}", what);
+}
+
+#[test]
+fn a_configs_controller_gives_the_cpp_torques_bit_for_bit() {
+    let sets: Vec<String> = SETS.iter().map(|s| s.to_string()).collect();
+    let mut controller = Controller::from_config(&config(), &sets).unwrap();
+    assert_eq!(controller.subtask(), "joint_limits");
+    expect_configs_torques(&mut controller, "from_config");
+    let model = Model::from_config(&config(), &sets).unwrap();
+    assert_eq!(model.dof(), 7);
+
+    // The same controller reached gain by gain from the config without them.
+    let mut by_gain = Controller::from_config(&config(), &[sets[5].clone()]).unwrap();
+    by_gain.set_gain("joint_limit_gain", &[3.0]).unwrap();
+    by_gain.set_gain("sigma_threshold", &[0.3]).unwrap();
+    by_gain.set_gain("lambda_max", &[0.05]).unwrap();
+    by_gain.set_gain("K_N", &[10.0, 20.0, 30.0, 40.0, 50.0, 60.0, 70.0]).unwrap();
+    by_gain.set_subtask("joint_limits").unwrap();
+    let refused = by_gain.set_gain("kp", &[2e6]).err().unwrap();
+    assert_eq!(refused.kind, ErrorKind::Argument);
+    assert_eq!(refused.message, "subtask_controller_set_gain: controller.kp: 2e+06 is outside the allowed range [0, 1e+06]");
+    assert_eq!(by_gain.set_gain("kq", &[1.0]).err().unwrap().kind, ErrorKind::Argument);
+    expect_configs_torques(&mut by_gain, "set_gain");
+
+    let bad = Controller::from_config(&config(), &["controller.kp=-1".to_string()]).err().unwrap();
+    assert_eq!(bad.kind, ErrorKind::File);
+    assert!(bad.message.contains("controller.kp"), "{}", bad.message);
+}
+
 #[test]
 fn pose_task_gives_the_cpp_torques_and_errors_bit_for_bit() {
     let model = Model::load(&urdf(), None, None).unwrap();
     let n = model.dof();
-    let params = ControllerParams { task: Task::Pose, ..ControllerParams::default() };
+    let params = ControllerParams { subtask: "manipulability".into(), task: Task::Pose, ..ControllerParams::default() };
     let mut controller = Controller::new(&model, &params).unwrap();
     let mut checked = 0;
     for (_, v) in reference().iter().filter(|(tag, _)| tag == "pose") {
