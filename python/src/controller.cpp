@@ -10,11 +10,6 @@
 namespace subtask::python {
 namespace {
 
-double gain(double v, const char* what) {
-  if (!std::isfinite(v) || v < 0.0) throw py::value_error(std::string(what) + " must be finite and >= 0");
-  return v;
-}
-
 std::unique_ptr<Subtask> subtask_named(const std::string& name, const SubtaskGains& gains) {
   std::unique_ptr<Subtask> s = make_subtask(name, gains);
   if (!s) throw py::value_error("unknown subtask '" + name + "' (known: " + subtask_name_list() + ")");
@@ -26,8 +21,10 @@ class Controller {
   Controller(Model& model, const std::string& subtask, double kp, double kv, const py::object& K_N, double k,
              double joint_limit_gain, bool coriolis_compensation, const std::string& null_space_law,
              const std::string& task)
-      : Controller(model, subtask, params(model, kp, kv, K_N, coriolis_compensation, null_space_law, task),
-                   {k, joint_limit_gain}) {}
+      : Controller(model, configured(model, subtask, kp, kv, K_N, k, joint_limit_gain, coriolis_compensation,
+                                     null_space_law, task)) {}
+  explicit Controller(Model& model, const runtime::ControllerConfig& c)
+      : Controller(model, c.subtask, c.params, c.gains) {}
   // Everything as given (a run config's controller section).
   Controller(Model& model, const std::string& subtask, const ControllerParams& params, const SubtaskGains& gains)
       : model_(model), gains_(gains), controller_(model.model(), params, subtask_named(subtask, gains_)),
@@ -65,28 +62,45 @@ class Controller {
     controller_.set_subtask(subtask_named(name, gains_));
     subtask_ = name;
   }
+  // A gain by its config key, held to the config's range (ConfigError, a ValueError).
+  void set_gain(const std::string& name, const py::object& value) {
+    runtime::ControllerConfig c{subtask_, controller_.params(), gains_};
+    const bool subtask_gain = runtime::set_controller_gain(c, name, gain_values(model_, value, name), model_.model().dof);
+    controller_.params() = c.params;
+    gains_ = c.gains;
+    if (subtask_gain) controller_.set_subtask(subtask_named(subtask_, gains_));
+  }
   const std::string& subtask() const { return subtask_; }
   std::string task() { return task_name(controller_.params().task); }
   ControllerParams& params() { return controller_.params(); }
 
  private:
-  static ControllerParams params(const Model& model, double kp, double kv, const py::object& K_N, bool coriolis,
-                                 const std::string& law, const std::string& task) {
-    ControllerParams p;
-    if (!task_named(task, p.task)) throw py::value_error("task must be 'position' or 'pose', got '" + task + "'");
-    p.kp = gain(kp, "kp");
-    p.kv = gain(kv, "kv");
-    p.coriolis_compensation = coriolis;
-    if (!null_space_law_named(law, p.null_space_law)) {
+  // A float: one value (every joint for K_N); else one per joint.
+  static VectorN gain_values(const Model& model, const py::object& value, const std::string& name) {
+    if (py::isinstance<py::float_>(value) || py::isinstance<py::int_>(value)) {
+      return VectorN::Constant(1, value.cast<double>());
+    }
+    return model.joints(value.cast<Array>(), name.c_str());
+  }
+
+  // The keywords as a config's controller section, each gain held to the config's range.
+  static runtime::ControllerConfig configured(const Model& model, const std::string& subtask, double kp, double kv,
+                                              const py::object& K_N, double k, double joint_limit_gain, bool coriolis,
+                                              const std::string& law, const std::string& task) {
+    runtime::ControllerConfig c;
+    c.subtask = subtask;
+    if (!task_named(task, c.params.task)) throw py::value_error("task must be 'position' or 'pose', got '" + task + "'");
+    c.params.coriolis_compensation = coriolis;
+    if (!null_space_law_named(law, c.params.null_space_law)) {
       throw py::value_error("null_space_law must be 'paper' or 'exact', got '" + law + "'");
     }
-    if (py::isinstance<py::float_>(K_N) || py::isinstance<py::int_>(K_N)) {
-      p.K_N = VectorN::Constant(model.model().dof, K_N.cast<double>());
-    } else {
-      p.K_N = model.joints(K_N.cast<Array>(), "K_N");
+    const int n = model.model().dof;
+    for (const auto& [name, v] : {std::pair<const char*, double>{"kp", kp}, {"kv", kv}, {"k", k},
+                                  {"joint_limit_gain", joint_limit_gain}}) {
+      runtime::set_controller_gain(c, name, VectorN::Constant(1, v), n);
     }
-    if (!p.K_N.allFinite() || (p.K_N.array() < 0.0).any()) throw py::value_error("K_N must be finite and >= 0");
-    return p;
+    runtime::set_controller_gain(c, "K_N", gain_values(model, K_N, "K_N"), n);
+    return c;
   }
 
   Model& model_;
@@ -121,8 +135,7 @@ Controller(model, subtask="none", kp=100, kv=100, K_N=100, k=50,
           [](const std::string& config, const py::dict& set) {
             const runtime::RunConfig c = load_config(config, set);
             auto model = std::make_unique<Model>(c.model);
-            auto controller = std::make_unique<Controller>(*model, c.controller.subtask, c.controller.params,
-                                                           c.controller.gains);
+            auto controller = std::make_unique<Controller>(*model, c.controller);
             return py::make_tuple(py::cast(std::move(model)), py::cast(std::move(controller)));
           },
           py::arg("config"), py::arg("set") = py::dict(),
@@ -143,10 +156,15 @@ orientation error e_o [rad]), ed = xd_d - J qd, eN_dot = P (g - qd) [rad/s], the
       .def_property_readonly("task", &Controller::task, "'position' or 'pose'")
       .def_property(
           "kp", [](Controller& c) { return c.params().kp; },
-          [](Controller& c, double v) { c.params().kp = gain(v, "kp"); }, "task stiffness [1/s^2]")
+          [](Controller& c, double v) { c.set_gain("kp", py::float_(v)); }, "task stiffness [1/s^2]")
       .def_property(
           "kv", [](Controller& c) { return c.params().kv; },
-          [](Controller& c, double v) { c.params().kv = gain(v, "kv"); }, "task damping [1/s]")
+          [](Controller& c, double v) { c.set_gain("kv", py::float_(v)); }, "task damping [1/s]")
+      .def("set_gain", &Controller::set_gain, py::arg("name"), py::arg("value"),
+           R"(Set a gain by its key in a config's "controller" section, within that key's range
+(docs/configuration.md), from the next update: kp [1/s^2], kv [1/s], k, joint_limit_gain,
+sigma_threshold, lambda_max take a float; K_N [1/s] a float (every joint) or (n,). A value out of
+range raises ConfigError (a ValueError) naming the key, and no gain changes.)")
       .def("__repr__", [](Controller& c) {
         std::ostringstream text;
         text << "<subtask.Controller subtask='" << c.subtask() << "', task='" << c.task() << "', kp=" << c.params().kp

@@ -99,6 +99,33 @@ def test_null_space_law_is_the_configs(model):
         assert np.abs(exact.update(*args)[0] - paper.update(*args)[0]).max() > 1e-9
 
 
+def test_set_gain_reaches_every_gain_of_the_config(model):
+    # Gain by gain, the controller a config with those values makes, to the bit; refusals name
+    # the key and change nothing.
+    sets = {"controller.subtask": "joint_limits", "controller.joint_limit_gain": 3, "controller.sigma_threshold": 0.3,
+            "controller.lambda_max": 0.05, "controller.K_N": list(range(10, 80, 10))}
+    config_model, configured = subtask.Controller.from_config(CONFIG, sets)
+    controller = subtask.Controller(model, subtask="joint_limits")
+    controller.set_gain("joint_limit_gain", 3)
+    controller.set_gain("sigma_threshold", 0.3)
+    controller.set_gain("lambda_max", 0.05)
+    controller.set_gain("K_N", np.arange(10.0, 80.0, 10.0))
+    for name, value, message in [("kp", 2e6, r"controller.kp: 2e\+06 is outside the allowed range \[0, 1e\+06\]"),
+                                 ("kq", 1.0, "controller.kq: not a config key"),
+                                 ("subtask", 1.0, "controller.subtask: not a gain"),
+                                 ("K_N", [1.0, 2.0], r"K_N must have shape \(7,\)")]:
+        with pytest.raises(ValueError, match=message):
+            controller.set_gain(name, value)
+    damped = 0
+    for q, qd in states(model, 50):
+        x = model.ee_position(q)
+        args = (q, qd, x + 0.01, np.full(3, 0.02), np.zeros(3))
+        tau, status = controller.update(*args)
+        assert np.array_equal(tau, configured.update(*args)[0])
+        damped += status["damped"]
+    assert damped > 0  # sigma_threshold acts
+
+
 def test_controller_status_and_subtasks(model):
     assert subtask.subtasks() == ["none", "min_motion", "manipulability", "joint_limits"]
     controller = subtask.Controller(model, kp=225, kv=20, K_N=[100.0] * 7, k=50)
@@ -123,10 +150,10 @@ def test_controller_status_and_subtasks(model):
     (lambda m, c: c.update(np.zeros(7), np.zeros(7), [0, 0], np.zeros(3), np.zeros(3)), "x_d must have shape"),
     (lambda m, c: c.set_subtask("no_such"), "unknown subtask 'no_such' \\(known: none, min_motion"),
     (lambda m, c: subtask.Controller(m, subtask="no_such"), "unknown subtask"),
-    (lambda m, c: subtask.Controller(m, kp=-1), "kp must be finite and >= 0"),
-    (lambda m, c: subtask.Controller(m, K_N=[1.0] * 6 + [-1.0]), "K_N must be finite and >= 0"),
+    (lambda m, c: subtask.Controller(m, kp=-1), r"controller.kp: -1 is outside the allowed range \[0, 1e\+06\]"),
+    (lambda m, c: subtask.Controller(m, K_N=[1.0] * 6 + [-1.0]), r"controller.K_N: -1 is outside the allowed range"),
     (lambda m, c: subtask.Controller(m, null_space_law="fast"), "null_space_law must be 'paper' or 'exact', got 'fast'"),
-    (lambda m, c: setattr(c, "kv", float("nan")), "kv must be finite and >= 0"),
+    (lambda m, c: setattr(c, "kv", float("nan")), r"controller.kv: nan is outside the allowed range"),
     (lambda m, c: subtask.Model("/no/such.urdf"), "/no/such.urdf: cannot open"),
     (lambda m, c: subtask.Model(URDF, tip_link="no_link"), "no_link"),
     (lambda m, c: subtask.Model(URDF, tool_offset=np.eye(3)), "tool_offset must be"),
