@@ -5,7 +5,6 @@
 #include <algorithm>
 #include <functional>
 #include <optional>
-#include <stdexcept>
 #include <string>
 
 #include "subtask/dds/endpoint.hpp"
@@ -15,19 +14,8 @@
 
 namespace subtask::dds {
 
-// A run that cannot go on (a peer vanished, a sample was lost); exit code 1.
-class NodeError : public std::runtime_error {
- public:
-  using std::runtime_error::runtime_error;
-};
-
-// A node that did not find its peers within dds.peer_timeout at start-up, before the run's
-// first step; exit code 4.
-class PeersNotFound : public NodeError {
- public:
-  using NodeError::NodeError;
-};
-
+using runtime::NodeError;
+using runtime::PeersNotFound;
 using runtime::kExitFailure;
 using runtime::kExitInterrupted;
 using runtime::kExitNoPeers;
