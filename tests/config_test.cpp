@@ -2,6 +2,7 @@
 #include <cmath>
 #include <fstream>
 #include <map>
+#include <regex>
 #include <sstream>
 
 #include "subtask/runtime/run_config.hpp"
@@ -304,6 +305,31 @@ TEST(RunConfigKeys, EveryControllerGainSetsWhatTheConfigWouldRead) {
 
 TEST(RunConfigKeys, TheSubtaskKeyAllowsExactlyTheRegistrysSubtasks) {
   EXPECT_EQ(config_key("controller.subtask").allowed, subtask_names());
+}
+
+// The subtasks' names as the docs list them: the quoted or back-quoted words on the line of
+// `file` that holds `marker`.
+std::vector<std::string> listed_names(const std::string& file, const std::string& marker) {
+  std::ifstream in(test::source_path(file));
+  std::string line;
+  while (std::getline(in, line)) {
+    if (line.find(marker) == std::string::npos) continue;
+    const std::string rest = line.substr(line.find(marker) + marker.size());
+    std::vector<std::string> names;
+    std::smatch m;
+    for (auto it = rest.cbegin(); std::regex_search(it, rest.cend(), m, std::regex("[\"`]([a-z_]+)[\"`]"));
+         it = m.suffix().first) {
+      names.push_back(m[1]);
+    }
+    return names;
+  }
+  return {};
+}
+
+TEST(RunConfigKeys, EveryProseListOfSubtasksIsTheRegistrys) {
+  EXPECT_EQ(listed_names("docs/configuration.md", "| `controller.subtask` | `none` |"), subtask_names());
+  EXPECT_EQ(listed_names("c/include/subtask.h", "const char* subtask;"), subtask_names());
+  EXPECT_EQ(listed_names("rust/subtask/src/controller.rs", "/// The subtask:"), subtask_names());
 }
 
 TEST(RunConfigKeys, EveryAcceptedKeyIsDocumentedInTheConfigsReadme) {

@@ -14,7 +14,7 @@ use subtask_sys as sys;
 /// rest.
 #[derive(Clone, Debug, PartialEq)]
 pub struct ControllerParams {
-    /// "none", "min_motion", "manipulability" or "joint_limits".
+    /// The subtask: "none", "min_motion", "manipulability" or "joint_limits".
     pub subtask: String,
     /// Task stiffness [1/s^2] (Kp = kp I).
     pub kp: f64,
