@@ -29,7 +29,7 @@ int run(const runtime::RunConfig& c) {
   Handshake handshake(participant, c, Role::trajectory);
   const runtime::TrajectoryComponent trajectory(c);
   const std::int64_t window =
-      c.mode == "lockstep" ? kWindow : std::clamp<std::int64_t>(std::lround(kRealtimeLead / c.plant.dt), kWindow, kMaxWindow);
+      c.mode == runtime::Mode::lockstep ? kWindow : std::clamp<std::int64_t>(std::lround(kRealtimeLead / c.plant.dt), kWindow, kMaxWindow);
   std::int64_t next = 0;  // the first step not published yet
   const auto publish_until = [&](std::int64_t end) {
     for (; next < std::min<std::int64_t>(end, c.steps()); ++next) {

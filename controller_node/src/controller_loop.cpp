@@ -10,7 +10,7 @@ namespace subtask::controller_node {
 using runtime::NodeError;
 
 ControllerLoop::ControllerLoop(const runtime::RunConfig& config, Inputs& in, Outputs& out)
-    : config_(config), lockstep_(config.mode == "lockstep"), in_(in), out_(out), controller_(config),
+    : config_(config), lockstep_(config.mode == runtime::Mode::lockstep), in_(in), out_(out), controller_(config),
       subtask_(config.controller.subtask), kp_key_(runtime::config_key("controller.kp")),
       kv_key_(runtime::config_key("controller.kv")) {}
 

@@ -17,13 +17,22 @@ void check_size(const VectorN& v, int dof, const char* what) {
 
 }  // namespace
 
+const char* integrator_name(Integrator integrator) { return integrator == Integrator::euler ? "euler" : "rk4"; }
+
+bool integrator_named(const std::string& name, Integrator& integrator) {
+  for (const Integrator i : {Integrator::rk4, Integrator::euler}) {
+    if (name == integrator_name(i)) {
+      integrator = i;
+      return true;
+    }
+  }
+  return false;
+}
+
 FixedStepPlant::FixedStepPlant(const RobotModel& model, PlantParams params)
     : model_(model), params_(std::move(params)) {
   if (!(params_.dt > 0.0 && std::isfinite(params_.dt))) {
     throw std::invalid_argument("plant dt must be a positive number of seconds");
-  }
-  if (params_.integrator != "rk4" && params_.integrator != "euler") {
-    throw std::invalid_argument("plant integrator '" + params_.integrator + "' is not one of rk4, euler");
   }
   check_size(params_.viscous, model.dof, "viscous friction");
   check_size(params_.coulomb, model.dof, "Coulomb friction");
@@ -52,7 +61,7 @@ void FixedStepPlant::acceleration(const VectorN& q, const VectorN& qd, VectorN& 
 // One step of dt on (q_, qd_); for revolute joints qdot = qd.
 void FixedStepPlant::integrate() {
   const double h = params_.dt;
-  if (params_.integrator == "euler") {
+  if (params_.integrator == Integrator::euler) {
     acceleration(q_, qd_, k1_);
     qd_ += h * k1_;
     q_ += h * qd_;

@@ -113,8 +113,8 @@ DataWriterQos realtime_writer_qos(const runtime::DdsConfig& dds) {
   return qos;
 }
 
-DataWriterQos mode_writer_qos(const std::string& mode, const runtime::DdsConfig& dds, const DataWriterQos& lockstep) {
-  return mode == "realtime" ? realtime_writer_qos(dds) : lockstep;
+DataWriterQos mode_writer_qos(runtime::Mode mode, const runtime::DdsConfig& dds, const DataWriterQos& lockstep) {
+  return mode == runtime::Mode::realtime ? realtime_writer_qos(dds) : lockstep;
 }
 
 DataWriterQos answer_writer_qos(const runtime::DdsConfig& dds) {

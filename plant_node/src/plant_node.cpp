@@ -55,7 +55,7 @@ msg::PlantStatus to_msg(const PlantTick& tick) {
 class PlantNode {
  public:
   PlantNode(const runtime::RunConfig& c, std::unique_ptr<Device> device)
-      : config_(c), realtime_(c.mode == "realtime"), device_(std::move(device)),
+      : config_(c), realtime_(c.mode == runtime::Mode::realtime), device_(std::move(device)),
         safety_(c.model, c.safety, c.plant.dt), participant_(c.dds, "plant_node"),
         state_(participant_, dds::topic::kJointState, writer_qos(c)),
         status_(participant_, dds::topic::kPlantStatus, writer_qos(c)),

@@ -222,7 +222,7 @@ class Participant {
     r["dt"] = config_.plant.dt;
     r["duration"] = config_.duration;
     r["steps"] = config_.steps();
-    r["mode"] = config_.mode;
+    r["mode"] = runtime::mode_name(config_.mode);
     r["subtask"] = config_.controller.subtask;
     r["q0"] = to_numpy(config_.q0, true);
     r["session"] = config_.dds.session;

@@ -53,7 +53,9 @@ void read_robot(ObjectReader robot, const std::string& base_dir, RunConfig& c) {
 void read_plant(ObjectReader plant, int n, PlantParams& p, SafetyParams& safety, LoopScheduling& loop) {
   p.engine = plant.choice("engine", p.engine, {"simbody", "core"});
   p.dt = plant.number("dt", p.dt, 1e-6, 0.1);
-  p.integrator = plant.choice("integrator", p.integrator, {"rk4", "euler"});
+  integrator_named(plant.choice("integrator", integrator_name(p.integrator),
+                                {integrator_name(Integrator::rk4), integrator_name(Integrator::euler)}),
+                   p.integrator);
   p.viscous = plant.per_joint("viscous", n, kNone, 0.0, 1e4);
   p.coulomb = plant.per_joint("coulomb", n, kNone, 0.0, 1e4);
   p.coulomb_velocity = plant.number("coulomb_velocity", p.coulomb_velocity, 1e-6, 10.0);
@@ -195,7 +197,7 @@ RunConfig parse_run_config(const nlohmann::json& root_json, const std::string& s
   read_plant(root.object("plant"), n, c.plant, c.safety, c.loop);
   read_controller(root.object("controller"), n, c.controller);
   read_trajectory(root.object("trajectory"), c.trajectory);
-  c.mode = root.choice("mode", c.mode, {"lockstep", "realtime"});
+  mode_named(root.choice("mode", mode_name(c.mode), {mode_name(Mode::lockstep), mode_name(Mode::realtime)}), c.mode);
   read_dds(root.object("dds"), base_dir, c.dds);
   root.finish();
   return c;
@@ -213,6 +215,18 @@ const KeyInfo& config_key(const std::string& key_path) {
     if (key.path == key_path) return key;
   }
   throw ConfigError(key_path + ": not a config key");
+}
+
+const char* mode_name(Mode mode) { return mode == Mode::realtime ? "realtime" : "lockstep"; }
+
+bool mode_named(const std::string& name, Mode& mode) {
+  for (const Mode m : {Mode::lockstep, Mode::realtime}) {
+    if (name == mode_name(m)) {
+      mode = m;
+      return true;
+    }
+  }
+  return false;
 }
 
 bool set_controller_gain(ControllerConfig& c, const std::string& name, const VectorN& values, int dof) {

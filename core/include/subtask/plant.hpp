@@ -16,10 +16,15 @@
 
 namespace subtask {
 
+// The plant's fixed-step integrator: classic Runge-Kutta, or semi-implicit Euler.
+enum class Integrator { rk4, euler };
+const char* integrator_name(Integrator integrator);  // "rk4", "euler": the config's names
+bool integrator_named(const std::string& name, Integrator& integrator);
+
 struct PlantParams {
   std::string engine = "simbody";  // forward dynamics: "simbody" or "core" (subtask/plant_engine.hpp)
   double dt = 1e-3;                // step [s]
-  std::string integrator = "rk4";  // "rk4" (classic Runge-Kutta) or "euler" (semi-implicit)
+  Integrator integrator = Integrator::rk4;
   // Friction is integrated explicitly: keep b_i dt / I_i below about 2.5 (I_i the inertia seen
   // by joint i; the LWA 4D's wrist joint 7 sees only 2e-5 kg m^2), and likewise c_i / v for
   // Coulomb friction, or the step diverges (reported, never integrated into the state).
@@ -65,7 +70,7 @@ class Plant : public Arm {
 
 class FixedStepPlant : public Plant {
  public:
-  // Throws std::invalid_argument for bad parameters (dt, integrator, vector sizes).
+  // Throws std::invalid_argument for bad parameters (dt, vector sizes).
   FixedStepPlant(const RobotModel& model, PlantParams params);
 
   void reset(const VectorN& q, const VectorN& qd) override;

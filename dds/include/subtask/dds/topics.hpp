@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "subtask/runtime/dds_config.hpp"
+#include "subtask/runtime/mode.hpp"
 #include "subtask/msg/subtaskPubSubTypes.h"
 
 namespace subtask::dds {
@@ -66,9 +67,8 @@ eprosima::fastdds::dds::DataWriterQos step_writer_qos(const runtime::DdsConfig& 
 // itself alone, and its recording names the steps it lacks; in lockstep nothing may be lost,
 // and the KEEP_ALL writers wait instead.
 eprosima::fastdds::dds::DataWriterQos realtime_writer_qos(const runtime::DdsConfig& dds);
-// A node's step writer in `mode` (the config's "lockstep" or "realtime"): realtime_writer_qos in
-// realtime, `lockstep` otherwise.
-eprosima::fastdds::dds::DataWriterQos mode_writer_qos(const std::string& mode, const runtime::DdsConfig& dds,
+// A node's step writer in `mode`: realtime_writer_qos in realtime, `lockstep` otherwise.
+eprosima::fastdds::dds::DataWriterQos mode_writer_qos(runtime::Mode mode, const runtime::DdsConfig& dds,
                                                       const eprosima::fastdds::dds::DataWriterQos& lockstep);
 // The step QoS for a writer that answers on the middleware's listener thread (the controller's
 // joint_torque and controller_status): one write blocks at most 1 ms, because the

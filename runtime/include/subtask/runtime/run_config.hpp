@@ -28,6 +28,7 @@
 #include "subtask/plant.hpp"
 #include "subtask/safety.hpp"
 #include "subtask/runtime/dds_config.hpp"
+#include "subtask/runtime/mode.hpp"
 #include "subtask/runtime/config_reader.hpp"
 #include "subtask/subtask_controller.hpp"
 #include "subtask/trajectory.hpp"
@@ -66,8 +67,7 @@ struct RunConfig {
   LoopScheduling loop;     // the plant's control loop (read from "plant")
   ControllerConfig controller;
   ClosedCurveParams trajectory;
-  std::string mode = "lockstep";  // "lockstep": the plant waits for each torque;
-                                  // "realtime": it steps on the wall clock
+  Mode mode = Mode::lockstep;
   DdsConfig dds;
 
   long steps() const;  // duration / dt, rounded

@@ -16,7 +16,7 @@ namespace subtask::simbody {
 
 class SimbodyPlant final : public FixedStepPlant {
  public:
-  // Throws std::invalid_argument for bad parameters (dt, integrator, vector sizes).
+  // Throws std::invalid_argument for bad parameters (dt, vector sizes).
   SimbodyPlant(const RobotModel& model, PlantParams params);
   ~SimbodyPlant() override;
   SimbodyPlant(const SimbodyPlant&) = delete;
