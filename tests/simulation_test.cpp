@@ -1,4 +1,5 @@
 // The paper's claims and the run's machinery, with Simbody as the plant.
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -423,6 +424,10 @@ INSTANTIATE_TEST_SUITE_P(BothArms, PlantEngines,
 // Each engine registered itself (subtask/plant_engine.hpp): this program links them all.
 TEST(PlantEngineRegistry, HoldsEveryLinkedEngineAndNamesThemForAnother) {
   EXPECT_EQ(plant_engine_names(), (std::vector<std::string>{"core", "simbody"}));
+  // The config reader's names, which it knows without linking the engines, are the registry's.
+  std::vector<std::string> configurable = runtime::config_key("plant.engine").allowed;
+  std::sort(configurable.begin(), configurable.end());
+  EXPECT_EQ(configurable, plant_engine_names());
   PlantParams params;
   params.engine = "mujoco";
   try {
