@@ -161,11 +161,16 @@ subtask_test(realtime_loop_test realtime_loop_test.cpp)
 target_link_libraries(realtime_loop_test PRIVATE subtask::plant_node subtask::plant_engines)
 
 subtask_test(step_collector_test step_collector_test.cpp)
-target_link_libraries(step_collector_test PRIVATE subtask::dds)
+target_link_libraries(step_collector_test PRIVATE subtask::dds_recording)
 
 # Only the plant links Simbody: the controller and trajectory nodes know a plant by its topics.
 add_test(NAME nodes_link_simbody_only_in_the_plant COMMAND bash -c
   "ldd $<TARGET_FILE:plant_node> | grep -q libSimTK && ! ldd $<TARGET_FILE:controller_node> $<TARGET_FILE:trajectory_node> | grep libSimTK")
+
+# No node links the recording tools (subtask::dds_recording) or the MCAP writer: a node publishes,
+# the launcher and `subtask record` record.
+add_test(NAME nodes_link_no_recording_tools COMMAND bash -c
+  "! nm -C $<TARGET_FILE:plant_node> $<TARGET_FILE:controller_node> $<TARGET_FILE:trajectory_node> | grep -E 'subtask::recording::|subtask::dds::(Recorder|StepCollector)'")
 
 add_test(NAME cli_test COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_test.sh $<TARGET_FILE:subtask>
   ${PROJECT_SOURCE_DIR})

@@ -10,7 +10,6 @@
 #include "subtask/dds/endpoint.hpp"
 #include "subtask/runtime/run_config.hpp"
 #include "subtask/runtime/exit_codes.hpp"
-#include "subtask/runtime/run_recorder.hpp"
 
 namespace subtask::dds {
 
