@@ -27,6 +27,7 @@
 #include "subtask/dynamics.hpp"
 #include "subtask/pseudo_inverse.hpp"
 #include "subtask/subtask.hpp"
+#include "subtask/task.hpp"
 
 namespace subtask {
 
@@ -47,15 +48,6 @@ struct ControllerParams {
   NullSpaceLaw null_space_law = NullSpaceLaw::paper;
   Task task = Task::position;
   DampingParams damping;
-};
-
-// Desired end-effector motion, in B. x has 3 rows; xd and xdd at least m (3 for the position
-// task, 6 for the pose), of which the controller takes the first m.
-struct TaskSetpoint {
-  VectorM x;    // p_d [m]
-  VectorM xd;   // (v_d [m/s], omega_d [rad/s])
-  VectorM xdd;  // (a_d [m/s^2], alpha_d [rad/s^2])
-  Eigen::Quaterniond orientation = Eigen::Quaterniond::Identity();  // R_d (E to B); pose task only
 };
 
 struct ControllerStatus {

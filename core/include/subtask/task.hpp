@@ -36,6 +36,15 @@ const char* task_name(Task task);
 bool task_named(const std::string& name, Task& task);
 TaskRows task_rows(Task task);
 
+// Desired end-effector motion, in B. x has 3 rows; xd and xdd at least m (3 for the position
+// task, 6 for the pose), of which the controller takes the first m.
+struct TaskSetpoint {
+  VectorM x;    // p_d [m]
+  VectorM xd;   // (v_d [m/s], omega_d [rad/s])
+  VectorM xdd;  // (a_d [m/s^2], alpha_d [rad/s^2])
+  Eigen::Quaterniond orientation = Eigen::Quaterniond::Identity();  // R_d (E to B); pose task only
+};
+
 // e_o of R_BE (the rotation from E to B) against the desired R_d, in B [rad, to first order].
 Vector3 orientation_error(const Eigen::Quaterniond& R_d, const Matrix3& R_BE);
 // A quaternion as (w, x, y, z), the order of task_setpoint, the C ABI, CSV and Python (Eigen's

@@ -25,7 +25,7 @@
 
 #include <cmath>
 
-#include "subtask/subtask_controller.hpp"
+#include "subtask/task.hpp"
 
 namespace subtask {
 
