@@ -637,11 +637,13 @@ handshake)
   refused task_mismatch 'controller_node\[[0-9]+@[^]]*\]: task pose, plant_node\[[0-9]+@[^]]*\]: task position' \
     task=position task=pose
   # A second trajectory_node (another radius) joining a running run is refused by name, and the
-  # run goes on with its own: the in-process state_sha256. (8 s: still running at the end.)
+  # run goes on with its own: the in-process state_sha256. The run must outlast both refusals,
+  # which take a few seconds of wall time: 30 s of simulated time is 30,000 steps, about 10 s
+  # on an idle machine (8 s, about 3 s, ended before the second plant matched in 1 of 3 runs).
   # The refused nodes join over UDP, as set-subtask does: one that opens the running nodes'
   # shared-memory ports can cost them their ports under load (docs/safety.md).
-  want=$(sim_hash "$cfg" --set duration=8) || fail "sim"
-  timeout 300 "$bin/subtask" run "$cfg" --set duration=8 --session dup "${dds[@]}" >"$tmp/run.json" 2>"$tmp/run.err" &
+  want=$(sim_hash "$cfg" --set duration=30) || fail "sim"
+  timeout 600 "$bin/subtask" run "$cfg" --set duration=30 --session dup "${dds[@]}" >"$tmp/run.json" 2>"$tmp/run.err" &
   launcher=$!
   children+=($launcher)
   # Once a command is applied, the run is under way (none -> none changes nothing).
@@ -652,7 +654,7 @@ handshake)
   [ $? -eq 1 ] && grep -q "refused: this session's run already has its trajectory" "$tmp/t2.err" \
     || fail "the second trajectory_node was not refused: $(cat "$tmp/t2.err")"
   # So is a second plant_node, which would otherwise publish states into the run.
-  timeout 60 "$bin/plant_node" --config "$cfg" --session dup --set duration=8 "${dds[@]}" --set dds.profile=udp_loopback \
+  timeout 60 "$bin/plant_node" --config "$cfg" --session dup --set duration=30 "${dds[@]}" --set dds.profile=udp_loopback \
     2>"$tmp/p2.err"
   [ $? -eq 1 ] && grep -qE "refused: (this session's run already has its plant|another plant_node \(plant_node)" "$tmp/p2.err" \
     || fail "the second plant_node was not refused: $(cat "$tmp/p2.err")"
