@@ -37,23 +37,29 @@ constexpr const char* kDescription =
     "authenticates every participant, encrypts every topic and lets each role publish only its\n"
     "own topics (docs/safety.md).";
 
-// Who may publish and subscribe what: the topic contract's publishers (docs/topics.md). Every
-// role announces itself and reads the start (the handshake); a recorder reads everything.
+// Who may publish and subscribe what: each role exactly its topics of the topic table
+// (dds::project_topics()); a recorder reads everything.
 struct Grant {
   const char* role;
   std::vector<std::string> publish, subscribe;
 };
 const std::vector<Grant>& grants() {
-  using namespace dds::topic;
-  static const std::vector<Grant> table{
-      {"plant", {kJointState, kPlantStatus, kRunStart, kAnnounce}, {kJointTorque, kAnnounce, kRunStart}},
-      {"controller",
-       {kJointTorque, kControllerStatus, kAppliedCommand, kAnnounce},
-       {kJointState, kTaskSetpoint, kControllerCommand, kRunStart, kAnnounce}},
-      {"trajectory", {kTaskSetpoint, kAnnounce}, {kJointState, kRunStart, kAnnounce}},
-      {"recorder", {kAnnounce}, {"*"}},
-      {"operator", {kControllerCommand}, {kControllerStatus, kAppliedCommand}},
-  };
+  static const std::vector<Grant> table = [] {
+    const auto has = [](const std::vector<std::string>& roles, const std::string& role) {
+      return std::find(roles.begin(), roles.end(), role) != roles.end();
+    };
+    std::vector<Grant> out;
+    for (const char* role : {"plant", "controller", "trajectory", "recorder", "operator"}) {
+      Grant g{role, {}, {}};
+      for (const dds::TopicInfo& t : dds::project_topics()) {
+        if (has(t.publishers, role)) g.publish.push_back(t.topic);
+        if (has(t.subscribers, role)) g.subscribe.push_back(t.topic);
+      }
+      if (g.role == std::string("recorder")) g.subscribe = {"*"};
+      out.push_back(g);
+    }
+    return out;
+  }();
   return table;
 }
 

@@ -160,6 +160,9 @@ target_link_libraries(controller_loop_test PRIVATE subtask::controller_node)
 subtask_test(realtime_loop_test realtime_loop_test.cpp)
 target_link_libraries(realtime_loop_test PRIVATE subtask::plant_node subtask::plant_engines)
 
+subtask_test(topics_test topics_test.cpp)
+target_link_libraries(topics_test PRIVATE subtask::dds)
+
 subtask_test(step_collector_test step_collector_test.cpp)
 target_link_libraries(step_collector_test PRIVATE subtask::dds_recording)
 

@@ -59,24 +59,27 @@ void block_at_most(DataWriterQos& qos, double seconds) {
 }
 
 template <typename PubSub>
-TopicInfo info(const char* topic) {
+TopicInfo info(const char* topic, TopicQos qos, std::vector<std::string> publishers,
+               std::vector<std::string> subscribers) {
   PubSub type;
-  return {topic, type.getName(), type.m_typeSize};
+  return {topic, type.getName(), type.m_typeSize, qos, std::move(publishers), std::move(subscribers)};
 }
 
 }  // namespace
 
 const std::vector<TopicInfo>& project_topics() {
+  using Q = TopicQos;
   static const std::vector<TopicInfo> topics{
-      info<msg::JointStatePubSubType>(topic::kJointState),
-      info<msg::JointTorquePubSubType>(topic::kJointTorque),
-      info<msg::TaskSetpointPubSubType>(topic::kTaskSetpoint),
-      info<msg::ControllerStatusPubSubType>(topic::kControllerStatus),
-      info<msg::PlantStatusPubSubType>(topic::kPlantStatus),
-      info<msg::ControllerCommandPubSubType>(topic::kControllerCommand),
-      info<msg::ControllerCommandPubSubType>(topic::kAppliedCommand),
-      info<msg::NodeAnnouncePubSubType>(topic::kAnnounce),
-      info<msg::RunStartPubSubType>(topic::kRunStart)};
+      info<msg::JointStatePubSubType>(topic::kJointState, Q::step, {"plant"}, {"controller", "trajectory"}),
+      info<msg::JointTorquePubSubType>(topic::kJointTorque, Q::step, {"controller"}, {"plant"}),
+      info<msg::TaskSetpointPubSubType>(topic::kTaskSetpoint, Q::step, {"trajectory"}, {"controller"}),
+      info<msg::ControllerStatusPubSubType>(topic::kControllerStatus, Q::step, {"controller"}, {"operator"}),
+      info<msg::PlantStatusPubSubType>(topic::kPlantStatus, Q::step, {"plant"}, {}),
+      info<msg::ControllerCommandPubSubType>(topic::kControllerCommand, Q::command, {"operator"}, {"controller"}),
+      info<msg::ControllerCommandPubSubType>(topic::kAppliedCommand, Q::event, {"controller"}, {"operator"}),
+      info<msg::NodeAnnouncePubSubType>(topic::kAnnounce, Q::event, {"plant", "controller", "trajectory", "recorder"},
+                                        {"plant"}),
+      info<msg::RunStartPubSubType>(topic::kRunStart, Q::event, {"plant"}, {"controller", "trajectory"})};
   return topics;
 }
 
@@ -90,13 +93,18 @@ const TopicInfo& find_topic(const std::string& topic) {
 }
 
 int step_subscribers(const std::string& t, const runtime::DdsConfig& dds) {
-  const int nodes = t == topic::kJointState ? 2 : (t == topic::kJointTorque || t == topic::kTaskSetpoint) ? 1 : 0;
-  return nodes + dds.recorders;
+  const std::vector<std::string>& readers = find_topic(t).subscribers;
+  const auto nodes = std::count_if(readers.begin(), readers.end(), [](const std::string& role) {
+    return role == "plant" || role == "controller" || role == "trajectory";
+  });
+  return static_cast<int>(nodes) + dds.recorders;
 }
 
 bool is_step_topic(const std::string& t) {
-  return t == topic::kJointState || t == topic::kJointTorque || t == topic::kTaskSetpoint ||
-         t == topic::kControllerStatus || t == topic::kPlantStatus;
+  for (const TopicInfo& info : project_topics()) {
+    if (info.topic == t) return info.qos == TopicQos::step;
+  }
+  return false;
 }
 
 DataWriterQos step_writer_qos(const runtime::DdsConfig& dds) {

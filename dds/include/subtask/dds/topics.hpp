@@ -30,11 +30,22 @@ inline constexpr const char* kAnnounce = "announce";
 inline constexpr const char* kRunStart = "run_start";
 }  // namespace topic
 
-// A project topic: its name (without prefix), its IDL type's name and size bound.
+// A topic's QoS class (docs/topics.md, "Topics"): step data; commands, kept for late joiners;
+// events (the handshake, the applied commands), kept too.
+enum class TopicQos { step, command, event };
+
+// A project topic: its name (without prefix), its IDL type's name and size bound, its QoS class,
+// and who publishes and subscribes it by role: "plant", "controller", "trajectory", "recorder"
+// (`subtask run`, `subtask record`) and "operator" (`subtask set-subtask`, other tools).
+// Recorders subscribe every topic and are not listed. The topic contract's table, the DDS
+// Security permissions and the step writers' subscriber counts are made from this one table.
 struct TopicInfo {
   std::string topic;
   std::string type;            // "subtask::msg::JointState"
   std::uint32_t max_size = 0;  // largest serialized sample [bytes] (every type is bounded)
+  TopicQos qos = TopicQos::step;
+  std::vector<std::string> publishers;
+  std::vector<std::string> subscribers;  // besides the recorders
 };
 const std::vector<TopicInfo>& project_topics();
 // The project topic named `topic`; DdsError naming the known ones otherwise.
@@ -54,9 +65,8 @@ eprosima::fastdds::dds::DataWriterQos ros2_joint_states_qos();
 
 // Whether `topic` carries step data (VOLATILE: its readers must be matched before step 0).
 bool is_step_topic(const std::string& topic);
-// How many readers a writer of step topic `topic` waits for before announcing: the nodes that
-// read it (joint_state: controller and trajectory; joint_torque: the plant; task_setpoint: the
-// controller; the status topics: none) plus dds.recorders. A step topic's reader waits for 1.
+// How many readers a writer of step topic `topic` waits for before announcing: the nodes among
+// its subscribers (project_topics()) plus dds.recorders. A step topic's reader waits for 1.
 int step_subscribers(const std::string& topic, const runtime::DdsConfig& dds);
 
 // A writer blocks at most dds.peer_timeout on a full history.
