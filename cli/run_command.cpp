@@ -52,7 +52,7 @@ constexpr double kStopGrace = 2.0;
 constexpr double kStallGrace = 2.0;
 // How often the nodes are started before a run whose nodes do not find each other fails. Fast
 // DDS 2.9.1 leaves about 1 secure start-up in 25 stalled on a loaded machine, and a fresh start
-// gets past it (docs/safety.md). Nothing has moved then: the plant steps after the handshake.
+// gets past it (docs/security.md). Nothing has moved then: the plant steps after the handshake.
 constexpr int kStartAttempts = 3;
 
 // "step 3000 of 12000, 2950 steps/s, 3 s to go", redrawn on a terminal twice a second.
@@ -147,7 +147,7 @@ Outcome supervise(const runtime::RunConfig& config, const RunOptions& o) {
         if (recorded == 0) {
           first_step = now();
           // When start-up (discovery, and under DDS Security authentication) is over: what a
-          // log needs, and the moment a participant may join without racing it (docs/safety.md).
+          // log needs, and the moment a participant may join without racing it (docs/security.md).
           if (!o.quiet) {
             std::fprintf(stderr, "subtask run: stepping (the nodes found each other in %.1f s)\n",
                          std::chrono::duration<double>(first_step - launched).count());

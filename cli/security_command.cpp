@@ -1,7 +1,7 @@
 // `subtask security init DIR [--ca CA_DIR] [--owner ROLE=USER]...`: the files of a secure run
 // (dds.security = DIR), made with Debian's openssl: one identity per role, the governance
 // document and one permissions document per role, signed by a CA whose private key stays in
-// CA_DIR, out of the runtime folder (docs/safety.md, "Keys and roles").
+// CA_DIR, out of the runtime folder (docs/security.md, "Keys and roles").
 #include <algorithm>
 #include <cerrno>
 #include <cstdio>
@@ -35,7 +35,7 @@ constexpr const char* kDescription =
     "DIR/ca.pem, the CA's certificate. --owner gives a role's key to the user its nodes run as\n"
     "(as root), so that no other user can take that role. A run with --set dds.security=DIR\n"
     "authenticates every participant, encrypts every topic and lets each role publish only its\n"
-    "own topics (docs/safety.md).";
+    "own topics (docs/security.md).";
 
 // Who may publish and subscribe what: each role exactly its topics of the topic table
 // (dds::project_topics()); a recorder reads everything.

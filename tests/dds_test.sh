@@ -300,7 +300,7 @@ secure)
   # reported by the run's nodes; and the run is unchanged. The intruders wait for the run's
   # "stepping": started beside its own participants they spoiled 6 of 31 runs under the
   # sanitizers on a loaded machine, started then 0 of 33 (a race in Fast DDS 2.9.1,
-  # docs/safety.md, which still stalls about 1 secure start-up in 25 there). The run
+  # docs/security.md, which still stalls about 1 secure start-up in 25 there). The run
   # waits up to 60 s for its peers: a generous bound on a secure start-up under the sanitizers.
   cfg=$src/configs/paper_sim1.json
   "$bin/subtask" security init "$tmp/sec" 2>"$tmp/init.err" || fail "security init: $(cat "$tmp/init.err")"

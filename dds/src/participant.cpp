@@ -63,7 +63,7 @@ void secure(eprosima::fastdds::dds::DomainParticipantQos& qos, const std::string
   const std::string key = path_of(identity + ".key.pem");
   if (::access(key.c_str(), R_OK) != 0) {  // `security init --owner` gave the role to another user
     throw DdsError(key + ": not readable by this user, so it cannot take the role '" + identity +
-                   "' (subtask security init --owner; docs/safety.md)");
+                   "' (subtask security init --owner; docs/security.md)");
   }
   p.emplace_back(auth + "private_key", "file://" + key);
   p.emplace_back("dds.sec.access.plugin", "builtin.Access-Permissions");
