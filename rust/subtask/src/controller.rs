@@ -184,12 +184,14 @@ impl Controller {
         let mut raw = ptr::null_mut();
         // SAFETY: a C string and an array of `count` of them that outlive the call, an out pointer.
         check(unsafe { sys::subtask_controller_from_config(config.as_ptr(), sets.as_ptr(), sets.count(), &mut raw) })?;
-        // SAFETY: a handle the call just made; the name is copied at once.
-        let (dof, subtask) = unsafe {
-            let name = std::ffi::CStr::from_ptr(sys::subtask_controller_subtask(raw));
-            (sys::subtask_controller_dof(raw) as usize, name.to_string_lossy().into_owned())
-        };
-        Ok(Controller::from_raw(raw, dof, &subtask))
+        // SAFETY: a handle the call just made, owned (and freed on drop) by `controller`.
+        let mut controller = Controller::from_raw(raw, unsafe { sys::subtask_controller_dof(raw) } as usize, "");
+        // SAFETY: a live handle; the name (NULL only without memory for it) is copied at once.
+        let name = unsafe { sys::subtask_controller_subtask(controller.raw) };
+        if !name.is_null() {
+            controller.subtask = unsafe { std::ffi::CStr::from_ptr(name) }.to_owned();
+        }
+        Ok(controller)
     }
 
     /// Sets a gain by its key in a config's "controller" section, within that key's range
