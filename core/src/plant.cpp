@@ -5,6 +5,8 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "subtask/named.hpp"
+
 namespace subtask {
 namespace {
 
@@ -20,13 +22,7 @@ void check_size(const VectorN& v, int dof, const char* what) {
 const char* integrator_name(Integrator integrator) { return integrator == Integrator::euler ? "euler" : "rk4"; }
 
 bool integrator_named(const std::string& name, Integrator& integrator) {
-  for (const Integrator i : {Integrator::rk4, Integrator::euler}) {
-    if (name == integrator_name(i)) {
-      integrator = i;
-      return true;
-    }
-  }
-  return false;
+  return value_named(name, {Integrator::rk4, Integrator::euler}, integrator_name, integrator);
 }
 
 FixedStepPlant::FixedStepPlant(const RobotModel& model, PlantParams params)

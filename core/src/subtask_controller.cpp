@@ -3,18 +3,14 @@
 #include <algorithm>
 #include <cmath>
 
+#include "subtask/named.hpp"
+
 namespace subtask {
 
 const char* null_space_law_name(NullSpaceLaw law) { return law == NullSpaceLaw::exact ? "exact" : "paper"; }
 
 bool null_space_law_named(const std::string& name, NullSpaceLaw& law) {
-  for (const NullSpaceLaw l : {NullSpaceLaw::paper, NullSpaceLaw::exact}) {
-    if (name == null_space_law_name(l)) {
-      law = l;
-      return true;
-    }
-  }
-  return false;
+  return value_named(name, {NullSpaceLaw::paper, NullSpaceLaw::exact}, null_space_law_name, law);
 }
 
 SubtaskController::SubtaskController(const RobotModel& model, ControllerParams params,

@@ -3,18 +3,14 @@
 #include <algorithm>
 #include <cmath>
 
+#include "subtask/named.hpp"
+
 namespace subtask {
 
 const char* task_name(Task task) { return task == Task::pose ? "pose" : "position"; }
 
 bool task_named(const std::string& name, Task& task) {
-  for (const Task t : {Task::position, Task::pose}) {
-    if (name == task_name(t)) {
-      task = t;
-      return true;
-    }
-  }
-  return false;
+  return value_named(name, {Task::position, Task::pose}, task_name, task);
 }
 
 TaskRows task_rows(Task task) { return task == Task::pose ? TaskRows{0, 6} : TaskRows{0, 3}; }

@@ -13,6 +13,7 @@
 
 #include "subtask/bounded_read.hpp"
 #include "subtask/dynamics.hpp"
+#include "subtask/named.hpp"
 #include "subtask/runtime/data_files.hpp"
 #include "subtask/runtime/sha256.hpp"
 #include "subtask/urdf_loader.hpp"
@@ -220,13 +221,7 @@ const KeyInfo& config_key(const std::string& key_path) {
 const char* mode_name(Mode mode) { return mode == Mode::realtime ? "realtime" : "lockstep"; }
 
 bool mode_named(const std::string& name, Mode& mode) {
-  for (const Mode m : {Mode::lockstep, Mode::realtime}) {
-    if (name == mode_name(m)) {
-      mode = m;
-      return true;
-    }
-  }
-  return false;
+  return value_named(name, {Mode::lockstep, Mode::realtime}, mode_name, mode);
 }
 
 bool set_controller_gain(ControllerConfig& c, const std::string& name, const VectorN& values, int dof) {
