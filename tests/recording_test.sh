@@ -126,8 +126,11 @@ paused_recorder)
 
 paused_recorder_realtime)
   # Realtime: the run's own recorder (the launcher) stopped for 2 s (SIGSTOP). The plant never
-  # waits for it: the run goes on without a safe state, every step is taken, and the summary
-  # names exactly the steps whose plant samples the recording lacks (realtime.gap_steps).
+  # waits for it: the run goes on, every step is taken, and the summary names exactly the steps
+  # whose plant samples the recording lacks (realtime.gap_steps). A starved machine (the
+  # sanitized suite beside other builds: 2,225 of 4,949 torques stale once) can hold torques
+  # long enough to push a joint past its limit; the plant then trips at that step and names the
+  # limit, as dds_realtime allows. A trip for a missing torque would mean the loop had waited.
   "$bin/subtask" run "$cfg" --set mode=realtime --set duration=8 --set trajectory.duration=15 \
     --set plant.command_timeout=1 "${dds[@]}" --out "$tmp/rt" >"$tmp/rt.json" 2>"$tmp/err" &
   run=$!
@@ -136,23 +139,31 @@ paused_recorder_realtime)
   kill -STOP "$run"
   sleep 2  # the pause under test: twice the plant's 1024-sample history at 1 kHz
   kill -CONT "$run"
-  wait "$run" || fail "run: $(cat "$tmp/err")"
+  wait "$run"
+  code=$?
+  [ "$code" -eq 0 ] || [ "$code" -eq 3 ] || fail "run: exit $code: $(cat "$tmp/err")"
   "$bin/subtask" export "$tmp/rt/run.mcap" --csv "$tmp/csv" >/dev/null || fail "export of the paused recording"
   /usr/bin/python3 - "$tmp/rt.json" "$tmp/csv" <<'PY' || fail "paused in realtime: $(cat "$tmp/err")"
 import csv, glob, json, sys
 s = json.load(open(sys.argv[1]))
 rt = s["realtime"]
-print("paused recorder, realtime:", rt["gaps"], "of 8000 steps missing:", rt["gap_steps"][:4])
-assert s["safety"]["ok"], s["safety"]
-assert s["steps"] + rt["gaps"] == 8000, (s["steps"], rt)  # the steps recorded and those it lacks
+ticks = s["steps"] + rt["gaps"]  # the steps the plant took: those recorded and those the file lacks
+print("paused recorder, realtime:", rt["gaps"], "of", ticks, "steps missing:", rt["gap_steps"][:4], s["safety"])
+if s["safety"]["ok"]:
+    assert ticks == 8000, (s["steps"], rt)
+else:
+    safety = s["safety"]
+    named_limit = "beyond its limit" in safety["reason"] or "outside its range" in safety["reason"]
+    assert safety["safe_state"] == "hold" and named_limit, safety
+    assert safety["tripped_at_step"] < ticks <= 8000, (safety, s["steps"], rt)
 named = {k for a, b in rt["gap_steps"] for k in range(a, b + 1)}
 assert len(named) == rt["gaps"], rt
 def steps(topic):
     return {int(r["k"]) for r in csv.DictReader(open(glob.glob(f"{sys.argv[2]}/*{topic}.csv")[0]))}
 # A step is in the file with the plant's samples of it (joint_state k, plant_status k): the
 # named steps are exactly the others.
-recorded = steps("joint_state") & steps("plant_status") & set(range(8000))
-assert set(range(8000)) - recorded == named, sorted((set(range(8000)) - recorded) ^ named)[:10]
+recorded = steps("joint_state") & steps("plant_status") & set(range(ticks))
+assert set(range(ticks)) - recorded == named, sorted((set(range(ticks)) - recorded) ^ named)[:10]
 PY
   pass ;;
 
