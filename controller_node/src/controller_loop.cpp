@@ -22,11 +22,8 @@ void ControllerLoop::advance() {
 bool ControllerLoop::advance_one() {
   if (!waiting_) {
     StateSample sample;
-    if (!in_.take_state(sample)) return false;
-    if (!lockstep_ && !sample.last) {  // realtime: answer the newest state only
-      StateSample newer;
-      if (in_.take_newest_state(newer)) sample = newer;
-    }
+    // Realtime answers the newest state only; lockstep answers every one in order.
+    if (!(lockstep_ ? in_.take_state(sample) : in_.take_newest_state(sample))) return false;
     const runtime::JointState& state = sample.state;
     if (next_state_ > 0 && state.k == next_state_ - 1) {  // answered already: the same torque
       ++repeats_;

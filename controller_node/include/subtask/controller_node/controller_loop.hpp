@@ -56,8 +56,8 @@ struct StatusSample {
 class Inputs {
  public:
   virtual ~Inputs() = default;
-  virtual bool take_state(StateSample& out) = 0;         // the oldest; false if none
-  virtual bool take_newest_state(StateSample& out) = 0;  // the newest, dropping older ones
+  virtual bool take_state(StateSample& out) = 0;         // lockstep: the oldest; false if none
+  virtual bool take_newest_state(StateSample& out) = 0;  // realtime: the newest, dropping older ones
   virtual bool take_setpoint(runtime::Setpoint& out) = 0;
   virtual bool take_command(Command& out) = 0;
 };
