@@ -72,19 +72,31 @@ void read_plant(ObjectReader plant, int n, PlantParams& p, SafetyParams& safety,
   plant.finish();
 }
 
+// The controller section's scalar gains and their fields, for the reader and for
+// set_controller_gain(). `subtask`: the gain is the subtask's (it lives in c.gains).
+struct ScalarGain {
+  const char* key;
+  double lo, hi;
+  bool subtask;
+  double& (*field)(ControllerConfig& c);
+};
+constexpr ScalarGain kScalarGains[] = {
+    {"kp", 0.0, 1e6, false, [](ControllerConfig& c) -> double& { return c.params.kp; }},
+    {"kv", 0.0, 1e6, false, [](ControllerConfig& c) -> double& { return c.params.kv; }},
+    {"k", 0.0, kBig, true, [](ControllerConfig& c) -> double& { return c.gains.manipulability; }},
+    {"joint_limit_gain", 0.0, kBig, true, [](ControllerConfig& c) -> double& { return c.gains.joint_limits; }},
+    {"sigma_threshold", 0.0, 1.0, false, [](ControllerConfig& c) -> double& { return c.params.damping.sigma_threshold; }},
+    {"lambda_max", 0.0, 1.0, false, [](ControllerConfig& c) -> double& { return c.params.damping.lambda_max; }},
+};
+
 void read_controller(ObjectReader ctrl, int n, ControllerConfig& c) {
   c.subtask = ctrl.choice("subtask", c.subtask, subtask_names());
-  c.params.kp = ctrl.number("kp", c.params.kp, 0.0, 1e6);
-  c.params.kv = ctrl.number("kv", c.params.kv, 0.0, 1e6);
-  c.params.K_N = ctrl.per_joint("K_N", n, kPaperNullSpaceGain, 0.0, 1e6);
-  c.gains.manipulability = ctrl.number("k", c.gains.manipulability, 0.0, kBig);
-  c.gains.joint_limits = ctrl.number("joint_limit_gain", c.gains.joint_limits, 0.0, kBig);
+  for (const ScalarGain& g : kScalarGains) g.field(c) = ctrl.number(g.key, g.field(c), g.lo, g.hi);
+  c.params.K_N = ctrl.per_joint("K_N", n, kPaperNullSpaceGain, 0.0, 1e6);  // the one per-joint gain
   c.params.coriolis_compensation = ctrl.boolean("coriolis_compensation", c.params.coriolis_compensation);
   null_space_law_named(ctrl.choice("null_space_law", null_space_law_name(c.params.null_space_law),
                                    {null_space_law_name(NullSpaceLaw::paper), null_space_law_name(NullSpaceLaw::exact)}),
                        c.params.null_space_law);
-  c.params.damping.sigma_threshold = ctrl.number("sigma_threshold", c.params.damping.sigma_threshold, 0.0, 1.0);
-  c.params.damping.lambda_max = ctrl.number("lambda_max", c.params.damping.lambda_max, 0.0, 1.0);
   ctrl.finish();
 }
 
@@ -233,19 +245,16 @@ bool set_controller_gain(ControllerConfig& c, const std::string& name, const Vec
                       ", got " + std::to_string(values.size()));
   }
   for (const double v : values) key.check(v);
-  // The fields read_controller() fills, by key.
-  if (per_joint) {  // K_N, the only per-joint gain
+  if (per_joint) {  // K_N
     c.params.K_N = values.size() == 1 ? VectorN::Constant(dof, values[0]) : values;
     return false;
   }
-  const double v = values[0];
-  if (name == "kp") c.params.kp = v;
-  if (name == "kv") c.params.kv = v;
-  if (name == "sigma_threshold") c.params.damping.sigma_threshold = v;
-  if (name == "lambda_max") c.params.damping.lambda_max = v;
-  if (name == "k") c.gains.manipulability = v;
-  if (name == "joint_limit_gain") c.gains.joint_limits = v;
-  return name == "k" || name == "joint_limit_gain";
+  for (const ScalarGain& g : kScalarGains) {
+    if (name != g.key) continue;
+    g.field(c) = values[0];
+    return g.subtask;
+  }
+  throw ConfigError(key.path + ": not a gain");
 }
 
 RunConfig load_run_config(const std::string& path, const std::vector<std::string>& overrides) {
