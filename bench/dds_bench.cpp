@@ -80,7 +80,7 @@ int pong(int domain, const std::string& variant) {
   msg::JointTorque t;
   t.tau(std::vector<double>(7, 0.0));
   if (variant == "project") {  // as controller_node: on the listener's thread, with its writer QoS
-    TorqueWriter torques(p, topic::kJointTorque, answer_writer_qos(c.dds), c.dds.peer_timeout);
+    TorqueWriter torques(p, topic::kJointTorque, answer_writer_qos(step_writer_qos(c.dds), c.dds), c.dds.peer_timeout);
     std::mutex mutex;
     std::condition_variable cv;
     StateReader* states = nullptr;  // once made

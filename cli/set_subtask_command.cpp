@@ -60,9 +60,10 @@ int send_command(const CommandOptions& o) {
   try {
     dds::Participant participant(config.dds, "subtask_set_subtask");
     dds::Writer<msg::ControllerCommand, msg::ControllerCommandPubSubType> commands(
-        participant, dds::topic::kControllerCommand, dds::command_writer_qos());
+        participant, dds::topic::kControllerCommand,
+        dds::role_writer_qos(dds::topic::kControllerCommand, "operator", config.mode, config.dds));
     dds::Reader<msg::ControllerStatus, msg::ControllerStatusPubSubType> status(
-        participant, dds::topic::kControllerStatus, dds::step_reader_qos(config.dds));
+        participant, dds::topic::kControllerStatus, dds::role_reader_qos(dds::topic::kControllerStatus, "operator", config.dds));
     // The controller role is there once its status arrives (a recorder also matches commands).
     // A run that is making progress is waited for as long as it goes on; silence ends the wait.
     msg::ControllerStatus s;

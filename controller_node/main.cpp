@@ -16,10 +16,9 @@
 namespace subtask::dds {
 namespace {
 
-// In realtime the answers are held to the plant loop's rule: no reader that lags (a recorder)
-// can make a write wait; it loses the oldest samples for itself alone (topics.hpp).
-eprosima::fastdds::dds::DataWriterQos answer_qos(const runtime::RunConfig& c) {
-  return mode_writer_qos(c.mode, c.dds, answer_writer_qos(c.dds));
+// The role's QoS, answering on the listener thread (topics.hpp).
+eprosima::fastdds::dds::DataWriterQos answer_qos(const char* topic, const runtime::RunConfig& c) {
+  return answer_writer_qos(role_writer_qos(topic, "controller", c.mode, c.dds), c.dds);
 }
 
 // The loop's inputs are the node's readers, its outputs the node's writers; the node keeps the
@@ -30,12 +29,16 @@ class ControllerNode final : public controller_node::Inputs, public controller_n
  public:
   explicit ControllerNode(const runtime::RunConfig& c)
       : config_(c), participant_(c.dds, "controller_node"),
-        states_(participant_, topic::kJointState, lockstep_reader_qos(c.dds), [this] { on_arrival(); }),
-        setpoints_(participant_, topic::kTaskSetpoint, step_reader_qos(c.dds), [this] { on_arrival(); }),
-        commands_(participant_, topic::kControllerCommand, command_reader_qos()),
-        torque_(participant_, topic::kJointTorque, answer_qos(c), c.dds.peer_timeout),
-        status_(participant_, topic::kControllerStatus, answer_qos(c), c.dds.peer_timeout),
-        applied_(participant_, topic::kAppliedCommand, event_writer_qos(c.dds)),
+        states_(participant_, topic::kJointState, role_reader_qos(topic::kJointState, "controller", c.dds),
+                [this] { on_arrival(); }),
+        setpoints_(participant_, topic::kTaskSetpoint, role_reader_qos(topic::kTaskSetpoint, "controller", c.dds),
+                   [this] { on_arrival(); }),
+        commands_(participant_, topic::kControllerCommand,
+                  role_reader_qos(topic::kControllerCommand, "controller", c.dds)),
+        torque_(participant_, topic::kJointTorque, answer_qos(topic::kJointTorque, c), c.dds.peer_timeout),
+        status_(participant_, topic::kControllerStatus, answer_qos(topic::kControllerStatus, c), c.dds.peer_timeout),
+        applied_(participant_, topic::kAppliedCommand,
+                 role_writer_qos(topic::kAppliedCommand, "controller", c.mode, c.dds)),
         handshake_(participant_, c, Role::controller), loop_(c, *this, *this) {}
   // The middleware's threads may still deliver (a plant sending its state again): from here on
   // they find the node closed.

@@ -9,6 +9,7 @@
 #include <regex>
 #include <set>
 
+#include "subtask/dds/participant.hpp"
 #include "subtask/dds/topics.hpp"
 #include "test_support.hpp"
 
@@ -100,6 +101,41 @@ TEST(TopicTable, StepCountsAndClassesComeFromIt) {
   for (const char* t : {topic::kControllerCommand, topic::kAppliedCommand, topic::kAnnounce, topic::kRunStart, "nope"}) {
     EXPECT_FALSE(is_step_topic(t)) << t;
   }
+}
+
+TEST(TopicTable, GivesEachRolesEndpointItsQos) {
+  using namespace eprosima::fastdds::dds;
+  runtime::DdsConfig dds;
+  const auto lockstep = runtime::Mode::lockstep;
+  const auto realtime = runtime::Mode::realtime;
+  // The lockstep loops' own readers are best effort (they repair); everyone else reads reliably.
+  EXPECT_EQ(role_reader_qos(topic::kJointState, "controller", dds).reliability().kind, BEST_EFFORT_RELIABILITY_QOS);
+  EXPECT_EQ(role_reader_qos(topic::kJointState, "trajectory", dds).reliability().kind, BEST_EFFORT_RELIABILITY_QOS);
+  EXPECT_EQ(role_reader_qos(topic::kJointTorque, "plant", dds).reliability().kind, BEST_EFFORT_RELIABILITY_QOS);
+  EXPECT_EQ(role_reader_qos(topic::kJointState, "controller", dds, false).reliability().kind, RELIABLE_RELIABILITY_QOS);
+  EXPECT_EQ(role_reader_qos(topic::kTaskSetpoint, "controller", dds).reliability().kind, RELIABLE_RELIABILITY_QOS);
+  EXPECT_EQ(role_reader_qos(topic::kJointState, "recorder", dds).reliability().kind, RELIABLE_RELIABILITY_QOS);
+  EXPECT_EQ(role_reader_qos(topic::kControllerCommand, "controller", dds).durability().kind,
+            TRANSIENT_LOCAL_DURABILITY_QOS);
+  // Step writers wait for a lagging reader in lockstep only.
+  EXPECT_EQ(role_writer_qos(topic::kJointState, "plant", lockstep, dds).history().kind, KEEP_ALL_HISTORY_QOS);
+  EXPECT_EQ(role_writer_qos(topic::kJointState, "plant", realtime, dds).history().kind, KEEP_LAST_HISTORY_QOS);
+  EXPECT_EQ(role_writer_qos(topic::kTaskSetpoint, "trajectory", realtime, dds).history().kind, KEEP_LAST_HISTORY_QOS);
+  EXPECT_EQ(role_writer_qos(topic::kAnnounce, "recorder", realtime, dds).durability().kind,
+            TRANSIENT_LOCAL_DURABILITY_QOS);
+  // A role that has no such endpoint is refused, naming the topic's roles.
+  EXPECT_THROW(
+      {
+        try {
+          role_writer_qos(topic::kJointTorque, "trajectory", lockstep, dds);
+        } catch (const subtask::dds::DdsError& e) {
+          EXPECT_STREQ(e.what(), "a trajectory does not publish joint_torque (its publishers: controller)");
+          throw;
+        }
+      },
+      subtask::dds::DdsError);
+  EXPECT_THROW(role_reader_qos(topic::kJointTorque, "trajectory", dds), subtask::dds::DdsError);
+  EXPECT_THROW(role_reader_qos("nope", "recorder", dds), subtask::dds::DdsError);
 }
 
 }  // namespace

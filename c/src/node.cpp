@@ -112,19 +112,28 @@ int subtask_node_open(const char* config_path, const char* session, const char* 
     const subtask::runtime::DdsConfig& c = node->config.dds;
     node->participant.emplace(c, role);
     sdds::Participant& p = *node->participant;
+    // The role's QoS (topics.hpp); the readers are reliable, as the caller's loop does not
+    // repair a lost sample.
+    const std::string as = sdds::role_name(*r);
+    const auto reader = [&](auto& endpoint, const char* topic) {
+      endpoint.emplace(p, topic, sdds::role_reader_qos(topic, as, c, false));
+    };
+    const auto writer = [&](auto& endpoint, const char* topic) {
+      endpoint.emplace(p, topic, sdds::role_writer_qos(topic, as, node->config.mode, c));
+    };
     if (*r == sdds::Role::plant) {
-      node->torques.emplace(p, sdds::topic::kJointTorque, sdds::step_reader_qos(c));
-      node->states_out.emplace(p, sdds::topic::kJointState, sdds::step_writer_qos(c));
-      node->plant_status_out.emplace(p, sdds::topic::kPlantStatus, sdds::step_writer_qos(c));
+      reader(node->torques, sdds::topic::kJointTorque);
+      writer(node->states_out, sdds::topic::kJointState);
+      writer(node->plant_status_out, sdds::topic::kPlantStatus);
     } else {
-      node->states.emplace(p, sdds::topic::kJointState, sdds::step_reader_qos(c));
+      reader(node->states, sdds::topic::kJointState);
     }
     if (*r == sdds::Role::controller) {
-      node->setpoints.emplace(p, sdds::topic::kTaskSetpoint, sdds::step_reader_qos(c));
-      node->torques_out.emplace(p, sdds::topic::kJointTorque, sdds::step_writer_qos(c));
-      node->controller_status_out.emplace(p, sdds::topic::kControllerStatus, sdds::step_writer_qos(c));
+      reader(node->setpoints, sdds::topic::kTaskSetpoint);
+      writer(node->torques_out, sdds::topic::kJointTorque);
+      writer(node->controller_status_out, sdds::topic::kControllerStatus);
     }
-    if (*r == sdds::Role::trajectory) node->setpoints_out.emplace(p, sdds::topic::kTaskSetpoint, sdds::step_writer_qos(c));
+    if (*r == sdds::Role::trajectory) writer(node->setpoints_out, sdds::topic::kTaskSetpoint);
     node->handshake.emplace(p, node->config, *r);
     *out = node.release();
     return SUBTASK_OK;

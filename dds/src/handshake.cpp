@@ -10,7 +10,6 @@
 #include "subtask/dds/topics.hpp"
 
 namespace subtask::dds {
-namespace {
 
 const char* role_name(Role r) {
   switch (r) {
@@ -21,6 +20,8 @@ const char* role_name(Role r) {
   }
   return "";
 }
+
+namespace {
 
 std::string host_name() {
   char host[256] = {};
@@ -99,12 +100,12 @@ Handshake::Handshake(Participant& participant, const runtime::RunConfig& config,
     : config_(config),
       role_(role),
       name_(dds::node_name(role)),
-      announce_(participant, topic::kAnnounce, event_writer_qos(config.dds)) {
+      announce_(participant, topic::kAnnounce, role_writer_qos(topic::kAnnounce, role_name(role), config.mode, config.dds)) {
   if (role == Role::plant) {
-    announcements_.emplace(participant, topic::kAnnounce, event_reader_qos());
-    start_out_.emplace(participant, topic::kRunStart, event_writer_qos(config.dds));
+    announcements_.emplace(participant, topic::kAnnounce, role_reader_qos(topic::kAnnounce, "plant", config.dds));
+    start_out_.emplace(participant, topic::kRunStart, role_writer_qos(topic::kRunStart, "plant", config.mode, config.dds));
   } else if (role != Role::recorder) {
-    start_in_.emplace(participant, topic::kRunStart, event_reader_qos());
+    start_in_.emplace(participant, topic::kRunStart, role_reader_qos(topic::kRunStart, role_name(role), config.dds));
   }
 }
 

@@ -35,7 +35,7 @@ class Recorder::Channel : public eprosima::fastdds::dds::DataReaderListener {
     eprosima::fastdds::dds::TypeSupport type(new RawType(t.type, t.max_size));
     auto* topic = owner.participant_.topic(t.topic, type);
     const auto& dds = owner.participant_.config();
-    reader_ = owner.participant_.subscriber()->create_datareader(topic, reader_qos(t.topic, dds), this);
+    reader_ = owner.participant_.subscriber()->create_datareader(topic, role_reader_qos(t.topic, "recorder", dds), this);
     if (!reader_) throw DdsError("could not create a recorder reader on '" + t.topic + "'" + owner.participant_.refusal_hint());
   }
   ~Channel() override { owner_.participant_.subscriber()->delete_datareader(reader_); }

@@ -60,9 +60,20 @@ void block_at_most(DataWriterQos& qos, double seconds) {
 
 template <typename PubSub>
 TopicInfo info(const char* topic, TopicQos qos, std::vector<std::string> publishers,
-               std::vector<std::string> subscribers) {
+               std::vector<std::string> subscribers, std::vector<std::string> repaired = {}) {
   PubSub type;
-  return {topic, type.getName(), type.m_typeSize, qos, std::move(publishers), std::move(subscribers)};
+  return {topic, type.getName(), type.m_typeSize, qos, std::move(publishers), std::move(subscribers),
+          std::move(repaired)};
+}
+
+bool has(const std::vector<std::string>& roles, const std::string& role) {
+  return std::find(roles.begin(), roles.end(), role) != roles.end();
+}
+
+std::string listed(const std::vector<std::string>& roles) {
+  std::string s;
+  for (const std::string& r : roles) s += (s.empty() ? "" : ", ") + r;
+  return s.empty() ? "none" : s;
 }
 
 }  // namespace
@@ -70,8 +81,9 @@ TopicInfo info(const char* topic, TopicQos qos, std::vector<std::string> publish
 const std::vector<TopicInfo>& project_topics() {
   using Q = TopicQos;
   static const std::vector<TopicInfo> topics{
-      info<msg::JointStatePubSubType>(topic::kJointState, Q::step, {"plant"}, {"controller", "trajectory"}),
-      info<msg::JointTorquePubSubType>(topic::kJointTorque, Q::step, {"controller"}, {"plant"}),
+      info<msg::JointStatePubSubType>(topic::kJointState, Q::step, {"plant"}, {"controller", "trajectory"},
+                                      {"controller", "trajectory"}),
+      info<msg::JointTorquePubSubType>(topic::kJointTorque, Q::step, {"controller"}, {"plant"}, {"plant"}),
       info<msg::TaskSetpointPubSubType>(topic::kTaskSetpoint, Q::step, {"trajectory"}, {"controller"}),
       info<msg::ControllerStatusPubSubType>(topic::kControllerStatus, Q::step, {"controller"}, {"operator"}),
       info<msg::PlantStatusPubSubType>(topic::kPlantStatus, Q::step, {"plant"}, {}),
@@ -125,8 +137,7 @@ DataWriterQos mode_writer_qos(runtime::Mode mode, const runtime::DdsConfig& dds,
   return mode == runtime::Mode::realtime ? realtime_writer_qos(dds) : lockstep;
 }
 
-DataWriterQos answer_writer_qos(const runtime::DdsConfig& dds) {
-  DataWriterQos qos = step_writer_qos(dds);
+DataWriterQos answer_writer_qos(DataWriterQos qos, const runtime::DdsConfig& dds) {
   block_at_most(qos, std::min(dds.peer_timeout, 1e-3));
   return qos;
 }
@@ -190,14 +201,33 @@ DataReaderQos command_reader_qos() {
   return qos;
 }
 
-DataWriterQos writer_qos(const std::string& t, const runtime::DdsConfig& dds) {
-  if (is_step_topic(t)) return step_writer_qos(dds);
-  return t == topic::kControllerCommand ? command_writer_qos() : event_writer_qos(dds);
+DataWriterQos role_writer_qos(const std::string& t, const std::string& role, runtime::Mode mode,
+                              const runtime::DdsConfig& dds) {
+  const TopicInfo& info = find_topic(t);
+  if (!has(info.publishers, role)) {
+    throw DdsError("a " + role + " does not publish " + t + " (its publishers: " + listed(info.publishers) + ")");
+  }
+  switch (info.qos) {
+    case TopicQos::step: return mode_writer_qos(mode, dds, step_writer_qos(dds));
+    case TopicQos::command: return command_writer_qos();
+    case TopicQos::event: break;
+  }
+  return event_writer_qos(dds);
 }
 
-DataReaderQos reader_qos(const std::string& t, const runtime::DdsConfig& dds) {
-  if (is_step_topic(t)) return step_reader_qos(dds);
-  return t == topic::kControllerCommand ? command_reader_qos() : event_reader_qos();
+DataReaderQos role_reader_qos(const std::string& t, const std::string& role, const runtime::DdsConfig& dds,
+                              bool repairs) {
+  const TopicInfo& info = find_topic(t);
+  if (role != "recorder" && !has(info.subscribers, role)) {
+    throw DdsError("a " + role + " does not subscribe " + t + " (its subscribers: " + listed(info.subscribers) +
+                   ", recorder)");
+  }
+  switch (info.qos) {
+    case TopicQos::step: return repairs && has(info.repaired, role) ? lockstep_reader_qos(dds) : step_reader_qos(dds);
+    case TopicQos::command: return command_reader_qos();
+    case TopicQos::event: break;
+  }
+  return event_reader_qos();
 }
 
 }  // namespace subtask::dds

@@ -57,9 +57,11 @@ class PlantNode {
   PlantNode(const runtime::RunConfig& c, std::unique_ptr<Device> device)
       : config_(c), realtime_(c.mode == runtime::Mode::realtime), device_(std::move(device)),
         safety_(c.model, c.safety, c.plant.dt), participant_(c.dds, "plant_node"),
-        state_(participant_, dds::topic::kJointState, writer_qos(c)),
-        status_(participant_, dds::topic::kPlantStatus, writer_qos(c)),
-        torque_(participant_, dds::topic::kJointTorque, dds::lockstep_reader_qos(c.dds), [this] { take_newest(); }),
+        state_(participant_, dds::topic::kJointState, dds::role_writer_qos(dds::topic::kJointState, "plant", c.mode, c.dds)),
+        status_(participant_, dds::topic::kPlantStatus,
+                dds::role_writer_qos(dds::topic::kPlantStatus, "plant", c.mode, c.dds)),
+        torque_(participant_, dds::topic::kJointTorque, dds::role_reader_qos(dds::topic::kJointTorque, "plant", c.dds),
+                [this] { take_newest(); }),
         handshake_(participant_, c, dds::Role::plant), ticks_(realtime_ ? kTickQueue : 1) {
     if (!realtime_ && !device_->can_lockstep()) {
       throw runtime::ConfigError(device_->name() + " cannot step in lockstep: run it with mode realtime");
@@ -87,10 +89,6 @@ class PlantNode {
   }
 
  private:
-  static eprosima::fastdds::dds::DataWriterQos writer_qos(const runtime::RunConfig& c) {
-    return dds::mode_writer_qos(c.mode, c.dds, dds::step_writer_qos(c.dds));
-  }
-
   // kExitUnsafe, with the reason on stderr, if the supervisor tripped or a limit was left.
   int safety_verdict() const {
     if (safety_.tripped()) {

@@ -53,18 +53,21 @@ class EndpointBase {
   virtual void close() = 0;  // deletes the DDS entity; every call after raises
 };
 
-// A reader or writer (RawReader, RawWriter) of one topic, with the project's QoS for it.
+// A reader or writer (RawReader, RawWriter) of one topic, with the project's QoS for it in
+// `mode` (dds::project_topics()): a writer's as the topic's publisher, a reader's as a
+// recorder's (reliable: Python code does not repair the lockstep's lost samples).
 template <typename DdsEndpoint>
 class Endpoint : public EndpointBase {
  public:
-  Endpoint(std::shared_ptr<dds::Participant> participant, const dds::TopicInfo& topic)
+  Endpoint(std::shared_ptr<dds::Participant> participant, const dds::TopicInfo& topic, runtime::Mode mode)
       : participant_(std::move(participant)), topic_(topic), type_(idl_type(topic.type)) {
     eprosima::fastdds::dds::TypeSupport type(new dds::RawType(topic_.type, topic_.max_size));
     const runtime::DdsConfig& dds = participant_->config();
     if constexpr (std::is_same_v<DdsEndpoint, RawWriter>) {
-      endpoint_.emplace(*participant_, topic_.topic, type, dds::writer_qos(topic_.topic, dds));
+      endpoint_.emplace(*participant_, topic_.topic, type,
+                        dds::role_writer_qos(topic_.topic, topic_.publishers.front(), mode, dds));
     } else {
-      endpoint_.emplace(*participant_, topic_.topic, type, dds::reader_qos(topic_.topic, dds));
+      endpoint_.emplace(*participant_, topic_.topic, type, dds::role_reader_qos(topic_.topic, "recorder", dds));
     }
   }
   const std::string& topic() const override { return topic_.topic; }
@@ -248,7 +251,7 @@ class Participant {
     if (topic == dds::topic::kAnnounce || topic == dds::topic::kRunStart) {
       throw py::value_error("'" + topic + "' belongs to the start handshake: use announce()");
     }
-    auto e = std::make_shared<E>(participant_, info);
+    auto e = std::make_shared<E>(participant_, info, config_.mode);
     endpoints_.push_back(e);
     return e;
   }

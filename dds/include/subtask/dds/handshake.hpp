@@ -23,6 +23,8 @@
 namespace subtask::dds {
 
 enum class Role { plant, controller, trajectory, recorder };
+// "plant", "controller", ...: the role's name in the topic table (topics.hpp) and the handshake.
+const char* role_name(Role role);
 
 // This process's name in the handshake as `role`: "controller_node[PID@HOST]".
 std::string node_name(Role role);

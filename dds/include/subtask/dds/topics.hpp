@@ -38,7 +38,8 @@ enum class TopicQos { step, command, event };
 // and who publishes and subscribes it by role: "plant", "controller", "trajectory", "recorder"
 // (`subtask run`, `subtask record`) and "operator" (`subtask set-subtask`, other tools).
 // Recorders subscribe every topic and are not listed. The topic contract's table, the DDS
-// Security permissions and the step writers' subscriber counts are made from this one table.
+// Security permissions, the step writers' subscriber counts and every endpoint's QoS
+// (role_writer_qos(), role_reader_qos()) are made from this one table.
 struct TopicInfo {
   std::string topic;
   std::string type;            // "subtask::msg::JointState"
@@ -46,6 +47,8 @@ struct TopicInfo {
   TopicQos qos = TopicQos::step;
   std::vector<std::string> publishers;
   std::vector<std::string> subscribers;  // besides the recorders
+  // The subscribers whose lockstep loop repairs a lost sample itself (lockstep_reader_qos()).
+  std::vector<std::string> repaired;
 };
 const std::vector<TopicInfo>& project_topics();
 // The project topic named `topic`; DdsError naming the known ones otherwise.
@@ -80,13 +83,14 @@ eprosima::fastdds::dds::DataWriterQos realtime_writer_qos(const runtime::DdsConf
 // A node's step writer in `mode`: realtime_writer_qos in realtime, `lockstep` otherwise.
 eprosima::fastdds::dds::DataWriterQos mode_writer_qos(runtime::Mode mode, const runtime::DdsConfig& dds,
                                                       const eprosima::fastdds::dds::DataWriterQos& lockstep);
-// The step QoS for a writer that answers on the middleware's listener thread (the controller's
-// joint_torque and controller_status): one write blocks at most 1 ms, because the
+// `qos` (a step writer's) for a writer that answers on the middleware's listener thread (the
+// controller's joint_torque and controller_status): one write blocks at most 1 ms, because the
 // acknowledgements that free a full history arrive on that same thread. Its owner writes again
 // from a thread of its own, up to dds.peer_timeout (Writer's patience). (Twice as deep, so
 // that a lagging reader would hold up the plant first, made recorded runs slower: that reader
 // then lagged further and spent its time in repairs.)
-eprosima::fastdds::dds::DataWriterQos answer_writer_qos(const runtime::DdsConfig& dds);
+eprosima::fastdds::dds::DataWriterQos answer_writer_qos(eprosima::fastdds::dds::DataWriterQos qos,
+                                                        const runtime::DdsConfig& dds);
 eprosima::fastdds::dds::DataReaderQos step_reader_qos(const runtime::DdsConfig& dds);
 // The lockstep loop's own readers (the controller's and the trajectory's joint_state, the
 // plant's joint_torque): step QoS but BEST_EFFORT, as the reliable protocol is slower (the
@@ -100,8 +104,17 @@ eprosima::fastdds::dds::DataWriterQos event_writer_qos(const runtime::DdsConfig&
 eprosima::fastdds::dds::DataReaderQos event_reader_qos();
 eprosima::fastdds::dds::DataWriterQos command_writer_qos();
 eprosima::fastdds::dds::DataReaderQos command_reader_qos();
-// The QoS above that `topic` takes (a project topic; find_topic() first).
-eprosima::fastdds::dds::DataWriterQos writer_qos(const std::string& topic, const runtime::DdsConfig& dds);
-eprosima::fastdds::dds::DataReaderQos reader_qos(const std::string& topic, const runtime::DdsConfig& dds);
+// The QoS of `role`'s writer of `topic` in `mode`, from project_topics(): a step topic's
+// mode_writer_qos(step_writer_qos()), command_writer_qos() or event_writer_qos(). DdsError if
+// `role` is not among the topic's publishers.
+eprosima::fastdds::dds::DataWriterQos role_writer_qos(const std::string& topic, const std::string& role,
+                                                      runtime::Mode mode, const runtime::DdsConfig& dds);
+// The QoS of `role`'s reader of `topic`: lockstep_reader_qos() for the topic's repaired
+// subscribers, else step_reader_qos(), command_reader_qos() or event_reader_qos(). `repairs`:
+// the reader's loop repairs lost samples as the node kits' loops do; a loop that does not (the
+// C ABI's and Python's endpoints) reads reliably. A "recorder" reads every topic; DdsError for
+// a role that is not among the topic's subscribers.
+eprosima::fastdds::dds::DataReaderQos role_reader_qos(const std::string& topic, const std::string& role,
+                                                      const runtime::DdsConfig& dds, bool repairs = true);
 
 }  // namespace subtask::dds
