@@ -82,11 +82,15 @@ add_test(NAME c_header_test COMMAND c_header_test ${PROJECT_SOURCE_DIR}/robots/l
 # Fast DDS 2.9 deletes its statistics readers through the base class of another size: ASan's
 # new/delete size check fires inside libfastrtps, not here.
 set_tests_properties(c_header_test PROPERTIES ENVIRONMENT "ASAN_OPTIONS=new_delete_type_mismatch=0")
+add_executable(c_line_trajectory ${PROJECT_SOURCE_DIR}/examples/c/line_trajectory.c)
+target_link_libraries(c_line_trajectory PRIVATE subtask::c)
+set_target_properties(c_line_trajectory PROPERTIES C_STANDARD 99 C_EXTENSIONS OFF)
+target_compile_options(c_line_trajectory PRIVATE -Wall -Wextra -pedantic -Werror)
 add_executable(c_controller_step ${PROJECT_SOURCE_DIR}/examples/c/controller_step.c)
 target_link_libraries(c_controller_step PRIVATE subtask::c)
 set_target_properties(c_controller_step PROPERTIES C_STANDARD 99 C_EXTENSIONS OFF)
 if(SUBTASK_SANITIZE)  # the C++ library's UBSan checks need the C++ runtime of UBSan
-  set_target_properties(c_header_test c_controller_step PROPERTIES LINKER_LANGUAGE CXX)
+  set_target_properties(c_header_test c_controller_step c_line_trajectory PROPERTIES LINKER_LANGUAGE CXX)
 endif()
 add_test(NAME c_example COMMAND c_controller_step ${PROJECT_SOURCE_DIR}/robots/lwa4d.urdf)
 # The installed library (cmake --install --component c): the example builds with pkg-config

@@ -422,9 +422,19 @@ PY
 
 nodes_by_hand)
   # Nodes started by hand in any order wait for their peers and finish the run; SIGINT stops
-  # each cleanly (exit 130) with nothing of its own left in /dev/shm.
+  # each cleanly (exit 130) with nothing of its own left in /dev/shm. A trajectory of one's own
+  # in C on the trajectory node kit (examples/c/line_trajectory.c) takes the role and is tracked.
   cfg=$src/configs/paper_sim1.json
   segments_before=$(shm_segments)
+  timeout 300 "$bin/subtask" run "$cfg" --local plant_node,controller_node --session line --set duration=4 \
+    "${dds[@]}" >"$tmp/line.json" 2>"$tmp/line.err" & launcher=$!
+  children+=("$launcher")
+  timeout 300 "$bin/c_line_trajectory" --config "$cfg" --session line --set duration=4 --set dds.recorders=1 \
+    "${dds[@]}" 2>"$tmp/line_node.err" || fail "the C trajectory: $(cat "$tmp/line_node.err")"
+  wait "$launcher" || fail "the run with the C trajectory: $(cat "$tmp/line.err")"
+  [ "$(field "$tmp/line.json" "['steps']")" = 4000 ] || fail "$(cat "$tmp/line.json")"
+  /usr/bin/python3 -c "import json, sys; e = json.load(open(sys.argv[1]))['max_abs_error_mm']; sys.exit(max(e) > 0.5)" \
+    "$tmp/line.json" || fail "the C trajectory was not tracked within 0.5 mm: $(cat "$tmp/line.json")"
   "$bin/trajectory_node" --config "$cfg" --set duration=1 "${dds[@]}" 2>"$tmp/t.err" & t=$!
   sleep 1
   "$bin/controller_node" --config "$cfg" --set duration=1 "${dds[@]}" 2>"$tmp/c.err" & c=$!

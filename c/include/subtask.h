@@ -250,6 +250,31 @@ typedef struct {
  * state, 4 peers not found, 130 interrupted. `subtask run --plant PROGRAM` starts it. */
 int subtask_plant_node_run(int argc, char** argv, const subtask_device* device);
 
+/* ---- Trajectories: the trajectory node kit around a curve of the caller's ------------------ */
+
+/* A desired end-effector motion as the kit samples it, by callbacks (each gets `user`), called
+ * from one thread. */
+typedef struct {
+  void* user;
+  /* Called once, before the first set point, with the loaded config's run and its robot model
+   * (both valid during the call only: the model's queries give the start position, for one).
+   * Returns 0, or nonzero to end the run (exit 1). May be NULL. */
+  int (*start)(void* user, const subtask_run_info* run, subtask_model* model);
+  /* Fills in the set point of step k, at t = k dt [s]: out->x, xd, xdd (in B), and for a run of
+   * the pose task the pose part (pose = 1, omega, alpha and a unit quaternion). `out` comes
+   * zeroed with k and t set. Called in step order, each step once, ahead of the plant. Returns
+   * 0, or nonzero to end the run (exit 1). */
+  int (*setpoint)(void* user, long long k, double t, subtask_task_setpoint* out);
+} subtask_trajectory;
+
+/* Runs the trajectory node kit around `trajectory` as the run's trajectory, with the node's
+ * command line (argc, argv: --config FILE, --set key=value): endpoints, handshake, the window
+ * of set points ahead of the plant and its flow control, and shutdown, as trajectory_node has
+ * them; a set point that is not finite or lacks the run's rows ends the run naming its step.
+ * Returns the node's exit code: 0 done, 1 failed, 2 bad usage or config, 4 peers not found,
+ * 130 interrupted. `subtask run --local plant_node,controller_node` leaves the role to it. */
+int subtask_trajectory_node_run(int argc, char** argv, const subtask_trajectory* trajectory);
+
 #ifdef __cplusplus
 }
 #endif

@@ -1,5 +1,6 @@
 #include "boundary.hpp"
 
+#include <algorithm>
 #include <vector>
 
 #include "subtask/runtime/run_config.hpp"
@@ -32,6 +33,16 @@ int load_config(const char* function, const char* path, const char* const* overr
     return fail(SUBTASK_E_FILE, std::string(function) + ": " + e.what());
   }
   return SUBTASK_OK;
+}
+
+void write_run_info(const runtime::RunConfig& config, subtask_run_info& out) {
+  out.dt = config.plant.dt;
+  out.steps = config.steps();
+  out.n = config.model.dof;
+  std::copy(config.q0.begin(), config.q0.end(), out.q0);
+  out.peer_timeout = config.dds.peer_timeout;
+  out.subtask = config.controller.subtask.c_str();
+  out.task = config.controller.params.task == Task::pose ? SUBTASK_TASK_POSE : SUBTASK_TASK_POSITION;
 }
 
 }  // namespace subtask::c_abi

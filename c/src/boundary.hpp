@@ -55,4 +55,7 @@ int read_values(int n, const double* values, Vector& out, const char* function, 
 int load_config(const char* function, const char* path, const char* const* overrides, int count,
                 runtime::RunConfig& out);
 
+// What `config` runs, for the caller; its strings live as long as `config`.
+void write_run_info(const runtime::RunConfig& config, subtask_run_info& out);
+
 }  // namespace subtask::c_abi

@@ -178,13 +178,7 @@ int subtask_node_run_info(const subtask_node* node, subtask_run_info* info) {
   constexpr const char* f = "subtask_node_run_info";
   if (!node) return null_argument(f, "node");
   if (!info) return null_argument(f, "info");
-  info->dt = node->config.plant.dt;
-  info->steps = node->config.steps();
-  info->n = node->config.model.dof;
-  copy_out(node->config.q0, info->q0);
-  info->peer_timeout = node->config.dds.peer_timeout;
-  info->subtask = node->config.controller.subtask.c_str();
-  info->task = node->config.controller.params.task == subtask::Task::pose ? SUBTASK_TASK_POSE : SUBTASK_TASK_POSITION;
+  subtask::c_abi::write_run_info(node->config, *info);
   return SUBTASK_OK;
 }
 
