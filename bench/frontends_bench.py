@@ -10,7 +10,9 @@ prints one JSON line.
 - loading a recorded 12 s run with subtask.Recording, every topic to arrays (goal <= 0.3 s);
 - lockstep steps/s of simulation 1 with the C++ controller_node, examples/python/controller_node.py
   and the Rust example controller_node (rust/, built with cargo --release), three runs each,
-  in turn (goals: Python >= 50 %, Rust within 10 % of C++).
+  in turn (goals: Python >= 50 %, Rust within 10 % of C++);
+- the same with the C++ trajectory_node and examples/python/trajectory_node.py on the
+  trajectory node kit (its own curve, the same number of steps; goal: within 10 %).
 Runs in DDS domain 90 with topics of its own (loopback profile).
 """
 import json
@@ -57,11 +59,19 @@ def google_benchmark_medians_ns(program, pattern):
 
 
 RUST_NODE = os.path.join(BUILD, "rust-target", "release", "examples", "controller_node")
-CONTROLLERS = {
-    "cpp": None,  # the launcher starts the C++ controller_node
-    "python": [sys.executable, os.path.join(ROOT, "examples", "python", "controller_node.py")],
-    "rust": [RUST_NODE],
+# Each role's nodes: None, the launcher starts the C++ one; else the command before CONFIG.
+NODES = {
+    "controller_node": {
+        "cpp": None,
+        "python": [sys.executable, os.path.join(ROOT, "examples", "python", "controller_node.py")],
+        "rust": [RUST_NODE],
+    },
+    "trajectory_node": {
+        "cpp": None,
+        "python": [sys.executable, os.path.join(ROOT, "examples", "python", "trajectory_node.py"), "--config"],
+    },
 }
+ROLES = ("plant_node", "controller_node", "trajectory_node")
 
 
 def build_rust_node():
@@ -72,11 +82,11 @@ def build_rust_node():
                    capture_output=True)
 
 
-def lockstep_rate(controller, session):
-    """steps/s of a 12 s lockstep run of simulation 1 with `controller` (a CONTROLLERS key), as
-    plant_node reports it."""
-    command = CONTROLLERS[controller]
-    local = "plant_node,trajectory_node" if command else "plant_node,controller_node,trajectory_node"
+def lockstep_rate(role, node, session):
+    """steps/s of a 12 s lockstep run of simulation 1 with `node` (a NODES[role] key) in
+    `role`, as plant_node reports it."""
+    command = NODES[role][node]
+    local = ",".join(r for r in ROLES if r != role or not command)
     run = subprocess.Popen([os.path.join(BIN, "subtask"), "run", SIM1, "--local", local, "--session", session] + DDS,
                            stdout=subprocess.DEVNULL, stderr=subprocess.PIPE, text=True)
     try:
@@ -125,14 +135,15 @@ def main():
             loads.append(time.perf_counter() - start)
         result["recording_load"] = {"messages": int(sum(rec.topics.values())), "median_s": round(float(np.median(loads)), 4)}
     build_rust_node()
-    rates = {name: [] for name in CONTROLLERS}
-    for i in range(3):
-        for name in CONTROLLERS:
-            rates[name].append(lockstep_rate(name, f"{name}{i}-{os.getpid()}"))
-    median = {name: float(np.median(r)) for name, r in rates.items()}
-    result["lockstep_steps_per_s"] = {**{f"{name}_controller": r for name, r in rates.items()},
-                                      "python_vs_cpp": round(median["python"] / median["cpp"], 3),
-                                      "rust_vs_cpp": round(median["rust"] / median["cpp"], 3)}
+    for role, key in (("controller_node", "lockstep_steps_per_s"), ("trajectory_node", "trajectory_lockstep_steps_per_s")):
+        rates = {name: [] for name in NODES[role]}
+        for i in range(3):
+            for name in NODES[role]:
+                rates[name].append(lockstep_rate(role, name, f"{role}-{name}{i}-{os.getpid()}"))
+        median = {name: float(np.median(r)) for name, r in rates.items()}
+        kind = role.split("_")[0]
+        result[key] = {**{f"{name}_{kind}": r for name, r in rates.items()},
+                       **{f"{name}_vs_cpp": round(median[name] / median["cpp"], 3) for name in rates if name != "cpp"}}
     print(json.dumps(result))
 
 

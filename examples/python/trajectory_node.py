@@ -3,20 +3,20 @@
 position, one loop over the run, with zero velocity and acceleration at both ends.
 
     subtask run configs/paper_sim1.json --local plant_node,controller_node --session fig8 &
-    PYTHONPATH=build/python /usr/bin/python3 examples/python/trajectory_node.py configs/paper_sim1.json \
-        --session fig8 --set dds.recorders=1      # the launcher's collector counts as a recorder
+    PYTHONPATH=build/python /usr/bin/python3 examples/python/trajectory_node.py --config configs/paper_sim1.json \\
+        --set dds.session=fig8 --set dds.recorders=1   # the launcher's collector counts as a recorder
 
-It keeps task_setpoint up to WINDOW steps ahead of the newest joint_state, as the C++ node does,
-and stops after the final state (joint_state.last).
+The curve is the only thing written here: the trajectory node kit (subtask.run_trajectory_node)
+keeps task_setpoint a window ahead of the plant as the C++ node does, with its QoS, handshake
+and shutdown, and stops after the final state.
 """
 import math
+import sys
 
 import numpy as np
 
 import subtask
-from subtask.node import PeerError, parse_args, run
 
-WINDOW = 64        # steps written ahead; below the step topics' 1024-sample history
 WIDTH = 0.05       # half the eight's width, along y_B [m]
 HEIGHT = 0.03      # half its height, along z_B [m]
 
@@ -34,35 +34,13 @@ def figure_eight(p0, t, duration):
     return p0 + np.array([0.0, y, z]), np.array([0.0, yd, zd]), np.array([0.0, ydd, zdd])
 
 
-def main():
-    args = parse_args("A trajectory_node in Python: a figure eight in a vertical plane.")
-    model = subtask.Model.from_config(args.config, args.set)
-    with subtask.Participant(args.config, session=args.session, set=args.set, name="trajectory_node.py") as p:
-        run = p.run
-        p0 = model.ee_position(run["q0"])
-        states = p.reader("joint_state")
-        setpoints = p.writer("task_setpoint")
-        p.announce("trajectory_node")
-        written = 0
-
-        def write_until(end):
-            nonlocal written
-            for k in range(written, min(end, run["steps"])):
-                t = k * run["dt"]
-                x, xd, xdd = figure_eight(p0, t, run["duration"])
-                setpoints.write(k=k, t=t, x=x, xd=xd, xdd=xdd)
-            written = max(written, min(end, run["steps"]))
-
-        write_until(WINDOW)
-        while True:
-            state = states.take()
-            if state is None:
-                raise PeerError(f"plant_node sent no joint_state within {run['peer_timeout']} s")
-            if state["last"]:
-                break
-            if written <= state["k"] + WINDOW // 2:
-                write_until(state["k"] + WINDOW)
+def make_setpoint(run):
+    """The figure eight through the run's start position (the end effector at q0)."""
+    if run["task"] != "position":
+        raise ValueError("the figure eight is a position task; this run's task is " + run["task"])
+    p0 = subtask.Model.from_config(run["config"]).ee_position(run["q0"])
+    return lambda k, t: figure_eight(p0, t, run["duration"])
 
 
 if __name__ == "__main__":
-    run(main, "trajectory_node.py")
+    sys.exit(subtask.run_trajectory_node(sys.argv, make_setpoint))

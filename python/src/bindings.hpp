@@ -6,9 +6,11 @@
 #include <pybind11/pybind11.h>
 #include <pybind11/stl.h>
 
+#include <optional>
 #include <string>
 
 #include "subtask/runtime/run_config.hpp"
+#include "subtask/task.hpp"
 #include "subtask/types.hpp"
 
 namespace subtask::python {
@@ -43,6 +45,16 @@ py::array_t<double> to_numpy(const Matrix& m, bool as_vector = false) {
 // as `--set` takes them); ConfigError (ValueError) names what is wrong.
 runtime::RunConfig load_config(const std::string& path, const py::dict& set);
 
+// The desired motion from arrays: x_d [m] (3), xd_d, xdd_d (the rows of `task`: 3, or 6 with
+// omega and alpha) and, for the pose task only, orientation (w, x, y, z); ValueError naming the
+// argument otherwise.
+TaskSetpoint setpoint_arg(const Array& x_d, const Array& xd_d, const Array& xdd_d, const std::optional<Array>& orientation,
+                          Task task);
+
+// What `config` runs, as Participant.run gives it: config, dt [s], duration [s], steps, mode,
+// task, subtask, q0 [rad], session, peer_timeout [s], resend_period [s], recorders.
+py::dict run_info(const runtime::RunConfig& config);
+
 // Raises subtask.UnknownTopic (a ValueError and a KeyError: bad input, and a name a mapping does
 // not hold) with `message`.
 [[noreturn]] void raise_unknown_topic(const std::string& message);
@@ -53,5 +65,6 @@ void bind_simulation(py::module_& m);
 void bind_recording(py::module_& m);
 void bind_participant(py::module_& m);
 void bind_driver(py::module_& m);
+void bind_trajectory_node(py::module_& m);
 
 }  // namespace subtask::python

@@ -8,6 +8,23 @@
 #include "subtask/subtask_controller.hpp"
 
 namespace subtask::python {
+
+TaskSetpoint setpoint_arg(const Array& x_d, const Array& xd_d, const Array& xdd_d, const std::optional<Array>& orientation,
+                          Task task) {
+  const int m = task_rows(task).count;
+  TaskSetpoint sp{vector_arg<VectorM>(x_d, 3, "x_d"), vector_arg<VectorM>(xd_d, m, "xd_d"),
+                  vector_arg<VectorM>(xdd_d, m, "xdd_d")};
+  if (task == Task::pose) {
+    if (!orientation) throw py::value_error("the pose task needs orientation (R_d as a quaternion w, x, y, z)");
+    const Eigen::Vector4d o = vector_arg<Eigen::Vector4d>(*orientation, 4, "orientation");
+    if (o.norm() == 0.0) throw py::value_error("orientation must not be zero");
+    sp.orientation = Eigen::Quaterniond(o[0], o[1], o[2], o[3]);
+  } else if (orientation) {
+    throw py::value_error(std::string("orientation is for the pose task; this task is '") + task_name(task) + "'");
+  }
+  return sp;
+}
+
 namespace {
 
 std::unique_ptr<Subtask> subtask_named(const std::string& name, const SubtaskGains& gains) {
@@ -33,17 +50,7 @@ class Controller {
   py::tuple update(const Array& q, const Array& qd, const Array& x_d, const Array& xd_d, const Array& xdd_d,
                    const std::optional<Array>& orientation) {
     const VectorN q_v = model_.joints(q, "q"), qd_v = model_.joints(qd, "qd");
-    const int m = task_rows(controller_.params().task).count;
-    TaskSetpoint sp{vector_arg<VectorM>(x_d, 3, "x_d"), vector_arg<VectorM>(xd_d, m, "xd_d"),
-                    vector_arg<VectorM>(xdd_d, m, "xdd_d")};
-    if (controller_.params().task == Task::pose) {
-      if (!orientation) throw py::value_error("the pose task needs orientation (R_d as a quaternion w, x, y, z)");
-      const Eigen::Vector4d o = vector_arg<Eigen::Vector4d>(*orientation, 4, "orientation");
-      if (o.norm() == 0.0) throw py::value_error("orientation must not be zero");
-      sp.orientation = Eigen::Quaterniond(o[0], o[1], o[2], o[3]);
-    } else if (orientation) {
-      throw py::value_error("orientation is for the pose task; this controller's task is 'position'");
-    }
+    const TaskSetpoint sp = setpoint_arg(x_d, xd_d, xdd_d, orientation, controller_.params().task);
     VectorN tau;
     ControllerStatus s;
     controller_.update(q_v, qd_v, sp, tau, s);  // inputs are finite: checked above

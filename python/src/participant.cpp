@@ -219,21 +219,7 @@ class Participant {
     }
   }
 
-  py::dict run() const {
-    py::dict r;
-    r["config"] = config_.source;
-    r["dt"] = config_.plant.dt;
-    r["duration"] = config_.duration;
-    r["steps"] = config_.steps();
-    r["mode"] = runtime::mode_name(config_.mode);
-    r["subtask"] = config_.controller.subtask;
-    r["q0"] = to_numpy(config_.q0, true);
-    r["session"] = config_.dds.session;
-    r["peer_timeout"] = config_.dds.peer_timeout;
-    r["resend_period"] = config_.dds.resend_period;
-    r["recorders"] = config_.dds.recorders;
-    return r;
-  }
+  py::dict run() const { return run_info(config_); }
   std::string topic_name(const std::string& topic) const { return config_.dds.topic_name(known_topic(topic).topic); }
   std::string repr() const {
     return "<subtask.Participant domain " + std::to_string(config_.dds.domain) + ", topics " +
@@ -263,6 +249,23 @@ class Participant {
 };
 
 }  // namespace
+
+py::dict run_info(const runtime::RunConfig& config) {
+  py::dict r;
+  r["config"] = config.source;
+  r["dt"] = config.plant.dt;
+  r["duration"] = config.duration;
+  r["steps"] = config.steps();
+  r["mode"] = runtime::mode_name(config.mode);
+  r["task"] = task_name(config.controller.params.task);
+  r["subtask"] = config.controller.subtask;
+  r["q0"] = to_numpy(config.q0, true);
+  r["session"] = config.dds.session;
+  r["peer_timeout"] = config.dds.peer_timeout;
+  r["resend_period"] = config.dds.resend_period;
+  r["recorders"] = config.dds.recorders;
+  return r;
+}
 
 void bind_participant(py::module_& m) {
   py::register_exception<dds::DdsError>(m, "DdsError", PyExc_RuntimeError);

@@ -20,10 +20,14 @@ EXAMPLES = os.path.join(SOURCE, "examples", "python")
 DEADLINE = 300  # [s] for any one process: generous for a loaded two-core machine
 
 
+TRAJECTORY = [os.path.join(EXAMPLES, "trajectory_node.py"), "--config"]  # a node kit's command line
+
+
 def run_with(node_command, cfg, local, overrides, session, recorders=1, run_args=()):
     """`subtask run CFG --local LOCAL --session SESSION [RUN_ARGS]` with a Python node in its
-    missing role, started with dds.recorders = `recorders`. Returns (the run's exit code, its
-    summary or None, its stderr, the node's CompletedProcess)."""
+    missing role, started as `NODE_COMMAND CFG --session SESSION` with dds.recorders =
+    `recorders`. Returns (the run's exit code, its summary or None, its stderr, the node's
+    CompletedProcess)."""
     run = subprocess.Popen([CLI, "run", cfg, "--local", local, "--session", session, *run_args] + set_args(overrides),
                            stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
     try:
@@ -48,8 +52,7 @@ def sim_summary(cfg, overrides):
 
 
 def test_python_trajectory_node_replaces_the_cpp_one(dds):
-    code, summary, err, node = run_with([os.path.join(EXAMPLES, "trajectory_node.py")], config(1),
-                                        "plant_node,controller_node", dds, "fig8")
+    code, summary, err, node = run_with(TRAJECTORY, config(1), "plant_node,controller_node", dds, "fig8")
     assert node.returncode == 0, said(node, err)
     assert code == 0, err
     assert summary["steps"] == 12000
@@ -141,8 +144,7 @@ with subtask.Participant(args.config, session=args.session, set=args.set) as p:
 def test_a_node_that_counts_other_recorders_is_refused_by_name(dds):
     """A joining node that waits for fewer recorders than the run has could publish step 0
     before a recorder matched; the handshake refuses it before step 0, naming the field."""
-    code, _, err, node = run_with([os.path.join(EXAMPLES, "trajectory_node.py")], config(1),
-                                  "plant_node,controller_node", dds, "count", recorders=0)
+    code, _, err, node = run_with(TRAJECTORY, config(1), "plant_node,controller_node", dds, "count", recorders=0)
     assert code == 1 and node.returncode == 1, said(node, err)
     assert "dds.recorders 0, plant_node" in node.stderr and "dds.recorders 1" in node.stderr, node.stderr
 
@@ -150,10 +152,38 @@ def test_a_node_that_counts_other_recorders_is_refused_by_name(dds):
 def test_a_python_node_without_peers_exits_4(dds):
     """As the C++ nodes do: a node whose peers never show up names what it waited for and exits
     4 (nothing has moved), which tells a launcher to start it again."""
-    node = subprocess.run([sys.executable, os.path.join(EXAMPLES, "trajectory_node.py"), config(1), "--session", "alone"] +
+    node = subprocess.run([sys.executable] + TRAJECTORY + [config(1), "--session", "alone"] +
                           set_args({**dds, "dds.peer_timeout": 1.0}), capture_output=True, text=True, timeout=DEADLINE)
     assert node.returncode == 4, node.stderr
-    assert node.stderr.startswith("trajectory_node.py: timed out after 1.0"), node.stderr
+    assert node.stderr.startswith("trajectory_node: timed out after 1.0"), node.stderr
+
+
+BAD_TRAJECTORY = """
+import sys
+import numpy as np
+import subtask
+def make_setpoint(run):
+    x = subtask.Model.from_config(run["config"]).ee_position(run["q0"])
+    def setpoint(k, t):
+        if k == 200:
+            return x, [np.nan, 0, 0], [0, 0, 0]
+        return x, [0, 0, 0], [0, 0, 0]
+    return setpoint
+sys.exit(subtask.run_trajectory_node(sys.argv, make_setpoint))
+"""
+
+
+def test_a_set_point_that_is_not_finite_never_leaves_the_trajectory_kit(dds):
+    """The kit checks what a trajectory of one's own gives before it goes out: the node ends
+    naming the step and what was wrong (exit 1), the controller never sees it, and the plant,
+    left without set points, holds the arm (the run exits 3)."""
+    overrides = {**dds, "dds.peer_timeout": 3.0}
+    code, _, err, node = run_with(["-c", BAD_TRAJECTORY, "--config"], config(1), "plant_node,controller_node",
+                                  overrides, "nan")
+    assert node.returncode == 1, said(node, err)
+    assert "trajectory_node: setpoint(200, t) returned xd_d is not finite" in node.stderr, node.stderr
+    assert code == 3, err
+    assert "the plant went to its safe state (hold)" in err, err
 
 
 def test_a_python_node_that_dies_ends_the_run_naming_its_role(dds):
