@@ -1,8 +1,8 @@
 #!/usr/bin/env bash
 # The Rust controller node (rust/subtask/examples/controller_node.rs) in place of the C++ one in
 # lockstep runs, the pose task's too: every step, and the in-process run's state_sha256 (the
-# same C++ update runs underneath); alone, it exits 4 (no peers). Then the Rust driver of the
-# example arm as the plant.
+# same C++ update runs underneath); alone, it exits 4 (no peers). Then the Rust trajectory on
+# the trajectory node kit, and the Rust driver of the example arm as the plant.
 # usage: rust_test.sh BUILD_DIR SOURCE_DIR DOMAIN
 set -uo pipefail
 build=$1
@@ -44,6 +44,28 @@ code=$?
 [ "$code" = 4 ] || fail "the Rust node without peers exited $code, not 4: $(cat "$tmp/alone.err")"
 grep -q "timed out waiting for the peers of its joint_state" "$tmp/alone.err" || fail "alone: $(cat "$tmp/alone.err")"
 echo "without peers: exit 4"
+
+# The Rust trajectory on the trajectory node kit (rust/subtask/examples/line_trajectory.rs) takes
+# the role and gives the state stream of the C one (examples/c/line_trajectory.c): the same
+# curve's arithmetic through the same kit.
+/usr/bin/cargo build --offline --release --example line_trajectory --manifest-path "$src/rust/Cargo.toml" \
+  2>"$tmp/cargo.err" || fail "cargo build: $(cat "$tmp/cargo.err")"
+cfg=$src/configs/paper_sim1.json
+for lang in c rust; do
+  line=$build/bin/c_line_trajectory
+  [ $lang = rust ] && line="$runner $build/rust-target/release/examples/line_trajectory"
+  timeout 300 "$build/bin/subtask" run "$cfg" --set duration=4 --local plant_node,controller_node --session "line$lang" \
+    "${dds[@]}" >"$tmp/line_$lang.json" 2>"$tmp/run.err" &
+  run_pid=$!
+  timeout 300 $line --config "$cfg" --session "line$lang" --set duration=4 --set dds.recorders=1 "${dds[@]}" \
+    2>"$tmp/node.err" || fail "the $lang line trajectory: $(cat "$tmp/node.err") / $(cat "$tmp/run.err")"
+  wait "$run_pid" || fail "the run with the $lang line trajectory: $(cat "$tmp/run.err")"
+  run_pid=""
+done
+a=$(field "$tmp/line_c.json" "['state_sha256']")
+b=$(field "$tmp/line_rust.json" "['state_sha256']")
+[ "$a" = "$b" ] || fail "the C line trajectory gave $a, the Rust one $b"
+echo "the Rust line trajectory gives the C one's state_sha256 $a"
 
 # The example arm's driver in Rust (rust/subtask/examples/udp_arm_driver.rs, on the kit through
 # subtask::run_plant_node) as the run's plant: a realtime run completes, and when the device

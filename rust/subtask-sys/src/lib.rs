@@ -116,6 +116,14 @@ pub struct subtask_device {
     pub command: Option<unsafe extern "C" fn(user: *mut c_void, joints: c_int, tau: *const c_double)>,
 }
 
+/// A desired end-effector motion as the trajectory node kit samples it, by callbacks.
+#[repr(C)]
+pub struct subtask_trajectory {
+    pub user: *mut c_void,
+    pub start: Option<unsafe extern "C" fn(user: *mut c_void, run: *const subtask_run_info, model: *mut subtask_model) -> c_int>,
+    pub setpoint: Option<unsafe extern "C" fn(user: *mut c_void, k: i64, t: c_double, out: *mut subtask_task_setpoint) -> c_int>,
+}
+
 extern "C" {
     pub fn subtask_last_error() -> *const c_char;
 
@@ -234,4 +242,5 @@ extern "C" {
     pub fn subtask_node_close(node: *mut subtask_node);
 
     pub fn subtask_plant_node_run(argc: c_int, argv: *mut *mut c_char, device: *const subtask_device) -> c_int;
+    pub fn subtask_trajectory_node_run(argc: c_int, argv: *mut *mut c_char, trajectory: *const subtask_trajectory) -> c_int;
 }

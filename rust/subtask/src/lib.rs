@@ -23,6 +23,7 @@ mod model;
 mod node;
 mod setpoint;
 mod strings;
+mod trajectory;
 
 pub use controller::{Controller, ControllerParams, NullSpaceLaw, Status, Task};
 pub use device::{run_plant_node, Device};
@@ -30,6 +31,7 @@ pub use error::{Error, ErrorKind};
 pub use model::Model;
 pub use node::{JointState, JointTorque, Node, RunInfo};
 pub use setpoint::{PoseSetpoint, TaskSetpoint};
+pub use trajectory::{run_trajectory_node, Trajectory};
 
 /// The exit code of a node whose peers did not show up at start-up (`Node::start` failed with
 /// `ErrorKind::Timeout`; nothing has moved): `subtask run` starts its nodes again for it, as

@@ -155,6 +155,16 @@ impl Model {
     }
 }
 
+impl Model {
+    /// A model the C ABI lends for the length of a callback: never freed here.
+    ///
+    /// # Safety
+    /// `raw` is a live handle for as long as the result is used.
+    pub(crate) unsafe fn borrowed(raw: *mut sys::subtask_model) -> std::mem::ManuallyDrop<Model> {
+        std::mem::ManuallyDrop::new(Model { raw, dof: sys::subtask_model_dof(raw) as usize })
+    }
+}
+
 impl Drop for Model {
     fn drop(&mut self) {
         // SAFETY: the handle is ours and freed once.

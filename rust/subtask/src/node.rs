@@ -27,6 +27,22 @@ pub struct RunInfo {
     pub task: Task,
 }
 
+impl RunInfo {
+    /// # Safety
+    /// `info` is filled by the C ABI and its subtask string is alive.
+    pub(crate) unsafe fn from_c(info: &sys::subtask_run_info) -> RunInfo {
+        RunInfo {
+            dt: info.dt,
+            steps: info.steps,
+            q0: info.q0[..info.n.clamp(0, sys::SUBTASK_MAX_JOINTS as i32) as usize].to_vec(),
+            peer_timeout: Duration::from_secs_f64(info.peer_timeout),
+            // A NUL-terminated string, copied at once.
+            subtask: CStr::from_ptr(info.subtask).to_string_lossy().into_owned(),
+            task: Task::from_c(info.task),
+        }
+    }
+}
+
 /// joint_state k: q [rad], qd [rad/s]; `last` marks the run's final state.
 #[derive(Clone, Debug, PartialEq)]
 pub struct JointState {
@@ -94,15 +110,8 @@ impl Node {
         let mut info: sys::subtask_run_info = unsafe { std::mem::zeroed() };
         // SAFETY: a live handle and a struct to fill; the subtask string lives as long as the node.
         check(unsafe { sys::subtask_node_run_info(self.raw, &mut info) })?;
-        Ok(RunInfo {
-            dt: info.dt,
-            steps: info.steps,
-            q0: info.q0[..info.n as usize].to_vec(),
-            peer_timeout: Duration::from_secs_f64(info.peer_timeout),
-            // SAFETY: a NUL-terminated string the node owns, copied at once.
-            subtask: unsafe { CStr::from_ptr(info.subtask) }.to_string_lossy().into_owned(),
-            task: Task::from_c(info.task),
-        })
+        // SAFETY: filled by the call; its subtask string lives as long as the node.
+        Ok(unsafe { RunInfo::from_c(&info) })
     }
 
     /// The controller the config describes, as the C++ controller_node builds it.
