@@ -75,7 +75,8 @@ StateSample state(const runtime::RunConfig& c, std::int64_t k, bool last = false
 
 struct Session {
   explicit Session(std::vector<std::string> overrides = {})
-      : c(config(std::move(overrides))), trajectory(c), loop(c, io, io), reference(c) {}
+      : c(config(std::move(overrides))), trajectory(c), law(subtask_controller_law(c)), loop(c, *law, io, io),
+        reference(c) {}
   void add_state(std::int64_t k, bool last = false) { io.states.push_back(state(c, k, last)); }
   void add_setpoint(std::int64_t k) { io.setpoints.push_back(trajectory.at(k)); }
   // The torque the controller itself gives for state k with set point k, in a run that has
@@ -90,6 +91,7 @@ struct Session {
   runtime::RunConfig c;
   runtime::TrajectoryComponent trajectory;
   Fake io;
+  std::unique_ptr<ControlLaw> law;
   ControllerLoop loop;
   runtime::ControllerComponent reference;
 };

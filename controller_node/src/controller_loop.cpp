@@ -9,10 +9,8 @@ namespace subtask::controller_node {
 
 using runtime::NodeError;
 
-ControllerLoop::ControllerLoop(const runtime::RunConfig& config, Inputs& in, Outputs& out)
-    : config_(config), lockstep_(config.mode == runtime::Mode::lockstep), in_(in), out_(out), controller_(config),
-      subtask_(config.controller.subtask), kp_key_(runtime::config_key("controller.kp")),
-      kv_key_(runtime::config_key("controller.kv")) {}
+ControllerLoop::ControllerLoop(const runtime::RunConfig& config, ControlLaw& law, Inputs& in, Outputs& out)
+    : config_(config), lockstep_(config.mode == runtime::Mode::lockstep), in_(in), out_(out), law_(law) {}
 
 void ControllerLoop::advance() {
   while (!outcome_ && !out_.blocked() && advance_one()) {
@@ -134,35 +132,30 @@ void ControllerLoop::apply_commands(std::int64_t k) {
 
 void ControllerLoop::apply(const Command& c, std::int64_t k) {
   try {  // checked whole before anything changes
-    if (c.kp >= 0) kp_key_.check(c.kp);
-    if (c.kv >= 0) kv_key_.check(c.kv);
-    if (!c.subtask.empty()) {
-      controller_.set_subtask(c.subtask);
-      subtask_ = c.subtask;
-    }
+    law_.command(c.subtask, c.kp, c.kv);
   } catch (const std::exception& e) {
     out_.note("step " + std::to_string(k) + ": refused command " + std::to_string(c.id) + ": " + e.what());
     return;
   }
-  if (c.kp >= 0) controller_.params().kp = c.kp;
-  if (c.kv >= 0) controller_.params().kv = c.kv;
   command_id_ = c.id;
   Command applied = c;
   applied.apply_at_k = k;
   out_.applied(applied);
   char line[160];
   std::snprintf(line, sizeof line, "step %lld: command %lld: subtask %s, kp %g, kv %g", static_cast<long long>(k), c.id,
-                subtask_.c_str(), controller_.params().kp, controller_.params().kv);
+                law_.subtask().c_str(), law_.kp(), law_.kv());
   out_.note(line);
 }
 
 void ControllerLoop::step(const runtime::JointState& state, const runtime::Setpoint& sp) {
   apply_commands(state.k);
   const auto start = std::chrono::steady_clock::now();
-  const bool ok = controller_.compute(state, sp, last_torque_, status_value_);
+  const bool ok = law_.compute(state, sp, last_torque_, status_value_);
   const double us = std::chrono::duration<double, std::micro>(std::chrono::steady_clock::now() - start).count();
+  last_torque_.k = state.k;
+  last_torque_.t = state.t;
   out_.torque(last_torque_);
-  out_.status(StatusSample{state.k, state.t, subtask_, command_id_, status_value_, !ok, us, setpoint_held_});
+  out_.status(StatusSample{state.k, state.t, law_.subtask(), command_id_, status_value_, !ok, us, setpoint_held_});
   if (!ok) throw NodeError("step " + std::to_string(state.k) + ": the joint_state was not finite");
 }
 

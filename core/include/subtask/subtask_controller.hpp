@@ -73,6 +73,7 @@ class SubtaskController {
   void set_subtask(std::unique_ptr<Subtask> subtask) { subtask_ = std::move(subtask); }
   const Subtask& subtask() const { return *subtask_; }
   ControllerParams& params() { return params_; }
+  const ControllerParams& params() const { return params_; }
 
  private:
   const RobotModel& model_;

@@ -20,6 +20,7 @@
 #include <string>
 #include <vector>
 
+#include "subtask/controller_node/control_law.hpp"
 #include "subtask/runtime/components.hpp"
 #include "subtask/runtime/run_config.hpp"
 
@@ -77,7 +78,8 @@ class Outputs {
 
 class ControllerLoop {
  public:
-  ControllerLoop(const runtime::RunConfig& config, Inputs& in, Outputs& out);
+  // Answers with `law` (which it keeps until it is destroyed).
+  ControllerLoop(const runtime::RunConfig& config, ControlLaw& law, Inputs& in, Outputs& out);
 
   // Answers as far as the inputs go, without waiting, until the outputs are blocked or the run
   // has ended. NodeError for a broken rule: states out of order (another plant, lost samples),
@@ -106,10 +108,7 @@ class ControllerLoop {
   const bool lockstep_;  // else realtime
   Inputs& in_;
   Outputs& out_;
-  runtime::ControllerComponent controller_;
-  std::string subtask_;
-  const runtime::KeyInfo& kp_key_;  // the ranges a command's gains must obey
-  const runtime::KeyInfo& kv_key_;
+  ControlLaw& law_;
   ControllerStatus status_value_;
   std::vector<Command> pending_;        // received, not yet due, in arrival order
   std::set<long long> seen_;            // ids received

@@ -52,6 +52,7 @@ class ControllerComponent {
   // Switches the subtask; throws ConfigError for an unknown name.
   void set_subtask(const std::string& name);
   ControllerParams& params() { return controller_.params(); }  // gains, changeable between steps
+  const ControllerParams& params() const { return controller_.params(); }
 
  private:
   const RunConfig& config_;

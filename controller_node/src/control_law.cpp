@@ -1,0 +1,43 @@
+#include "subtask/controller_node/control_law.hpp"
+
+namespace subtask::controller_node {
+namespace {
+
+class SubtaskControllerLaw final : public ControlLaw {
+ public:
+  explicit SubtaskControllerLaw(const runtime::RunConfig& config)
+      : controller_(config), subtask_(config.controller.subtask), kp_key_(runtime::config_key("controller.kp")),
+        kv_key_(runtime::config_key("controller.kv")) {}
+
+  bool compute(const runtime::JointState& state, const runtime::Setpoint& setpoint, runtime::JointTorque& out,
+               ControllerStatus& status) override {
+    return controller_.compute(state, setpoint, out, status);
+  }
+  void command(const std::string& subtask, double kp, double kv) override {
+    if (kp >= 0) kp_key_.check(kp);
+    if (kv >= 0) kv_key_.check(kv);
+    if (!subtask.empty()) {
+      controller_.set_subtask(subtask);
+      subtask_ = subtask;
+    }
+    if (kp >= 0) controller_.params().kp = kp;
+    if (kv >= 0) controller_.params().kv = kv;
+  }
+  const std::string& subtask() const override { return subtask_; }
+  double kp() const override { return controller_.params().kp; }
+  double kv() const override { return controller_.params().kv; }
+
+ private:
+  runtime::ControllerComponent controller_;
+  std::string subtask_;
+  const runtime::KeyInfo& kp_key_;  // the ranges a command's gains must obey
+  const runtime::KeyInfo& kv_key_;
+};
+
+}  // namespace
+
+std::unique_ptr<ControlLaw> subtask_controller_law(const runtime::RunConfig& config) {
+  return std::make_unique<SubtaskControllerLaw>(config);
+}
+
+}  // namespace subtask::controller_node
