@@ -86,11 +86,16 @@ add_executable(c_line_trajectory ${PROJECT_SOURCE_DIR}/examples/c/line_trajector
 target_link_libraries(c_line_trajectory PRIVATE subtask::c)
 set_target_properties(c_line_trajectory PROPERTIES C_STANDARD 99 C_EXTENSIONS OFF)
 target_compile_options(c_line_trajectory PRIVATE -Wall -Wextra -pedantic -Werror)
+add_executable(c_controller_node ${PROJECT_SOURCE_DIR}/examples/c/controller_node.c)
+target_link_libraries(c_controller_node PRIVATE subtask::c)
+set_target_properties(c_controller_node PROPERTIES C_STANDARD 99 C_EXTENSIONS OFF)
+target_compile_options(c_controller_node PRIVATE -Wall -Wextra -pedantic -Werror)
 add_executable(c_controller_step ${PROJECT_SOURCE_DIR}/examples/c/controller_step.c)
 target_link_libraries(c_controller_step PRIVATE subtask::c)
 set_target_properties(c_controller_step PROPERTIES C_STANDARD 99 C_EXTENSIONS OFF)
 if(SUBTASK_SANITIZE)  # the C++ library's UBSan checks need the C++ runtime of UBSan
-  set_target_properties(c_header_test c_controller_step c_line_trajectory PROPERTIES LINKER_LANGUAGE CXX)
+  set_target_properties(c_header_test c_controller_step c_line_trajectory c_controller_node PROPERTIES
+    LINKER_LANGUAGE CXX)
 endif()
 add_test(NAME c_example COMMAND c_controller_step ${PROJECT_SOURCE_DIR}/robots/lwa4d.urdf)
 # The installed library (cmake --install --component c): the example builds with pkg-config

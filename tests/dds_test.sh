@@ -423,7 +423,20 @@ PY
 nodes_by_hand)
   # Nodes started by hand in any order wait for their peers and finish the run; SIGINT stops
   # each cleanly (exit 130) with nothing of its own left in /dev/shm. A trajectory of one's own
-  # in C on the trajectory node kit (examples/c/line_trajectory.c) takes the role and is tracked.
+  # in C on the trajectory node kit (examples/c/line_trajectory.c) takes the role and is tracked;
+  # a controller in C on the controller node kit (examples/c/controller_node.c) gives the C++
+  # controller's state stream, for either task.
+  for n in paper_sim2 pose_sim3; do
+    c_cfg=$src/configs/$n.json
+    timeout 300 "$bin/subtask" run "$c_cfg" --local plant_node,trajectory_node --session "c$n" --set duration=4 \
+      "${dds[@]}" >"$tmp/c_law.json" 2>"$tmp/c_law.err" & launcher=$!
+    children+=("$launcher")
+    timeout 300 "$bin/c_controller_node" --config "$c_cfg" --session "c$n" --set duration=4 --set dds.recorders=1 \
+      "${dds[@]}" 2>"$tmp/c_law_node.err" || fail "$n: the C controller: $(cat "$tmp/c_law_node.err")"
+    wait "$launcher" || fail "$n: the run with the C controller: $(cat "$tmp/c_law.err")"
+    [ "$(field "$tmp/c_law.json" "['state_sha256']")" = "$(sim_hash "$c_cfg" --set duration=4)" ] \
+      || fail "$n: the C controller's state stream differs from the in-process run's"
+  done
   cfg=$src/configs/paper_sim1.json
   segments_before=$(shm_segments)
   timeout 300 "$bin/subtask" run "$cfg" --local plant_node,controller_node --session line --set duration=4 \

@@ -275,6 +275,38 @@ typedef struct {
  * 130 interrupted. `subtask run --local plant_node,controller_node` leaves the role to it. */
 int subtask_trajectory_node_run(int argc, char** argv, const subtask_trajectory* trajectory);
 
+/* ---- Controllers: the controller node kit around a control law of the caller's -------------- */
+
+/* A control law as the kit runs it, by callbacks (each gets `user`), called one at a time. */
+typedef struct {
+  void* user;
+  /* Called once, before the first update, with the run, its robot model and the config's
+   * controller exactly as controller_node builds it, both the kit's and valid until it returns
+   * (a law may update through that controller). Returns 0, or nonzero to end the run (exit 1).
+   * May be NULL. */
+  int (*start)(void* user, const subtask_run_info* run, subtask_model* model, subtask_controller* controller);
+  /* The torque tau [N m] (the run's n joints) for `state` with the set point of its step, and
+   * what the law reports for controller_status in `status` (it comes zeroed; may be left so).
+   * Called on the middleware's thread, in step order. Returns 0, or nonzero to end the run
+   * (exit 1). */
+  int (*update)(void* user, const subtask_joint_state* state, const subtask_task_setpoint* setpoint, double* tau,
+                subtask_controller_status* status);
+  /* A controller_command at its step: the subtask ("": unchanged), kp [1/s^2] and kv [1/s] (< 0:
+   * unchanged; the kit has held them to the config's ranges). Returns 0 to apply it whole,
+   * nonzero to refuse it (and change nothing). NULL: the law takes no commands and each is
+   * refused. */
+  int (*command)(void* user, const char* subtask, double kp, double kv);
+} subtask_control_law;
+
+/* Runs the controller node kit around `law` as the run's controller, with the node's command
+ * line (argc, argv: --config FILE, --session NAME, --set key=value): endpoints, handshake,
+ * pairing each joint_state with the task_setpoint of its step, the lockstep's repair, the
+ * realtime hold, commands at their step, the messages for a silent peer, and shutdown, as
+ * controller_node has them. A state that is not finite is answered with zero torque without
+ * calling `update`, and ends the run. Returns the node's exit code: 0 done, 1 failed, 2 bad
+ * usage or config, 3 held the arm, 4 peers not found, 130 interrupted. */
+int subtask_controller_node_run(int argc, char** argv, const subtask_control_law* law);
+
 #ifdef __cplusplus
 }
 #endif

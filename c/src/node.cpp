@@ -304,21 +304,8 @@ int subtask_node_write_controller_status(subtask_node* node, long long k, double
   if (!subtask) return null_argument(f, "subtask");
   if (!status) return null_argument(f, "status");
   return guarded(f, [&]() -> int {
-    const int n = node->config.model.dof;
     subtask::ControllerStatus s;
-    const int m_rows = subtask::task_rows(node->config.controller.params.task).count;
-    s.e.resize(m_rows);
-    s.ed.resize(m_rows);
-    s.e.head<3>() = Eigen::Map<const Eigen::Vector3d>(status->e);
-    s.ed.head<3>() = Eigen::Map<const Eigen::Vector3d>(status->ed);
-    if (m_rows == 6) {
-      s.e.tail<3>() = Eigen::Map<const Eigen::Vector3d>(status->e_o);
-      s.ed.tail<3>() = Eigen::Map<const Eigen::Vector3d>(status->ed_o);
-    }
-    s.eN_dot = Eigen::Map<const Eigen::VectorXd>(status->eN_dot, n);
-    s.manipulability = status->manipulability;
-    s.sigma_min = status->sigma_min;
-    s.damped = status->damped != 0;
+    subtask::c_abi::read_status(*status, node->config.controller.params.task, node->config.model.dof, s);
     smsg::ControllerStatus m = sdds::to_msg(k, t, subtask, 0, s, false, 0.0);
     return write(*node->controller_status_out, m, f, "controller_status");
   });

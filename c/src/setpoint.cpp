@@ -25,6 +25,22 @@ int read_setpoint(const subtask_task_setpoint& in, Task task, TaskSetpoint& out,
   return SUBTASK_OK;
 }
 
+void read_status(const subtask_controller_status& in, Task task, int n, ControllerStatus& out) {
+  const int rows = task_rows(task).count;
+  out.e.resize(rows);
+  out.ed.resize(rows);
+  out.e.head<3>() = Eigen::Map<const Vector3>(in.e);
+  out.ed.head<3>() = Eigen::Map<const Vector3>(in.ed);
+  if (rows == 6) {
+    out.e.tail<3>() = Eigen::Map<const Vector3>(in.e_o);
+    out.ed.tail<3>() = Eigen::Map<const Vector3>(in.ed_o);
+  }
+  out.eN_dot = Eigen::Map<const Eigen::VectorXd>(in.eN_dot, n);
+  out.manipulability = in.manipulability;
+  out.sigma_min = in.sigma_min;
+  out.damped = in.damped != 0;
+}
+
 void write_setpoint(long long k, double t, const TaskSetpoint& in, subtask_task_setpoint& out) {
   out = subtask_task_setpoint{};
   out.k = k;

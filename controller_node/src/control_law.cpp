@@ -6,17 +6,14 @@ namespace {
 class SubtaskControllerLaw final : public ControlLaw {
  public:
   explicit SubtaskControllerLaw(const runtime::RunConfig& config)
-      : controller_(config), subtask_(config.controller.subtask), kp_key_(runtime::config_key("controller.kp")),
-        kv_key_(runtime::config_key("controller.kv")) {}
+      : controller_(config), subtask_(config.controller.subtask) {}
 
   bool compute(const runtime::JointState& state, const runtime::Setpoint& setpoint, runtime::JointTorque& out,
                ControllerStatus& status) override {
     return controller_.compute(state, setpoint, out, status);
   }
   void command(const std::string& subtask, double kp, double kv) override {
-    if (kp >= 0) kp_key_.check(kp);
-    if (kv >= 0) kv_key_.check(kv);
-    if (!subtask.empty()) {
+    if (!subtask.empty()) {  // an unknown name throws here, before any change
       controller_.set_subtask(subtask);
       subtask_ = subtask;
     }
@@ -30,8 +27,6 @@ class SubtaskControllerLaw final : public ControlLaw {
  private:
   runtime::ControllerComponent controller_;
   std::string subtask_;
-  const runtime::KeyInfo& kp_key_;  // the ranges a command's gains must obey
-  const runtime::KeyInfo& kv_key_;
 };
 
 }  // namespace

@@ -131,7 +131,9 @@ void ControllerLoop::apply_commands(std::int64_t k) {
 }
 
 void ControllerLoop::apply(const Command& c, std::int64_t k) {
-  try {  // checked whole before anything changes
+  try {  // the gains' ranges are the config's, whatever the law; the law checks the rest first
+    if (c.kp >= 0) runtime::config_key("controller.kp").check(c.kp);
+    if (c.kv >= 0) runtime::config_key("controller.kv").check(c.kv);
     law_.command(c.subtask, c.kp, c.kv);
   } catch (const std::exception& e) {
     out_.note("step " + std::to_string(k) + ": refused command " + std::to_string(c.id) + ": " + e.what());

@@ -19,9 +19,9 @@ class ControlLaw {
   // (std::exception) to end the run with its message.
   virtual bool compute(const runtime::JointState& state, const runtime::Setpoint& setpoint, runtime::JointTorque& out,
                        ControllerStatus& status) = 0;
-  // A controller_command's changes, checked whole before any is made: the subtask `name` ("":
-  // unchanged), and the gains kp [1/s^2] and kv [1/s] (< 0: unchanged) in the config's range.
-  // Throws (std::exception) to refuse the command, naming why.
+  // A controller_command's changes: the subtask `name` ("": unchanged), and the gains kp
+  // [1/s^2] and kv [1/s] (< 0: unchanged), already held to the config's ranges. Throws
+  // (std::exception) to refuse the command, naming why, and then has changed nothing.
   virtual void command(const std::string& subtask, double kp, double kv) = 0;
   // What controller_status reports as the law's subtask, and its gains now.
   virtual const std::string& subtask() const = 0;
