@@ -13,9 +13,11 @@ endif()
 
 set(package_dir ${CMAKE_BINARY_DIR}/python/subtask)
 pybind11_add_module(subtask_python NO_EXTRAS src/module.cpp src/model.cpp src/controller.cpp src/simulation.cpp
-  src/recording.cpp src/samples.cpp src/participant.cpp src/driver.cpp src/trajectory_node.cpp)
+  src/recording.cpp src/samples.cpp src/participant.cpp src/driver.cpp src/trajectory_node.cpp
+  src/controller_node.cpp)
 target_link_libraries(subtask_python PRIVATE subtask::core subtask::urdf subtask::runtime subtask::plant_engines
-  subtask::dds_recording subtask::plant_node subtask::trajectory_node subtask_warnings)
+  subtask::dds_recording subtask::plant_node subtask::trajectory_node
+  subtask::controller_node subtask_warnings)
 set_target_properties(subtask_python PROPERTIES OUTPUT_NAME _core LIBRARY_OUTPUT_DIRECTORY ${package_dir})
 foreach(file __init__.py node.py)
   configure_file(subtask/${file} ${package_dir}/${file} COPYONLY)

@@ -1,61 +1,44 @@
 #!/usr/bin/python3
-"""A controller_node written in Python over the C++ controller (subtask.Controller): for every
-joint_state it takes the task_setpoint of the same step and answers with joint_torque and
-controller_status, in lockstep. The same C++ update runs underneath, so a run gives the same
+"""A controller_node written in Python on the controller node kit: the law is the config's C++
+controller (subtask.Controller), called from Python for every step, so a run gives the same
 state stream (state_sha256) as with the C++ controller_node.
 
     subtask run configs/paper_sim1.json --local plant_node,trajectory_node --session py &
-    PYTHONPATH=build/python /usr/bin/python3 examples/python/controller_node.py configs/paper_sim1.json \\
+    PYTHONPATH=build/python /usr/bin/python3 examples/python/controller_node.py --config configs/paper_sim1.json \\
         --session py --set dds.recorders=1
 
-It does not take run-time commands (controller_command); the C++ node does.
+The law is the only thing written here: the kit (subtask.run_controller_node) pairs each
+joint_state with the task_setpoint of its step, repairs the lockstep's lost samples, holds the
+arm when realtime set points stop, names a silent peer, and hands controller_commands to
+command() below.
 """
-import time
-
-import numpy as np
+import sys
 
 import subtask
-from subtask.node import PeerError, parse_args, run, take_step
 
 
-def main():
-    args = parse_args("A controller_node in Python over the C++ controller.")
-    model, controller = subtask.Controller.from_config(args.config, args.set)
-    with subtask.Participant(args.config, session=args.session, set=args.set, name="controller_node.py") as p:
-        states = p.reader("joint_state")
-        setpoints = p.reader("task_setpoint")
-        torques = p.writer("joint_torque")
-        status = p.writer("controller_status")
-        p.announce("controller_node")
-        zero = np.zeros(model.dof)
-        answered = {}  # the torque sent for the last state: a repeated state gets it again
+class Law:
+    """tau for a state and set point, through the config's controller; run-time commands switch
+    its subtask and gains."""
 
-        def answer_again(old):
-            if old["k"] == answered.get("k"):
-                torques.write(**answered)
+    def __init__(self, run):
+        self.controller = run["controller"]
+        self.pose = run["task"] == "pose"
 
-        for k in range(p.run["steps"] + 1):
-            state = take_step(states, k, "plant_node", on_older=answer_again)
-            if state["last"]:
-                return
-            sp = take_step(setpoints, k, "trajectory_node")
-            start = time.perf_counter()
-            try:
-                tau, s = controller.update(state["q"], state["qd"], sp["x"], sp["xd"], sp["xdd"],
-                                           sp["orientation"] if controller.task == "pose" else None)
-            except ValueError as e:  # a state or setpoint that is not finite: zero torque, then stop
-                answered = dict(k=k, t=state["t"], tau=zero)
-                torques.write(**answered)
-                status.write(k=k, t=state["t"], subtask=controller.subtask, fault=True)
-                raise PeerError(f"step {k}: {e}")
-            compute_us = 1e6 * (time.perf_counter() - start)
-            answered = dict(k=k, t=state["t"], tau=tau)
-            torques.write(**answered)
-            status.write(k=k, t=state["t"], subtask=controller.subtask, e=s["e"], ed=s["ed"], eN_dot=s["eN_dot"],
-                         manipulability=s["manipulability"], sigma_min=s["sigma_min"], damped=s["damped"],
-                         compute_us=compute_us)
-        raise PeerError("plant_node sent more states than the run has steps")
+    def __call__(self, state, sp):
+        return self.controller.update(state["q"], state["qd"], sp["x"], sp["xd"], sp["xdd"],
+                                      sp["orientation"] if self.pose else None)
 
+    def command(self, subtask_name, kp, kv):
+        """A controller_command: "" and negative gains leave a part unchanged. The subtask first:
+        an unknown name raises, which refuses the command before anything changed; the kit has
+        held the gains to the config's ranges."""
+        if subtask_name:
+            self.controller.set_subtask(subtask_name)
+        if kp >= 0:
+            self.controller.set_gain("kp", kp)
+        if kv >= 0:
+            self.controller.set_gain("kv", kv)
 
 if __name__ == "__main__":
-    run(main, "controller_node.py")
+    sys.exit(subtask.run_controller_node(sys.argv, Law))

@@ -38,7 +38,7 @@ def make_setpoint(run):
     """The figure eight through the run's start position (the end effector at q0)."""
     if run["task"] != "position":
         raise ValueError("the figure eight is a position task; this run's task is " + run["task"])
-    p0 = subtask.Model.from_config(run["config"]).ee_position(run["q0"])
+    p0 = run["model"].ee_position(run["q0"])
     return lambda k, t: figure_eight(p0, t, run["duration"])
 
 

@@ -51,6 +51,9 @@ runtime::RunConfig load_config(const std::string& path, const py::dict& set);
 TaskSetpoint setpoint_arg(const Array& x_d, const Array& xd_d, const Array& xdd_d, const std::optional<Array>& orientation,
                           Task task);
 
+// (subtask.Model, subtask.Controller) of `config`, exactly as its controller_node makes them.
+py::tuple model_and_controller(const runtime::RunConfig& config);
+
 // What `config` runs, as Participant.run gives it: config, dt [s], duration [s], steps, mode,
 // task, subtask, q0 [rad], session, peer_timeout [s], resend_period [s], recorders.
 py::dict run_info(const runtime::RunConfig& config);
@@ -66,5 +69,6 @@ void bind_recording(py::module_& m);
 void bind_participant(py::module_& m);
 void bind_driver(py::module_& m);
 void bind_trajectory_node(py::module_& m);
+void bind_controller_node(py::module_& m);
 
 }  // namespace subtask::python

@@ -118,6 +118,12 @@ class Controller {
 
 }  // namespace
 
+py::tuple model_and_controller(const runtime::RunConfig& c) {
+  auto model = std::make_unique<Model>(c.model);
+  auto controller = std::make_unique<Controller>(*model, c.controller);
+  return py::make_tuple(py::cast(std::move(model)), py::cast(std::move(controller)));
+}
+
 void bind_controller(py::module_& m) {
   py::class_<Controller>(m, "Controller", R"(The general subtask controller (Eq. 9 with Eq. 14).
 
@@ -139,12 +145,7 @@ Controller(model, subtask="none", kp=100, kv=100, K_N=100, k=50,
            py::arg("null_space_law") = "paper", py::arg("task") = "position", py::keep_alive<1, 2>())
       .def_static(
           "from_config",
-          [](const std::string& config, const py::dict& set) {
-            const runtime::RunConfig c = load_config(config, set);
-            auto model = std::make_unique<Model>(c.model);
-            auto controller = std::make_unique<Controller>(*model, c.controller);
-            return py::make_tuple(py::cast(std::move(model)), py::cast(std::move(controller)));
-          },
+          [](const std::string& config, const py::dict& set) { return model_and_controller(load_config(config, set)); },
           py::arg("config"), py::arg("set") = py::dict(),
           R"((model, controller) exactly as a run config's controller_node makes them: its chain,
 subtask, gains, null-space gain, damping, Coriolis compensation and task.)")

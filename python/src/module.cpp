@@ -42,4 +42,5 @@ PYBIND11_MODULE(_core, m) {
   subtask::python::bind_participant(m);
   subtask::python::bind_driver(m);
   subtask::python::bind_trajectory_node(m);
+  subtask::python::bind_controller_node(m);
 }

@@ -29,7 +29,9 @@ int run_trajectory_node(const std::vector<std::string>& args, py::object make_se
   const trajectory_node::SourceFactory factory = [&](const runtime::RunConfig& c) -> trajectory_node::SetpointSource {
     const Task task = c.controller.params.task;
     setpoint = with_gil("make_setpoint(run)", [&] {
-      py::object f = make_setpoint(run_info(c));
+      py::dict run = run_info(c);
+      run["model"] = model_and_controller(c)[0];
+      py::object f = make_setpoint(run);
       if (!PyCallable_Check(f.ptr())) throw runtime::NodeError("make_setpoint(run) did not return a callable");
       return f;
     });
@@ -71,7 +73,8 @@ kit brings what trajectory_node has besides its curve: the endpoints and their Q
 handshake, the window of set points ahead of the plant and its flow control, and shutdown.
 
 make_setpoint(run) is called once with the loaded config's run (as Participant.run: dt,
-duration, steps, task, q0, ...) and returns setpoint(k, t): the desired motion of step k at
+duration, steps, task, q0, ..., and `model`, the config's subtask.Model) and returns
+setpoint(k, t): the desired motion of step k at
 t = k dt [s], in B, as (x [m], xd [m/s], xdd [m/s^2]) for the position task, or (x, xd, xdd,
 orientation) for the pose task (xd and xdd then 6 values with omega and alpha, orientation a
 unit quaternion w, x, y, z). It is called in step order, each step once, ahead of the plant;

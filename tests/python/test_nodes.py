@@ -20,7 +20,9 @@ EXAMPLES = os.path.join(SOURCE, "examples", "python")
 DEADLINE = 300  # [s] for any one process: generous for a loaded two-core machine
 
 
-TRAJECTORY = [os.path.join(EXAMPLES, "trajectory_node.py"), "--config"]  # a node kit's command line
+# The node kits' command line: --config CONFIG.
+TRAJECTORY = [os.path.join(EXAMPLES, "trajectory_node.py"), "--config"]
+CONTROLLER = [os.path.join(EXAMPLES, "controller_node.py"), "--config"]
 
 
 def run_with(node_command, cfg, local, overrides, session, recorders=1, run_args=()):
@@ -65,12 +67,40 @@ def test_python_trajectory_node_replaces_the_cpp_one(dds):
 def test_python_controller_node_gives_the_cpp_bits(dds, name):
     cfg = os.path.join(SOURCE, "configs", f"{name}.json")
     overrides = {**dds, "duration": 4.0}
-    code, summary, err, node = run_with([os.path.join(EXAMPLES, "controller_node.py")], cfg,
-                                        "plant_node,trajectory_node", overrides, f"ctl_{name}")
+    code, summary, err, node = run_with(CONTROLLER, cfg, "plant_node,trajectory_node", overrides, f"ctl_{name}")
     assert node.returncode == 0, said(node, err)
     assert code == 0, err
     assert summary["steps"] == 4000
     assert summary["state_sha256"] == sim_summary(cfg, {"duration": 4.0})["state_sha256"]
+
+
+def test_the_python_controller_takes_commands_and_a_law_without_command_refuses_them(dds):
+    """The controller kit hands controller_commands to the law's command(): the example switches
+    its subtask at the step named; a law without command() refuses one by name and runs on."""
+    overrides = {**dds, "duration": 4.0}
+    no_commands = ["-c", "import sys, subtask\n"
+                   "sys.exit(subtask.run_controller_node(sys.argv, lambda run: lambda s, sp: run['controller'].update("
+                   "s['q'], s['qd'], sp['x'], sp['xd'], sp['xdd'])))", "--config"]
+    for name, command, said_by_set in (("commands", CONTROLLER, "controller_node runs subtask min_motion since step 2000"),
+                                       ("nocommands", no_commands, None)):
+        run = subprocess.Popen([CLI, "run", config(1), "--local", "plant_node,trajectory_node", "--session", name] +
+                               set_args(overrides), stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
+        node = subprocess.Popen([sys.executable] + command + [config(1), "--session", name] +
+                                set_args({**overrides, "dds.recorders": 1}), stderr=subprocess.PIPE, text=True)
+        try:
+            switch = subprocess.run([CLI, "set-subtask", "min_motion", "--at-step", "2000", "--config", config(1),
+                                     "--session", name] + set_args(overrides), capture_output=True, text=True,
+                                    timeout=DEADLINE)
+            _, node_err = node.communicate(timeout=DEADLINE)
+            out, err = run.communicate(timeout=DEADLINE)
+        finally:
+            run.kill()
+            node.kill()
+        assert node.returncode == 0 and run.returncode == 0, f"{node_err}\n{err}"
+        if said_by_set:
+            assert switch.returncode == 0 and said_by_set in switch.stdout + switch.stderr, switch
+        else:
+            assert "refused command" in node_err and "this controller's law takes no commands" in node_err, node_err
 
 
 LOSSY_CONTROLLER = """
@@ -163,7 +193,7 @@ import sys
 import numpy as np
 import subtask
 def make_setpoint(run):
-    x = subtask.Model.from_config(run["config"]).ee_position(run["q0"])
+    x = run["model"].ee_position(run["q0"])
     def setpoint(k, t):
         if k == 200:
             return x, [np.nan, 0, 0], [0, 0, 0]
