@@ -51,6 +51,20 @@ runtime::RunConfig load_config(const std::string& path, const py::dict& set);
 TaskSetpoint setpoint_arg(const Array& x_d, const Array& xd_d, const Array& xdd_d, const std::optional<Array>& orientation,
                           Task task);
 
+// The GIL on a thread Python did not start (a node kit's loop, the middleware's): the thread's
+// Python state is made on its first call and kept, where py::gil_scoped_acquire alone makes
+// and frees it on every call, a cost a node kit pays every step.
+class KitGil {
+ public:
+  KitGil() {
+    thread_local const bool kept = (gil_.inc_ref(), true);
+    static_cast<void>(kept);
+  }
+
+ private:
+  py::gil_scoped_acquire gil_;
+};
+
 // (subtask.Model, subtask.Controller) of `config`, exactly as its controller_node makes them.
 py::tuple model_and_controller(const runtime::RunConfig& config);
 

@@ -35,7 +35,7 @@ class PythonLaw final : public controller_node::ControlLaw {
       out.tau = VectorN::Zero(dof_);
       return false;
     }
-    py::gil_scoped_acquire gil;
+    KitGil gil;
     try {
       py::dict s, sp;
       s["k"] = state.k;
@@ -73,7 +73,7 @@ class PythonLaw final : public controller_node::ControlLaw {
     }
   }
   void command(const std::string& subtask, double kp, double kv) override {
-    py::gil_scoped_acquire gil;
+    KitGil gil;
     if (!py::hasattr(law_, "command")) throw std::runtime_error("this controller's law takes no commands");
     try {
       law_.attr("command")(subtask, kp, kv);

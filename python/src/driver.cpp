@@ -15,7 +15,7 @@ namespace {
 template <typename Call>
 bool guarded(bool& failed, const char* what, const Call& call) {
   if (failed) return false;
-  py::gil_scoped_acquire gil;
+  KitGil gil;
   try {
     return call();
   } catch (py::error_already_set& e) {

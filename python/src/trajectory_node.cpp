@@ -11,7 +11,7 @@ namespace {
 // Runs `call` under the GIL; a Python exception ends the run with its message (exit 1).
 template <typename Call>
 auto with_gil(const char* what, const Call& call) {
-  py::gil_scoped_acquire gil;
+  KitGil gil;
   try {
     return call();
   } catch (py::error_already_set& e) {
