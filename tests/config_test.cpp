@@ -264,6 +264,29 @@ void expect_same_controller(const ControllerConfig& a, const ControllerConfig& b
   EXPECT_EQ(a.gains.joint_limits, b.gains.joint_limits) << what;
 }
 
+// The gains the subtask registry's entries take, by config key.
+std::map<std::string, SubtaskGain> registry_gains() {
+  std::map<std::string, SubtaskGain> gains;
+  for (const SubtaskEntry& e : subtask_registry()) {
+    for (const SubtaskGain& g : e.gains) gains.emplace(g.key, g);
+  }
+  return gains;
+}
+
+// A subtask's gain is a config key from its registry entry alone: its range, and its default
+// SubtaskGains' field.
+TEST(RunConfigKeys, EachSubtasksGainIsTheKeyItsRegistryEntryNames) {
+  const SubtaskGains defaults;
+  ASSERT_EQ(registry_gains().size(), 2u);  // k (manipulability) and joint_limit_gain
+  for (const auto& [name, g] : registry_gains()) {
+    const KeyInfo& key = config_key("controller." + name);
+    EXPECT_EQ(key.kind, "number") << name;
+    EXPECT_EQ(key.lo, g.lo) << name;
+    EXPECT_EQ(key.hi, g.hi) << name;
+    EXPECT_EQ(key.fallback.get<double>(), defaults.*g.field) << name;
+  }
+}
+
 // A running controller's gains (the C ABI's subtask_controller_set_gain) are the config's keys:
 // setting each numeric key of "controller" gives what a config with that value reads.
 TEST(RunConfigKeys, EveryControllerGainSetsWhatTheConfigWouldRead) {
@@ -276,7 +299,7 @@ TEST(RunConfigKeys, EveryControllerGainSetsWhatTheConfigWouldRead) {
     const double value = key.lo + 0.37 * std::min(key.hi - key.lo, 10.0);
     ControllerConfig set = base.controller;
     const bool subtask_gain = set_controller_gain(set, name, VectorN::Constant(1, value), 7);
-    EXPECT_EQ(subtask_gain, name == "k" || name == "joint_limit_gain") << name;
+    EXPECT_EQ(subtask_gain, registry_gains().count(name) == 1) << name;
     expect_same_controller(set, parse_run_config(config_with(key, value), "run.json", test::source_path("configs")).controller,
                            key.path);
     if (key.kind == "per_joint") {

@@ -1,6 +1,9 @@
 #include "subtask/subtask.hpp"
 
 namespace subtask {
+namespace {
+constexpr double kMaxSubtaskGain = 1e9;  // a bound on input, not a tuning limit
+}  // namespace
 
 void NoSubtask::evaluate(const SubtaskInput& in, VectorN& g, VectorN& gdot) {
   g.setZero(in.kin.dof);
@@ -35,17 +38,19 @@ void JointLimitSubtask::evaluate(const SubtaskInput& in, VectorN& g, VectorN& gd
 const std::vector<SubtaskEntry>& subtask_registry() {
   static const std::vector<SubtaskEntry> registry{
       {NoSubtask::kName, "no null-space law: self-motion is left alone (the paper's simulation 1)",
-       [](const SubtaskGains&) -> std::unique_ptr<Subtask> { return std::make_unique<NoSubtask>(); }},
+       [](const SubtaskGains&) -> std::unique_ptr<Subtask> { return std::make_unique<NoSubtask>(); }, {}},
       {MinMotionSubtask::kName, "g = 0: drives the null-space velocity to zero (section 5.1)",
-       [](const SubtaskGains&) -> std::unique_ptr<Subtask> { return std::make_unique<MinMotionSubtask>(); }},
+       [](const SubtaskGains&) -> std::unique_ptr<Subtask> { return std::make_unique<MinMotionSubtask>(); }, {}},
       {ManipulabilitySubtask::kName, "g = k grad det(J J^T): away from singularities (section 5.2)",
        [](const SubtaskGains& g) -> std::unique_ptr<Subtask> {
          return std::make_unique<ManipulabilitySubtask>(g.manipulability);
-       }},
+       },
+       {{"k", &SubtaskGains::manipulability, 0.0, kMaxSubtaskGain}}},
       {JointLimitSubtask::kName, "keeps joints near the middle of their range (Liegeois)",
        [](const SubtaskGains& g) -> std::unique_ptr<Subtask> {
          return std::make_unique<JointLimitSubtask>(g.joint_limits);
-       }},
+       },
+       {{"joint_limit_gain", &SubtaskGains::joint_limits, 0.0, kMaxSubtaskGain}}},
   };
   return registry;
 }

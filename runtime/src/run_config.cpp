@@ -22,7 +22,6 @@ namespace subtask::runtime {
 namespace {
 
 constexpr double kNone = std::numeric_limits<double>::quiet_NaN();
-constexpr double kBig = 1e9;
 
 std::string hex_sha256(const std::string& text) {
   Sha256 h;
@@ -72,26 +71,26 @@ void read_plant(ObjectReader plant, int n, PlantParams& p, SafetyParams& safety,
   plant.finish();
 }
 
-// The controller section's scalar gains and their fields, for the reader and for
-// set_controller_gain(). `subtask`: the gain is the subtask's (it lives in c.gains).
+// The controller's own scalar gains and their fields, for the reader and for
+// set_controller_gain(); the subtasks' gains come from their registry entries.
 struct ScalarGain {
   const char* key;
   double lo, hi;
-  bool subtask;
   double& (*field)(ControllerConfig& c);
 };
 constexpr ScalarGain kScalarGains[] = {
-    {"kp", 0.0, 1e6, false, [](ControllerConfig& c) -> double& { return c.params.kp; }},
-    {"kv", 0.0, 1e6, false, [](ControllerConfig& c) -> double& { return c.params.kv; }},
-    {"k", 0.0, kBig, true, [](ControllerConfig& c) -> double& { return c.gains.manipulability; }},
-    {"joint_limit_gain", 0.0, kBig, true, [](ControllerConfig& c) -> double& { return c.gains.joint_limits; }},
-    {"sigma_threshold", 0.0, 1.0, false, [](ControllerConfig& c) -> double& { return c.params.damping.sigma_threshold; }},
-    {"lambda_max", 0.0, 1.0, false, [](ControllerConfig& c) -> double& { return c.params.damping.lambda_max; }},
+    {"kp", 0.0, 1e6, [](ControllerConfig& c) -> double& { return c.params.kp; }},
+    {"kv", 0.0, 1e6, [](ControllerConfig& c) -> double& { return c.params.kv; }},
+    {"sigma_threshold", 0.0, 1.0, [](ControllerConfig& c) -> double& { return c.params.damping.sigma_threshold; }},
+    {"lambda_max", 0.0, 1.0, [](ControllerConfig& c) -> double& { return c.params.damping.lambda_max; }},
 };
 
 void read_controller(ObjectReader ctrl, int n, ControllerConfig& c) {
   c.subtask = ctrl.choice("subtask", c.subtask, subtask_names());
   for (const ScalarGain& g : kScalarGains) g.field(c) = ctrl.number(g.key, g.field(c), g.lo, g.hi);
+  for (const SubtaskEntry& e : subtask_registry()) {
+    for (const SubtaskGain& g : e.gains) c.gains.*g.field = ctrl.number(g.key, c.gains.*g.field, g.lo, g.hi);
+  }
   c.params.K_N = ctrl.per_joint("K_N", n, kPaperNullSpaceGain, 0.0, 1e6);  // the one per-joint gain
   c.params.coriolis_compensation = ctrl.boolean("coriolis_compensation", c.params.coriolis_compensation);
   null_space_law_named(ctrl.choice("null_space_law", null_space_law_name(c.params.null_space_law),
@@ -252,7 +251,14 @@ bool set_controller_gain(ControllerConfig& c, const std::string& name, const Vec
   for (const ScalarGain& g : kScalarGains) {
     if (name != g.key) continue;
     g.field(c) = values[0];
-    return g.subtask;
+    return false;
+  }
+  for (const SubtaskEntry& e : subtask_registry()) {
+    for (const SubtaskGain& g : e.gains) {
+      if (name != g.key) continue;
+      c.gains.*g.field = values[0];
+      return true;
+    }
   }
   throw ConfigError(key.path + ": not a gain");
 }

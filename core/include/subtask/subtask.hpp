@@ -79,12 +79,22 @@ struct SubtaskGains {
   double joint_limits = 1.0;     // k of the joint-limit cost
 };
 
-// Every subtask by name: what make_subtask(), the config's allowed values and the CLI's help
-// are made from. A new subtask is one class and one entry here.
+// A subtask's own gain: its key in a run config's controller section (docs/configuration.md),
+// the field of SubtaskGains it sets (whose default is the key's), and its range.
+struct SubtaskGain {
+  const char* key;  // "k"
+  double SubtaskGains::*field;
+  double lo, hi;
+};
+
+// Every subtask by name: what make_subtask(), the config's allowed values and gain keys, every
+// front end's set_gain and the CLI's help are made from. A new subtask is one class and one
+// entry here (and a field of SubtaskGains for a gain of its own).
 struct SubtaskEntry {
   const char* name;
   const char* description;  // one line, for --help
   std::unique_ptr<Subtask> (*make)(const SubtaskGains& gains);
+  std::vector<SubtaskGain> gains;  // the gains it takes
 };
 const std::vector<SubtaskEntry>& subtask_registry();
 
