@@ -9,8 +9,8 @@ prints one JSON line.
 - Model.mass_matrix from Python vs the core's FK, J and M (model_bench core_fk_jacobian + core_mass);
 - loading a recorded 12 s run with subtask.Recording, every topic to arrays (goal <= 0.3 s);
 - lockstep steps/s of simulation 1 with the C++ controller_node, examples/python/controller_node.py
-  (on the controller node kit) and the Rust example controller_node (rust/, built with cargo
-  --release), three runs each, in turn (goals: within 10 % of C++);
+  and the Rust example controller_node (rust/, built with cargo --release), both on the
+  controller node kit, three runs each, in turn (goals: within 10 % of C++);
 - the same with the C++ trajectory_node and examples/python/trajectory_node.py on the
   trajectory node kit (its own curve, the same number of steps; goal: within 10 %).
 Runs in DDS domain 90 with topics of its own (loopback profile).
@@ -64,7 +64,7 @@ NODES = {
     "controller_node": {
         "cpp": None,
         "python": [sys.executable, os.path.join(ROOT, "examples", "python", "controller_node.py"), "--config"],
-        "rust": [RUST_NODE],
+        "rust": [RUST_NODE, "--config"],
     },
     "trajectory_node": {
         "cpp": None,

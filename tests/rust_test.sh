@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
-# The Rust controller node (rust/subtask/examples/controller_node.rs) in place of the C++ one in
-# lockstep runs, the pose task's too: every step, and the in-process run's state_sha256 (the
-# same C++ update runs underneath); alone, it exits 4 (no peers). Then the Rust trajectory on
+# The Rust controller node (rust/subtask/examples/controller_node.rs, on the controller node kit)
+# in place of the C++ one in lockstep runs, the pose task's too: every step, and the in-process
+# run's state_sha256 (the same C++ update runs underneath); alone, it exits 4 (no peers). Then the Rust trajectory on
 # the trajectory node kit, and the Rust driver of the example arm as the plant.
 # usage: rust_test.sh BUILD_DIR SOURCE_DIR DOMAIN
 set -uo pipefail
@@ -26,7 +26,7 @@ for n in paper_sim2 paper_sim3 pose_sim3; do
   timeout 300 "$build/bin/subtask" run "$cfg" --set duration=4 --local plant_node,trajectory_node --session "rust$n" \
     "${dds[@]}" >"$tmp/run.json" 2>"$tmp/run.err" &
   run_pid=$!
-  timeout 300 $runner "$node" "$cfg" --session "rust$n" --set duration=4 --set dds.recorders=1 "${dds[@]}" 2>"$tmp/node.err" \
+  timeout 300 $runner "$node" --config "$cfg" --session "rust$n" --set duration=4 --set dds.recorders=1 "${dds[@]}" 2>"$tmp/node.err" \
     || fail "$n: the Rust node: $(cat "$tmp/node.err") / $(cat "$tmp/run.err")"
   wait "$run_pid" || fail "$n: subtask run: $(cat "$tmp/run.err")"
   run_pid=""
@@ -38,11 +38,11 @@ for n in paper_sim2 paper_sim3 pose_sim3; do
 done
 # Alone, it finds no peers: exit 4 (EXIT_NO_PEERS) as the C++ nodes, so `subtask run` would
 # start it again, naming what it waited for.
-timeout 60 $runner "$node" "$src/configs/paper_sim1.json" --session rustalone --set dds.peer_timeout=1 "${dds[@]}" \
+timeout 60 $runner "$node" --config "$src/configs/paper_sim1.json" --session rustalone --set dds.peer_timeout=1 "${dds[@]}" \
   2>"$tmp/alone.err"
 code=$?
 [ "$code" = 4 ] || fail "the Rust node without peers exited $code, not 4: $(cat "$tmp/alone.err")"
-grep -q "timed out waiting for the peers of its joint_state" "$tmp/alone.err" || fail "alone: $(cat "$tmp/alone.err")"
+grep -q "waiting for a plant_node (publisher of joint_state)" "$tmp/alone.err" || fail "alone: $(cat "$tmp/alone.err")"
 echo "without peers: exit 4"
 
 # The Rust trajectory on the trajectory node kit (rust/subtask/examples/line_trajectory.rs) takes

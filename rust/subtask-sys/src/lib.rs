@@ -116,6 +116,25 @@ pub struct subtask_device {
     pub command: Option<unsafe extern "C" fn(user: *mut c_void, joints: c_int, tau: *const c_double)>,
 }
 
+/// A control law as the controller node kit runs it, by callbacks.
+#[repr(C)]
+pub struct subtask_control_law {
+    pub user: *mut c_void,
+    pub start: Option<
+        unsafe extern "C" fn(user: *mut c_void, run: *const subtask_run_info, model: *mut subtask_model, controller: *mut subtask_controller) -> c_int,
+    >,
+    pub update: Option<
+        unsafe extern "C" fn(
+            user: *mut c_void,
+            state: *const subtask_joint_state,
+            setpoint: *const subtask_task_setpoint,
+            tau: *mut c_double,
+            status: *mut subtask_controller_status,
+        ) -> c_int,
+    >,
+    pub command: Option<unsafe extern "C" fn(user: *mut c_void, subtask: *const c_char, kp: c_double, kv: c_double) -> c_int>,
+}
+
 /// A desired end-effector motion as the trajectory node kit samples it, by callbacks.
 #[repr(C)]
 pub struct subtask_trajectory {
@@ -243,4 +262,5 @@ extern "C" {
 
     pub fn subtask_plant_node_run(argc: c_int, argv: *mut *mut c_char, device: *const subtask_device) -> c_int;
     pub fn subtask_trajectory_node_run(argc: c_int, argv: *mut *mut c_char, trajectory: *const subtask_trajectory) -> c_int;
+    pub fn subtask_controller_node_run(argc: c_int, argv: *mut *mut c_char, law: *const subtask_control_law) -> c_int;
 }

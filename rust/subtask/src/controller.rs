@@ -129,6 +129,24 @@ pub struct Status {
     pub ed_o: [f64; 3],
 }
 
+impl Status {
+    pub(crate) fn to_c(&self) -> sys::subtask_controller_status {
+        let mut s = empty_status();
+        s.e = self.e;
+        s.ed = self.ed;
+        let n = self.en_dot.len().min(sys::SUBTASK_MAX_JOINTS);
+        s.eN_dot[..n].copy_from_slice(&self.en_dot[..n]);
+        let n = self.thetan_dd.len().min(sys::SUBTASK_MAX_JOINTS);
+        s.thetaN_dd[..n].copy_from_slice(&self.thetan_dd[..n]);
+        s.manipulability = self.manipulability;
+        s.sigma_min = self.sigma_min;
+        s.damped = self.damped as i32;
+        s.e_o = self.e_o;
+        s.ed_o = self.ed_o;
+        s
+    }
+}
+
 /// A controller on its own copy of a model (the model may be dropped afterwards).
 pub struct Controller {
     raw: *mut sys::subtask_controller,
@@ -184,14 +202,28 @@ impl Controller {
         let mut raw = ptr::null_mut();
         // SAFETY: a C string and an array of `count` of them that outlive the call, an out pointer.
         check(unsafe { sys::subtask_controller_from_config(config.as_ptr(), sets.as_ptr(), sets.count(), &mut raw) })?;
-        // SAFETY: a handle the call just made, owned (and freed on drop) by `controller`.
-        let mut controller = Controller::from_raw(raw, unsafe { sys::subtask_controller_dof(raw) } as usize, "");
-        // SAFETY: a live handle; the name (NULL only without memory for it) is copied at once.
-        let name = unsafe { sys::subtask_controller_subtask(controller.raw) };
+        // SAFETY: a handle the call just made, owned (and freed on drop) by the result.
+        Ok(unsafe { Controller::wrap(raw) })
+    }
+
+    /// # Safety
+    /// `raw` is a live handle; the result frees it on drop.
+    unsafe fn wrap(raw: *mut sys::subtask_controller) -> Controller {
+        let mut controller = Controller::from_raw(raw, sys::subtask_controller_dof(raw) as usize, "");
+        // The name (NULL only without memory for it) is copied at once.
+        let name = sys::subtask_controller_subtask(raw);
         if !name.is_null() {
-            controller.subtask = unsafe { std::ffi::CStr::from_ptr(name) }.to_owned();
+            controller.subtask = std::ffi::CStr::from_ptr(name).to_owned();
         }
-        Ok(controller)
+        controller
+    }
+
+    /// A controller the C ABI lends for the length of a run: never freed here.
+    ///
+    /// # Safety
+    /// `raw` is a live handle for as long as the result is used.
+    pub(crate) unsafe fn borrowed(raw: *mut sys::subtask_controller) -> std::mem::ManuallyDrop<Controller> {
+        std::mem::ManuallyDrop::new(Controller::wrap(raw))
     }
 
     /// Sets a gain by its key in a config's "controller" section, within that key's range

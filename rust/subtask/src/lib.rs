@@ -16,6 +16,7 @@
 // Units are written in brackets, as in the C++ headers ([m], [rad/s]), not as links.
 #![allow(rustdoc::broken_intra_doc_links)]
 
+mod control_law;
 mod controller;
 mod device;
 mod error;
@@ -25,6 +26,7 @@ mod setpoint;
 mod strings;
 mod trajectory;
 
+pub use control_law::{run_controller_node, ControlLaw};
 pub use controller::{Controller, ControllerParams, NullSpaceLaw, Status, Task};
 pub use device::{run_plant_node, Device};
 pub use error::{Error, ErrorKind};

@@ -8,8 +8,8 @@
 //     return subtask::controller_node::run_controller_node(argc, argv, "my_controller", "My law.", make_law);
 //   }
 //
-// The C ABI (subtask_controller_node_run) and Python (subtask.run_controller_node) run the same
-// kit around a law of theirs.
+// The C ABI (subtask_controller_node_run), Python (subtask.run_controller_node) and Rust
+// (subtask::run_controller_node) run the same kit around a law of theirs.
 #pragma once
 
 #include <functional>
