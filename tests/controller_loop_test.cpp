@@ -273,6 +273,59 @@ TEST(ControllerLoop, CommandsApplyOnceInOrderAtTheirStepAndAreRefusedWhole) {
   EXPECT_EQ(r.io.torques[3].tau, tau.tau);
 }
 
+// A law of one's own (the kit's ControlLaw): its torque and its subtask are what the loop
+// answers, the gains' ranges are held for it, a refusal is a note, and its error ends the run.
+class ConstantLaw final : public ControlLaw {
+ public:
+  bool compute(const runtime::JointState& state, const runtime::Setpoint&, runtime::JointTorque& out,
+               ControllerStatus&) override {
+    if (state.k == 2) throw std::runtime_error("the law gave up");
+    out.tau = VectorN::Constant(7, 1.5);
+    return true;
+  }
+  void command(const std::string& subtask, double, double) override {
+    if (subtask == "mine") throw std::runtime_error("no such mode");
+    ++commands;
+  }
+  const std::string& subtask() const override { return name; }
+  double kp() const override { return 1.0; }
+  double kv() const override { return 2.0; }
+
+  std::string name = "constant";
+  int commands = 0;
+};
+
+TEST(ControllerLoop, AnyLawAnswersAndItsRefusalsAndErrorsAreNamed) {
+  const runtime::RunConfig c = config();
+  const runtime::TrajectoryComponent trajectory(c);
+  ConstantLaw law;
+  Fake io;
+  ControllerLoop loop(c, law, io, io);
+  io.commands.push_back({1, 0, "", 2e6, -1.0});    // out of the config's range: never reaches the law
+  io.commands.push_back({2, 0, "mine", -1.0, -1.0});  // refused by the law
+  io.commands.push_back({3, 1, "", 120.0, -1.0});     // applied
+  for (std::int64_t k = 0; k < 3; ++k) {
+    io.setpoints.push_back(trajectory.at(k));
+    io.states.push_back(state(c, k));
+  }
+  try {
+    loop.advance();
+    FAIL() << "the law's error did not end the run";
+  } catch (const std::runtime_error& e) {
+    EXPECT_STREQ(e.what(), "the law gave up");
+  }
+  ASSERT_EQ(io.torques.size(), 2u);
+  EXPECT_EQ(io.torques[1].tau, VectorN::Constant(7, 1.5));
+  EXPECT_EQ(io.torques[1].k, 1);
+  EXPECT_EQ(io.statuses[1].subtask, "constant");
+  EXPECT_EQ(io.statuses[1].command_id, 3);
+  EXPECT_EQ(law.commands, 1);
+  const std::vector<std::string> expected_notes{
+      "step 0: refused command 1: controller.kp: 2e+06 is outside the allowed range [0, 1e+06]",
+      "step 0: refused command 2: no such mode", "step 1: command 3: subtask constant, kp 1, kv 2"};
+  EXPECT_EQ(io.notes, expected_notes);
+}
+
 TEST(ControllerLoop, NothingIsAnsweredWhileTheOutputsAreBlocked) {
   Session r;
   for (int k = 0; k < 3; ++k) {
