@@ -168,6 +168,8 @@ target_link_libraries(controller_loop_test PRIVATE subtask::controller_node)
 
 subtask_test(setpoint_window_test setpoint_window_test.cpp)
 target_link_libraries(setpoint_window_test PRIVATE subtask::trajectory_node)
+subtask_test(setpoint_source_test setpoint_source_test.cpp)
+target_link_libraries(setpoint_source_test PRIVATE subtask::trajectory_node)
 
 subtask_test(realtime_loop_test realtime_loop_test.cpp)
 target_link_libraries(realtime_loop_test PRIVATE subtask::plant_node subtask::plant_engines)

@@ -9,13 +9,10 @@
 #include "subtask/trajectory_node/setpoint_window.hpp"
 
 namespace subtask::trajectory_node {
-namespace {
 
 using runtime::NodeError;
 
-// The source's set point of step k, checked against the run's task: a wrong size or a value
-// that is not finite ends the run naming the step, before it reaches the controller.
-runtime::Setpoint checked(const SetpointSource& source, std::int64_t k, const runtime::RunConfig& c) {
+runtime::Setpoint checked_setpoint(const SetpointSource& source, std::int64_t k, const runtime::RunConfig& c) {
   const double t = static_cast<double>(k) * c.plant.dt;
   runtime::Setpoint sp{k, t, source(k, t)};
   TaskSetpoint& v = sp.value;
@@ -30,10 +27,13 @@ runtime::Setpoint checked(const SetpointSource& source, std::int64_t k, const ru
     throw NodeError(at + " is not finite");
   }
   if (m == 6 && std::abs(v.orientation.norm() - 1.0) > 1e-6) {
-    throw NodeError(at + "'s orientation is not a unit quaternion (norm " + std::to_string(v.orientation.norm()) + ")");
+    throw NodeError(at + " has an orientation that is not a unit quaternion (norm " +
+                    std::to_string(v.orientation.norm()) + ")");
   }
   return sp;
 }
+
+namespace {
 
 int serve(const runtime::RunConfig& c, const SetpointSource& source) {
   using namespace dds;
@@ -46,7 +46,7 @@ int serve(const runtime::RunConfig& c, const SetpointSource& source) {
   SetpointWindow window(c);
   const auto publish_until = [&](std::int64_t end) {
     for (std::int64_t k = window.next(); k < end; ++k) {
-      msg::TaskSetpoint m = to_msg(checked(source, k, c));
+      msg::TaskSetpoint m = to_msg(checked_setpoint(source, k, c));
       if (!setpoints.write(m)) throw NodeError("could not publish task_setpoint " + std::to_string(k));
     }
     window.published_until(end);

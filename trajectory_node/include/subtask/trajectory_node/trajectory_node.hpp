@@ -28,6 +28,11 @@ using SetpointSource = std::function<TaskSetpoint(std::int64_t k, double t)>;
 // Makes the source from the loaded config (the run's dt, duration, q0, task, ...).
 using SourceFactory = std::function<SetpointSource(const runtime::RunConfig&)>;
 
+// The source's set point of step k (at t = k dt), checked against the run's task: NodeError
+// naming the step for a wrong size, a value that is not finite or, for the pose task, an
+// orientation that is not a unit quaternion (|q| within 1e-6 of 1), before it goes out.
+runtime::Setpoint checked_setpoint(const SetpointSource& source, std::int64_t k, const runtime::RunConfig& config);
+
 // Parses the node's command line (--config FILE, --set key=value), makes the source and serves
 // it as the run's trajectory until the run ends. Returns the exit code: 0 done, 1 failed (the
 // source's message, a peer that fell silent or left), 2 bad usage or config, 4 peers not found,
