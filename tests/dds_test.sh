@@ -48,8 +48,8 @@ run_hash() {  # the same over DDS
   field "$tmp/run.json" "['state_sha256']"
 }
 
-case $case_name in
-lockstep_matches_in_process)
+# Each case is a function case_NAME; the one named on the command line runs (the end).
+case_lockstep_matches_in_process() {
   # Bit-identical state streams: three processes over DDS versus one process, every paper run
   # and the pose task's (under the sanitizers their first 3 s: that pass looks for memory
   # errors, and runs three times slower; the Release suite runs the paper's full length).
@@ -62,18 +62,20 @@ lockstep_matches_in_process)
     [ "$a" = "$b" ] || fail "$name: in-process $a, DDS $b"
     [ "$(field "$tmp/run.json" "['steps']")" = "$steps" ] || fail "$name: steps"
   done
-  pass ;;
+  pass
+}
 
-transports_agree)
+case_transports_agree() {
   # The same lockstep run over shared memory and over UDP on loopback.
   cfg=$src/configs/paper_sim3.json
   ref=$(sim_hash "$cfg" --set duration=3)
   shm=$(run_hash "$cfg" --set duration=3 --set dds.profile=shm)
   udp=$(run_hash "$cfg" --set duration=3 --set dds.profile=udp_loopback)
   [ "$ref" = "$shm" ] && [ "$ref" = "$udp" ] || fail "in-process $ref, shm $shm, udp $udp"
-  pass ;;
+  pass
+}
 
-realtime)
+case_realtime() {
   # 1 kHz on the wall clock: tracks within 1 mm and reports jitter and stale commands. A busy
   # machine can keep the controller off its cores for longer than the default
   # plant.command_timeout: the watchdog has a case of its own. The circle takes 15 s, as in the README: at the paper's 10 s joint 4 peaks
@@ -104,9 +106,10 @@ else:
     assert safety["safe_state"] == "hold" and safety["reason"], safety
     assert s["steps"] == rt["ticks"] > 0, (s["steps"], rt)
 PY
-  pass ;;
+  pass
+}
 
-watchdog_lockstep|watchdog_realtime)
+case_watchdog() {
   # SIGKILL and SIGSTOP for 0.5 s of each node mid-run, over UDP and over shared memory. Lockstep: a paused node only pauses the run (the same state_sha256 as
   # in-process); a killed controller or trajectory leaves the plant holding the arm (exit 3,
   # the summary says why); a killed plant ends the run at once.
@@ -194,9 +197,10 @@ PY
     done
   done
   left=$(shm_left) && [ -z "$left" ] || fail "left in /dev/shm: $left"
-  pass ;;
+  pass
+}
 
-udp_arm)
+case_udp_arm() {
   # The example driver (examples/udp_arm): the arm in a process of its own, on its own clock,
   # over UDP, as the run's plant under `subtask run --plant`. With 1 % of the datagrams lost
   # either way, the run completes and the losses are counted; when the device process is
@@ -265,9 +269,10 @@ assert safety["safe_state"] == "hold", safety
 assert f"the udp arm at 127.0.0.1:{sys.argv[2]} began no cycle" in safety["reason"], safety
 PY
   left=$(shm_left) && [ -z "$left" ] || fail "left in /dev/shm: $left"
-  pass ;;
+  pass
+}
 
-watchdog_by_hand)
+case_watchdog_by_hand() {
   # Nodes started by hand, realtime: SIGKILL the controller mid-run. The plant holds the arm,
   # says why and exits 3 (it used to run on the last torque to 474x the velocity limit and exit 0).
   cfg=$src/configs/paper_sim1.json
@@ -289,9 +294,10 @@ watchdog_by_hand)
   timeout 60 tail --pid="$t" -f /dev/null || fail "the trajectory did not end"
   kill -INT "$r"
   wait "$r"
-  pass ;;
+  pass
+}
 
-secure)
+case_secure() {
   # DDS Security (subtask security init): a secure lockstep run gives the in-process
   # state_sha256. Into its session, once it is stepping: a recorder without an identity receives
   # nothing; a controller with the trajectory's identity, and one with a recorder's (which may
@@ -370,9 +376,10 @@ secure)
   wait "$eavesdropper"
   "$bin/subtask" info "$tmp/eavesdrop.mcap" >"$tmp/eavesdrop.json" || fail "eavesdropper's file"
   [ "$(field "$tmp/eavesdrop.json" "['messages']")" = 0 ] || fail "a recorder without an identity received: $(cat "$tmp/eavesdrop.json")"
-  pass ;;
+  pass
+}
 
-ros2_wire)
+case_ros2_wire() {
   # dds.ros2: every topic under ROS 2's names ("rt/...", "subtask::msg::dds_::T_"), the lockstep
   # run still bit-identical to the in-process one, and a subscriber built from ROS 2's message
   # definitions alone gets every joint state on rt/<namespace>/joint_states: the URDF's joint
@@ -418,9 +425,10 @@ for row, state in zip(got, states):
     assert values[:7] == q and values[7:14] == qd and len(values) == 21, (state["k"], values, q)
 print("2001 joint states, every one with its names, stamp, q and qd")
 PY
-  pass ;;
+  pass
+}
 
-nodes_by_hand)
+case_nodes_by_hand() {
   # Nodes started by hand in any order wait for their peers and finish the run; SIGINT stops
   # each cleanly (exit 130) with nothing of its own left in /dev/shm. A trajectory of one's own
   # in C on the trajectory node kit (examples/c/line_trajectory.c) takes the role and is tracked;
@@ -468,9 +476,10 @@ nodes_by_hand)
     [ "$code" -eq 130 ] || fail "a node exited $code after SIGINT: $(cat "$tmp"/*_node.err)"
   done
   left=$(shm_left) && [ -z "$left" ] || fail "left in /dev/shm after SIGINT: $left"
-  pass ;;
+  pass
+}
 
-subtask_switch)
+case_subtask_switch() {
   # Switch none -> min_motion at step 4000 of a running simulation 1: the controller's status
   # shows it, and the self-motion that simulation 1 leaves running dies out.
   "$bin/subtask" run "$src/configs/paper_sim1.json" --set duration=8 --session switch "${dds[@]}" \
@@ -487,9 +496,10 @@ subtask_switch)
   echo "final |eN_dot|: switched $switched, unswitched $plain"
   /usr/bin/python3 -c "import sys; a, b = map(float, sys.argv[1:]); sys.exit(not (a < 1e-3 and b > 0.1))" \
     "$switched" "$plain" || fail "behaviour did not change"
-  pass ;;
+  pass
+}
 
-two_hosts)
+case_two_hosts() {
   # Plant in one network namespace, controller, trajectory and the recorder in another, over a
   # veth pair with private addresses and the subnet profile; same state_sha256 as in-process.
   if ! ip netns add "st_probe_$$" 2>/dev/null; then
@@ -522,9 +532,10 @@ two_hosts)
     "${net[@]}" "${dds[@]}" >"$tmp/run.json" 2>"$tmp/run.err" || fail "run: $(cat "$tmp/run.err" "$tmp/plant.out")"
   got=$(field "$tmp/run.json" "['state_sha256']")
   [ "$got" = "$ref" ] || fail "two hosts $got, in-process $ref"
-  pass ;;
+  pass
+}
 
-commands_in_order)
+case_commands_in_order() {
   # 20 commands back to back (alternating subtasks and gains) during a lockstep run: each is
   # applied once, in order, and every one is in the recording (applied_command, with its step).
   "$bin/subtask" run "$src/configs/paper_sim3.json" --set duration=3600 --session cmds --out "$tmp/run" \
@@ -570,9 +581,10 @@ for r in rows("controller_status"):
 assert applied == ids, (applied, ids)
 print("20 commands applied in order and recorded")
 PY
-  pass ;;
+  pass
+}
 
-plant_memory_flat)
+case_plant_memory_flat() {
   # Nothing subscribes to a topic it does not consume: plant_node's resident memory over a
   # 60 s lockstep run stays within 2 MB of its value a sixth of the way in (about 10 s).
   # Simulation 2: simulation 1's free self-motion takes joint 7 out of its range after 31 s.
@@ -598,9 +610,10 @@ grown = max(rss[len(rss) // 6:]) - early
 print(f"plant_node RSS {early} kB at 1/6 of the run, at most {grown} kB more later ({len(rss)} samples)")
 assert grown <= 2048, grown
 PY
-  pass ;;
+  pass
+}
 
-start_again)
+case_start_again() {
   # Nodes that do not find each other at start-up exit 4 ("peers not found"), and `subtask run`
   # starts them again: here the plant waits for a second recorder (dds.recorders=2), which comes
   # only once the launcher has said it starts the nodes again. That run is the in-process one,
@@ -632,9 +645,10 @@ PY
     --session never "${dds[@]}" >/dev/null 2>"$tmp/never.err"
   [ $? -eq 1 ] && grep -q "starting them again (attempt 3 of 3)" "$tmp/never.err" \
     && ! grep -q "attempt 4" "$tmp/never.err" || fail "three failed starts: $(cat "$tmp/never.err")"
-  pass ;;
+  pass
+}
 
-handshake)
+case_handshake() {
   # Nodes that run different experiments never start: a plant at 100 Hz against a controller
   # and a trajectory at 1 kHz ends all three before step 0, naming both nodes and the field.
   cfg=$src/configs/paper_sim1.json
@@ -697,9 +711,10 @@ handshake)
   eval "timeout 300 \"\$bin/trajectory_node\" --config \"\$cfg\" $args" 2>"$tmp/t.err" || fail "trajectory_node $args: $(cat "$tmp/t.err")"
   wait $launcher || fail "the run the trajectory joined: $(cat "$tmp/run.err")"
   [ "$(field "$tmp/run.json" "['state_sha256']")" = "$want" ] || fail "the joined run differs from sim"
-  pass ;;
+  pass
+}
 
-start_race)
+case_start_race() {
   # The step topics are VOLATILE: nothing may be lost at the start because every node
   # announces only once its endpoints have matched. 20 short runs, five at a time (discovery
   # under load is when a late match shows), each bit-identical to the in-process run. Each of
@@ -726,9 +741,10 @@ start_race)
       [ "$got" = "$want" ] || fail "batch $batch, run $n: $got, in-process $want"
     done
   done
-  pass ;;
+  pass
+}
 
-concurrent_runs)
+case_concurrent_runs() {
   # Three different runs started together on one domain and prefix: each has a session of its
   # own, so each finishes with its own in-process state_sha256.
   pids=()
@@ -746,7 +762,11 @@ concurrent_runs)
     got=$(field "$tmp/run$n.json" "['state_sha256']")
     [ "$got" = "$want" ] || fail "run $n: $got, in-process $want"
   done
-  pass ;;
+  pass
+}
 
-*) fail "unknown case $case_name" ;;
+case $case_name in
+  watchdog_lockstep | watchdog_realtime) case_watchdog ;;
+  *) declare -F "case_$case_name" >/dev/null || fail "unknown case $case_name"
+     "case_$case_name" ;;
 esac

@@ -31,15 +31,16 @@ print("recorded", info["messages"], "messages in", info["chunks"], "chunks")
 PY
 }
 
-case $case_name in
-counts_match_steps)
+# Each case is a function case_NAME; the one named on the command line runs (the end).
+case_counts_match_steps() {
   # Every message published in lockstep is in the file: counts equal the published steps.
   timeout 300 "$bin/subtask" run "$cfg" --set duration=3 --out "$tmp/run" "${dds[@]}" >/dev/null 2>"$tmp/err" \
     || fail "run: $(cat "$tmp/err")"
   every_step_once "$tmp/run/run.mcap" 3000 || fail "counts"
-  pass ;;
+  pass
+}
 
-disk_full)
+case_disk_full() {
   # A recording that fills its disk (a 3 MiB tmpfs, in mount and network namespaces of the
   # test's own) stops with exit 1 and a message saying so, and the file keeps every chunk
   # written before, with its summary: `subtask info` reads it whole.
@@ -65,9 +66,10 @@ disk_full)
     grep -q "sim/$f" "$tmp/sim.err" || fail "sim on a full disk does not name $f: $(cat "$tmp/sim.err")"
   done
   echo "kept $messages messages in $(field "$tmp/info.json" "['chunks']") chunks"
-  pass ;;
+  pass
+}
 
-sim_matches_run)
+case_sim_matches_run() {
   # `subtask sim --out` records what `subtask run --out` records: the same channels and, value
   # for value, the same samples at the same log times, the simulated time (all but the
   # update's wall time and the publish time, the wall clock's in a run); info, export and plot
@@ -103,9 +105,10 @@ print("equal:", {t: len(sim[t]) for t in topics})
 PY
   "$bin/subtask" plot "$tmp/sim" --out "$tmp/figures" >/dev/null 2>"$tmp/err" || fail "plot on the sim: $(cat "$tmp/err")"
   [ -s "$tmp/figures/report.md" ] || fail "plot wrote no report"
-  pass ;;
+  pass
+}
 
-paused_recorder)
+case_paused_recorder() {
   # A recorder that stops taking samples for 1.5 s (SIGSTOP, shorter than the 3 s lease) makes
   # the plant wait instead of losing samples: once it goes on, every step is in the file once.
   "$bin/subtask" record --config "$cfg" --session pause "${dds[@]}" --out "$tmp/p.mcap" 2>"$tmp/rec.err" &
@@ -122,9 +125,10 @@ paused_recorder)
   wait "$run" || fail "run: $(cat "$tmp/err")"
   wait "$recorder" || fail "recorder: $(cat "$tmp/rec.err")"
   every_step_once "$tmp/p.mcap" 8000 || fail "samples were lost while the recorder was paused"
-  pass ;;
+  pass
+}
 
-paused_recorder_realtime)
+case_paused_recorder_realtime() {
   # Realtime: the run's own recorder (the launcher) stopped for 2 s (SIGSTOP). The plant never
   # waits for it: the run goes on, every step is taken, and the summary names exactly the steps
   # whose plant samples the recording lacks (realtime.gap_steps). A starved machine (the
@@ -165,9 +169,10 @@ def steps(topic):
 recorded = steps("joint_state") & steps("plant_status") & set(range(ticks))
 assert set(range(ticks)) - recorded == named, sorted((set(range(ticks)) - recorded) ^ named)[:10]
 PY
-  pass ;;
+  pass
+}
 
-killed_recorder)
+case_killed_recorder() {
   # A recorder killed with SIGKILL mid-run leaves its completed chunks: info says the file is
   # cut short, recover rescues them, and the rescued step counters have no gaps. The recorder
   # talks UDP only: over shared memory, a process killed while it writes into a peer's port can
@@ -198,9 +203,10 @@ state = [t for t in info["topics"] if t["topic"].endswith("joint_state")][0]
 assert state["count"] > 500, state
 assert state["step_counter"]["first"] == 0 and state["step_counter"]["missing"] == 0, state
 PY
-  pass ;;
+  pass
+}
 
-bad_input)
+case_bad_input() {
   # Not MCAP, empty, cut short, or damaged: a clear message and exit code 2, never a crash.
   timeout 300 "$bin/subtask" run "$cfg" --set duration=0.5 --out "$tmp/run" "${dds[@]}" >/dev/null 2>&1 || fail "run"
   good=$tmp/run/run.mcap
@@ -236,9 +242,10 @@ bad_input)
   [ $code -eq 4 ] && grep -q "no run in session 'nobody_here' within dds.peer_timeout (1 s)" "$tmp/err" \
     || fail "a recorder without a run (exit $code): $(cat "$tmp/err")"
   [ ! -e "$tmp/no_run.mcap" ] || fail "a recorder without a run left a file"
-  pass ;;
+  pass
+}
 
-damaged_files)
+case_damaged_files() {
   # One planted defect at a time (tests/mcap_damage.py): info and export refuse the file naming
   # the defect (exit 2); recover keeps every intact chunk and says what it skipped.
   timeout 300 "$bin/subtask" run "$cfg" --set duration=3 --out "$tmp/run" "${dds[@]}" >/dev/null 2>&1 || fail "run"
@@ -281,9 +288,10 @@ PY
   [ $code -eq 2 ] || fail "recover of a file without a chunk exited $code"
   grep -qF "no message can be recovered" "$tmp/err" || fail "recover without a chunk: $(cat "$tmp/err")"
   [ ! -e "$tmp/fixed_none.mcap" ] && [ ! -e "$tmp/fixed_none.mcap.part" ] || fail "a failed recovery left a file"
-  pass ;;
+  pass
+}
 
-foxglove_reader)
+case_foxglove_reader() {
   # The reference MCAP library and Foxglove's OMG IDL deserializer (from the npm registry)
   # read the recording: every decoded value equals the CSV export, and the robot description
   # it carries is the URDF byte for byte.
@@ -294,9 +302,10 @@ foxglove_reader)
   cp "$src/tests/foxglove/package.json" "$src/tests/foxglove/package-lock.json" "$src/tests/foxglove/check_recording.mjs" "$js/"
   (cd "$js" && timeout 600 npm ci --no-audit --no-fund --loglevel=error >/dev/null) || fail "npm ci (@mcap/core, @foxglove/omgidl-*)"
   node "$js/check_recording.mjs" "$tmp/run/run.mcap" "$tmp/csv" "$src/robots/lwa4d.urdf" || fail "the Foxglove reader disagrees"
-  pass ;;
+  pass
+}
 
-plot_report)
+case_plot_report() {
   # `subtask plot` on three short recorded runs: every figure a valid PNG, and a report whose
   # table matches each run's summary.json; the CSVs it reads stay only with --keep-csv.
   for n in 1 2 3; do
@@ -362,7 +371,8 @@ PY
   grep -q "(fig_orientation_error.png)" "$tmp/pose_figures/report.md" && [ -s "$tmp/pose_figures/fig_orientation_error.png" ] \
     || fail "no orientation error figure for the pose run"
   ! grep -q "fig_orientation_error" "$tmp/figures/report.md" || fail "an orientation error figure without a pose run"
-  pass ;;
+  pass
+}
 
-*) fail "unknown case $case_name" ;;
-esac
+declare -F "case_$case_name" >/dev/null || fail "unknown case $case_name"
+"case_$case_name"
