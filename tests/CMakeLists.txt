@@ -9,6 +9,24 @@ if(SUBTASK_SANITIZE)
   set(cargo_runner "CARGO_TARGET_X86_64_UNKNOWN_LINUX_GNU_RUNNER=env ${preload}")
 endif()
 
+# Every test that starts DDS participants gets a domain of its own from this one counter, so
+# that tests running side by side never meet (their topics also carry the build's name:
+# tests/common.sh). subtask_test_domains(VAR [COUNT]): VAR is the first of COUNT (1) domains.
+set_property(GLOBAL PROPERTY subtask_next_domain 40)
+function(subtask_test_domains var)
+  set(count 1)
+  if(ARGC GREATER 1)
+    set(count ${ARGV1})
+  endif()
+  get_property(first GLOBAL PROPERTY subtask_next_domain)
+  math(EXPR next "${first} + ${count}")
+  if(next GREATER 233)
+    message(FATAL_ERROR "more tests with DDS than domains (0..232)")
+  endif()
+  set_property(GLOBAL PROPERTY subtask_next_domain ${next})
+  set(${var} ${first} PARENT_SCOPE)
+endfunction()
+
 # One executable per layer; `ctest` runs them all.
 function(subtask_test name)
   add_executable(${name} ${ARGN})
@@ -77,8 +95,9 @@ target_link_libraries(c_header_test PRIVATE subtask::c)
 set_target_properties(c_header_test PROPERTIES C_STANDARD 99 C_STANDARD_REQUIRED ON C_EXTENSIONS OFF)
 target_compile_options(c_header_test PRIVATE -Wall -Wextra -pedantic -Werror -fsanitize=address -fno-omit-frame-pointer)
 target_link_options(c_header_test PRIVATE -fsanitize=address)
+subtask_test_domains(domain)
 add_test(NAME c_header_test COMMAND c_header_test ${PROJECT_SOURCE_DIR}/robots/lwa4d.urdf
-  ${PROJECT_SOURCE_DIR}/configs/paper_sim1.json dds.domain=63)
+  ${PROJECT_SOURCE_DIR}/configs/paper_sim1.json dds.domain=${domain})
 # Fast DDS 2.9 deletes its statistics readers through the base class of another size: ASan's
 # new/delete size check fires inside libfastrtps, not here.
 set_tests_properties(c_header_test PROPERTIES ENVIRONMENT "ASAN_OPTIONS=new_delete_type_mismatch=0")
@@ -108,8 +127,9 @@ string(REPEAT " -?[0-9]+[.][0-9]+" 7 seven_torques)
 set_tests_properties(c_example PROPERTIES PASS_REGULAR_EXPRESSION "tau \\[N m\\]:${seven_torques}\ne = \\(0, 0, 0\\) m")
 
 # The whole package (cmake --install): relocatable, and a CMake project builds against it.
+subtask_test_domains(domain)
 add_test(NAME cmake_package COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/package_test.sh ${CMAKE_BINARY_DIR}
-  ${PROJECT_SOURCE_DIR} 65)
+  ${PROJECT_SOURCE_DIR} ${domain})
 set_tests_properties(cmake_package PROPERTIES TIMEOUT 600)
 if(SUBTASK_SANITIZE)  # the example links the sanitized libraries (CMake takes CXX and LDFLAGS)
   set_tests_properties(cmake_package PROPERTIES ENVIRONMENT
@@ -149,8 +169,9 @@ if(EXISTS /usr/bin/cargo AND EXISTS /usr/bin/rustc AND EXISTS /usr/bin/rustdoc)
   add_test(NAME rust_crates COMMAND /usr/bin/cargo test --offline --manifest-path ${PROJECT_SOURCE_DIR}/rust/Cargo.toml)
   set_tests_properties(rust_crates PROPERTIES TIMEOUT 600 ENVIRONMENT
     "RUSTC=/usr/bin/rustc;RUSTDOC=/usr/bin/rustdoc;CARGO_TARGET_DIR=${CMAKE_BINARY_DIR}/rust-target;SUBTASK_BUILD_DIR=${CMAKE_BINARY_DIR};${cargo_runner}")
+  subtask_test_domains(domain)
   add_test(NAME rust_controller_node COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/rust_test.sh ${CMAKE_BINARY_DIR}
-    ${PROJECT_SOURCE_DIR} 64)
+    ${PROJECT_SOURCE_DIR} ${domain})
   # Both build in rust-target: one after the other.
   set_tests_properties(rust_controller_node PROPERTIES TIMEOUT 600 DEPENDS rust_crates RESOURCE_LOCK rust_target
     ENVIRONMENT "${cargo_runner}")
@@ -201,18 +222,23 @@ add_executable(ros2_subscriber ros2_subscriber.cpp)
 target_link_libraries(ros2_subscriber PRIVATE subtask::idl)
 set_target_properties(ros2_subscriber PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
 
-# The DDS system, process by process (tests/dds_test.sh); each case in its own DDS domain.
-set(dds_domain 40)
+# The DDS system, process by process (tests/dds_test.sh, a function case_NAME per case).
 foreach(case lockstep_matches_in_process transports_agree realtime watchdog_lockstep subtask_switch two_hosts
     nodes_by_hand concurrent_runs commands_in_order plant_memory_flat handshake start_race watchdog_realtime
     watchdog_by_hand secure ros2_wire start_again udp_arm)
+  subtask_test_domains(domain)
   add_test(NAME dds_${case} COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/dds_test.sh ${case}
-    ${CMAKE_BINARY_DIR}/bin ${PROJECT_SOURCE_DIR} ${dds_domain})
+    ${CMAKE_BINARY_DIR}/bin ${PROJECT_SOURCE_DIR} ${domain})
   set_tests_properties(dds_${case} PROPERTIES TIMEOUT 400 SKIP_RETURN_CODE 77)
-  math(EXPR dds_domain "${dds_domain} + 1")
 endforeach()
-# start_race's five concurrent runs each have a domain of their own: its own and these.
-set_tests_properties(dds_start_race PROPERTIES ENVIRONMENT SUBTASK_TEST_SPARE_DOMAINS=100,101,102,103)
+# start_race's five concurrent runs each have a domain of their own: its own and four more.
+subtask_test_domains(spare 4)
+math(EXPR spare_last "${spare} + 3")
+foreach(d RANGE ${spare} ${spare_last})
+  list(APPEND spare_domains ${d})
+endforeach()
+string(REPLACE ";" "," spare_domains "${spare_domains}")
+set_tests_properties(dds_start_race PROPERTIES ENVIRONMENT SUBTASK_TEST_SPARE_DOMAINS=${spare_domains})
 if(SUBTASK_SANITIZE)  # AddressSanitizer holds freed memory in quarantine: resident size tells nothing
   set_tests_properties(dds_plant_memory_flat PROPERTIES DISABLED TRUE)
   set_tests_properties(dds_lockstep_matches_in_process PROPERTIES ENVIRONMENT SUBTASK_TEST_SANITIZED=1)
@@ -220,32 +246,29 @@ endif()
 
 # The realtime bench (bench/realtime_bench.py) runs, briefly, and prints its one JSON line; its
 # figures are measured by hand (docs/performance.md), never asserted.
+subtask_test_domains(domain)
 add_test(NAME realtime_bench_runs COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/bench/realtime_bench.py ${CMAKE_BINARY_DIR}
-  --seconds 1 --domain 58)
+  --seconds 1 --domain ${domain})
 set_tests_properties(realtime_bench_runs PROPERTIES TIMEOUT 300 RUN_SERIAL TRUE
   PASS_REGULAR_EXPRESSION "\"driver_paused_trip_ms\": [0-9]")
 
-# Recordings (tests/recording_test.sh); each case in its own DDS domain.
-set(recording_domain 80)  # after the dds cases (40..57), the realtime bench (58), the python, C and Rust ones (60..64), the package (65);
-                          # start_race's spare domains are 100..103
+# Recordings (tests/recording_test.sh).
 foreach(case counts_match_steps paused_recorder paused_recorder_realtime killed_recorder bad_input damaged_files foxglove_reader plot_report
     disk_full sim_matches_run)
+  subtask_test_domains(domain)
   add_test(NAME recording_${case} COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/recording_test.sh ${case}
-    ${CMAKE_BINARY_DIR}/bin ${PROJECT_SOURCE_DIR} ${recording_domain} ${CMAKE_BINARY_DIR})
+    ${CMAKE_BINARY_DIR}/bin ${PROJECT_SOURCE_DIR} ${domain} ${CMAKE_BINARY_DIR})
   set_tests_properties(recording_${case} PROPERTIES TIMEOUT 600)
-  math(EXPR recording_domain "${recording_domain} + 1")
 endforeach()
 
-# The Python front end (tests/python, pytest), where the module is built: one test per file,
-# each in its own DDS domain.
+# The Python front end (tests/python, pytest), where the module is built: one test per file.
 if(TARGET subtask_python)
-  set(python_domain 60)
   foreach(part core runs nodes docs)
+    subtask_test_domains(python_domain)
     add_test(NAME python_${part} COMMAND ${SUBTASK_PYTHON} -m pytest -q -p no:cacheprovider
       ${CMAKE_CURRENT_SOURCE_DIR}/python/test_${part}.py)
     set_tests_properties(python_${part} PROPERTIES TIMEOUT 900 ENVIRONMENT
       "PYTHONPATH=${CMAKE_BINARY_DIR}/python;SUBTASK_SOURCE_DIR=${PROJECT_SOURCE_DIR};SUBTASK_BIN_DIR=${CMAKE_BINARY_DIR}/bin;SUBTASK_TEST_DDS_DOMAIN=${python_domain};${preload}")
-    math(EXPR python_domain "${python_domain} + 1")
   endforeach()
   # The installed package (cmake --install) imports and runs outside the build tree.
   add_test(NAME python_install COMMAND bash -c
