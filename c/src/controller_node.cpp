@@ -14,11 +14,11 @@ namespace {
 
 using subtask::runtime::NodeError;
 
-class CallbackLaw final : public subtask::controller_node::ControlLaw {
+class CallbackLaw final : public subtask::controller_node::CommandedLaw {
  public:
   CallbackLaw(const subtask_control_law& law, const subtask::runtime::RunConfig& c)
-      : law_(law), task_(c.controller.params.task), dof_(c.model.dof), subtask_(c.controller.subtask),
-        kp_(c.controller.params.kp), kv_(c.controller.params.kv), model_(c.model), controller_(c) {
+      : CommandedLaw(c), law_(law), task_(c.controller.params.task), dof_(c.model.dof), model_(c.model),
+        controller_(c) {
     if (!law_.start) return;
     subtask_run_info run{};
     subtask::c_abi::write_run_info(c, run);
@@ -47,25 +47,18 @@ class CallbackLaw final : public subtask::controller_node::ControlLaw {
     subtask::c_abi::read_status(st, task_, dof_, status);
     return true;
   }
-  void command(const std::string& subtask, double kp, double kv) override {
+
+ private:
+  void apply(const std::string& subtask, double kp, double kv) override {
     if (!law_.command) throw std::runtime_error("this controller's law takes no commands");
     if (const int code = law_.command(law_.user, subtask.c_str(), kp, kv); code != 0) {
       throw std::runtime_error("the law's command callback refused it (" + std::to_string(code) + ")");
     }
-    if (!subtask.empty()) subtask_ = subtask;
-    if (kp >= 0) kp_ = kp;
-    if (kv >= 0) kv_ = kv;
   }
-  const std::string& subtask() const override { return subtask_; }
-  double kp() const override { return kp_; }
-  double kv() const override { return kv_; }
 
- private:
   const subtask_control_law law_;
   const subtask::Task task_;
   const int dof_;
-  std::string subtask_;
-  double kp_, kv_;
   subtask_model model_;            // lent to the law for the run
   subtask_controller controller_;  // the config's, lent likewise
 };

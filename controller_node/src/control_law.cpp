@@ -31,6 +31,16 @@ class SubtaskControllerLaw final : public ControlLaw {
 
 }  // namespace
 
+CommandedLaw::CommandedLaw(const runtime::RunConfig& config)
+    : subtask_(config.controller.subtask), kp_(config.controller.params.kp), kv_(config.controller.params.kv) {}
+
+void CommandedLaw::command(const std::string& subtask, double kp, double kv) {
+  apply(subtask, kp, kv);
+  if (!subtask.empty()) subtask_ = subtask;
+  if (kp >= 0) kp_ = kp;
+  if (kv >= 0) kv_ = kv;
+}
+
 std::unique_ptr<ControlLaw> subtask_controller_law(const runtime::RunConfig& config) {
   return std::make_unique<SubtaskControllerLaw>(config);
 }

@@ -16,13 +16,12 @@ void status_field(const py::dict& status, const char* key, py::ssize_t n, Vector
 
 // The law: law(state, setpoint) -> tau or (tau, status), and optionally law.command(subtask,
 // kp, kv) and law.subtask. Called with the GIL held.
-class PythonLaw final : public controller_node::ControlLaw {
+class PythonLaw final : public controller_node::CommandedLaw {
  public:
   // `run` holds what the law may refer to (the model its controller uses).
   PythonLaw(py::object law, py::object run, const runtime::RunConfig& c)
-      : law_(std::move(law)), run_(std::move(run)), dof_(c.model.dof), rows_(task_rows(c.controller.params.task).count),
-        pose_(c.controller.params.task == Task::pose), subtask_(c.controller.subtask),
-        kp_(c.controller.params.kp), kv_(c.controller.params.kv) {}
+      : CommandedLaw(c), law_(std::move(law)), run_(std::move(run)), dof_(c.model.dof),
+        rows_(task_rows(c.controller.params.task).count), pose_(c.controller.params.task == Task::pose) {}
   ~PythonLaw() override {
     py::gil_scoped_acquire gil;
     law_ = py::object();
@@ -72,7 +71,9 @@ class PythonLaw final : public controller_node::ControlLaw {
       throw runtime::NodeError("step " + std::to_string(state.k) + ": " + e.what());
     }
   }
-  void command(const std::string& subtask, double kp, double kv) override {
+
+ private:
+  void apply(const std::string& subtask, double kp, double kv) override {
     KitGil gil;
     if (!py::hasattr(law_, "command")) throw std::runtime_error("this controller's law takes no commands");
     try {
@@ -80,20 +81,11 @@ class PythonLaw final : public controller_node::ControlLaw {
     } catch (py::error_already_set& e) {
       throw std::runtime_error(e.what());
     }
-    if (!subtask.empty()) subtask_ = subtask;
-    if (kp >= 0) kp_ = kp;
-    if (kv >= 0) kv_ = kv;
   }
-  const std::string& subtask() const override { return subtask_; }
-  double kp() const override { return kp_; }
-  double kv() const override { return kv_; }
 
- private:
   py::object law_, run_;
   py::ssize_t dof_, rows_;
   bool pose_;
-  std::string subtask_;
-  double kp_, kv_;
 };
 
 int run_controller_node(const std::vector<std::string>& args, py::object make_law) {

@@ -29,6 +29,25 @@ class ControlLaw {
   virtual double kv() const = 0;
 };
 
+// A law that keeps what it reports itself: the config's subtask and gains, then those of each
+// command it applied. Its apply() makes a command's changes, or throws to refuse it (the front
+// ends' laws: the C ABI's callbacks, Python's objects).
+class CommandedLaw : public ControlLaw {
+ public:
+  explicit CommandedLaw(const runtime::RunConfig& config);
+  void command(const std::string& subtask, double kp, double kv) final;
+  const std::string& subtask() const final { return subtask_; }
+  double kp() const final { return kp_; }
+  double kv() const final { return kv_; }
+
+ protected:
+  virtual void apply(const std::string& subtask, double kp, double kv) = 0;
+
+ private:
+  std::string subtask_;
+  double kp_, kv_;
+};
+
 // The config's general subtask controller (Eq. 9 with Eq. 14, the subtask of
 // controller.subtask): every command applies.
 std::unique_ptr<ControlLaw> subtask_controller_law(const runtime::RunConfig& config);
