@@ -65,6 +65,21 @@ class KitGil {
   py::gil_scoped_acquire gil_;
 };
 
+// A node's command line from Python (sys.argv) as main() gets it; ["python"] if empty.
+class Argv {
+ public:
+  explicit Argv(const std::vector<std::string>& args) : strings_(args.empty() ? std::vector<std::string>{"python"} : args) {
+    for (std::string& a : strings_) pointers_.push_back(a.data());
+    pointers_.push_back(nullptr);
+  }
+  int argc() const { return static_cast<int>(strings_.size()); }
+  char** argv() { return pointers_.data(); }
+
+ private:
+  std::vector<std::string> strings_;
+  std::vector<char*> pointers_;  // into strings_, then nullptr
+};
+
 // (subtask.Model, subtask.Controller) of `config`, exactly as its controller_node makes them.
 py::tuple model_and_controller(const runtime::RunConfig& config);
 

@@ -90,10 +90,7 @@ class PythonLaw final : public controller_node::CommandedLaw {
 
 int run_controller_node(const std::vector<std::string>& args, py::object make_law) {
   if (!PyCallable_Check(make_law.ptr())) throw py::type_error("make_law must be callable");
-  std::vector<std::string> kept = args.empty() ? std::vector<std::string>{"python"} : args;
-  std::vector<char*> argv;
-  for (std::string& a : kept) argv.push_back(a.data());
-  argv.push_back(nullptr);
+  Argv argv(args);
   const controller_node::LawFactory factory = [&](const runtime::RunConfig& c) -> std::unique_ptr<controller_node::ControlLaw> {
     py::gil_scoped_acquire gil;
     try {
@@ -109,7 +106,7 @@ int run_controller_node(const std::vector<std::string>& args, py::object make_la
     }
   };
   py::gil_scoped_release released;
-  return controller_node::run_controller_node(static_cast<int>(kept.size()), argv.data(), "controller_node",
+  return controller_node::run_controller_node(argv.argc(), argv.argv(), "controller_node",
                                               "A controller in Python on the controller node kit "
                                               "(subtask.run_controller_node).",
                                               factory);

@@ -33,10 +33,7 @@ int run_plant_node(const std::vector<std::string>& args, py::object device, cons
   for (const char* method : {"wait_cycle", "command"}) {
     if (!py::hasattr(device, method)) throw py::type_error(std::string("the device has no method ") + method);
   }
-  std::vector<std::string> kept = args.empty() ? std::vector<std::string>{"python"} : args;
-  std::vector<char*> argv;
-  for (std::string& a : kept) argv.push_back(a.data());
-  argv.push_back(nullptr);
+  Argv argv(args);
   bool failed = false;
   const plant_node::DeviceFactory factory = [&](const runtime::RunConfig& c) -> std::unique_ptr<plant_node::Device> {
     const py::ssize_t dof = c.model.dof;
@@ -62,7 +59,7 @@ int run_plant_node(const std::vector<std::string>& args, py::object device, cons
         c);
   };
   py::gil_scoped_release released;  // the kit's threads and its loop run without the GIL
-  return plant_node::run_plant_node(static_cast<int>(kept.size()), argv.data(), name.c_str(),
+  return plant_node::run_plant_node(argv.argc(), argv.argv(), name.c_str(),
                                     "A driver in Python on the plant node kit (subtask.run_plant_node).", factory);
 }
 

@@ -21,10 +21,7 @@ auto with_gil(const char* what, const Call& call) {
 
 int run_trajectory_node(const std::vector<std::string>& args, py::object make_setpoint) {
   if (!PyCallable_Check(make_setpoint.ptr())) throw py::type_error("make_setpoint must be callable");
-  std::vector<std::string> kept = args.empty() ? std::vector<std::string>{"python"} : args;
-  std::vector<char*> argv;
-  for (std::string& a : kept) argv.push_back(a.data());
-  argv.push_back(nullptr);
+  Argv argv(args);
   py::object setpoint;  // made by make_setpoint, released under the GIL below
   const trajectory_node::SourceFactory factory = [&](const runtime::RunConfig& c) -> trajectory_node::SetpointSource {
     const Task task = c.controller.params.task;
@@ -53,7 +50,7 @@ int run_trajectory_node(const std::vector<std::string>& args, py::object make_se
   int code;
   {
     py::gil_scoped_release released;
-    code = trajectory_node::run_trajectory_node(static_cast<int>(kept.size()), argv.data(), "trajectory_node",
+    code = trajectory_node::run_trajectory_node(argv.argc(), argv.argv(), "trajectory_node",
                                                 "A trajectory in Python on the trajectory node kit "
                                                 "(subtask.run_trajectory_node).",
                                                 factory);

@@ -3,7 +3,7 @@
 //! their QoS, the start handshake, pairing each joint_state with the task_setpoint of its step,
 //! the lockstep's repair, the realtime hold, commands at their step, the messages for a silent
 //! or departed peer, and shutdown, as `controller_node` has them.
-use std::ffi::{CStr, CString};
+use std::ffi::CStr;
 use std::mem::ManuallyDrop;
 use std::os::raw::{c_char, c_double, c_int, c_void};
 use std::panic::{catch_unwind, AssertUnwindSafe};
@@ -12,6 +12,7 @@ use crate::controller::{Controller, Status};
 use crate::model::Model;
 use crate::node::{JointState, RunInfo};
 use crate::setpoint::TaskSetpoint;
+use crate::strings::Argv;
 use subtask_sys as sys;
 
 /// A control law, run by the kit one call at a time. Each call gets the config's controller,
@@ -119,16 +120,10 @@ unsafe extern "C" fn command<L: ControlLaw>(user: *mut c_void, subtask: *const c
 /// `--set key=value`). Returns the node's exit code: 0 done, 1 failed, 2 bad usage or config, 3
 /// held the arm, 4 peers not found, 130 interrupted.
 pub fn run_controller_node<L: ControlLaw>(args: &[String], law: &mut L) -> i32 {
-    let strings: Result<Vec<CString>, _> = args.iter().map(|a| CString::new(a.as_str())).collect();
-    let strings = match strings {
-        Ok(s) => s,
-        Err(_) => {
-            eprintln!("run_controller_node: an argument holds a NUL byte");
-            return 2;
-        }
+    let mut argv = match Argv::new(args, "run_controller_node") {
+        Some(a) => a,
+        None => return 2,
     };
-    let mut argv: Vec<*mut c_char> = strings.iter().map(|s| s.as_ptr() as *mut c_char).collect();
-    argv.push(std::ptr::null_mut());
     let mut adapter = Adapter { law, controller: None };
     let raw = sys::subtask_control_law {
         user: &mut adapter as *mut Adapter<L> as *mut c_void,
@@ -138,5 +133,5 @@ pub fn run_controller_node<L: ControlLaw>(args: &[String], law: &mut L) -> i32 {
     };
     // SAFETY: argv's strings and the adapter outlive the call, which uses the callbacks only
     // until it returns; the lent controller is not used after it.
-    unsafe { sys::subtask_controller_node_run(strings.len() as c_int, argv.as_mut_ptr(), &raw) }
+    unsafe { sys::subtask_controller_node_run(argv.argc(), argv.argv(), &raw) }
 }

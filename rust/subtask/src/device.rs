@@ -3,10 +3,11 @@
 //! handshake, the realtime protocol, the safety supervisor, the command watchdog, telemetry and
 //! shutdown, as `plant_node` has them (docs/drivers.md).
 use std::ffi::CString;
-use std::os::raw::{c_char, c_double, c_int, c_void};
+use std::os::raw::{c_double, c_int, c_void};
 use std::panic::{catch_unwind, AssertUnwindSafe};
 use std::time::Duration;
 
+use crate::strings::Argv;
 use subtask_sys as sys;
 
 /// A real arm, stepped by the kit from its control loop, once a cycle: `wait_cycle`, then
@@ -75,16 +76,14 @@ unsafe extern "C" fn command<D: Device>(user: *mut c_void, joints: c_int, tau: *
 /// failed, 2 bad usage or config, 3 ended in the safe state, 4 peers not found, 130
 /// interrupted. `subtask run --plant PROGRAM` starts such a program as the run's plant.
 pub fn run_plant_node<D: Device>(args: &[String], name: &str, device: &mut D) -> i32 {
-    let strings: Result<Vec<CString>, _> = args.iter().map(|a| CString::new(a.as_str())).collect();
-    let (strings, name) = match (strings, CString::new(name)) {
-        (Ok(s), Ok(n)) => (s, n),
-        _ => {
-            eprintln!("run_plant_node: an argument or the device's name holds a NUL byte");
+    let (mut argv, name) = match (Argv::new(args, "run_plant_node"), CString::new(name)) {
+        (Some(a), Ok(n)) => (a, n),
+        (_, Err(_)) => {
+            eprintln!("run_plant_node: the device's name holds a NUL byte");
             return 2;
         }
+        (None, _) => return 2,
     };
-    let mut argv: Vec<*mut c_char> = strings.iter().map(|s| s.as_ptr() as *mut c_char).collect();
-    argv.push(std::ptr::null_mut());
     let mut driver = Driver { device, panicked: false };
     let raw = sys::subtask_device {
         user: &mut driver as *mut Driver<D> as *mut c_void,
@@ -94,7 +93,7 @@ pub fn run_plant_node<D: Device>(args: &[String], name: &str, device: &mut D) ->
     };
     // SAFETY: argv's strings, the name and the driver outlive the call, which uses the
     // callbacks only until it returns.
-    let code = unsafe { sys::subtask_plant_node_run(strings.len() as c_int, argv.as_mut_ptr(), &raw) };
+    let code = unsafe { sys::subtask_plant_node_run(argv.argc(), argv.argv(), &raw) };
     if driver.panicked {
         eprintln!("run_plant_node: the device panicked; the kit put the run in its safe state");
     }

@@ -2,13 +2,13 @@
 //! (`run_trajectory_node`, the C ABI's `subtask_trajectory_node_run`): the DDS endpoints and
 //! their QoS, the start handshake, the window of set points ahead of the plant and its flow
 //! control, and shutdown, as `trajectory_node` has them.
-use std::ffi::CString;
-use std::os::raw::{c_char, c_double, c_int, c_void};
+use std::os::raw::{c_double, c_int, c_void};
 use std::panic::{catch_unwind, AssertUnwindSafe};
 
 use crate::model::Model;
 use crate::node::RunInfo;
 use crate::setpoint::TaskSetpoint;
+use crate::strings::Argv;
 use subtask_sys as sys;
 
 /// A desired motion of E in B, sampled by the kit.
@@ -68,16 +68,10 @@ unsafe extern "C" fn setpoint<T: Trajectory>(user: *mut c_void, k: i64, t: c_dou
 /// `--set key=value`). Returns the node's exit code: 0 done, 1 failed, 2 bad usage or config, 4
 /// peers not found, 130 interrupted.
 pub fn run_trajectory_node<T: Trajectory>(args: &[String], trajectory: &mut T) -> i32 {
-    let strings: Result<Vec<CString>, _> = args.iter().map(|a| CString::new(a.as_str())).collect();
-    let strings = match strings {
-        Ok(s) => s,
-        Err(_) => {
-            eprintln!("run_trajectory_node: an argument holds a NUL byte");
-            return 2;
-        }
+    let mut argv = match Argv::new(args, "run_trajectory_node") {
+        Some(a) => a,
+        None => return 2,
     };
-    let mut argv: Vec<*mut c_char> = strings.iter().map(|s| s.as_ptr() as *mut c_char).collect();
-    argv.push(std::ptr::null_mut());
     let raw = sys::subtask_trajectory {
         user: trajectory as *mut T as *mut c_void,
         start: Some(start::<T>),
@@ -85,5 +79,5 @@ pub fn run_trajectory_node<T: Trajectory>(args: &[String], trajectory: &mut T) -
     };
     // SAFETY: argv's strings and the trajectory outlive the call, which uses the callbacks only
     // until it returns.
-    unsafe { sys::subtask_trajectory_node_run(strings.len() as c_int, argv.as_mut_ptr(), &raw) }
+    unsafe { sys::subtask_trajectory_node_run(argv.argc(), argv.argv(), &raw) }
 }
