@@ -243,9 +243,9 @@ typedef struct {
 } subtask_device;
 
 /* Runs the plant node kit around `device` as the run's plant, realtime only, with the node's
- * command line (argc, argv: --config FILE, --set key=value): endpoints, handshake, the
- * realtime protocol, safety supervisor, command watchdog, telemetry and shutdown, as plant_node
- * has them. The first wait_cycle (up to dds.peer_timeout) gives the state the run starts from.
+ * command line (argc, argv: --config FILE, --session NAME, --set key=value): endpoints,
+ * handshake, the realtime protocol, safety supervisor, command watchdog, telemetry and
+ * shutdown, as plant_node has them. The first wait_cycle (up to dds.peer_timeout) gives the state the run starts from.
  * Returns the node's exit code: 0 done, 1 failed, 2 bad usage or config, 3 ended in the safe
  * state, 4 peers not found, 130 interrupted. `subtask run --plant PROGRAM` starts it. */
 int subtask_plant_node_run(int argc, char** argv, const subtask_device* device);
@@ -268,9 +268,9 @@ typedef struct {
 } subtask_trajectory;
 
 /* Runs the trajectory node kit around `trajectory` as the run's trajectory, with the node's
- * command line (argc, argv: --config FILE, --set key=value): endpoints, handshake, the window
- * of set points ahead of the plant and its flow control, and shutdown, as trajectory_node has
- * them; a set point that is not finite or lacks the run's rows ends the run naming its step.
+ * command line (argc, argv: --config FILE, --session NAME, --set key=value): endpoints,
+ * handshake, the window of set points ahead of the plant and its flow control, and shutdown,
+ * as trajectory_node has them; a set point that is not finite or lacks the run's rows ends the run naming its step.
  * Returns the node's exit code: 0 done, 1 failed, 2 bad usage or config, 4 peers not found,
  * 130 interrupted. `subtask run --local plant_node,controller_node` leaves the role to it. */
 int subtask_trajectory_node_run(int argc, char** argv, const subtask_trajectory* trajectory);

@@ -70,7 +70,7 @@ void bind_driver(py::module_& m) {
         R"(Runs the plant node kit around `device` as the run's plant, realtime only, and returns
 the node's exit code (0 done, 1 failed, 2 bad usage or config, 3 ended in the safe state, 4
 peers not found, 130 interrupted). `argv` is the node's command line, the program's name first
-(sys.argv: --config FILE, --set key=value). The kit brings the DDS endpoints, the start
+(sys.argv: --config FILE, --session NAME, --set key=value). The kit brings the DDS endpoints, the start
 handshake, the realtime protocol, the safety supervisor, the command watchdog, telemetry and
 shutdown; `subtask run --plant PROGRAM` starts such a program as the run's plant.
 

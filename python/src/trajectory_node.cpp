@@ -65,15 +65,14 @@ void bind_trajectory_node(py::module_& m) {
   m.def("run_trajectory_node", &run_trajectory_node, py::arg("argv"), py::arg("make_setpoint"),
         R"(Runs the trajectory node kit as the run's trajectory and returns the node's exit code (0
 done, 1 failed, 2 bad usage or config, 4 peers not found, 130 interrupted). `argv` is the
-node's command line, the program's name first (sys.argv: --config FILE, --set key=value). The
-kit brings what trajectory_node has besides its curve: the endpoints and their QoS, the start
+node's command line, the program's name first (sys.argv: --config FILE, --session NAME,
+--set key=value). The kit brings what trajectory_node has besides its curve: the endpoints and their QoS, the start
 handshake, the window of set points ahead of the plant and its flow control, and shutdown.
 
 make_setpoint(run) is called once with the loaded config's run (as Participant.run: dt,
 duration, steps, task, q0, ..., and `model`, the config's subtask.Model) and returns
-setpoint(k, t): the desired motion of step k at
-t = k dt [s], in B, as (x [m], xd [m/s], xdd [m/s^2]) for the position task, or (x, xd, xdd,
-orientation) for the pose task (xd and xdd then 6 values with omega and alpha, orientation a
+setpoint(k, t): the desired motion of step k at t = k dt [s], in B, as (x [m], xd [m/s],
+xdd [m/s^2]) for the position task, or (x, xd, xdd, orientation) for the pose task (xd and xdd then 6 values with omega and alpha, orientation a
 unit quaternion w, x, y, z). It is called in step order, each step once, ahead of the plant;
 an exception or a value of the wrong shape ends the run (exit 1) with its message.)");
 }

@@ -21,10 +21,10 @@
 
 namespace subtask::plant_node {
 
-// Parses the node's command line (--config FILE, --set key=value), makes the device and runs
-// it as the run's plant until the run ends. Returns the exit code: 0 done, 1 failed, 2 bad
-// usage, config or scheduling, 3 ended in the safe state or left a limit, 4 peers not found,
-// 130 interrupted.
+// Parses the node's command line (--config FILE, --session NAME, --set key=value), makes the
+// device and runs it as the run's plant until the run ends. Returns the exit code: 0 done, 1
+// failed, 2 bad usage, config or scheduling, 3 ended in the safe state or left a limit, 4 peers
+// not found, 130 interrupted.
 int run_plant_node(int argc, char** argv, const std::string& name, const std::string& description,
                    const DeviceFactory& make_device);
 

@@ -33,10 +33,10 @@ using SourceFactory = std::function<SetpointSource(const runtime::RunConfig&)>;
 // orientation that is not a unit quaternion (|q| within 1e-6 of 1), before it goes out.
 runtime::Setpoint checked_setpoint(const SetpointSource& source, std::int64_t k, const runtime::RunConfig& config);
 
-// Parses the node's command line (--config FILE, --set key=value), makes the source and serves
-// it as the run's trajectory until the run ends. Returns the exit code: 0 done, 1 failed (the
-// source's message, a peer that fell silent or left), 2 bad usage or config, 4 peers not found,
-// 130 interrupted.
+// Parses the node's command line (--config FILE, --session NAME, --set key=value), makes the
+// source and serves it as the run's trajectory until the run ends. Returns the exit code: 0
+// done, 1 failed (the source's message, a peer that fell silent or left), 2 bad usage or
+// config, 4 peers not found, 130 interrupted.
 int run_trajectory_node(int argc, char** argv, const std::string& name, const std::string& description,
                         const SourceFactory& make_source);
 
