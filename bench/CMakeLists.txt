@@ -14,7 +14,7 @@ target_link_libraries(controller_bench PRIVATE subtask::runtime subtask::plant_e
 target_compile_definitions(controller_bench PRIVATE SUBTASK_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
 add_executable(dds_bench dds_bench.cpp)
-target_link_libraries(dds_bench PRIVATE subtask::dds subtask::plant_engines subtask::recording nlohmann_json::nlohmann_json subtask_warnings)
+target_link_libraries(dds_bench PRIVATE subtask::dds_node subtask::plant_engines subtask::recording nlohmann_json::nlohmann_json subtask_warnings)
 target_compile_definitions(dds_bench PRIVATE SUBTASK_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
   SUBTASK_BIN_DIR="${CMAKE_BINARY_DIR}/bin")
 add_dependencies(dds_bench plant_node controller_node trajectory_node subtask)

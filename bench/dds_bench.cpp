@@ -56,7 +56,7 @@ runtime::RunConfig config(int domain) {
 const std::vector<std::string> kVariants{"project", "project_reply_from_thread", "project_data_sharing", "reliable",
                                          "reliable_no_piggyback", "best_effort", "best_effort_data_sharing"};
 
-eprosima::fastdds::dds::DataWriterQos variant_writer_qos(const std::string& v, const runtime::DdsConfig& dds) {
+eprosima::fastdds::dds::DataWriterQos variant_writer_qos(const std::string& v, const dds::DdsConfig& dds) {
   using namespace eprosima::fastdds::dds;
   DataWriterQos qos = step_writer_qos(dds);
   if (v == "reliable_no_piggyback") qos.reliable_writer_qos().disable_heartbeat_piggyback = true;
@@ -65,7 +65,7 @@ eprosima::fastdds::dds::DataWriterQos variant_writer_qos(const std::string& v, c
   return qos;
 }
 
-eprosima::fastdds::dds::DataReaderQos variant_reader_qos(const std::string& v, const runtime::DdsConfig& dds) {
+eprosima::fastdds::dds::DataReaderQos variant_reader_qos(const std::string& v, const dds::DdsConfig& dds) {
   using namespace eprosima::fastdds::dds;
   DataReaderQos qos = v.rfind("reliable", 0) == 0 ? step_reader_qos(dds) : lockstep_reader_qos(dds);
   if (v.find("data_sharing") != std::string::npos) qos.data_sharing().automatic();

@@ -5,7 +5,7 @@ add_library(subtask_c SHARED src/boundary.cpp src/model.cpp src/controller.cpp s
 add_library(subtask::c ALIAS subtask_c)
 target_include_directories(subtask_c PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
   $<INSTALL_INTERFACE:include>)
-target_link_libraries(subtask_c PRIVATE subtask::core subtask::urdf subtask::dds subtask::plant_node
+target_link_libraries(subtask_c PRIVATE subtask::core subtask::urdf subtask::dds_node subtask::plant_node
   subtask::trajectory_node subtask::controller_node subtask_warnings)
 set_target_properties(subtask_c PROPERTIES OUTPUT_NAME subtask VERSION ${PROJECT_VERSION} SOVERSION 0
   LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/lib)

@@ -209,8 +209,8 @@ Outcome supervise(const runtime::RunConfig& config, const RunOptions& o) {
   if (failed && safety.ok()) return fail(failed->describe());
   recorder.finish(dds::peer_deadline(config.dds));
   if (const std::string error = recorder.error(); !error.empty()) return fail("run.mcap: " + error);
-  nlohmann::json extra{{"mode", runtime::mode_name(config.mode)}, {"dds_profile", config.dds.profile}};
-  if (config.mode == runtime::Mode::realtime) extra["realtime"] = collector.realtime_summary();
+  nlohmann::json extra{{"mode", dds::mode_name(config.mode)}, {"dds_profile", config.dds.profile}};
+  if (config.mode == dds::Mode::realtime) extra["realtime"] = collector.realtime_summary();
   std::cout << summary.finish(wall, safety, extra).dump(2) << "\n";
   if (safety.ok()) return ending(0);
   std::fprintf(stderr, "subtask run: %s%s\n", safety.describe().c_str(),

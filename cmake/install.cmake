@@ -12,7 +12,7 @@ foreach(dir ${share_files})
   file(CREATE_LINK ${PROJECT_SOURCE_DIR}/${dir} ${CMAKE_BINARY_DIR}/share/subtask/${dir} SYMBOLIC)
 endforeach()
 
-set(libraries core urdf runtime recording idl dds dds_recording simbody plant_engines)
+set(libraries core urdf dds_config runtime recording idl dds dds_node dds_recording simbody plant_engines)
 foreach(name ${libraries})
   set_target_properties(subtask_${name} PROPERTIES EXPORT_NAME ${name})
 endforeach()

@@ -11,7 +11,7 @@ subtask_add_library(runtime
   src/in_process_run.cpp)
 find_package(OpenSSL REQUIRED)  # SHA-256
 find_package(CLI11 2 REQUIRED)  # every program's command line
-target_link_libraries(subtask_runtime PUBLIC subtask::core nlohmann_json::nlohmann_json CLI11::CLI11
+target_link_libraries(subtask_runtime PUBLIC subtask::core subtask::dds_config nlohmann_json::nlohmann_json CLI11::CLI11
   PRIVATE subtask::urdf OpenSSL::Crypto ${CMAKE_DL_LIBS})
 
 # --version: the project's version and, in a git checkout, its revision (at every build).

@@ -196,7 +196,7 @@ subtask_test(realtime_loop_test realtime_loop_test.cpp)
 target_link_libraries(realtime_loop_test PRIVATE subtask::plant_node subtask::plant_engines)
 
 subtask_test(topics_test topics_test.cpp)
-target_link_libraries(topics_test PRIVATE subtask::dds)
+target_link_libraries(topics_test PRIVATE subtask::dds subtask::urdf)
 
 subtask_test(step_collector_test step_collector_test.cpp)
 target_link_libraries(step_collector_test PRIVATE subtask::dds_recording)
@@ -209,6 +209,11 @@ add_test(NAME nodes_link_simbody_only_in_the_plant COMMAND bash -c
 # the launcher and `subtask record` record.
 add_test(NAME nodes_link_no_recording_tools COMMAND bash -c
   "! nm -C $<TARGET_FILE:plant_node> $<TARGET_FILE:controller_node> $<TARGET_FILE:trajectory_node> | grep -E 'subtask::recording::|subtask::dds::(Recorder|StepCollector)'")
+
+# The transport knows a run config only by its dds section (subtask::dds_config): no symbol of
+# the runtime's in it, so a node of another kind (a tool, a bridge) links it without the runtime.
+add_test(NAME dds_transport_links_no_runtime COMMAND bash -c
+  "nm -C --undefined-only $<TARGET_FILE:subtask_dds> | grep -q 'subtask::dds::' && ! nm -C --undefined-only $<TARGET_FILE:subtask_dds> | grep 'subtask::runtime::'")
 
 add_test(NAME cli_test COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_test.sh $<TARGET_FILE:subtask>
   ${PROJECT_SOURCE_DIR})

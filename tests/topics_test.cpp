@@ -87,7 +87,7 @@ TEST(TopicTable, IsTheSecurityPagesRoles) {
 }
 
 TEST(TopicTable, StepCountsAndClassesComeFromIt) {
-  runtime::DdsConfig dds;
+  dds::DdsConfig dds;
   dds.recorders = 2;
   EXPECT_EQ(step_subscribers(topic::kJointState, dds), 4);  // controller, trajectory and the recorders
   EXPECT_EQ(step_subscribers(topic::kJointTorque, dds), 3);
@@ -105,9 +105,9 @@ TEST(TopicTable, StepCountsAndClassesComeFromIt) {
 
 TEST(TopicTable, GivesEachRolesEndpointItsQos) {
   using namespace eprosima::fastdds::dds;
-  runtime::DdsConfig dds;
-  const auto lockstep = runtime::Mode::lockstep;
-  const auto realtime = runtime::Mode::realtime;
+  dds::DdsConfig dds;
+  const auto lockstep = dds::Mode::lockstep;
+  const auto realtime = dds::Mode::realtime;
   // The lockstep loops' own readers are best effort (they repair); everyone else reads reliably.
   EXPECT_EQ(role_reader_qos(topic::kJointState, "controller", dds).reliability().kind, BEST_EFFORT_RELIABILITY_QOS);
   EXPECT_EQ(role_reader_qos(topic::kJointState, "trajectory", dds).reliability().kind, BEST_EFFORT_RELIABILITY_QOS);

@@ -104,12 +104,12 @@ int subtask_node_open(const char* config_path, const char* session, const char* 
     auto node = std::make_unique<subtask_node>();
     if (const int code = load_config(f, config_path, overrides, count, node->config); code != SUBTASK_OK) return code;
     if (session) {
-      const std::string problem = subtask::runtime::session_problem(session, node->config.dds.ros2);
+      const std::string problem = subtask::dds::session_problem(session, node->config.dds.ros2);
       if (!problem.empty()) return fail(SUBTASK_E_ARGUMENT, std::string(f) + ": session " + problem);
       node->config.dds.session = session;
     }
     node->role = *r;
-    const subtask::runtime::DdsConfig& c = node->config.dds;
+    const subtask::dds::DdsConfig& c = node->config.dds;
     node->participant.emplace(c, role);
     sdds::Participant& p = *node->participant;
     // The role's QoS (topics.hpp); the readers are reliable, as the caller's loop does not
@@ -144,7 +144,7 @@ int subtask_node_start(subtask_node* node) {
   constexpr const char* f = "subtask_node_start";
   if (!node) return null_argument(f, "node");
   return guarded(f, [&]() -> int {
-    const subtask::runtime::DdsConfig& c = node->config.dds;
+    const subtask::dds::DdsConfig& c = node->config.dds;
     const auto deadline = sdds::peer_deadline(c);
     // Every step endpoint matched from this side before the announcement (topics.hpp), in
     // turn: a reader by its one publisher, a writer by step_subscribers().

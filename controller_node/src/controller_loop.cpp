@@ -10,7 +10,7 @@ namespace subtask::controller_node {
 using runtime::NodeError;
 
 ControllerLoop::ControllerLoop(const runtime::RunConfig& config, ControlLaw& law, Inputs& in, Outputs& out)
-    : config_(config), lockstep_(config.mode == runtime::Mode::lockstep), in_(in), out_(out), law_(law) {}
+    : config_(config), lockstep_(config.mode == dds::Mode::lockstep), in_(in), out_(out), law_(law) {}
 
 void ControllerLoop::advance() {
   while (!outcome_ && !out_.blocked() && advance_one()) {

@@ -49,7 +49,7 @@ class ControllerNode final : public Inputs, public Outputs {
   }
 
   int run() {
-    const runtime::DdsConfig& dds = config_.dds;
+    const dds::DdsConfig& dds = config_.dds;
     if (!wait_for_peers(states_, 1, dds, "a plant_node (publisher of joint_state)") ||
         !wait_for_peers(setpoints_, 1, dds, "a trajectory_node (publisher of task_setpoint)") ||
         !wait_for_peers(torque_, step_subscribers(topic::kJointTorque, dds), dds,
@@ -77,7 +77,7 @@ class ControllerNode final : public Inputs, public Outputs {
   // could not (a full history: the acknowledgements that free it arrive on the listener's
   // thread, which must not wait for them).
   int answer_states() {
-    const runtime::DdsConfig& dds = config_.dds;
+    const dds::DdsConfig& dds = config_.dds;
     std::unique_lock<std::mutex> lock(mutex_);
     started_ = true;
     advance();

@@ -43,7 +43,7 @@ msg::NodeAnnounce announcement(const runtime::RunConfig& c, Role role, const std
   for (int i = 0; i < c.model.dof; ++i) a.joint_names().emplace_back(c.model.joint(i).name);
   a.dt(c.plant.dt);
   a.duration(c.duration);
-  a.mode(runtime::mode_name(c.mode));
+  a.mode(mode_name(c.mode));
   a.task(task_name(c.controller.params.task));
   a.config_digest(c.config_digest);
   a.recorders(c.dds.recorders);

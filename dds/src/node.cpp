@@ -9,7 +9,7 @@
 
 namespace subtask::dds {
 
-Clock::time_point peer_deadline(const runtime::DdsConfig& dds) {
+Clock::time_point peer_deadline(const DdsConfig& dds) {
   return Clock::now() +
          std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(dds.peer_timeout));
 }

@@ -93,7 +93,7 @@ class AuthenticationReport : public eprosima::fastdds::dds::DomainParticipantLis
 
 }  // namespace
 
-Participant::Participant(const runtime::DdsConfig& config, const std::string& name)
+Participant::Participant(const DdsConfig& config, const std::string& name)
     : config_(config) {
   log_to_stderr();
   DomainParticipantFactory* factory = DomainParticipantFactory::get_instance();

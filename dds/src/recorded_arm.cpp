@@ -9,7 +9,7 @@ recording::RobotDescription robot_description(const runtime::RunConfig& config) 
   return {config.urdf_text, config.model.base_link, config.model.tip_link, {p.x(), p.y(), p.z()}};
 }
 
-std::uint16_t add_frame_transforms_channel(recording::McapWriter& writer, const runtime::DdsConfig& dds) {
+std::uint16_t add_frame_transforms_channel(recording::McapWriter& writer, const DdsConfig& dds) {
   const std::uint16_t schema = writer.add_schema(recording::kFrameTransformsSchema, "omgidl", recording::kFrameTransformsIdl);
   return writer.add_channel(schema, dds.topic_name(kFrameTransformsTopic), "cdr");
 }

@@ -99,7 +99,7 @@ Recorder::Recorder(Participant& participant, const std::vector<std::string>& top
   }
 }
 
-std::uint16_t RecordingChannels::add(recording::McapWriter& writer, const runtime::DdsConfig& dds, const TopicInfo& t) {
+std::uint16_t RecordingChannels::add(recording::McapWriter& writer, const DdsConfig& dds, const TopicInfo& t) {
   auto schema = schemas_.find(t.type);
   if (schema == schemas_.end()) schema = schemas_.emplace(t.type, writer.add_schema(t.type, "omgidl", msg::kIdlText)).first;
   return writer.add_channel(schema->second, dds.topic_name(t.topic), "cdr", {{"dds_type", wire_type_name(t.type, dds)}});

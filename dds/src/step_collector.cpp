@@ -73,7 +73,7 @@ Msg placeholder(int n, int m_rows) {
 }  // namespace
 
 StepCollector::StepCollector(const runtime::RunConfig& config, runtime::RunRecorder& recorder)
-    : config_(config), recorder_(recorder), realtime_(config.mode == runtime::Mode::realtime) {}
+    : config_(config), recorder_(recorder), realtime_(config.mode == Mode::realtime) {}
 
 void StepCollector::offer(const std::string& topic, const std::vector<std::uint8_t>& cdr) {
   const int q = queue_of(topic);

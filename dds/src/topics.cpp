@@ -30,7 +30,7 @@ void deep_reliable(Qos& qos, DurabilityQosPolicyKind durability, HistoryQosPolic
 }
 
 template <typename Qos>
-void step_qos(Qos& qos, const runtime::DdsConfig& dds) {
+void step_qos(Qos& qos, const DdsConfig& dds) {
   deep_reliable(qos, VOLATILE_DURABILITY_QOS, KEEP_ALL_HISTORY_QOS);
   // Fast DDS 2.9 would turn data sharing on by itself for bounded types; it is a choice here.
   if (dds.data_sharing) qos.data_sharing().automatic();
@@ -104,7 +104,7 @@ const TopicInfo& find_topic(const std::string& topic) {
   throw DdsError("unknown topic '" + topic + "' (known: " + known + ")");
 }
 
-int step_subscribers(const std::string& t, const runtime::DdsConfig& dds) {
+int step_subscribers(const std::string& t, const DdsConfig& dds) {
   const std::vector<std::string>& readers = find_topic(t).subscribers;
   const auto nodes = std::count_if(readers.begin(), readers.end(), [](const std::string& role) {
     return role == "plant" || role == "controller" || role == "trajectory";
@@ -119,7 +119,7 @@ bool is_step_topic(const std::string& t) {
   return false;
 }
 
-DataWriterQos step_writer_qos(const runtime::DdsConfig& dds) {
+DataWriterQos step_writer_qos(const DdsConfig& dds) {
   DataWriterQos qos = DATAWRITER_QOS_DEFAULT;
   step_qos(qos, dds);
   block_at_most(qos, dds.peer_timeout);
@@ -127,34 +127,34 @@ DataWriterQos step_writer_qos(const runtime::DdsConfig& dds) {
   return qos;
 }
 
-DataWriterQos realtime_writer_qos(const runtime::DdsConfig& dds) {
+DataWriterQos realtime_writer_qos(const DdsConfig& dds) {
   DataWriterQos qos = step_writer_qos(dds);
   qos.history().kind = KEEP_LAST_HISTORY_QOS;
   return qos;
 }
 
-DataWriterQos mode_writer_qos(runtime::Mode mode, const runtime::DdsConfig& dds, const DataWriterQos& lockstep) {
-  return mode == runtime::Mode::realtime ? realtime_writer_qos(dds) : lockstep;
+DataWriterQos mode_writer_qos(Mode mode, const DdsConfig& dds, const DataWriterQos& lockstep) {
+  return mode == Mode::realtime ? realtime_writer_qos(dds) : lockstep;
 }
 
-DataWriterQos answer_writer_qos(DataWriterQos qos, const runtime::DdsConfig& dds) {
+DataWriterQos answer_writer_qos(DataWriterQos qos, const DdsConfig& dds) {
   block_at_most(qos, std::min(dds.peer_timeout, 1e-3));
   return qos;
 }
 
-DataReaderQos step_reader_qos(const runtime::DdsConfig& dds) {
+DataReaderQos step_reader_qos(const DdsConfig& dds) {
   DataReaderQos qos = DATAREADER_QOS_DEFAULT;
   step_qos(qos, dds);
   return qos;
 }
 
-DataReaderQos lockstep_reader_qos(const runtime::DdsConfig& dds) {
+DataReaderQos lockstep_reader_qos(const DdsConfig& dds) {
   DataReaderQos qos = step_reader_qos(dds);
   qos.reliability().kind = BEST_EFFORT_RELIABILITY_QOS;
   return qos;
 }
 
-std::string wire_type_name(const std::string& type, const runtime::DdsConfig& dds) {
+std::string wire_type_name(const std::string& type, const DdsConfig& dds) {
   const auto last = type.rfind("::");
   if (!dds.ros2 || last == std::string::npos || type.find("::dds_::") != std::string::npos) return type;
   return type.substr(0, last) + "::dds_::" + type.substr(last + 2) + "_";
@@ -174,7 +174,7 @@ DataWriterQos ros2_joint_states_qos() {
   return qos;
 }
 
-DataWriterQos event_writer_qos(const runtime::DdsConfig& dds) {
+DataWriterQos event_writer_qos(const DdsConfig& dds) {
   DataWriterQos qos = DATAWRITER_QOS_DEFAULT;
   deep_reliable(qos, TRANSIENT_LOCAL_DURABILITY_QOS, KEEP_LAST_HISTORY_QOS);
   block_at_most(qos, dds.peer_timeout);
@@ -201,8 +201,8 @@ DataReaderQos command_reader_qos() {
   return qos;
 }
 
-DataWriterQos role_writer_qos(const std::string& t, const std::string& role, runtime::Mode mode,
-                              const runtime::DdsConfig& dds) {
+DataWriterQos role_writer_qos(const std::string& t, const std::string& role, Mode mode,
+                              const DdsConfig& dds) {
   const TopicInfo& info = find_topic(t);
   if (!has(info.publishers, role)) {
     throw DdsError("a " + role + " does not publish " + t + " (its publishers: " + listed(info.publishers) + ")");
@@ -215,7 +215,7 @@ DataWriterQos role_writer_qos(const std::string& t, const std::string& role, run
   return event_writer_qos(dds);
 }
 
-DataReaderQos role_reader_qos(const std::string& t, const std::string& role, const runtime::DdsConfig& dds,
+DataReaderQos role_reader_qos(const std::string& t, const std::string& role, const DdsConfig& dds,
                               bool repairs) {
   const TopicInfo& info = find_topic(t);
   if (role != "recorder" && !has(info.subscribers, role)) {

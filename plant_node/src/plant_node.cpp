@@ -55,7 +55,7 @@ msg::PlantStatus to_msg(const PlantTick& tick) {
 class PlantNode {
  public:
   PlantNode(const runtime::RunConfig& c, std::unique_ptr<Device> device)
-      : config_(c), realtime_(c.mode == runtime::Mode::realtime), device_(std::move(device)),
+      : config_(c), realtime_(c.mode == dds::Mode::realtime), device_(std::move(device)),
         safety_(c.model, c.safety, c.plant.dt), participant_(c.dds, "plant_node"),
         state_(participant_, dds::topic::kJointState, dds::role_writer_qos(dds::topic::kJointState, "plant", c.mode, c.dds)),
         status_(participant_, dds::topic::kPlantStatus,
@@ -71,7 +71,7 @@ class PlantNode {
   }
 
   int run() {
-    const runtime::DdsConfig& dds = config_.dds;
+    const dds::DdsConfig& dds = config_.dds;
     if (!dds::wait_for_peers(torque_, 1, dds, "a controller_node (publisher of joint_torque)") ||
         !dds::wait_for_peers(state_, dds::step_subscribers(dds::topic::kJointState, dds), dds,
                              "the subscribers of joint_state (controller_node, trajectory_node and " +

@@ -26,7 +26,7 @@ bool SimulatedArm::wait_cycle(Clock::time_point deadline) {
 
 DeviceFactory simulated_arm() {
   return [](const runtime::RunConfig& config) -> std::unique_ptr<Device> {
-    return std::make_unique<SimulatedArm>(config, config.mode == runtime::Mode::realtime);
+    return std::make_unique<SimulatedArm>(config, config.mode == dds::Mode::realtime);
   };
 }
 

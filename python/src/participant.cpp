@@ -59,10 +59,10 @@ class EndpointBase {
 template <typename DdsEndpoint>
 class Endpoint : public EndpointBase {
  public:
-  Endpoint(std::shared_ptr<dds::Participant> participant, const dds::TopicInfo& topic, runtime::Mode mode)
+  Endpoint(std::shared_ptr<dds::Participant> participant, const dds::TopicInfo& topic, dds::Mode mode)
       : participant_(std::move(participant)), topic_(topic), type_(idl_type(topic.type)) {
     eprosima::fastdds::dds::TypeSupport type(new dds::RawType(topic_.type, topic_.max_size));
-    const runtime::DdsConfig& dds = participant_->config();
+    const dds::DdsConfig& dds = participant_->config();
     if constexpr (std::is_same_v<DdsEndpoint, RawWriter>) {
       endpoint_.emplace(*participant_, topic_.topic, type,
                         dds::role_writer_qos(topic_.topic, topic_.publishers.front(), mode, dds));
@@ -166,7 +166,7 @@ class Participant {
               const std::string& name)
       : config_(load_config(config_path, set)) {
     if (session) {
-      const std::string problem = runtime::session_problem(*session, config_.dds.ros2);
+      const std::string problem = dds::session_problem(*session, config_.dds.ros2);
       if (!problem.empty()) throw py::value_error("session " + problem);
       config_.dds.session = *session;
     }
@@ -256,7 +256,7 @@ py::dict run_info(const runtime::RunConfig& config) {
   r["dt"] = config.plant.dt;
   r["duration"] = config.duration;
   r["steps"] = config.steps();
-  r["mode"] = runtime::mode_name(config.mode);
+  r["mode"] = dds::mode_name(config.mode);
   r["task"] = task_name(config.controller.params.task);
   r["subtask"] = config.controller.subtask;
   r["q0"] = to_numpy(config.q0, true);

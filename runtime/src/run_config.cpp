@@ -1,7 +1,5 @@
 #include "subtask/runtime/run_config.hpp"
 
-#include <algorithm>
-#include <cctype>
 #include <cmath>
 #include <filesystem>
 #include <iomanip>
@@ -110,7 +108,7 @@ void read_trajectory(ObjectReader traj, ClosedCurveParams& t) {
   traj.finish();
 }
 
-void read_dds(ObjectReader dds, const std::string& base_dir, DdsConfig& d) {
+void read_dds(ObjectReader dds, const std::string& base_dir, dds::DdsConfig& d) {
   d.profiles_file = dds.string("profiles_file", data_file("configs/dds_profiles.xml"));
   if (std::filesystem::path(d.profiles_file).is_relative()) {
     d.profiles_file = (std::filesystem::path(base_dir) / d.profiles_file).lexically_normal().string();
@@ -129,7 +127,7 @@ void read_dds(ObjectReader dds, const std::string& base_dir, DdsConfig& d) {
       dds.fail("prefix", "'" + d.prefix + "' is not a ROS 2 namespace (dds.ros2): tokens of letters, digits and '_', each ending in '/'");
     }
   }
-  if (const std::string problem = session_problem(d.session, d.ros2); !problem.empty()) dds.fail("session", problem);
+  if (const std::string problem = dds::session_problem(d.session, d.ros2); !problem.empty()) dds.fail("session", problem);
   d.security = dds.string("security", d.security);
   if (!d.security.empty() && std::filesystem::path(d.security).is_relative()) {
     d.security = (std::filesystem::path(base_dir) / d.security).lexically_normal().string();
@@ -160,17 +158,6 @@ void require_inertia_at_start(const RunConfig& c) {
 }
 
 }  // namespace
-
-std::string session_problem(const std::string& session, bool ros2) {
-  const bool plain = session.size() <= 64 && std::all_of(session.begin(), session.end(), [](char ch) {
-    return std::isalnum(static_cast<unsigned char>(ch)) || ch == '_' || ch == '-';
-  });
-  if (!plain) return "'" + session + "' must be at most 64 letters, digits, '_' or '-'";
-  if (ros2 && !std::regex_match(session, std::regex(R"(([A-Za-z_]\w*)?)"))) {
-    return "'" + session + "' is not a ROS 2 name (dds.ros2): letters, digits and '_', not starting with a digit";
-  }
-  return "";
-}
 
 constexpr std::size_t kMaxConfigBytes = std::size_t{1} << 20;
 
@@ -209,7 +196,7 @@ RunConfig parse_run_config(const nlohmann::json& root_json, const std::string& s
   read_plant(root.object("plant"), n, c.plant, c.safety, c.loop);
   read_controller(root.object("controller"), n, c.controller);
   read_trajectory(root.object("trajectory"), c.trajectory);
-  mode_named(root.choice("mode", mode_name(c.mode), {mode_name(Mode::lockstep), mode_name(Mode::realtime)}), c.mode);
+  dds::mode_named(root.choice("mode", dds::mode_name(c.mode), {dds::mode_name(dds::Mode::lockstep), dds::mode_name(dds::Mode::realtime)}), c.mode);
   read_dds(root.object("dds"), base_dir, c.dds);
   root.finish();
   return c;
@@ -227,12 +214,6 @@ const KeyInfo& config_key(const std::string& key_path) {
     if (key.path == key_path) return key;
   }
   throw ConfigError(key_path + ": not a config key");
-}
-
-const char* mode_name(Mode mode) { return mode == Mode::realtime ? "realtime" : "lockstep"; }
-
-bool mode_named(const std::string& name, Mode& mode) {
-  return value_named(name, {Mode::lockstep, Mode::realtime}, mode_name, mode);
 }
 
 bool set_controller_gain(ControllerConfig& c, const std::string& name, const VectorN& values, int dof) {

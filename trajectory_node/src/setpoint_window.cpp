@@ -7,7 +7,7 @@ namespace subtask::trajectory_node {
 
 SetpointWindow::SetpointWindow(const runtime::RunConfig& config)
     : steps_(config.steps()),
-      size_(config.mode == runtime::Mode::lockstep
+      size_(config.mode == dds::Mode::lockstep
                 ? kWindow
                 : std::clamp<std::int64_t>(std::lround(kRealtimeLead / config.plant.dt), kWindow, kMaxWindow)) {}
 

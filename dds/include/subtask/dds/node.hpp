@@ -28,12 +28,12 @@ int run_node(int argc, char** argv, const std::string& name, const std::string& 
              const std::function<int(const runtime::RunConfig&)>& body);
 
 // The deadline peer_timeout from now.
-Clock::time_point peer_deadline(const runtime::DdsConfig& dds);
+Clock::time_point peer_deadline(const DdsConfig& dds);
 
 // Waits until `endpoint` has matched `count` peers (at start-up); throws PeersNotFound naming
 // `what` on timeout. Returns false if a stop was requested.
 template <typename Endpoint>
-bool wait_for_peers(Endpoint& endpoint, int count, const runtime::DdsConfig& dds,
+bool wait_for_peers(Endpoint& endpoint, int count, const DdsConfig& dds,
                     const std::string& what) {
   const Wait w = endpoint.wait_matched(count, peer_deadline(dds));
   if (w == Wait::timeout) {
@@ -49,7 +49,7 @@ bool wait_for_peers(Endpoint& endpoint, int count, const runtime::DdsConfig& dds
 // `Error` (NodeError, or PeersNotFound before the first step) naming both after
 // dds.peer_timeout of silence. False if a stop was requested.
 template <typename Error = NodeError, typename Reader, typename Msg>
-bool take_next(Reader& reader, Msg& out, const runtime::DdsConfig& dds, const std::string& peer,
+bool take_next(Reader& reader, Msg& out, const DdsConfig& dds, const std::string& peer,
                const std::string& topic) {
   const Wait w = reader.take(out, peer_deadline(dds));
   if (w == Wait::timeout) {
@@ -59,7 +59,7 @@ bool take_next(Reader& reader, Msg& out, const runtime::DdsConfig& dds, const st
 }
 
 // dds.resend_period as a duration.
-inline Clock::duration resend_interval(const runtime::DdsConfig& dds) {
+inline Clock::duration resend_interval(const DdsConfig& dds) {
   return std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(dds.resend_period));
 }
 
@@ -81,7 +81,7 @@ bool is_step(const Msg& m, std::int64_t k, const std::string& topic) {
 // missing (a lockstep peer whose best-effort sample was lost answers it again). False if a
 // stop was requested.
 template <typename Reader, typename Msg, typename Ask = void (*)()>
-bool take_step(Reader& reader, std::int64_t k, Msg& out, const runtime::DdsConfig& dds, const std::string& peer,
+bool take_step(Reader& reader, std::int64_t k, Msg& out, const DdsConfig& dds, const std::string& peer,
                const std::string& topic, Ask ask_again = [] {}) {
   const auto give_up = peer_deadline(dds);
   const Clock::duration period = resend_interval(dds);
@@ -115,7 +115,7 @@ bool try_take_step(Reader& reader, std::int64_t k, Msg& out, const std::string& 
 // counts as the final state (k = final_k, last), which may have been lost on the way; a plant
 // that leaves before is NodeError at once.
 template <typename Reader, typename Msg, typename HasAll>
-bool take_state(Reader& reader, Msg& out, std::int64_t final_k, const runtime::DdsConfig& dds, HasAll has_all) {
+bool take_state(Reader& reader, Msg& out, std::int64_t final_k, const DdsConfig& dds, HasAll has_all) {
   const auto give_up = peer_deadline(dds);
   const Clock::duration period = resend_interval(dds);
   for (;;) {

@@ -16,7 +16,7 @@
 #include <stdexcept>
 #include <string>
 
-#include "subtask/runtime/dds_config.hpp"
+#include "subtask/dds/config.hpp"
 
 namespace subtask::dds {
 
@@ -29,7 +29,7 @@ class DdsError : public std::runtime_error {
 class Participant {
  public:
   // `name` names the participant in discovery (e.g. "plant_node").
-  Participant(const runtime::DdsConfig& config, const std::string& name);
+  Participant(const DdsConfig& config, const std::string& name);
   ~Participant();
   Participant(const Participant&) = delete;
   Participant& operator=(const Participant&) = delete;
@@ -44,13 +44,13 @@ class Participant {
 
   eprosima::fastdds::dds::Publisher* publisher() { return publisher_; }
   eprosima::fastdds::dds::Subscriber* subscriber() { return subscriber_; }
-  const runtime::DdsConfig& config() const { return config_; }
+  const DdsConfig& config() const { return config_; }
   // Why an endpoint may not be made, for its error message: under DDS Security, the identity's
   // permissions (" (DDS Security: not permitted to identity 'trajectory')"); else "".
   std::string refusal_hint() const;
 
  private:
-  runtime::DdsConfig config_;
+  DdsConfig config_;
   std::string identity_;  // its DDS Security identity ("" without security)
   std::unique_ptr<eprosima::fastdds::dds::DomainParticipantListener> authentication_report_;
   eprosima::fastdds::dds::DomainParticipant* participant_ = nullptr;

@@ -26,6 +26,6 @@ inline constexpr const char* kFrameTransformsTopic = "frame_transforms";
 std::vector<recording::FrameTransform> link_frames(const RobotModel& model, const Vector3& tool_offset, const VectorN& q,
                                                    std::uint64_t time_ns);
 // Adds the kFrameTransformsTopic channel (its schema first) to a recording.
-std::uint16_t add_frame_transforms_channel(recording::McapWriter& writer, const runtime::DdsConfig& dds);
+std::uint16_t add_frame_transforms_channel(recording::McapWriter& writer, const DdsConfig& dds);
 
 }  // namespace subtask::dds

@@ -36,7 +36,7 @@ namespace subtask::dds {
 // one schema per type (the project's IDL text, encoding "omgidl"), message encoding "cdr".
 class RecordingChannels {
  public:
-  std::uint16_t add(recording::McapWriter& writer, const runtime::DdsConfig& dds, const TopicInfo& topic);
+  std::uint16_t add(recording::McapWriter& writer, const DdsConfig& dds, const TopicInfo& topic);
 
  private:
   std::map<std::string, std::uint16_t> schemas_;  // type name -> schema id

@@ -10,8 +10,7 @@
 #include <string>
 #include <vector>
 
-#include "subtask/runtime/dds_config.hpp"
-#include "subtask/runtime/mode.hpp"
+#include "subtask/dds/config.hpp"
 #include "subtask/msg/subtaskPubSubTypes.h"
 
 namespace subtask::dds {
@@ -56,7 +55,7 @@ const TopicInfo& find_topic(const std::string& topic);
 
 // The type name on the wire: the IDL name, or with dds.ros2 ROS 2's "subtask::msg::dds_::T_"
 // (a name already in that form stays).
-std::string wire_type_name(const std::string& type, const runtime::DdsConfig& dds);
+std::string wire_type_name(const std::string& type, const DdsConfig& dds);
 
 // dds.ros2: the plant's sensor_msgs/msg/JointState (idl/ros2/joint_states.idl), one per state.
 inline constexpr const char* kRos2JointStates = "joint_states";
@@ -70,18 +69,18 @@ eprosima::fastdds::dds::DataWriterQos ros2_joint_states_qos();
 bool is_step_topic(const std::string& topic);
 // How many readers a writer of step topic `topic` waits for before announcing: the nodes among
 // its subscribers (project_topics()) plus dds.recorders. A step topic's reader waits for 1.
-int step_subscribers(const std::string& topic, const runtime::DdsConfig& dds);
+int step_subscribers(const std::string& topic, const DdsConfig& dds);
 
 // A writer blocks at most dds.peer_timeout on a full history.
-eprosima::fastdds::dds::DataWriterQos step_writer_qos(const runtime::DdsConfig& dds);
+eprosima::fastdds::dds::DataWriterQos step_writer_qos(const DdsConfig& dds);
 // The step QoS for every node's writers in realtime (the plant's, the controller's answers,
 // the trajectory's setpoints), but KEEP_LAST: the writer never waits on a reader. A reliable
 // reader 1024 samples behind (a recorder stalled for a second at 1 kHz) loses the oldest, for
 // itself alone, and its recording names the steps it lacks; in lockstep nothing may be lost,
 // and the KEEP_ALL writers wait instead.
-eprosima::fastdds::dds::DataWriterQos realtime_writer_qos(const runtime::DdsConfig& dds);
+eprosima::fastdds::dds::DataWriterQos realtime_writer_qos(const DdsConfig& dds);
 // A node's step writer in `mode`: realtime_writer_qos in realtime, `lockstep` otherwise.
-eprosima::fastdds::dds::DataWriterQos mode_writer_qos(runtime::Mode mode, const runtime::DdsConfig& dds,
+eprosima::fastdds::dds::DataWriterQos mode_writer_qos(Mode mode, const DdsConfig& dds,
                                                       const eprosima::fastdds::dds::DataWriterQos& lockstep);
 // `qos` (a step writer's) for a writer that answers on the middleware's listener thread (the
 // controller's joint_torque and controller_status): one write blocks at most 1 ms, because the
@@ -90,8 +89,8 @@ eprosima::fastdds::dds::DataWriterQos mode_writer_qos(runtime::Mode mode, const 
 // that a lagging reader would hold up the plant first, made recorded runs slower: that reader
 // then lagged further and spent its time in repairs.)
 eprosima::fastdds::dds::DataWriterQos answer_writer_qos(eprosima::fastdds::dds::DataWriterQos qos,
-                                                        const runtime::DdsConfig& dds);
-eprosima::fastdds::dds::DataReaderQos step_reader_qos(const runtime::DdsConfig& dds);
+                                                        const DdsConfig& dds);
+eprosima::fastdds::dds::DataReaderQos step_reader_qos(const DdsConfig& dds);
 // The lockstep loop's own readers (the controller's and the trajectory's joint_state, the
 // plant's joint_torque): step QoS but BEST_EFFORT, as the reliable protocol is slower (the
 // measurements: docs/topics.md, "Lockstep readers"); the step counters do its work instead: the
@@ -99,8 +98,8 @@ eprosima::fastdds::dds::DataReaderQos step_reader_qos(const runtime::DdsConfig& 
 // a repeated state with the same torque, and every reader passes over repeated steps.
 // Recorders keep reliable readers of the same (reliable) writers, so they still miss nothing
 // and slow the writers down rather than fall behind.
-eprosima::fastdds::dds::DataReaderQos lockstep_reader_qos(const runtime::DdsConfig& dds);
-eprosima::fastdds::dds::DataWriterQos event_writer_qos(const runtime::DdsConfig& dds);
+eprosima::fastdds::dds::DataReaderQos lockstep_reader_qos(const DdsConfig& dds);
+eprosima::fastdds::dds::DataWriterQos event_writer_qos(const DdsConfig& dds);
 eprosima::fastdds::dds::DataReaderQos event_reader_qos();
 eprosima::fastdds::dds::DataWriterQos command_writer_qos();
 eprosima::fastdds::dds::DataReaderQos command_reader_qos();
@@ -108,13 +107,13 @@ eprosima::fastdds::dds::DataReaderQos command_reader_qos();
 // mode_writer_qos(step_writer_qos()), command_writer_qos() or event_writer_qos(). DdsError if
 // `role` is not among the topic's publishers.
 eprosima::fastdds::dds::DataWriterQos role_writer_qos(const std::string& topic, const std::string& role,
-                                                      runtime::Mode mode, const runtime::DdsConfig& dds);
+                                                      Mode mode, const DdsConfig& dds);
 // The QoS of `role`'s reader of `topic`: lockstep_reader_qos() for the topic's repaired
 // subscribers, else step_reader_qos(), command_reader_qos() or event_reader_qos(). `repairs`:
 // the reader's loop repairs lost samples as the node kits' loops do; a loop that does not (the
 // C ABI's and Python's endpoints) reads reliably. A "recorder" reads every topic; DdsError for
 // a role that is not among the topic's subscribers.
 eprosima::fastdds::dds::DataReaderQos role_reader_qos(const std::string& topic, const std::string& role,
-                                                      const runtime::DdsConfig& dds, bool repairs = true);
+                                                      const DdsConfig& dds, bool repairs = true);
 
 }  // namespace subtask::dds

@@ -25,10 +25,9 @@
 #include <string>
 #include <vector>
 
+#include "subtask/dds/config.hpp"
 #include "subtask/plant.hpp"
 #include "subtask/safety.hpp"
-#include "subtask/runtime/dds_config.hpp"
-#include "subtask/runtime/mode.hpp"
 #include "subtask/runtime/config_reader.hpp"
 #include "subtask/subtask_controller.hpp"
 #include "subtask/trajectory.hpp"
@@ -67,8 +66,8 @@ struct RunConfig {
   LoopScheduling loop;     // the plant's control loop (read from "plant")
   ControllerConfig controller;
   ClosedCurveParams trajectory;
-  Mode mode = Mode::lockstep;
-  DdsConfig dds;
+  dds::Mode mode = dds::Mode::lockstep;
+  dds::DdsConfig dds;
 
   long steps() const;  // duration / dt, rounded
 };

@@ -1,9 +1,20 @@
-// The "dds" section of a run config: all the DDS layer needs, apart from the rest of the run.
+// How the DDS nodes talk and how a run over DDS is paced: the config's "dds" section and its
+// "mode", all the transport needs of a run config (no Fast DDS here, so runtime's RunConfig can
+// hold them).
 #pragma once
 
 #include <string>
 
-namespace subtask::runtime {
+namespace subtask::dds {
+
+// How a run is paced (docs/topics.md): in lockstep the plant waits for each torque, so a run is
+// bit for bit the in-process one; in realtime it steps on the wall clock and holds the last
+// torque when an answer is late.
+enum class Mode { lockstep, realtime };
+
+// "lockstep" or "realtime", the config's names.
+const char* mode_name(Mode mode);
+bool mode_named(const std::string& name, Mode& mode);
 
 // How the DDS nodes talk (see configs/dds_profiles.xml for the transports).
 struct DdsConfig {
@@ -38,4 +49,4 @@ struct DdsConfig {
 // --session, the front ends' arguments) is held to it.
 std::string session_problem(const std::string& session, bool ros2);
 
-}  // namespace subtask::runtime
+}  // namespace subtask::dds
