@@ -2,7 +2,8 @@
 # The installed package: `cmake --install` into a fresh prefix; from another folder the installed
 # `subtask sim` and `subtask run` of an installed config give the build's state_sha256 (and
 # `subtask plot` draws the run), nothing installed names the source tree, and examples/cmake
-# builds against find_package(subtask) and gives the same digest.
+# builds against find_package(subtask), gives the same digest, and builds the example driver on
+# the installed plant node kit.
 # usage: package_test.sh BUILD_DIR SOURCE_DIR DOMAIN
 set -uo pipefail
 build=$1
@@ -39,4 +40,6 @@ cmake -S "$src/examples/cmake" -B "$tmp/example" -DCMAKE_PREFIX_PATH="$prefix" \
   || fail "examples/cmake: $(tail -20 "$tmp/example.log")"
 out=$("$tmp/example/paper_run" "$cfg" duration=0.5) || fail "paper_run: $out"
 [ "${out##* }" = "$want" ] || fail "paper_run: $out, build: $want"
+help=$("$tmp/example/udp_arm_node" --help 2>&1) && [[ $help == *--config* ]] \
+  || fail "udp_arm_node on the installed kit: $help"
 echo "installed: sim, run and examples/cmake give $want"
