@@ -9,11 +9,14 @@ use std::os::raw::{c_char, c_double, c_int, c_void};
 use std::panic::{catch_unwind, AssertUnwindSafe};
 
 use crate::controller::{Controller, Status};
+use crate::error::callback_code;
 use crate::model::Model;
 use crate::node::{JointState, RunInfo};
 use crate::setpoint::TaskSetpoint;
 use crate::strings::Argv;
 use subtask_sys as sys;
+
+const WHO: &str = "controller_node: the law's";
 
 /// A control law, run by the kit one call at a time. Each call gets the config's controller,
 /// exactly as `controller_node` builds it, which the law may compute through.
@@ -43,21 +46,6 @@ struct Adapter<'a, L: ControlLaw> {
     controller: Option<ManuallyDrop<Controller>>,
 }
 
-/// 0 for Ok, else 1 after printing the message (a panic must not unwind into C).
-fn code(what: &str, r: std::thread::Result<Result<(), String>>) -> c_int {
-    match r {
-        Ok(Ok(())) => 0,
-        Ok(Err(message)) => {
-            eprintln!("controller_node: the law's {}: {}", what, message);
-            1
-        }
-        Err(_) => {
-            eprintln!("controller_node: the law's {} panicked", what);
-            1
-        }
-    }
-}
-
 unsafe extern "C" fn start<L: ControlLaw>(
     user: *mut c_void,
     run: *const sys::subtask_run_info,
@@ -71,7 +59,7 @@ unsafe extern "C" fn start<L: ControlLaw>(
     let mut model = Model::borrowed(model);
     let controller = adapter.controller.insert(Controller::borrowed(controller));
     let law = &mut *adapter.law;
-    code("start", catch_unwind(AssertUnwindSafe(|| law.start(&run, &mut model, controller))))
+    callback_code(WHO, "start", catch_unwind(AssertUnwindSafe(|| law.start(&run, &mut model, controller))))
 }
 
 unsafe extern "C" fn update<L: ControlLaw>(
@@ -97,7 +85,7 @@ unsafe extern "C" fn update<L: ControlLaw>(
         reported = law.update(controller, &state, &setpoint, tau)?;
         Ok(())
     }));
-    let result = code("update", r);
+    let result = callback_code(WHO, "update", r);
     if let (0, Some(s)) = (result, reported) {
         *status = s.to_c();
     }
@@ -112,7 +100,7 @@ unsafe extern "C" fn command<L: ControlLaw>(user: *mut c_void, subtask: *const c
         Some(c) => (&mut *adapter.law, &mut **c),
         None => return 1,
     };
-    code("command", catch_unwind(AssertUnwindSafe(|| law.command(controller, &subtask, kp, kv))))
+    callback_code(WHO, "command", catch_unwind(AssertUnwindSafe(|| law.command(controller, &subtask, kp, kv))))
 }
 
 /// Runs the controller node kit around `law` as the run's controller, with the node's command

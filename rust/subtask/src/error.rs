@@ -59,3 +59,37 @@ pub(crate) fn check(code: c_int) -> Result<(), Error> {
     let message = unsafe { CStr::from_ptr(sys::subtask_last_error()) }.to_string_lossy().into_owned();
     Err(Error { kind, message })
 }
+
+/// What a callback of a node kit returns to C: 0 for `Ok`, else 1 after printing
+/// "`who` `what`: message" (`who`: "controller_node: the law's", say); a panic is caught here,
+/// as it must not unwind into C, and reported the same way.
+pub(crate) fn callback_code(who: &str, what: &str, r: std::thread::Result<Result<(), String>>) -> c_int {
+    match r {
+        Ok(Ok(())) => 0,
+        Ok(Err(message)) => {
+            eprintln!("{} {}: {}", who, what, message);
+            1
+        }
+        Err(_) => {
+            eprintln!("{} {} panicked", who, what);
+            1
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::callback_code;
+    use std::panic::catch_unwind;
+
+    #[test]
+    fn a_callbacks_error_or_panic_is_a_failure_for_c() {
+        assert_eq!(callback_code("test:", "ok", Ok(Ok(()))), 0);
+        assert_eq!(callback_code("test:", "err", Ok(Err("refused".to_string()))), 1);
+        let hook = std::panic::take_hook();
+        std::panic::set_hook(Box::new(|_| {}));
+        let panicked = catch_unwind(|| -> Result<(), String> { panic!("in a callback") });
+        std::panic::set_hook(hook);
+        assert_eq!(callback_code("test:", "panic", panicked), 1);
+    }
+}

@@ -5,11 +5,14 @@
 use std::os::raw::{c_double, c_int, c_void};
 use std::panic::{catch_unwind, AssertUnwindSafe};
 
+use crate::error::callback_code;
 use crate::model::Model;
 use crate::node::RunInfo;
 use crate::setpoint::TaskSetpoint;
 use crate::strings::Argv;
 use subtask_sys as sys;
+
+const WHO: &str = "trajectory_node: the trajectory's";
 
 /// A desired motion of E in B, sampled by the kit.
 pub trait Trajectory {
@@ -22,28 +25,13 @@ pub trait Trajectory {
     fn setpoint(&mut self, k: i64, t: f64) -> Result<TaskSetpoint, String>;
 }
 
-/// 0, or 1 after printing what went wrong (a panic must not unwind into C).
-fn outcome(what: &str, r: std::thread::Result<Result<(), String>>) -> c_int {
-    match r {
-        Ok(Ok(())) => 0,
-        Ok(Err(message)) => {
-            eprintln!("trajectory_node: the trajectory's {}: {}", what, message);
-            1
-        }
-        Err(_) => {
-            eprintln!("trajectory_node: the trajectory's {} panicked", what);
-            1
-        }
-    }
-}
-
 unsafe extern "C" fn start<T: Trajectory>(user: *mut c_void, run: *const sys::subtask_run_info, model: *mut sys::subtask_model) -> c_int {
     // SAFETY: `user` is the trajectory run_trajectory_node passed, alive for the whole run; run
     // and model are valid during the call (subtask.h).
     let trajectory = &mut *(user as *mut T);
     let run = RunInfo::from_c(&*run);
     let mut model = Model::borrowed(model);
-    outcome("start", catch_unwind(AssertUnwindSafe(|| trajectory.start(&run, &mut model))))
+    callback_code(WHO, "start", catch_unwind(AssertUnwindSafe(|| trajectory.start(&run, &mut model))))
 }
 
 unsafe extern "C" fn setpoint<T: Trajectory>(user: *mut c_void, k: i64, t: c_double, out: *mut sys::subtask_task_setpoint) -> c_int {
@@ -54,7 +42,7 @@ unsafe extern "C" fn setpoint<T: Trajectory>(user: *mut c_void, k: i64, t: c_dou
         made = Some(trajectory.setpoint(k, t)?);
         Ok(())
     }));
-    let code = outcome("setpoint", r);
+    let code = callback_code(WHO, "setpoint", r);
     if let (0, Some(mut sp)) = (code, made) {
         sp.k = k;
         sp.t = t;
