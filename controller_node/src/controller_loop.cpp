@@ -10,7 +10,13 @@ namespace subtask::controller_node {
 using runtime::NodeError;
 
 ControllerLoop::ControllerLoop(const runtime::RunConfig& config, ControlLaw& law, Inputs& in, Outputs& out)
-    : config_(config), lockstep_(config.mode == dds::Mode::lockstep), in_(in), out_(out), law_(law) {}
+    : config_(config),
+      lockstep_(config.mode == dds::Mode::lockstep),
+      in_(in),
+      out_(out),
+      law_(law),
+      kp_key_(runtime::config_key("controller.kp")),
+      kv_key_(runtime::config_key("controller.kv")) {}
 
 void ControllerLoop::advance() {
   while (!outcome_ && !out_.blocked() && advance_one()) {
@@ -132,8 +138,8 @@ void ControllerLoop::apply_commands(std::int64_t k) {
 
 void ControllerLoop::apply(const Command& c, std::int64_t k) {
   try {  // the gains' ranges are the config's, whatever the law; the law checks the rest first
-    if (c.kp >= 0) runtime::config_key("controller.kp").check(c.kp);
-    if (c.kv >= 0) runtime::config_key("controller.kv").check(c.kv);
+    if (c.kp >= 0) kp_key_.check(c.kp);
+    if (c.kv >= 0) kv_key_.check(c.kv);
     law_.command(c.subtask, c.kp, c.kv);
   } catch (const std::exception& e) {
     out_.note("step " + std::to_string(k) + ": refused command " + std::to_string(c.id) + ": " + e.what());

@@ -109,6 +109,9 @@ class ControllerLoop {
   Inputs& in_;
   Outputs& out_;
   ControlLaw& law_;
+  // The config's ranges of a command's gains, looked up once: never in the answer path.
+  const runtime::KeyInfo& kp_key_;
+  const runtime::KeyInfo& kv_key_;
   ControllerStatus status_value_;
   std::vector<Command> pending_;        // received, not yet due, in arrival order
   std::set<long long> seen_;            // ids received
