@@ -6,6 +6,7 @@ subtask_add_library(runtime
   src/sha256.cpp
   src/config_reader.cpp
   src/run_config.cpp
+  src/loop_scheduling.cpp
   src/components.cpp
   src/run_recorder.cpp
   src/in_process_run.cpp)

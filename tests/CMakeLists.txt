@@ -181,6 +181,9 @@ endif()
 subtask_test(config_test config_test.cpp)
 target_link_libraries(config_test PRIVATE subtask::runtime)
 
+subtask_test(loop_scheduling_test loop_scheduling_test.cpp)
+target_link_libraries(loop_scheduling_test PRIVATE subtask::runtime)
+
 subtask_test(realtime_handoff_test realtime_handoff_test.cpp)
 target_link_libraries(realtime_handoff_test PRIVATE subtask::runtime)
 

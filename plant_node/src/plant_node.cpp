@@ -1,12 +1,6 @@
 #include "subtask/plant_node/plant_node.hpp"
 
-#include <pthread.h>
-#include <sched.h>
-#include <sys/mman.h>
-
 #include <atomic>
-#include <cerrno>
-#include <cstring>
 #include <mutex>
 #include <optional>
 #include <thread>
@@ -205,7 +199,7 @@ class PlantNode {
     std::thread publisher([this] { publish_ticks(); });
     RealtimeReport report;
     try {
-      apply_loop_scheduling(config_.loop);
+      runtime::apply_loop_scheduling(config_.loop);
       report = loop.run(first, tick_.state, [this] {
         return dds::stop_requested() || publisher_failed_.load(std::memory_order_acquire);
       });
@@ -253,23 +247,6 @@ class PlantNode {
 };
 
 }  // namespace
-
-void apply_loop_scheduling(const runtime::LoopScheduling& loop) {
-  if (loop.lock_memory && mlockall(MCL_CURRENT | MCL_FUTURE) != 0) {
-    throw runtime::ConfigError(std::string("plant.lock_memory: mlockall refused (") + std::strerror(errno) +
-                               "): raise the memlock limit (ulimit -l) or grant CAP_IPC_LOCK");
-  }
-  if (loop.priority > 0) {
-    sched_param param{};
-    param.sched_priority = loop.priority;
-    const int e = pthread_setschedparam(pthread_self(), SCHED_FIFO, &param);
-    if (e != 0) {
-      throw runtime::ConfigError("plant.realtime_priority " + std::to_string(loop.priority) + ": SCHED_FIFO refused (" +
-                                 std::strerror(e) + "): grant CAP_SYS_NICE or an rtprio limit (ulimit -r) of at least " +
-                                 std::to_string(loop.priority));
-    }
-  }
-}
 
 int run_plant_node(int argc, char** argv, const std::string& name, const std::string& description,
                    const DeviceFactory& make_device) {

@@ -28,8 +28,4 @@ namespace subtask::plant_node {
 int run_plant_node(int argc, char** argv, const std::string& name, const std::string& description,
                    const DeviceFactory& make_device);
 
-// Gives the calling thread the config's loop scheduling (plant.realtime_priority,
-// plant.lock_memory); ConfigError naming the key and the system's refusal.
-void apply_loop_scheduling(const runtime::LoopScheduling& loop);
-
 }  // namespace subtask::plant_node

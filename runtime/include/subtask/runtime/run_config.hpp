@@ -29,6 +29,7 @@
 #include "subtask/plant.hpp"
 #include "subtask/safety.hpp"
 #include "subtask/runtime/config_reader.hpp"
+#include "subtask/runtime/loop_scheduling.hpp"
 #include "subtask/subtask_controller.hpp"
 #include "subtask/trajectory.hpp"
 
@@ -38,17 +39,6 @@ struct ControllerConfig {
   std::string subtask = "none";
   ControllerParams params;  // params.task is the run's (the config's top-level "task")
   SubtaskGains gains;
-};
-
-// How a realtime plant's control loop is scheduled (docs/safety.md, docs/drivers.md). The
-// priority and the lock are refused with a message naming them where the process may not (no
-// CAP_SYS_NICE, no rtprio or memlock limit).
-struct LoopScheduling {
-  int priority = 0;          // 0: the default scheduler; 1-99: SCHED_FIFO at this priority
-  bool lock_memory = false;  // mlockall(MCL_CURRENT | MCL_FUTURE) before the loop starts
-  // How long into each cycle the loop waits for the answer to the state it has just published
-  // before it holds the last command, as a fraction of plant.dt. 0: it never waits.
-  double answer_window = 0.5;
 };
 
 struct RunConfig {
