@@ -82,8 +82,11 @@ def run(build, seconds, domain, driver, sets, pause=False):
     if driver:
         port = free_port()
         env["SUBTASK_UDP_ARM_PORT"] = str(port)
-        device = subprocess.Popen([os.path.join(build, "bin", "udp_arm_device"), "--config", CONFIG, "--port", str(port),
-                                   "--lifetime", str(seconds + 120)], stderr=subprocess.DEVNULL)
+        device_args = [os.path.join(build, "bin", "udp_arm_device"), "--config", CONFIG, "--port", str(port),
+                       "--lifetime", str(seconds + 120)]
+        for s in sets:  # the device's servo loop takes the plant's scheduling keys too
+            device_args += ["--set", s]
+        device = subprocess.Popen(device_args, stderr=subprocess.DEVNULL)
         args += ["--plant", os.path.join(build, "bin", "udp_arm_node")]
     with tempfile.TemporaryDirectory() as out:
         launcher = subprocess.Popen(args + ["--out", out, "--quiet"], stdout=subprocess.PIPE, stderr=subprocess.PIPE,

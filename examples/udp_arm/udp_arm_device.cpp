@@ -3,7 +3,9 @@
 // sends a StateDatagram each cycle and applies the newest CommandDatagram. Like a real drive
 // it starts braked, holds a command for --hold-cycles cycles at most and then brakes on its own,
 // and stays braked. Faults to inject: --loss (datagrams lost either way), --delay-cycles (states
-// sent late) and --drift-ppm (its clock runs fast or slow). Listens on 127.0.0.1 only.
+// sent late) and --drift-ppm (its clock runs fast or slow). Listens on 127.0.0.1 only. Its servo
+// loop takes plant.realtime_priority and plant.lock_memory as the plant's loop does: a drive's
+// loop runs on hardware of its own, which a process on the driver's cores stands in for.
 #include <arpa/inet.h>
 #include <netinet/in.h>
 #include <sys/socket.h>
@@ -22,6 +24,7 @@
 
 #include "subtask/runtime/command_line.hpp"
 #include "subtask/runtime/exit_codes.hpp"
+#include "subtask/runtime/loop_scheduling.hpp"
 #include "subtask/runtime/run_config.hpp"
 #include "subtask/plant_engine.hpp"
 #include "udp_arm_protocol.h"
@@ -77,6 +80,7 @@ int run(const Options& o) {
   const auto period = std::chrono::duration_cast<Clock::duration>(
       std::chrono::duration<double>(c.plant.dt * (1.0 + 1e-6 * o.drift_ppm)));
   const auto end = Clock::now() + std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(o.lifetime));
+  runtime::apply_loop_scheduling(c.loop);
   Clock::time_point next = Clock::now();
   while (!g_stop && Clock::now() < end) {
     next += period;
