@@ -259,6 +259,13 @@ add_test(NAME realtime_bench_runs COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}
   --seconds 1 --domain ${domain})
 set_tests_properties(realtime_bench_runs PROPERTIES TIMEOUT 300 RUN_SERIAL TRUE
   PASS_REGULAR_EXPRESSION "\"driver_paused_trip_ms\": [0-9]")
+# The same on SCHED_FIFO with the memory locked (docs/performance.md), where the process may.
+subtask_test_domains(domain)
+add_test(NAME realtime_bench_runs_fifo COMMAND bash -c "chrt -f 80 true && [ $(id -u) = 0 ] || exit 77
+  exec /usr/bin/python3 ${PROJECT_SOURCE_DIR}/bench/realtime_bench.py ${CMAKE_BINARY_DIR} --seconds 1 --domain ${domain} \
+  --set plant.realtime_priority=80 --set plant.lock_memory=true")
+set_tests_properties(realtime_bench_runs_fifo PROPERTIES TIMEOUT 300 RUN_SERIAL TRUE SKIP_RETURN_CODE 77
+  PASS_REGULAR_EXPRESSION "\"driver_paused_trip_ms\": [0-9]")
 
 # Recordings (tests/recording_test.sh).
 foreach(case counts_match_steps paused_recorder paused_recorder_realtime killed_recorder bad_input damaged_files foxglove_reader plot_report
