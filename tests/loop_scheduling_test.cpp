@@ -40,6 +40,9 @@ TEST(LoopScheduling, RealtimePriorityRefusedNamesTheKeyAndWhatToGrant) {
 }
 
 TEST(LoopScheduling, LockMemoryRefusedNamesTheKeyAndTheLimit) {
+#ifdef SUBTASK_TEST_SANITIZED
+  GTEST_SKIP() << "the sanitizers' runtime intercepts mlockall and makes it succeed";
+#endif
   LoopScheduling loop;
   loop.lock_memory = true;
   EXPECT_EXIT(schedule_unprivileged(loop, RLIMIT_MEMLOCK), testing::ExitedWithCode(2),
