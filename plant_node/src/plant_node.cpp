@@ -1,5 +1,6 @@
 #include "subtask/plant_node/plant_node.hpp"
 
+#include <algorithm>
 #include <atomic>
 #include <mutex>
 #include <optional>
@@ -78,6 +79,7 @@ class PlantNode {
     int code = realtime_ ? realtime() : lockstep();
     if (code == kExitOk) code = safety_verdict();
     if (code != kExitInterrupted && !final_published_) publish_state(tick_.state, true, tick_.tau);
+    if (code == kExitOk) hand_over_final_state();
     dds::wait_acknowledged(config_.dds.peer_timeout, state_, status_, ros2_states_);
     return code;
   }
@@ -107,6 +109,19 @@ class PlantNode {
       sensor_msgs::msg::JointState r = dds::to_ros2(state, config_.model, given);
       if (!ros2_states_->write(r)) throw NodeError("could not publish joint_states " + std::to_string(state.k));
       ros2_published_k_ = state.k;
+    }
+  }
+
+  // A run that ended well ends well for every node: the nodes read joint_state best effort
+  // (docs/topics.md), so the final state goes out again every dds.resend_period until they have
+  // left, for dds.peer_timeout at most (recorders keep it once: a step counter only grows).
+  void hand_over_final_state() {
+    const dds::DdsConfig& dds = config_.dds;
+    const auto give_up = dds::peer_deadline(dds);
+    for (;;) {
+      const auto next = std::min(give_up, dds::Clock::now() + dds::resend_interval(dds));
+      if (state_.wait_left(dds.recorders, next) != dds::Wait::timeout || dds::Clock::now() >= give_up) return;
+      publish_state(tick_.state, true, tick_.tau);
     }
   }
 

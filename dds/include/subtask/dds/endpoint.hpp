@@ -58,6 +58,10 @@ class MatchCounter {
     std::unique_lock<std::mutex> lock(mutex_);
     return wait_until(cv_, lock, deadline, [&] { return matched_ >= count; });
   }
+  Wait wait_for_at_most(int count, Clock::time_point deadline) {
+    std::unique_lock<std::mutex> lock(mutex_);
+    return wait_until(cv_, lock, deadline, [&] { return matched_ <= count; });
+  }
 
  private:
   std::mutex mutex_;
@@ -117,6 +121,8 @@ class Writer : public eprosima::fastdds::dds::DataWriterListener {
 
   // Waits until at least `count` readers have matched.
   Wait wait_matched(int count, Clock::time_point deadline) { return matched_.wait_for(count, deadline); }
+  // Waits until at most `count` readers are left.
+  Wait wait_left(int count, Clock::time_point deadline) { return matched_.wait_for_at_most(count, deadline); }
   int matched() { return matched_.get(); }
 
   void on_publication_matched(eprosima::fastdds::dds::DataWriter*,
