@@ -82,7 +82,7 @@ class ControllerNode final : public Inputs, public Outputs {
     started_ = true;
     advance();
     long seen = -1;
-    auto give_up = peer_deadline(dds);
+    ResendSlices slices(dds);
     for (;;) {
       if (error_) std::rethrow_exception(error_);
       if (loop_.outcome()) return *loop_.outcome();
@@ -97,13 +97,13 @@ class ControllerNode final : public Inputs, public Outputs {
       }
       if (loop_.answered() != seen) {
         seen = loop_.answered();
-        give_up = peer_deadline(dds);
+        slices.restart();
       }
-      const Wait w = wait_until(cv_, lock, std::min(give_up, Clock::now() + resend_interval(dds)), [&] {
+      const Wait w = wait_until(cv_, lock, slices.next(), [&] {
         return error_ || loop_.outcome() || !unsent_.empty() || loop_.answered() != seen;
       });
       if (w == Wait::stopped) return kExitInterrupted;
-      if (w == Wait::timeout) loop_.check_peers(Clock::now() >= give_up, states_.matched() > 0, setpoints_.matched() > 0);
+      if (w == Wait::timeout) loop_.check_peers(slices.over(), states_.matched() > 0, setpoints_.matched() > 0);
     }
   }
 

@@ -116,11 +116,8 @@ class PlantNode {
   // (docs/topics.md), so the final state goes out again every dds.resend_period until they have
   // left, for dds.peer_timeout at most (recorders keep it once: a step counter only grows).
   void hand_over_final_state() {
-    const dds::DdsConfig& dds = config_.dds;
-    const auto give_up = dds::peer_deadline(dds);
-    for (;;) {
-      const auto next = std::min(give_up, dds::Clock::now() + dds::resend_interval(dds));
-      if (state_.wait_left(dds.recorders, next) != dds::Wait::timeout || dds::Clock::now() >= give_up) return;
+    const dds::ResendSlices slices(config_.dds);
+    while (state_.wait_left(config_.dds.recorders, slices.next()) == dds::Wait::timeout && !slices.over()) {
       publish_state(tick_.state, true, tick_.tau);
     }
   }

@@ -63,6 +63,24 @@ inline Clock::duration resend_interval(const DdsConfig& dds) {
   return std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(dds.resend_period));
 }
 
+// A wait for a peer in slices of dds.resend_period (between them the waiter sends again or
+// checks its peers) that gives up dds.peer_timeout after it began or the peer was last heard.
+class ResendSlices {
+ public:
+  explicit ResendSlices(const DdsConfig& dds) : timeout_(dds), period_(resend_interval(dds)) { restart(); }
+  // The peer was heard from: dds.peer_timeout from now.
+  void restart() { give_up_ = peer_deadline(timeout_); }
+  // Where the next slice ends.
+  Clock::time_point next() const { return std::min(give_up_, Clock::now() + period_); }
+  // Whether dds.peer_timeout has passed.
+  bool over() const { return Clock::now() >= give_up_; }
+
+ private:
+  const DdsConfig& timeout_;
+  Clock::duration period_;
+  Clock::time_point give_up_;
+};
+
 // Whether `m` is step k's sample: an older one is passed over, a newer one means samples were
 // lost (NodeError).
 template <typename Msg>
@@ -83,14 +101,13 @@ bool is_step(const Msg& m, std::int64_t k, const std::string& topic) {
 template <typename Reader, typename Msg, typename Ask = void (*)()>
 bool take_step(Reader& reader, std::int64_t k, Msg& out, const DdsConfig& dds, const std::string& peer,
                const std::string& topic, Ask ask_again = [] {}) {
-  const auto give_up = peer_deadline(dds);
-  const Clock::duration period = resend_interval(dds);
+  const ResendSlices slices(dds);
   for (;;) {
-    const Wait w = reader.take(out, std::min(give_up, Clock::now() + period));
+    const Wait w = reader.take(out, slices.next());
     if (w == Wait::stopped) return false;
     if (w == Wait::ok) {
       if (is_step(out, k, topic)) return true;
-    } else if (Clock::now() >= give_up) {
+    } else if (slices.over()) {
       throw NodeError(peer + " sent no " + topic + " for step " + std::to_string(k) + " within " +
                       std::to_string(dds.peer_timeout) + " s");
     } else if (reader.matched() == 0) {
@@ -116,10 +133,9 @@ bool try_take_step(Reader& reader, std::int64_t k, Msg& out, const std::string& 
 // that leaves before is NodeError at once.
 template <typename Reader, typename Msg, typename HasAll>
 bool take_state(Reader& reader, Msg& out, std::int64_t final_k, const DdsConfig& dds, HasAll has_all) {
-  const auto give_up = peer_deadline(dds);
-  const Clock::duration period = resend_interval(dds);
+  const ResendSlices slices(dds);
   for (;;) {
-    const Wait w = reader.take(out, std::min(give_up, Clock::now() + period));
+    const Wait w = reader.take(out, slices.next());
     if (w != Wait::timeout) return w == Wait::ok;
     if (reader.matched() == 0) {
       if (!has_all()) throw NodeError("plant_node left before the run's final state");
@@ -127,7 +143,7 @@ bool take_state(Reader& reader, Msg& out, std::int64_t final_k, const DdsConfig&
       out.last(true);
       return true;
     }
-    if (Clock::now() >= give_up) {
+    if (slices.over()) {
       throw NodeError("plant_node sent no joint_state within " + std::to_string(dds.peer_timeout) + " s");
     }
   }
