@@ -54,13 +54,11 @@ class MatchCounter {
     std::lock_guard<std::mutex> lock(mutex_);
     return matched_;
   }
-  Wait wait_for(int count, Clock::time_point deadline) {
+  // Waits until `ready(count matched)`.
+  template <typename Ready>
+  Wait wait(Clock::time_point deadline, Ready ready) {
     std::unique_lock<std::mutex> lock(mutex_);
-    return wait_until(cv_, lock, deadline, [&] { return matched_ >= count; });
-  }
-  Wait wait_for_at_most(int count, Clock::time_point deadline) {
-    std::unique_lock<std::mutex> lock(mutex_);
-    return wait_until(cv_, lock, deadline, [&] { return matched_ <= count; });
+    return wait_until(cv_, lock, deadline, [&] { return ready(matched_); });
   }
 
  private:
@@ -120,9 +118,13 @@ class Writer : public eprosima::fastdds::dds::DataWriterListener {
   }
 
   // Waits until at least `count` readers have matched.
-  Wait wait_matched(int count, Clock::time_point deadline) { return matched_.wait_for(count, deadline); }
+  Wait wait_matched(int count, Clock::time_point deadline) {
+    return matched_.wait(deadline, [count](int n) { return n >= count; });
+  }
   // Waits until at most `count` readers are left.
-  Wait wait_left(int count, Clock::time_point deadline) { return matched_.wait_for_at_most(count, deadline); }
+  Wait wait_left(int count, Clock::time_point deadline) {
+    return matched_.wait(deadline, [count](int n) { return n <= count; });
+  }
   int matched() { return matched_.get(); }
 
   void on_publication_matched(eprosima::fastdds::dds::DataWriter*,
@@ -202,7 +204,9 @@ class Reader : public eprosima::fastdds::dds::DataReaderListener {
     queue_.clear();
     return true;
   }
-  Wait wait_matched(int count, Clock::time_point deadline) { return matched_.wait_for(count, deadline); }
+  Wait wait_matched(int count, Clock::time_point deadline) {
+    return matched_.wait(deadline, [count](int n) { return n >= count; });
+  }
   int matched() { return matched_.get(); }
 
   void on_data_available(eprosima::fastdds::dds::DataReader* reader) override {
