@@ -252,20 +252,24 @@ if(SUBTASK_SANITIZE)  # AddressSanitizer holds freed memory in quarantine: resid
   set_tests_properties(dds_lockstep_matches_in_process PROPERTIES ENVIRONMENT SUBTASK_TEST_SANITIZED=1)
 endif()
 
-# The realtime bench (bench/realtime_bench.py) runs, briefly, and prints its one JSON line; its
-# figures are measured by hand (docs/performance.md), never asserted.
-subtask_test_domains(domain)
-add_test(NAME realtime_bench_runs COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/bench/realtime_bench.py ${CMAKE_BINARY_DIR}
-  --seconds 1 --domain ${domain})
-set_tests_properties(realtime_bench_runs PROPERTIES TIMEOUT 300 RUN_SERIAL TRUE
-  PASS_REGULAR_EXPRESSION "\"driver_paused_trip_ms\": [0-9]")
-# The same on SCHED_FIFO with the memory locked (docs/performance.md), where the process may.
-subtask_test_domains(domain)
-add_test(NAME realtime_bench_runs_fifo COMMAND bash -c "chrt -f 80 true && [ $(id -u) = 0 ] || exit 77
-  exec /usr/bin/python3 ${PROJECT_SOURCE_DIR}/bench/realtime_bench.py ${CMAKE_BINARY_DIR} --seconds 1 --domain ${domain} \
-  --set plant.realtime_priority=80 --set plant.lock_memory=true")
-set_tests_properties(realtime_bench_runs_fifo PROPERTIES TIMEOUT 300 RUN_SERIAL TRUE SKIP_RETURN_CODE 77
-  PASS_REGULAR_EXPRESSION "\"driver_paused_trip_ms\": [0-9]")
+# The realtime bench (bench/realtime_bench.py) runs, briefly, and prints its one JSON line: on
+# the default scheduler, and on SCHED_FIFO with the memory locked where the process may (77:
+# skipped). Its figures are measured by hand (docs/performance.md), never asserted.
+foreach(scheduling default fifo)
+  subtask_test_domains(domain)
+  set(name realtime_bench_runs)
+  set(guard "")
+  set(sets "")
+  if(scheduling STREQUAL fifo)
+    set(name realtime_bench_runs_fifo)
+    set(guard "chrt -f 80 true && [ $(id -u) = 0 ] || exit 77\n")
+    set(sets "--set plant.realtime_priority=80 --set plant.lock_memory=true")
+  endif()
+  add_test(NAME ${name} COMMAND bash -c "${guard}exec /usr/bin/python3 ${PROJECT_SOURCE_DIR}/bench/realtime_bench.py \
+    ${CMAKE_BINARY_DIR} --seconds 1 --domain ${domain} ${sets}")
+  set_tests_properties(${name} PROPERTIES TIMEOUT 300 RUN_SERIAL TRUE SKIP_RETURN_CODE 77
+    PASS_REGULAR_EXPRESSION "\"driver_paused_trip_ms\": [0-9]")
+endforeach()
 
 # Recordings (tests/recording_test.sh).
 foreach(case counts_match_steps paused_recorder paused_recorder_realtime killed_recorder bad_input damaged_files foxglove_reader plot_report
