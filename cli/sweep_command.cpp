@@ -168,8 +168,8 @@ int sweep(const SweepOptions& o) {
   const unsigned workers = std::max(1u, std::min<unsigned>(o.jobs ? o.jobs : std::thread::hardware_concurrency(),
                                                            static_cast<unsigned>(todo.size())));
   if (!o.quiet) {
-    std::fprintf(stderr, "[sweep] %zu points: %zu done before, %zu to run on %u workers\n", grid.points.size(),
-                 grid.points.size() - todo.size(), todo.size(), workers);
+    std::fprintf(stderr, "[sweep] %zu points: %zu done before, %zu to run on %u worker%s\n", grid.points.size(),
+                 grid.points.size() - todo.size(), todo.size(), workers, workers == 1 ? "" : "s");
   }
   std::atomic<std::size_t> next{0};
   std::mutex mutex;  // the messages and the failures
