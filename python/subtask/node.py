@@ -1,5 +1,6 @@
 """What a DDS node written in Python needs besides Participant: the C++ nodes' command line
-(CONFIG, --session, --set key.path=value) and their lockstep rule for taking step samples."""
+(--config CONFIG, --session, --set key.path=value) and their lockstep rule for taking step
+samples."""
 import argparse
 import json
 import sys
@@ -28,11 +29,11 @@ def run(main, name):
 
 
 def parse_args(description, argv=None):
-    """CONFIG, --session NAME and --set key.path=value (repeatable; the value is JSON if it
+    """--config CONFIG, --session NAME and --set key.path=value (repeatable; the value is JSON if it
     parses, else a string, as for the C++ nodes). Returns the namespace, with .set as a dict
     for Participant(set=...) and simulate(set=...)."""
     parser = argparse.ArgumentParser(description=description)
-    parser.add_argument("config", help="run config (JSON)")
+    parser.add_argument("--config", required=True, metavar="CONFIG", help="run config (JSON)")
     parser.add_argument("--session", default=None, help="the run's DDS session, as `subtask run --session`")
     parser.add_argument("--set", action="append", default=[], metavar="KEY=VALUE", help="config override")
     args = parser.parse_args(argv)

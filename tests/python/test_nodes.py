@@ -27,7 +27,8 @@ CONTROLLER = [os.path.join(EXAMPLES, "controller_node.py"), "--config"]
 
 def run_with(node_command, cfg, local, overrides, session, recorders=1, run_args=()):
     """`subtask run CFG --local LOCAL --session SESSION [RUN_ARGS]` with a Python node in its
-    missing role, started as `NODE_COMMAND CFG --session SESSION` with dds.recorders =
+    missing role, started as `NODE_COMMAND CFG --session SESSION` (a command ending in --config,
+    as the kits and subtask.node.parse_args take it) with dds.recorders =
     `recorders`. Returns (the run's exit code, its summary or None, its stderr, the node's
     CompletedProcess)."""
     run = subprocess.Popen([CLI, "run", cfg, "--local", local, "--session", session, *run_args] + set_args(overrides),
@@ -141,7 +142,7 @@ def test_lost_and_repeated_step_samples_are_repaired_without_a_trace(dds, tmp_pa
     again by the plant, a torque sent twice is taken once, the run gives the bits of `sim`,
     and the recording has every step once."""
     overrides = {**dds, "duration": 3.0}
-    code, summary, err, node = run_with(["-c", LOSSY_CONTROLLER], config(2), "plant_node,trajectory_node",
+    code, summary, err, node = run_with(["-c", LOSSY_CONTROLLER, "--config"], config(2), "plant_node,trajectory_node",
                                         overrides, "lossy", run_args=("--out", str(tmp_path)))
     assert node.returncode == 0, said(node, err)
     assert code == 0, err
@@ -220,7 +221,7 @@ def test_a_python_node_that_dies_ends_the_run_naming_its_role(dds):
     """The controller names the silent trajectory; the plant, left without torques, holds the
     arm, and the run exits 3 (the safe state)."""
     overrides = {**dds, "dds.peer_timeout": 3.0}
-    code, _, err, node = run_with(["-c", DYING_TRAJECTORY], config(1), "plant_node,controller_node", overrides,
+    code, _, err, node = run_with(["-c", DYING_TRAJECTORY, "--config"], config(1), "plant_node,controller_node", overrides,
                                   "dies")
     assert node.returncode == 0, said(node, err)
     assert code == 3, err
@@ -259,7 +260,7 @@ def test_a_plant_that_hears_no_torque_is_named_by_the_controller(dds):
     """The plant sends state 5 again and again (the lockstep's repair) because torque 5 never
     reaches it: the controller answers every repeat and, after dds.peer_timeout without a newer
     state (10 s), exits 1 saying so, rather than that the plant sent nothing."""
-    code, _, err, node = run_with(["-c", DEAF_PLANT], config(1), "controller_node,trajectory_node", dds, "deaf")
+    code, _, err, node = run_with(["-c", DEAF_PLANT, "--config"], config(1), "controller_node,trajectory_node", dds, "deaf")
     assert node.returncode == 0, said(node, err)
     assert code != 0, err
     said = re.search(r"plant_node sent joint_state 5 (\d+) times more and no newer one within 10\.0+ s: "
@@ -345,7 +346,7 @@ def test_python_plant_node_takes_the_plant_role(dds):
     trajectory through the start handshake and a whole lockstep run. It ignores the first
     torque 50 (as if lost): the C++ controller answers the repeated state 50 again."""
     overrides = {**dds, "duration": 1.0}
-    code, summary, err, node = run_with(["-c", PYTHON_PLANT], config(3), "controller_node,trajectory_node",
+    code, summary, err, node = run_with(["-c", PYTHON_PLANT, "--config"], config(3), "controller_node,trajectory_node",
                                         overrides, "plant")
     assert node.returncode == 0, said(node, err)
     assert code == 0, err
