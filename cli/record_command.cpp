@@ -10,6 +10,7 @@
 #include "subtask/dds/recorder.hpp"
 #include "subtask/dds/stop.hpp"
 #include "subtask/dds/topics.hpp"
+#include "subtask/runtime/loop_scheduling.hpp"
 
 namespace subtask::cli {
 namespace {
@@ -36,6 +37,7 @@ int record(const RecordOptions& o) {
   runtime::RunConfig config;
   try {
     config = load_config_or_defaults(o.config_path, o.overrides);
+    runtime::apply_thread_priority(config.dds.realtime_priority, "dds.realtime_priority");
   } catch (const std::exception& e) {
     std::fprintf(stderr, "subtask record: %s\n", e.what());
     return runtime::kExitUsage;

@@ -16,6 +16,7 @@
 #include "subtask/dds/recorder.hpp"
 #include "subtask/dds/step_collector.hpp"
 #include "subtask/dds/stop.hpp"
+#include "subtask/runtime/loop_scheduling.hpp"
 
 namespace subtask::cli {
 namespace {
@@ -249,6 +250,7 @@ int launch(RunOptions o) {
   runtime::RunConfig config;
   try {
     config = runtime::load_run_config(o.config_path, o.overrides);
+    runtime::apply_thread_priority(config.dds.realtime_priority, "dds.realtime_priority");  // its nodes' too
   } catch (const std::exception& e) {
     std::fprintf(stderr, "subtask run: %s\n", e.what());
     return runtime::kExitUsage;

@@ -233,7 +233,7 @@ set_target_properties(ros2_subscriber PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAK
 # The DDS system, process by process (tests/dds_test.sh, a function case_NAME per case).
 foreach(case lockstep_matches_in_process transports_agree realtime watchdog_lockstep subtask_switch two_hosts
     nodes_by_hand concurrent_runs commands_in_order plant_memory_flat handshake start_race watchdog_realtime
-    watchdog_by_hand secure ros2_wire start_again udp_arm)
+    watchdog_by_hand secure ros2_wire start_again udp_arm thread_priority)
   subtask_test_domains(domain)
   add_test(NAME dds_${case} COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/dds_test.sh ${case}
     ${CMAKE_BINARY_DIR}/bin ${PROJECT_SOURCE_DIR} ${domain})
@@ -247,6 +247,8 @@ foreach(d RANGE ${spare} ${spare_last})
 endforeach()
 string(REPLACE ";" "," spare_domains "${spare_domains}")
 set_tests_properties(dds_start_race PROPERTIES ENVIRONMENT SUBTASK_TEST_SPARE_DOMAINS=${spare_domains})
+# Its nodes' threads on SCHED_FIFO would keep the cores from tests beside it that time a peer.
+set_tests_properties(dds_thread_priority PROPERTIES RUN_SERIAL TRUE)
 if(SUBTASK_SANITIZE)  # AddressSanitizer holds freed memory in quarantine: resident size tells nothing
   set_tests_properties(dds_plant_memory_flat PROPERTIES DISABLED TRUE)
   set_tests_properties(dds_lockstep_matches_in_process PROPERTIES ENVIRONMENT SUBTASK_TEST_SANITIZED=1)
@@ -263,7 +265,7 @@ foreach(scheduling default fifo)
   if(scheduling STREQUAL fifo)
     set(name realtime_bench_runs_fifo)
     set(guard "chrt -f 80 true && [ $(id -u) = 0 ] || exit 77\n")
-    set(sets "--set plant.realtime_priority=80 --set plant.lock_memory=true")
+    set(sets "--set dds.realtime_priority=70 --set plant.realtime_priority=80 --set plant.lock_memory=true")
   endif()
   add_test(NAME ${name} COMMAND bash -c "${guard}exec /usr/bin/python3 ${PROJECT_SOURCE_DIR}/bench/realtime_bench.py \
     ${CMAKE_BINARY_DIR} --seconds 1 --domain ${domain} ${sets}")

@@ -765,6 +765,42 @@ case_concurrent_runs() {
   pass
 }
 
+case_thread_priority() {
+  # dds.realtime_priority: every thread of the launcher and of every node (the middleware's
+  # receive, event and discovery threads among them) runs SCHED_FIFO at it. Where the
+  # process may not have it (77: skipped), loop_scheduling_test checks the refusal.
+  chrt -f 7 true 2>/dev/null && [ "$(id -u)" = 0 ] || exit 77
+  # Realtime, so that the run lasts its 4 s of wall time; a starved machine may trip the plant (3).
+  "$bin/subtask" run "$src/configs/paper_sim2.json" --set mode=realtime --set duration=4 --set plant.command_timeout=1 \
+    --no-record --set dds.realtime_priority=7 "${dds[@]}" >/dev/null 2>"$tmp/run.err" &
+  launcher=$!
+  children+=("$launcher")
+  checked=""
+  while kill -0 "$launcher" 2>/dev/null && [ "$(echo "$checked" | wc -w)" -lt 4 ]; do
+    for node in subtask plant_node controller_node trajectory_node; do
+      case " $checked " in *" $node "*) continue ;; esac
+      pid=$launcher
+      [ "$node" = subtask ] || pid=$(pgrep -P "$launcher" -x "$node") || continue
+      # A node's threads once it has matched its peers (it has started them all by then).
+      threads=$(ls "/proc/$pid/task" 2>/dev/null | wc -l)
+      [ "$threads" -ge 4 ] || continue
+      for task in /proc/"$pid"/task/*; do
+        policy=$(chrt -p "${task##*/}" 2>/dev/null) || continue  # the thread has ended
+        echo "$policy" | grep -q "policy: SCHED_FIFO" && echo "$policy" | grep -q "priority: 7" \
+          || fail "$node thread ${task##*/} ($(cat "$task/comm")): $policy"
+      done
+      echo "$node: $threads threads, all SCHED_FIFO 7"
+      checked="$checked $node"
+    done
+    sleep 0.05
+  done
+  wait "$launcher"
+  code=$?
+  [ $code -eq 0 ] || [ $code -eq 3 ] || fail "run exited $code: $(cat "$tmp/run.err")"
+  [ "$(echo "$checked" | wc -w)" -eq 4 ] || fail "checked only:$checked"
+  pass
+}
+
 case $case_name in
   watchdog_lockstep | watchdog_realtime) case_watchdog ;;
   *) declare -F "case_$case_name" >/dev/null || fail "unknown case $case_name"

@@ -6,6 +6,7 @@
 #include "subtask/dds/stop.hpp"
 #include "subtask/robot_model.hpp"
 #include "subtask/runtime/command_line.hpp"
+#include "subtask/runtime/loop_scheduling.hpp"
 
 namespace subtask::dds {
 
@@ -28,6 +29,7 @@ int run_node(int argc, char** argv, const std::string& name, const std::string& 
   runtime::RunConfig config;
   try {
     config = runtime::load_run_config(config_path, overrides);
+    runtime::apply_thread_priority(config.dds.realtime_priority, "dds.realtime_priority");  // before any thread
   } catch (const std::exception& e) {
     std::fprintf(stderr, "%s: %s\n", name.c_str(), e.what());
     return kExitUsage;

@@ -120,6 +120,7 @@ void read_dds(ObjectReader dds, const std::string& base_dir, dds::DdsConfig& d) 
   d.peer_timeout = dds.number("peer_timeout", d.peer_timeout, 0.1, 3600.0);
   d.resend_period = dds.number("resend_period", d.resend_period, 0.001, 1.0);
   d.recorders = static_cast<int>(dds.integer("recorders", d.recorders, 0, 16));
+  d.realtime_priority = static_cast<int>(dds.integer("realtime_priority", d.realtime_priority, 0, 99));
   d.data_sharing = dds.boolean("data_sharing", d.data_sharing);
   d.ros2 = dds.boolean("ros2", d.ros2);
   if (d.ros2) {  // ROS 2 names: tokens of letters, digits and '_', not starting with a digit

@@ -36,6 +36,9 @@ struct DdsConfig {
   double resend_period = 0.02;       // [s] lockstep: the plant sends joint_state k again when
                                      // joint_torque k is this late (a best-effort sample lost)
   int recorders = 0;                 // extra subscribers the plant waits for before step 0
+  int realtime_priority = 0;         // 1-99: a node's threads (the middleware's receive, event
+                                     // and discovery threads among them) run SCHED_FIFO at it;
+                                     // 0 the default scheduler (docs/safety.md)
   bool data_sharing = false;         // step topics through Fast DDS data sharing on one host
                                      // (off: no faster here, and its segments are world-readable)
   std::string security;              // DDS Security: the folder `subtask security init` made

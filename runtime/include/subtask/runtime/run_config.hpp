@@ -13,7 +13,8 @@
 //     "trajectory": { "duration", "radius", "height", "tilt_deg", "tilt_axis" },
 //     "mode": "lockstep" | "realtime",
 //     "dds":        { "profiles_file", "profile", "domain", "prefix", "session",
-//                     "peer_timeout", "resend_period", "recorders", "data_sharing" } }
+//                     "peer_timeout", "resend_period", "recorders", "realtime_priority",
+//                     "data_sharing", "ros2", "security", "identity" } }
 //
 // Every key is optional (defaults are the paper's values, its position task among them; robot.urdf defaults to the project's
 // robots/lwa4d.urdf, and a relative path is taken from the config file's folder). Unknown keys,
