@@ -67,16 +67,16 @@ inline Clock::duration resend_interval(const DdsConfig& dds) {
 // checks its peers) that gives up dds.peer_timeout after it began or the peer was last heard.
 class ResendSlices {
  public:
-  explicit ResendSlices(const DdsConfig& dds) : timeout_(dds), period_(resend_interval(dds)) { restart(); }
+  explicit ResendSlices(const DdsConfig& dds) : dds_(dds), period_(resend_interval(dds)) { restart(); }
   // The peer was heard from: dds.peer_timeout from now.
-  void restart() { give_up_ = peer_deadline(timeout_); }
+  void restart() { give_up_ = peer_deadline(dds_); }
   // Where the next slice ends.
   Clock::time_point next() const { return std::min(give_up_, Clock::now() + period_); }
   // Whether dds.peer_timeout has passed.
   bool over() const { return Clock::now() >= give_up_; }
 
  private:
-  const DdsConfig& timeout_;
+  const DdsConfig& dds_;  // outlives the wait (the node's config)
   Clock::duration period_;
   Clock::time_point give_up_;
 };
