@@ -94,16 +94,19 @@ def run(build, seconds, domain, driver, sets, pause=False):
         if pause:
             controller = None
             deadline = time.time() + 60
-            while controller is None and time.time() < deadline:
+            while controller is None and launcher.poll() is None and time.time() < deadline:
                 time.sleep(0.1)
                 found = subprocess.run(["pgrep", "-P", str(launcher.pid), "-f", "controller_node"], capture_output=True,
                                        text=True).stdout.split()
                 if found and os.path.exists(os.path.join(out, "run.mcap")) and os.path.getsize(os.path.join(out, "run.mcap")) > 300000:
                     controller = int(found[0])
-            if controller:
-                os.kill(controller, signal.SIGSTOP)
-                time.sleep(2.0)
-                os.kill(controller, signal.SIGCONT)
+            if controller is None:
+                launcher.kill()
+                sys.exit("realtime_bench: the paused run ended, or recorded nothing, before its controller could be "
+                         f"stopped:\n{launcher.communicate()[1]}")
+            os.kill(controller, signal.SIGSTOP)
+            time.sleep(2.0)
+            os.kill(controller, signal.SIGCONT)
         summary, err = launcher.communicate(timeout=seconds + 120)
     if device:
         device.terminate()
@@ -135,7 +138,8 @@ def main():
            "cyclictest_fifo_p50_us": fifo[0], "cyclictest_fifo_p99_us": fifo[1], "cyclictest_fifo_max_us": fifo[2]}
     for name, driver in (("plant", False), ("driver", True)):
         r = run(a.build, a.seconds, a.domain, driver, a.set)
-        paused = run(a.build, 5.0, a.domain, driver, a.set, pause=True)
+        # The trip ends a paused run: its duration only leaves a loaded machine time to start it.
+        paused = run(a.build, 30.0, a.domain, driver, a.set, pause=True)
         out.update({f"{name}_period_p50_us": r["p50_us"], f"{name}_period_p99_us": r["p99_us"],
                     f"{name}_period_max_us": r["max_us"], f"{name}_lateness_p99_us": round(r["p99_us"] - 1000.0, 1),
                     f"{name}_stale_fraction": round(r["stale_fraction"], 4), f"{name}_max_error_mm": r["error_mm"],
