@@ -68,6 +68,21 @@ def free_port():
     return port
 
 
+def pause_controller(launcher, out):
+    """Stops the run's controller (SIGSTOP) for 2 s once the run records; False if it ended first."""
+    deadline = time.time() + 60
+    while launcher.poll() is None and time.time() < deadline:
+        time.sleep(0.1)
+        found = subprocess.run(["pgrep", "-P", str(launcher.pid), "-f", "controller_node"], capture_output=True,
+                               text=True).stdout.split()
+        if found and os.path.exists(os.path.join(out, "run.mcap")) and os.path.getsize(os.path.join(out, "run.mcap")) > 300000:
+            os.kill(int(found[0]), signal.SIGSTOP)
+            time.sleep(2.0)
+            os.kill(int(found[0]), signal.SIGCONT)
+            return True
+    return False
+
+
 def run(build, seconds, domain, driver, sets, pause=False):
     """One realtime run under `subtask run`; the plant's last line, its tracking, and the trip
     when paused."""
@@ -91,26 +106,15 @@ def run(build, seconds, domain, driver, sets, pause=False):
     with tempfile.TemporaryDirectory() as out:
         launcher = subprocess.Popen(args + ["--out", out, "--quiet"], stdout=subprocess.PIPE, stderr=subprocess.PIPE,
                                     text=True, env=env)
-        if pause:
-            controller = None
-            deadline = time.time() + 60
-            while controller is None and launcher.poll() is None and time.time() < deadline:
-                time.sleep(0.1)
-                found = subprocess.run(["pgrep", "-P", str(launcher.pid), "-f", "controller_node"], capture_output=True,
-                                       text=True).stdout.split()
-                if found and os.path.exists(os.path.join(out, "run.mcap")) and os.path.getsize(os.path.join(out, "run.mcap")) > 300000:
-                    controller = int(found[0])
-            if controller is None:
-                launcher.kill()
-                sys.exit("realtime_bench: the paused run ended, or recorded nothing, before its controller could be "
-                         f"stopped:\n{launcher.communicate()[1]}")
-            os.kill(controller, signal.SIGSTOP)
-            time.sleep(2.0)
-            os.kill(controller, signal.SIGCONT)
+        missed_pause = pause and not pause_controller(launcher, out)
+        if missed_pause:
+            launcher.terminate()  # it stops its nodes
         summary, err = launcher.communicate(timeout=seconds + 120)
     if device:
         device.terminate()
         device.wait(timeout=30)
+    if missed_pause:
+        sys.exit(f"realtime_bench: the paused run ended, or recorded nothing, before its controller could be stopped:\n{err}")
     line = LINE.search(err)
     if not line:
         sys.exit(f"realtime_bench: no realtime line from the plant:\n{err}")
