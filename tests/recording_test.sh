@@ -111,7 +111,9 @@ PY
 case_paused_recorder() {
   # A recorder that stops taking samples for 1.5 s (SIGSTOP, shorter than the 3 s lease) makes
   # the plant wait instead of losing samples: once it goes on, every step is in the file once.
-  "$bin/subtask" record --config "$cfg" --session pause "${dds[@]}" --out "$tmp/p.mcap" 2>"$tmp/rec.err" &
+  # The recorder talks UDP, as in the realtime case below.
+  "$bin/subtask" record --config "$cfg" --session pause "${dds[@]}" --set dds.profile=udp_loopback \
+    --out "$tmp/p.mcap" 2>"$tmp/rec.err" &
   recorder=$!
   children+=("$recorder")
   timeout 300 "$bin/subtask" run "$cfg" --set duration=8 --no-record --set dds.recorders=2 --session pause \
@@ -135,8 +137,11 @@ case_paused_recorder_realtime() {
   # sanitized suite beside other builds: 2,225 of 4,949 torques stale once) can hold torques
   # long enough to push a joint past its limit; the plant then trips at that step and names the
   # limit, as dds_realtime allows. A trip for a missing torque would mean the loop had waited.
+  # Over UDP: a listener stopped longer than Fast DDS's 1 s shared-memory health check may lose
+  # its port and hear nothing more (docs/safety.md), as one loaded CI run's launcher did.
   "$bin/subtask" run "$cfg" --set mode=realtime --set duration=8 --set trajectory.duration=15 \
-    --set plant.command_timeout=1 "${dds[@]}" --out "$tmp/rt" >"$tmp/rt.json" 2>"$tmp/err" &
+    --set plant.command_timeout=1 --set dds.profile=udp_loopback "${dds[@]}" --out "$tmp/rt" \
+    >"$tmp/rt.json" 2>"$tmp/err" &
   run=$!
   children+=("$run")
   wait_until 120 "$run" larger_than "$tmp/rt/run.mcap" 300000 || fail "the run ended early or did not start: $(cat "$tmp/err")"
