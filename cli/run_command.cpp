@@ -176,8 +176,9 @@ Outcome supervise(const runtime::RunConfig& config, const RunOptions& o) {
       if (failed && now() > safe_deadline) return fail(failed->describe());
       if (std::chrono::duration<double>(now() - last_progress).count() > stall_limit) {
         outcome.unstarted = recorded == 0;
-        return fail("no step recorded for " + std::to_string(stall_limit) + " s (at step " +
-                    std::to_string(recorded) + ")");
+        char why[96];
+        std::snprintf(why, sizeof why, "no step recorded for %g s (at step %ld)", stall_limit, recorded);
+        return fail(why);
       }
       if (!nodes.children().empty() && nodes.all_exited()) {
         // Their last samples may still wait in this process's readers (a launcher on a busy
