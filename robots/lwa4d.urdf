@@ -13,10 +13,15 @@
   link frame, products of inertia zero). Moving links total 11.95 kg. Replace them with
   identified values before trusting torques on hardware.
 
+  Visuals: plain cylinders along each joint-to-joint segment and around each joint, for viewers
+  only; their radii are estimates (robots/README.md).
+
   Check values: q = 0 puts the flange at (0, 0, 0.9734) m in arm_base_link;
   q = [0 -25 0 -35 0 0 0] deg puts it at (-0.4897, 0, 0.7400) m.
 -->
 <robot name="lwa4d">
+  <material name="schunk_grey"><color rgba="0.62 0.64 0.68 1"/></material>
+
   <link name="arm_base_link"/>
 
   <joint name="arm_1_joint" type="revolute">
@@ -32,6 +37,16 @@
       <mass value="3.6"/>
       <inertia ixx="0.00999" ixy="0" ixz="0" iyy="0.00999" iyz="0" izz="0.00648"/>
     </inertial>
+    <visual>
+      <origin xyz="0 0 0" rpy="0 0 0"/>
+      <geometry><cylinder radius="0.06" length="0.12"/></geometry>
+      <material name="schunk_grey"/>
+    </visual>
+    <visual>
+      <origin xyz="0 0 0.12" rpy="0 0 0"/>
+      <geometry><cylinder radius="0.06" length="0.24"/></geometry>
+      <material name="schunk_grey"/>
+    </visual>
   </link>
 
   <joint name="arm_2_joint" type="revolute">
@@ -47,6 +62,11 @@
       <mass value="2.0"/>
       <inertia ixx="0.00555" ixy="0" ixz="0" iyy="0.00555" iyz="0" izz="0.0036"/>
     </inertial>
+    <visual>
+      <origin xyz="0 0 0" rpy="0 0 0"/>
+      <geometry><cylinder radius="0.06" length="0.12"/></geometry>
+      <material name="schunk_grey"/>
+    </visual>
   </link>
 
   <joint name="arm_3_joint" type="revolute">
@@ -62,6 +82,16 @@
       <mass value="2.0"/>
       <inertia ixx="0.0084667" ixy="0" ixz="0" iyy="0.0084667" iyz="0" izz="0.0036"/>
     </inertial>
+    <visual>
+      <origin xyz="0 0 0" rpy="0 0 0"/>
+      <geometry><cylinder radius="0.06" length="0.12"/></geometry>
+      <material name="schunk_grey"/>
+    </visual>
+    <visual>
+      <origin xyz="0 0 0.164" rpy="0 0 0"/>
+      <geometry><cylinder radius="0.06" length="0.328"/></geometry>
+      <material name="schunk_grey"/>
+    </visual>
   </link>
 
   <joint name="arm_4_joint" type="revolute">
@@ -77,6 +107,11 @@
       <mass value="1.2"/>
       <inertia ixx="0.00333" ixy="0" ixz="0" iyy="0.00333" iyz="0" izz="0.00216"/>
     </inertial>
+    <visual>
+      <origin xyz="0 0 0" rpy="0 0 0"/>
+      <geometry><cylinder radius="0.06" length="0.12"/></geometry>
+      <material name="schunk_grey"/>
+    </visual>
   </link>
 
   <joint name="arm_5_joint" type="revolute">
@@ -92,6 +127,16 @@
       <mass value="1.2"/>
       <inertia ixx="0.00333" ixy="0" ixz="0" iyy="0.00333" iyz="0" izz="0.00216"/>
     </inertial>
+    <visual>
+      <origin xyz="0 0 0" rpy="0 0 0"/>
+      <geometry><cylinder radius="0.06" length="0.12"/></geometry>
+      <material name="schunk_grey"/>
+    </visual>
+    <visual>
+      <origin xyz="0 0 0.1615" rpy="0 0 0"/>
+      <geometry><cylinder radius="0.06" length="0.323"/></geometry>
+      <material name="schunk_grey"/>
+    </visual>
   </link>
 
   <joint name="arm_6_joint" type="revolute">
@@ -107,6 +152,11 @@
       <mass value="1.9"/>
       <inertia ixx="0.0019" ixy="0" ixz="0" iyy="0.0019" iyz="0" izz="0.0019"/>
     </inertial>
+    <visual>
+      <origin xyz="0 0 0" rpy="0 0 0"/>
+      <geometry><cylinder radius="0.05" length="0.1"/></geometry>
+      <material name="schunk_grey"/>
+    </visual>
   </link>
 
   <joint name="arm_7_joint" type="revolute">
@@ -122,6 +172,16 @@
       <mass value="0.05"/>
       <inertia ixx="1.63542e-05" ixy="0" ixz="0" iyy="1.63542e-05" iyz="0" izz="2.25e-05"/>
     </inertial>
+    <visual>
+      <origin xyz="0 0 0" rpy="0 0 0"/>
+      <geometry><cylinder radius="0.03" length="0.06"/></geometry>
+      <material name="schunk_grey"/>
+    </visual>
+    <visual>
+      <origin xyz="0 0 0.0412" rpy="0 0 0"/>
+      <geometry><cylinder radius="0.03" length="0.0824"/></geometry>
+      <material name="schunk_grey"/>
+    </visual>
   </link>
 
   <!-- The tool flange: the end-effector frame E without a tool. -->

@@ -48,6 +48,9 @@ target_link_libraries(dynamics_test PRIVATE subtask::urdf subtask::simbody)
 subtask_test(panda_test panda_test.cpp)
 target_link_libraries(panda_test PRIVATE subtask::urdf)
 
+subtask_test(urdf_visuals_test urdf_visuals_test.cpp)
+target_link_libraries(urdf_visuals_test PRIVATE urdfdom::urdfdom_model Eigen3::Eigen)
+
 # Replaces malloc for the whole process, so it gets an executable of its own (and none under
 # AddressSanitizer, which replaces malloc itself).
 if(NOT SUBTASK_SANITIZE)
