@@ -300,13 +300,15 @@ case_watchdog_by_hand() {
 case_secure() {
   # DDS Security (subtask security init): a secure lockstep run gives the in-process
   # state_sha256. Into its session, once it is stepping: a recorder without an identity receives
-  # nothing; a controller with the trajectory's identity, and one with a recorder's (which may
-  # read everything but publish no joint_torque), are refused by name, and Fast DDS's errors
-  # about them go to stderr, not to stdout; a controller with no identity never matches and is
-  # reported by the run's nodes; and the run is unchanged. The intruders wait for the run's
-  # "stepping": started beside its own participants they spoiled 6 of 31 runs under the
-  # sanitizers on a loaded machine, started then 0 of 33 (a race in Fast DDS 2.9.1,
-  # docs/security.md, which still stalls about 1 secure start-up in 25 there). The run
+  # nothing; a controller with no identity never matches and is reported by the run's nodes;
+  # and the run is unchanged. The intruders wait for the run's "stepping": started beside its
+  # own participants they spoiled 6 of 31 runs under the sanitizers on a loaded machine, started
+  # then 0 of 33 (a race in Fast DDS 2.9.1, docs/security.md, which still stalls about 1 secure
+  # start-up in 25 there). Then, one after the other: a controller with the trajectory's
+  # identity, and one with a recorder's (which may read everything but publish no joint_torque),
+  # are refused by name, and Fast DDS's errors about them go to stderr, not to stdout. They come
+  # after the run, since a participant with an identity that leaves a secure one can have its
+  # permissions freed twice there (another race in Fast DDS 2.9.1, docs/security.md). The run
   # waits up to 60 s for its peers: a generous bound on a secure start-up under the sanitizers.
   cfg=$src/configs/paper_sim1.json
   "$bin/subtask" security init "$tmp/sec" 2>"$tmp/init.err" || fail "security init: $(cat "$tmp/init.err")"
@@ -346,23 +348,19 @@ case_secure() {
   "$bin/subtask" record --follow --session secure "${dds[@]}" --out "$tmp/eavesdrop.mcap" 2>"$tmp/eavesdrop.err" &
   eavesdropper=$!
   forged=(--config "$cfg" --set dds.peer_timeout=5 "${dds[@]}")
-  "$bin/controller_node" "${forged[@]}" "${secure[@]}" --set dds.identity=trajectory >"$tmp/as_trajectory.out" \
-    2>"$tmp/as_trajectory.err" &
-  as_trajectory=$!
-  "$bin/controller_node" "${forged[@]}" "${secure[@]}" --set dds.identity=recorder >"$tmp/as_recorder.out" \
-    2>"$tmp/as_recorder.err" &
-  as_recorder=$!
   "$bin/controller_node" "${forged[@]}" --session secure 2>"$tmp/anonymous.err" &
   anonymous=$!
-  children+=("$eavesdropper" "$as_trajectory" "$as_recorder" "$anonymous")
+  children+=("$eavesdropper" "$anonymous")
   wait "$launcher" || fail "secure run: $(cat "$tmp/run.err")"
   [ "$(field "$tmp/run.json" "['state_sha256']")" = "$ref" ] || fail "the secure run differs from the in-process one"
   grep -q "plant_node: refused participant .*: not authenticated (DDS Security)" "$tmp/run.err" \
     || fail "the participants without an identity were not reported: $(cat "$tmp/run.err")"
-  wait "$as_trajectory"
+  timeout 120 "$bin/controller_node" "${forged[@]}" "${secure[@]}" --set dds.identity=trajectory \
+    >"$tmp/as_trajectory.out" 2>"$tmp/as_trajectory.err"
   [ $? -eq 1 ] && grep -q "could not create a reader on '.*task_setpoint' (DDS Security: not permitted to identity 'trajectory')" \
     "$tmp/as_trajectory.err" || fail "as the trajectory: $(cat "$tmp/as_trajectory.err")"
-  wait "$as_recorder"
+  timeout 120 "$bin/controller_node" "${forged[@]}" "${secure[@]}" --set dds.identity=recorder \
+    >"$tmp/as_recorder.out" 2>"$tmp/as_recorder.err"
   [ $? -eq 1 ] && grep -q "could not create a writer on '.*joint_torque' (DDS Security: not permitted to identity 'recorder')" \
     "$tmp/as_recorder.err" || fail "as a recorder: $(cat "$tmp/as_recorder.err")"
   for who in as_trajectory as_recorder; do
