@@ -11,7 +11,8 @@ when the watchdog tripped (the silence it saw) and the longest period around it.
 run, cyclictest on SCHED_FIFO 99 (above the run's threads; where the process may not, the
 default scheduler): its longest wake-up delay, *_beside_max_us, is what the kernel and the host
 held up during that run. Keys ending in _us are microseconds; lateness is the p99 period less
-the 1 ms period; max_error_mm is the worst axis's tracking error. --set applies to every run (plant.answer_window=0, say)."""
+the 1 ms period; max_error_mm is the worst axis's tracking error. --set applies to every run
+(plant.answer_window=0, say)."""
 import argparse
 import json
 import os
@@ -123,16 +124,18 @@ def run(build, seconds, domain, driver, sets, pause=False):
         args += ["--plant", os.path.join(build, "bin", "udp_arm_node")]
     with tempfile.TemporaryDirectory() as out, tempfile.NamedTemporaryFile("r", suffix=".hist") as beside:
         # Beside the run, cyclictest above every thread of it: what the host alone delays.
-        watch = start_cyclictest(beside.name, BESIDE_PRIORITY)
+        watch = None if pause else start_cyclictest(beside.name, BESIDE_PRIORITY)  # a paused run reports none
         launcher = subprocess.Popen(args + ["--out", out, "--quiet"], stdout=subprocess.PIPE, stderr=subprocess.PIPE,
                                     text=True, env=env)
         missed_pause = pause and not pause_controller(launcher, out)
         if missed_pause:
             launcher.terminate()  # it stops its nodes
         summary, err = launcher.communicate(timeout=seconds + 120)
-        watch.send_signal(signal.SIGINT)  # it writes its histogram as it ends
-        watch.communicate(timeout=30)
-        beside_max_us = histogram(beside.name)[2] if watch.returncode == 0 else None
+        beside_max_us = None
+        if watch:
+            watch.send_signal(signal.SIGINT)  # it writes its histogram as it ends
+            watch.communicate(timeout=30)
+            beside_max_us = histogram(beside.name)[2] if watch.returncode == 0 else None
     if device:
         device.terminate()
         device.wait(timeout=30)
