@@ -110,7 +110,7 @@ PY
 }
 
 case_watchdog() {
-  # SIGKILL and SIGSTOP for 0.5 s of each node mid-run, over UDP and over shared memory. Lockstep: a paused node only pauses the run (the same state_sha256 as
+  # SIGKILL and SIGSTOP for 1 s of each node mid-run, over UDP and over shared memory. Lockstep: a paused node only pauses the run (the same state_sha256 as
   # in-process); a killed controller or trajectory leaves the plant holding the arm (exit 3,
   # the summary says why); a killed plant ends the run at once.
   # Realtime: a silent controller makes the plant hold the arm within plant.command_timeout, a
@@ -130,11 +130,11 @@ case_watchdog() {
       out=$tmp/$victim-$how
       duration=3
       [ "$sig/$mode" = KILL/lockstep ] && duration=600  # killed long before its end
-      # Realtime: 50 ms, not the default 20 ms a busy machine can miss by itself (the plant
-      # then holds the arm before the victim is hit: "controller_node is not running"). The
-      # controller's hold is what a lost trajectory must cause: there the plant's watchdog gets
-      # a timeout a busy machine cannot reach.
-      timeout=0.05
+      # Realtime: 200 ms, four times the default, which a busy machine can miss by itself; the
+      # pause is five times that, so a loop held by the paused peer cannot pass for a timely trip.
+      # The controller's hold is what a lost trajectory must cause: there the plant's watchdog
+      # gets a timeout a busy machine cannot reach.
+      timeout=0.2
       [ "$victim/$mode" = trajectory_node/realtime ] && timeout=1
       # The plant is killed over UDP only: a node killed while it holds the launcher's
       # shared-memory port lock can leave the launcher blind for the rest of the run (docs/
@@ -144,17 +144,33 @@ case_watchdog() {
       # node left in /dev/shm.
       transport=()
       [ "${how#*@}" = udp ] && transport=(--set dds.profile=udp_loopback)
-      "$bin/subtask" run "$cfg" --set mode="$mode" --set duration=$duration --set plant.command_timeout=$timeout \
-        "${transport[@]}" "${dds[@]}" --out "$out" >"$out.json" 2>"$out.err" &
-      launcher=$!
-      children+=("$launcher")
-      # Mid-run: once the recording has a few hundred steps (it is flushed every 250 ms).
-      wait_until 120 "$launcher" larger_than "$out/run.mcap" 300000 \
-        || fail "$victim/$how: the run ended early or did not start: $(cat "$out.err")"
-      pids=$(pgrep -P "$launcher" | tr '\n' ' ')
-      target=$(pgrep -P "$launcher" -f "$victim") || fail "$victim is not running"
+      for attempt in 1 2 3; do
+        "$bin/subtask" run "$cfg" --set mode="$mode" --set duration=$duration --set plant.command_timeout=$timeout \
+          "${transport[@]}" "${dds[@]}" --out "$out" >"$out.json" 2>"$out.err" &
+        launcher=$!
+        children+=("$launcher")
+        # Mid-run: once the recording has a few hundred steps (it is flushed every 250 ms).
+        if wait_until 120 "$launcher" larger_than "$out/run.mcap" 300000; then
+          pids=$(pgrep -P "$launcher" | tr '\n' ' ')
+          target=$(pgrep -P "$launcher" -f "$victim") && break
+        elif ! exited "$launcher"; then
+          fail "$victim/$how: no recording after 120 s: $(cat "$out.err")"
+        fi
+        # The run ended before the hit. In realtime a starved machine can hold the arm by
+        # itself (a torque later than the timeout): the safe state working, so the run is
+        # tried again; anything else is a failure.
+        timeout 60 tail --pid="$launcher" -f /dev/null || fail "$victim/$how: the launcher did not end within 60 s"
+        wait "$launcher"
+        code=$?
+        reason=$(field "$out.json" "['safety']['reason']" 2>/dev/null)
+        [ "$mode/$code" = realtime/3 ] && [ -n "$reason" ] \
+          || fail "$victim is not running: the run ended first, exit $code: $(cat "$out.err")"
+        echo "$mode $victim SIG$how: attempt $attempt held the arm before the hit: $reason"
+        [ "$attempt" -lt 3 ] || fail "$victim/$how: three runs held the arm before the hit"
+        rm -rf "$out"
+      done
       kill -"$sig" "$target"
-      if [ "$sig" = STOP ]; then sleep 0.5; kill -CONT "$target"; fi
+      if [ "$sig" = STOP ]; then sleep 1; kill -CONT "$target"; fi
       timeout 60 tail --pid="$launcher" -f /dev/null || fail "$victim/$how: the launcher did not end within 60 s"
       wait "$launcher"
       code=$?
@@ -187,10 +203,10 @@ if mode == "realtime" and victim == "trajectory_node":
 else:
     assert safety["safe_state"] == "hold" and "controller_node" in safety["reason"], safety
 if mode == "realtime" and victim == "controller_node":
-    # The watchdog's wall time at the trip, far below the 0.5 s pause: the loop was not held.
+    # The watchdog's wall time at the trip, far below the 1 s pause: the loop was not held.
     import re
     silence = float(re.search(r"no new joint_torque for ([0-9.]+) ms", safety["reason"]).group(1))
-    assert silence < 500, safety["reason"]
+    assert silence < 800, safety["reason"]
 PY
         ;;
       esac
