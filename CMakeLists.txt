@@ -78,6 +78,7 @@ set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
 
 add_subdirectory(core)
 add_subdirectory(simbody)
+add_subdirectory(mujoco)
 add_subdirectory(runtime)
 add_subdirectory(recording)
 add_subdirectory(idl)

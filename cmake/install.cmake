@@ -12,7 +12,7 @@ foreach(dir ${share_files})
   file(CREATE_LINK ${PROJECT_SOURCE_DIR}/${dir} ${CMAKE_BINARY_DIR}/share/subtask/${dir} SYMBOLIC)
 endforeach()
 
-set(libraries core urdf dds_config runtime recording idl dds dds_node dds_recording simbody plant_engines
+set(libraries core urdf dds_config runtime recording idl dds dds_node dds_recording simbody mujoco plant_engines
   plant_node controller_node trajectory_node)
 foreach(name ${libraries})
   set_target_properties(subtask_${name} PROPERTIES EXPORT_NAME ${name})
@@ -25,7 +25,7 @@ install(TARGETS ${library_targets} subtask_c subtask_warnings EXPORT subtaskTarg
   ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}/subtask COMPONENT dev
   LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR} COMPONENT c
   INCLUDES DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
-foreach(dir core runtime recording dds simbody plant_node controller_node trajectory_node)
+foreach(dir core runtime recording dds simbody mujoco plant_node controller_node trajectory_node)
   install(DIRECTORY ${PROJECT_SOURCE_DIR}/${dir}/include/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR} COMPONENT dev)
 endforeach()
 install(DIRECTORY ${CMAKE_BINARY_DIR}/idl/generated/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR} COMPONENT dev

@@ -68,6 +68,11 @@ target_link_libraries(reference_controller_test PRIVATE subtask::urdf subtask::s
 subtask_test(safety_test safety_test.cpp)
 target_link_libraries(safety_test PRIVATE subtask::urdf subtask::plant_engines)
 
+subtask_test(mujoco_plant_test mujoco_plant_test.cpp)
+# MuJoCo directly too: its own integrator is the reference for ours.
+target_include_directories(mujoco_plant_test SYSTEM PRIVATE ${MUJOCO_INCLUDE_DIR})
+target_link_libraries(mujoco_plant_test PRIVATE subtask::urdf subtask::plant_engines ${MUJOCO_LIBRARY})
+
 subtask_test(simulation_test simulation_test.cpp)
 target_link_libraries(simulation_test PRIVATE subtask::runtime subtask::plant_engines)
 
@@ -207,9 +212,12 @@ target_link_libraries(topics_test PRIVATE subtask::dds subtask::urdf)
 subtask_test(step_collector_test step_collector_test.cpp)
 target_link_libraries(step_collector_test PRIVATE subtask::dds_recording)
 
-# Only the plant links Simbody: the controller and trajectory nodes know a plant by its topics.
+# Only the plant links Simbody and MuJoCo: the controller and trajectory nodes know a plant by
+# its topics.
 add_test(NAME nodes_link_simbody_only_in_the_plant COMMAND bash -c
   "ldd $<TARGET_FILE:plant_node> | grep -q libSimTK && ! ldd $<TARGET_FILE:controller_node> $<TARGET_FILE:trajectory_node> | grep libSimTK")
+add_test(NAME nodes_link_mujoco_only_in_the_plant COMMAND bash -c
+  "ldd $<TARGET_FILE:plant_node> | grep -q libmujoco && ! ldd $<TARGET_FILE:controller_node> $<TARGET_FILE:trajectory_node> | grep libmujoco")
 
 # No node links the recording tools (subtask::dds_recording) or the MCAP writer: a node publishes,
 # the launcher and `subtask record` record.

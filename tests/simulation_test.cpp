@@ -3,6 +3,7 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <iostream>
 #include <map>
 #include <sstream>
 
@@ -383,14 +384,15 @@ TEST(NullSpaceResidual, ThePapersLawLeavesTheDroppedTermTheExactLawNone) {
   EXPECT_LT(max_of(exact.eN), 0.1 * max_of(paper.eN));
 }
 
-// The plant interface's two engines: the core's own forward dynamics and Simbody's, stepped by
-// the same loop, closed around the same controller.
+// The plant interface's three engines: the core's own forward dynamics, Simbody's, and MuJoCo's
+// (which compiles the URDF itself), stepped by the same loop, closed around the same controller.
 class PlantEngines : public ::testing::TestWithParam<std::string> {};
 
-TEST_P(PlantEngines, CoreAndSimbodyAgreeOnThePapersRunsWithin1e8Rad) {
+TEST_P(PlantEngines, CoreAndMujocoAgreeWithSimbodyOnThePapersRunsWithin1e8Rad) {
   const std::string file = test::source_path("configs/" + GetParam() + ".json");
   const RunConfig simbody_config = load_run_config(file);
   const RunConfig core_config = load_run_config(file, {"plant.engine=core"});
+  const RunConfig mujoco_config = load_run_config(file, {"plant.engine=mujoco"});
   EXPECT_EQ(simbody_config.plant.engine, "simbody");  // the default
   struct Loop {
     const RunConfig& config;
@@ -406,15 +408,22 @@ TEST_P(PlantEngines, CoreAndSimbodyAgreeOnThePapersRunsWithin1e8Rad) {
       return state;
     }
   };
-  Loop simbody{simbody_config}, core{core_config};
-  double worst = 0.0;
+  Loop simbody{simbody_config}, core{core_config}, mujoco{mujoco_config};
+  double core_worst = 0.0, mujoco_worst = 0.0;
   const long steps = test::kSanitized ? 2000 : simbody_config.steps();  // 2 s there, 12 s here
   for (long k = 0; k < steps; ++k) {
-    worst = std::max(worst, (simbody.step().q - core.step().q).cwiseAbs().maxCoeff());
+    const VectorN q = simbody.step().q;
+    core_worst = std::max(core_worst, (q - core.step().q).cwiseAbs().maxCoeff());
+    mujoco_worst = std::max(mujoco_worst, (q - mujoco.step().q).cwiseAbs().maxCoeff());
   }
-  // Measured: 2.0e-12, 2.9e-15 and 1.4e-15 rad on the LWA 4D, 2.1e-12, 4.2e-15 and 1.7e-15 on the
-  // Panda (the two dynamics agree to roundoff).
-  EXPECT_LT(worst, 1e-8) << "largest joint difference [rad] over " << steps << " steps";
+  // Measured, simulations 1, 2, 3: core 2.0e-12, 2.9e-15, 1.4e-15 rad and MuJoCo 4.4e-12,
+  // 2.7e-15, 1.4e-15 rad on the LWA 4D (roundoff); core 2.1e-12, 4.2e-15, 1.7e-15 rad and MuJoCo
+  // 1.3e-8, 9.6e-11, 1.2e-10 rad on the Panda, whose inertias MuJoCo diagonalises to 3.5e-8 of
+  // themselves (mujoco_plant_test; docs/controller.md).
+  std::cout << GetParam() << ": core " << core_worst << " rad, mujoco " << mujoco_worst << " rad\n";
+  EXPECT_LT(core_worst, 1e-8) << "core: largest joint difference [rad] over " << steps << " steps";
+  const double mujoco_bound = GetParam().rfind("panda", 0) == 0 ? 1e-7 : 1e-8;
+  EXPECT_LT(mujoco_worst, mujoco_bound) << "mujoco: largest joint difference [rad] over " << steps << " steps";
 }
 
 INSTANTIATE_TEST_SUITE_P(BothArms, PlantEngines,
@@ -423,18 +432,18 @@ INSTANTIATE_TEST_SUITE_P(BothArms, PlantEngines,
 
 // Each engine registered itself (subtask/plant_engine.hpp): this program links them all.
 TEST(PlantEngineRegistry, HoldsEveryLinkedEngineAndNamesThemForAnother) {
-  EXPECT_EQ(plant_engine_names(), (std::vector<std::string>{"core", "simbody"}));
+  EXPECT_EQ(plant_engine_names(), (std::vector<std::string>{"core", "mujoco", "simbody"}));
   // The config reader's names, which it knows without linking the engines, are the registry's.
   std::vector<std::string> configurable = runtime::config_key("plant.engine").allowed;
   std::sort(configurable.begin(), configurable.end());
   EXPECT_EQ(configurable, plant_engine_names());
   PlantParams params;
-  params.engine = "mujoco";
+  params.engine = "drake";
   try {
     make_plant(test::lwa4d(), params);
     FAIL() << "an engine this program lacks was made";
   } catch (const std::invalid_argument& e) {
-    EXPECT_STREQ(e.what(), "plant engine 'mujoco' is not in this program (it has core, simbody)");
+    EXPECT_STREQ(e.what(), "plant engine 'drake' is not in this program (it has core, mujoco, simbody)");
   }
   params.engine = "core";
   EXPECT_NE(dynamic_cast<CorePlant*>(make_plant(test::lwa4d(), params).get()), nullptr);

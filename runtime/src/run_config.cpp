@@ -49,7 +49,7 @@ void read_robot(ObjectReader robot, const std::string& base_dir, RunConfig& c) {
 }
 
 void read_plant(ObjectReader plant, int n, PlantParams& p, SafetyParams& safety, LoopScheduling& loop) {
-  p.engine = plant.choice("engine", p.engine, {"simbody", "core"});
+  p.engine = plant.choice("engine", p.engine, {"simbody", "core", "mujoco"});
   p.dt = plant.number("dt", p.dt, 1e-6, 0.1);
   integrator_named(plant.choice("integrator", integrator_name(p.integrator),
                                 {integrator_name(Integrator::rk4), integrator_name(Integrator::euler)}),
@@ -195,6 +195,7 @@ RunConfig parse_run_config(const nlohmann::json& root_json, const std::string& s
   Task& task = c.controller.params.task;
   task_named(root.choice("task", task_name(task), {task_name(Task::position), task_name(Task::pose)}), task);
   read_plant(root.object("plant"), n, c.plant, c.safety, c.loop);
+  c.plant.robot_description = c.urdf_text;
   read_controller(root.object("controller"), n, c.controller);
   read_trajectory(root.object("trajectory"), c.trajectory);
   dds::mode_named(root.choice("mode", dds::mode_name(c.mode), {dds::mode_name(dds::Mode::lockstep), dds::mode_name(dds::Mode::realtime)}), c.mode);

@@ -22,7 +22,10 @@ const char* integrator_name(Integrator integrator);  // "rk4", "euler": the conf
 bool integrator_named(const std::string& name, Integrator& integrator);
 
 struct PlantParams {
-  std::string engine = "simbody";  // forward dynamics: "simbody" or "core" (subtask/plant_engine.hpp)
+  std::string engine = "simbody";  // forward dynamics: "simbody", "core" or "mujoco" (subtask/plant_engine.hpp)
+  // The URDF text the model was read from, for an engine that compiles the description itself
+  // (mujoco); the others step the model. Empty: not known.
+  std::string robot_description;
   double dt = 1e-3;                // step [s]
   Integrator integrator = Integrator::rk4;
   // Friction is integrated explicitly: keep b_i dt / I_i below about 2.5 (I_i the inertia seen
