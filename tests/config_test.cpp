@@ -81,6 +81,58 @@ TEST(RunConfig, NamesABadRobotFile) {
                 ": cannot open the URDF file");
 }
 
+// plant.robot: the plant's arm differs from the controller's model as the config says, and
+// only the plant's. A payload joins the last body (its mass and centre of mass), a scale
+// multiplies each body's mass and inertia; the digests tell the two models apart.
+TEST(RunConfig, PlantRobotGivesThePlantAnArmOfItsOwn) {
+  const std::string file = test::source_path("configs/paper_sim1.json");
+  const RunConfig same = load_run_config(file);
+  EXPECT_EQ(same.plant_robot_digest, same.robot_digest);
+  EXPECT_EQ(same.plant_model_differs, "");
+  EXPECT_EQ(same.plant.robot_description, same.urdf_text);
+  const RunConfig c = load_run_config(file, {"plant.robot.payload.mass=2", "plant.robot.payload.com=[0.01,0,0.05]",
+                                             "plant.robot.payload.inertia=[0.003,0.003,0.002,0,0,0]",
+                                             "plant.robot.mass_scale=[1,1,1,1,1,1.5,2]"});
+  EXPECT_NE(c.plant_robot_digest, c.robot_digest);
+  EXPECT_EQ(c.plant_model_differs,
+            "link masses and inertias scaled by [1, 1, 1, 1, 1, 1.5, 2]; a payload of 2 kg at arm_flange_link");
+  EXPECT_EQ(c.model.joint(6).body.mass, same.model.joint(6).body.mass);  // the controller's is untouched
+  ASSERT_EQ(c.plant_model.dof, 7);
+  for (int i = 0; i < 5; ++i) EXPECT_EQ(c.plant_model.joint(i).body.mass, same.model.joint(i).body.mass) << i;
+  EXPECT_DOUBLE_EQ(c.plant_model.joint(5).body.mass, 1.5 * same.model.joint(5).body.mass);
+  EXPECT_TRUE(c.plant_model.joint(5).body.I_C.isApprox(1.5 * same.model.joint(5).body.I_C, 1e-15));
+  // Joint 7's body: its link twice over, and the payload at the flange (whose frame is E's).
+  const BodyInertia& seven = same.model.joint(6).body;
+  const double m = 2 * seven.mass + 2.0;
+  EXPECT_DOUBLE_EQ(c.plant_model.joint(6).body.mass, m);
+  const Vector3 payload_com = same.model.p_JE + same.model.R_JE * Vector3(0.01, 0.0, 0.05);
+  EXPECT_TRUE(c.plant_model.joint(6).body.p_JC.isApprox((2 * seven.mass * seven.p_JC + 2.0 * payload_com) / m, 1e-14));
+  // The tip frame, which only the controller uses, is the same.
+  EXPECT_TRUE(c.plant_model.p_JE.isApprox(same.model.p_JE, 1e-15));
+}
+
+TEST(RunConfig, PlantRobotRefusesAnArmTheControllerCannotDrive) {
+  const std::string urdf = test::temp_path("other.urdf");
+  {
+    std::ifstream in(test::source_path("robots/lwa4d.urdf"));
+    std::ostringstream text;
+    text << in.rdbuf();
+    std::ofstream(urdf) << std::regex_replace(text.str(), std::regex("arm_3_joint"), "elbow_joint");
+  }
+  const std::string message = error_of(nlohmann::json{{"plant", {{"robot", {{"urdf", urdf}}}}}});
+  EXPECT_EQ(message, "run.json: plant.robot: " + urdf + " (plant.robot): joint 3 of the plant's chain is 'elbow_joint', "
+                     "the controller's is 'arm_3_joint' (the plant and the controller move the same joints)");
+  std::remove(urdf.c_str());
+  EXPECT_EQ(error_of(R"({"plant": {"robot": {"urdf": "missing.urdf"}}})"),
+            "run.json: plant.robot: " + test::source_path("configs/missing.urdf") + ": cannot open the URDF file");
+  const std::string bad_inertia = error_of(R"({"plant": {"robot": {"payload": {"mass": 1, "inertia": [-1, 1, 1, 0, 0, 0]}}}})");
+  EXPECT_EQ(bad_inertia.rfind("run.json: plant.robot: ", 0), 0u) << bad_inertia;
+  EXPECT_NE(bad_inertia.find("(plant.robot)"), std::string::npos) << bad_inertia;
+  EXPECT_NE(bad_inertia.find("subtask_payload"), std::string::npos) << bad_inertia;
+  EXPECT_EQ(error_of(R"({"plant": {"robot": {"mass_scale": 0}}})"),
+            "run.json: plant.robot.mass_scale: 0 is outside the allowed range [0.01, 100]");
+}
+
 // The second body's mass lies on its joint's axis (no rotational inertia, its centre on z):
 // the chain loads, but its mass matrix is singular, so no plant could integrate it.
 TEST(RunConfig, RefusesAnArmWhoseMassMatrixIsSingularAtTheStart) {

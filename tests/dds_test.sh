@@ -65,6 +65,22 @@ case_lockstep_matches_in_process() {
   pass
 }
 
+case_plant_model() {
+  # A plant whose arm is not the controller's model (plant.robot: a payload, lighter links), on
+  # MuJoCo: over DDS the in-process run bit for bit; the plant says its arm differs and how,
+  # and so does the summary. (Simulation 2: simulation 1's free self-motion leaves a velocity
+  # limit within 2 s under any such error, docs/model-error.md.)
+  cfg=$src/configs/paper_sim2.json
+  other=(--set duration=2 --set plant.engine=mujoco --set plant.robot.payload.mass=0.01 --set plant.robot.mass_scale=0.98)
+  want=$(sim_hash "$cfg" "${other[@]}") || fail "sim"
+  got=$(run_hash "$cfg" "${other[@]}")
+  [ "$got" = "$want" ] || fail "in-process $want, DDS $got"
+  grep -q "plant_node: note: its arm differs from the controller's model: link masses and inertias scaled by \[0.98, .*\]; a payload of 0.01 kg at arm_flange_link (plant [0-9a-f]\{12\}, controller [0-9a-f]\{12\})" "$tmp/run.err" \
+    || fail "no note of the plant's model: $(cat "$tmp/run.err")"
+  [ "$(field "$tmp/run.json" "['plant_model']")" != "the controller's" ] || fail "the summary calls the plant's model the controller's"
+  pass
+}
+
 case_transports_agree() {
   # The same lockstep run over shared memory and over UDP on loopback.
   cfg=$src/configs/paper_sim3.json

@@ -13,6 +13,7 @@
 #include <regex>
 
 #include "subtask/plant_engine.hpp"
+#include "subtask/runtime/run_config.hpp"
 #include "test_support.hpp"
 
 namespace subtask {
@@ -181,6 +182,30 @@ TEST(MujocoPlant, StepsAsMujocosOwnRungeKuttaDoesButForRounding) {
   EXPECT_LT(worst_q, 1e-11);
   mj_deleteData(d);
   mj_deleteModel(m);
+}
+
+// A plant unlike the controller's model (plant.robot) is the edited URDF for MuJoCo too: its
+// payload link and scaled inertials move the arm as they move the core's.
+TEST(MujocoPlant, CarriesThePayloadAndScaledLinksOfPlantRobot) {
+  const runtime::RunConfig c = runtime::load_run_config(
+      test::source_path("configs/paper_sim1.json"),
+      {"plant.robot.payload.mass=1.5", "plant.robot.payload.com=[0,0.02,0.04]",
+       "plant.robot.payload.inertia=[0.002,0.002,0.001,0,0,0]", "plant.robot.mass_scale=[1.2,1,1,0.8,1,1,1.1]"});
+  test::RandomStates states(c.plant_model, 5);
+  const Comparison edited = free_motion(c.plant_model, c.plant.robot_description, states.q(), states.qd(0.3), 200);
+  EXPECT_LT(edited.worst, 1e-12);
+  // And it is another arm: the controller's model falls otherwise.
+  test::RandomStates again(c.plant_model, 5);
+  const VectorN q0 = again.q(), qd0 = again.qd(0.3);
+  auto plant = make_plant(c.plant_model, params_for(c.plant.robot_description));
+  auto model = make_plant(c.model, params_for(c.urdf_text));
+  plant->reset(q0, qd0);
+  model->reset(q0, qd0);
+  for (int k = 0; k < 200; ++k) {
+    plant->step(VectorN::Zero(7));
+    model->step(VectorN::Zero(7));
+  }
+  EXPECT_GT((plant->q() - model->q()).cwiseAbs().maxCoeff(), 1e-4);
 }
 
 // A state MuJoCo would reset without a word is refused: the step is undone and reported.

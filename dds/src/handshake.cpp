@@ -40,6 +40,7 @@ msg::NodeAnnounce announcement(const runtime::RunConfig& c, Role role, const std
   a.role(role_name(role));
   a.node(name);
   a.robot_digest(c.robot_digest);
+  a.plant_robot_digest(c.plant_robot_digest);
   for (int i = 0; i < c.model.dof; ++i) a.joint_names().emplace_back(c.model.joint(i).name);
   a.dt(c.plant.dt);
   a.duration(c.duration);
@@ -186,6 +187,10 @@ bool Handshake::start_as_plant() {
       std::fprintf(stderr, "plant_node: note: %s was started from another config (same experiment)\n",
                    peer->node().c_str());
     }
+  }
+  if (reason.empty() && !config_.plant_model_differs.empty()) {
+    std::fprintf(stderr, "plant_node: note: its arm differs from the controller's model: %s (plant %.12s, controller %.12s)\n",
+                 config_.plant_model_differs.c_str(), mine.plant_robot_digest().c_str(), mine.robot_digest().c_str());
   }
   start.go(reason.empty());
   start.reason(reason.empty() ? "" : "refused: " + reason.substr(0, 240));

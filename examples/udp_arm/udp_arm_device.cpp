@@ -51,7 +51,7 @@ struct Options {
 int run(const Options& o) {
   using namespace subtask;
   const runtime::RunConfig c = runtime::load_run_config(o.config_path, o.overrides);
-  std::unique_ptr<Plant> plant = make_plant(c.model, c.plant);
+  std::unique_ptr<Plant> plant = make_plant(c.plant_model, c.plant);
   plant->reset(c.q0, VectorN::Zero(c.model.dof));
 
   const int fd = socket(AF_INET, SOCK_DGRAM | SOCK_NONBLOCK, 0);

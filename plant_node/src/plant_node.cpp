@@ -51,7 +51,7 @@ class PlantNode {
  public:
   PlantNode(const runtime::RunConfig& c, std::unique_ptr<Device> device)
       : config_(c), realtime_(c.mode == dds::Mode::realtime), device_(std::move(device)),
-        safety_(c.model, c.safety, c.plant.dt), participant_(c.dds, "plant_node"),
+        safety_(c.plant_model, c.safety, c.plant.dt), participant_(c.dds, "plant_node"),
         state_(participant_, dds::topic::kJointState, dds::role_writer_qos(dds::topic::kJointState, "plant", c.mode, c.dds)),
         status_(participant_, dds::topic::kPlantStatus,
                 dds::role_writer_qos(dds::topic::kPlantStatus, "plant", c.mode, c.dds)),

@@ -7,7 +7,7 @@
 namespace subtask::plant_node {
 
 SimulatedArm::SimulatedArm(const runtime::RunConfig& config, bool realtime)
-    : plant_(make_plant(config.model, config.plant)), engine_(config.plant.engine), realtime_(realtime),
+    : plant_(make_plant(config.plant_model, config.plant)), engine_(config.plant.engine), realtime_(realtime),
       period_(std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(config.plant.dt))) {
   plant_->reset(config.q0, VectorN::Zero(config.model.dof));
 }

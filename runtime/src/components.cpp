@@ -51,7 +51,7 @@ void ControllerComponent::set_subtask(const std::string& name) {
 }
 
 PlantComponent::PlantComponent(const RunConfig& config)
-    : plant_(make_plant(config.model, config.plant)), safety_(config.model, config.safety, config.plant.dt) {
+    : plant_(make_plant(config.plant_model, config.plant)), safety_(config.plant_model, config.safety, config.plant.dt) {
   plant_->reset(config.q0, VectorN::Zero(config.model.dof));
 }
 

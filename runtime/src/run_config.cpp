@@ -14,6 +14,7 @@
 #include "subtask/named.hpp"
 #include "subtask/runtime/data_files.hpp"
 #include "subtask/runtime/sha256.hpp"
+#include "subtask/urdf_edit.hpp"
 #include "subtask/urdf_loader.hpp"
 
 namespace subtask::runtime {
@@ -27,12 +28,23 @@ std::string hex_sha256(const std::string& text) {
   return h.hex_digest();
 }
 
-// The "robot" section: c.model, c.urdf_path, c.urdf_text, c.tool_offset and c.robot_digest.
-void read_robot(ObjectReader robot, const std::string& base_dir, RunConfig& c) {
-  c.urdf_path = robot.string("urdf", data_file("robots/lwa4d.urdf"));
-  if (std::filesystem::path(c.urdf_path).is_relative()) {
-    c.urdf_path = (std::filesystem::path(base_dir) / c.urdf_path).lexically_normal().string();
-  }
+// The digest the start handshake compares (docs/topics.md says how to compute it).
+std::string chain_digest(const std::string& urdf, const UrdfChainOptions& options) {
+  std::ostringstream text;
+  text << urdf << '\n' << options.base_link << '\n' << options.tip_link << '\n' << std::setprecision(17)
+       << options.p_TE.x() << ' ' << options.p_TE.y() << ' ' << options.p_TE.z();
+  return hex_sha256(text.str());
+}
+
+std::string resolved(const std::string& path, const std::string& base_dir) {
+  if (!std::filesystem::path(path).is_relative()) return path;
+  return (std::filesystem::path(base_dir) / path).lexically_normal().string();
+}
+
+// The "robot" section: c.model, c.urdf_path, c.urdf_text, c.tool_offset and c.robot_digest; the
+// chain as given.
+UrdfChainOptions read_robot(ObjectReader robot, const std::string& base_dir, RunConfig& c) {
+  c.urdf_path = resolved(robot.string("urdf", data_file("robots/lwa4d.urdf")), base_dir);
   UrdfChainOptions options;
   options.base_link = robot.string("base_link", "");
   options.tip_link = robot.string("tip_link", "");
@@ -41,11 +53,70 @@ void read_robot(ObjectReader robot, const std::string& base_dir, RunConfig& c) {
   c.tool_offset = options.p_TE;
   c.urdf_text = read_urdf_file(c.urdf_path);
   c.model = parse_urdf(c.urdf_text, c.urdf_path, options);
-  std::ostringstream text;
-  // The digest the start handshake compares (docs/topics.md says how to compute it).
-  text << c.urdf_text << '\n' << options.base_link << '\n' << options.tip_link << '\n' << std::setprecision(17)
-       << options.p_TE.x() << ' ' << options.p_TE.y() << ' ' << options.p_TE.z();
-  c.robot_digest = hex_sha256(text.str());
+  c.robot_digest = chain_digest(c.urdf_text, options);
+  return options;
+}
+
+// The "plant.robot" section: the arm the plant simulates, c.plant_model, with its description
+// (c.plant.robot_description), digest and what differs from the controller's model.
+void read_plant_robot(ObjectReader robot, const std::string& base_dir, const UrdfChainOptions& chain, RunConfig& c) {
+  const int n = c.model.dof;
+  const std::string urdf = robot.string("urdf", "");
+  ObjectReader payload_reader = robot.object("payload");
+  Payload payload;
+  payload.mass = payload_reader.number("mass", 0.0, 0.0, 1000.0);
+  payload.p_LC = payload_reader.numbers("com", 3, Vector3::Zero(), -10.0, 10.0);
+  const VectorN I = payload_reader.numbers("inertia", 6, VectorN::Zero(6), -1e3, 1e3);  // ixx iyy izz ixy ixz iyz
+  payload_reader.finish();
+  payload.I_C << I[0], I[3], I[4], I[3], I[1], I[5], I[4], I[5], I[2];
+  const VectorN mass_scale = robot.per_joint("mass_scale", n, 1.0, 0.01, 100.0);
+  robot.finish();
+  std::vector<std::string> changes;
+  if (!urdf.empty()) changes.push_back("its own URDF " + resolved(urdf, base_dir));
+  const std::string path = urdf.empty() ? c.urdf_path : resolved(urdf, base_dir);
+  const std::string text = urdf.empty() ? c.urdf_text : read_urdf_file(path);
+  // The plant's chain is the controller's by its links; a payload lengthens it by a fixed link.
+  UrdfChainOptions plant_chain = chain;
+  plant_chain.base_link = c.model.base_link;
+  plant_chain.tip_link = c.model.tip_link;
+  const RobotModel as_read = parse_urdf(text, path, plant_chain);
+  std::vector<std::pair<std::string, double>> scales;
+  for (int i = 0; i < n; ++i) {
+    if (mass_scale[i] != 1.0) scales.emplace_back(as_read.joint(i).link, mass_scale[i]);
+  }
+  if (!scales.empty()) {
+    std::ostringstream text_of;
+    text_of << "link masses and inertias scaled by [";
+    for (int i = 0; i < n; ++i) text_of << (i ? ", " : "") << mass_scale[i];
+    changes.push_back(text_of.str() + "]");
+  }
+  if (payload.mass > 0.0) {
+    std::ostringstream text_of;
+    text_of << "a payload of " << payload.mass << " kg at " << c.model.tip_link;
+    changes.push_back(text_of.str());
+    plant_chain.tip_link = kPayloadLink;
+  }
+  if (changes.empty()) {
+    c.plant_model = c.model;
+    c.plant_robot_digest = c.robot_digest;
+    c.plant.robot_description = c.urdf_text;
+    return;
+  }
+  const std::string source = path + " (plant.robot)";
+  c.plant.robot_description = edited_urdf(text, source, scales, c.model.tip_link, payload);
+  c.plant_model = parse_urdf(c.plant.robot_description, source, plant_chain);
+  for (int i = 0; i < std::max(n, c.plant_model.dof); ++i) {
+    const std::string mine = i < n ? c.model.joint(i).name : "(none)";
+    const std::string plants = i < c.plant_model.dof ? c.plant_model.joint(i).name : "(none)";
+    if (mine != plants) {
+      throw ModelError(source + ": joint " + std::to_string(i + 1) + " of the plant's chain is '" + plants +
+                       "', the controller's is '" + mine + "' (the plant and the controller move the same joints)");
+    }
+  }
+  UrdfChainOptions digest_chain = chain;
+  if (payload.mass > 0.0) digest_chain.tip_link = kPayloadLink;
+  c.plant_robot_digest = chain_digest(c.plant.robot_description, digest_chain);
+  for (const std::string& change : changes) c.plant_model_differs += (c.plant_model_differs.empty() ? "" : "; ") + change;
 }
 
 void read_plant(ObjectReader plant, int n, PlantParams& p, SafetyParams& safety, LoopScheduling& loop) {
@@ -170,12 +241,19 @@ RunConfig parse_run_config(const nlohmann::json& root_json, const std::string& s
   c.source = source;
   c.config_digest = hex_sha256(root_json.dump());
   ObjectReader root(root_json, source, "", log);
+  UrdfChainOptions chain;
   try {
-    read_robot(root.object("robot"), base_dir, c);
+    chain = read_robot(root.object("robot"), base_dir, c);
   } catch (const ModelError& e) {
     throw ConfigError(source + ": robot: " + e.what());
   }
   const int n = c.model.dof;
+  ObjectReader plant = root.object("plant");
+  try {
+    read_plant_robot(plant.object("robot"), base_dir, chain, c);
+  } catch (const ModelError& e) {
+    throw ConfigError(source + ": plant.robot: " + e.what());
+  }
 
   const VectorN q0_deg = root.numbers("initial_q_deg", n, VectorN::Zero(n), -360.0, 360.0);
   c.q0 = q0_deg * (M_PI / 180.0);
@@ -194,8 +272,7 @@ RunConfig parse_run_config(const nlohmann::json& root_json, const std::string& s
   // The controller's task, which the trajectory's set points follow too.
   Task& task = c.controller.params.task;
   task_named(root.choice("task", task_name(task), {task_name(Task::position), task_name(Task::pose)}), task);
-  read_plant(root.object("plant"), n, c.plant, c.safety, c.loop);
-  c.plant.robot_description = c.urdf_text;
+  read_plant(plant, n, c.plant, c.safety, c.loop);
   read_controller(root.object("controller"), n, c.controller);
   read_trajectory(root.object("trajectory"), c.trajectory);
   dds::mode_named(root.choice("mode", dds::mode_name(c.mode), {dds::mode_name(dds::Mode::lockstep), dds::mode_name(dds::Mode::realtime)}), c.mode);

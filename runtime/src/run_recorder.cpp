@@ -172,6 +172,8 @@ nlohmann::json RunRecorder::finish(double wall_s, const SafetyReport& safety, co
   s["wall_s"] = wall_s;
   s["real_time_factor"] = wall_s > 0.0 ? simulated / wall_s : 0.0;
   s["state_sha256"] = hash_.hex_digest();
+  s["plant_model"] = config_.plant_model_differs.empty() ? "the controller's" : "differs: " + config_.plant_model_differs;
+  s["plant_robot_digest"] = config_.plant_robot_digest;
   s.update(extra);
   if (!dir_.empty()) {
     csv_.close();

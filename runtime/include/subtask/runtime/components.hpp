@@ -60,8 +60,8 @@ class ControllerComponent {
 };
 
 // Owns the arm and its clock, under its safety supervisor (subtask/safety.hpp); starts it at
-// the config's q0, at rest. The arm is the plant.engine of the program's engines
-// (subtask/plant_engine.hpp).
+// the config's q0, at rest. The arm is config.plant_model on the plant.engine of the program's
+// engines (subtask/plant_engine.hpp).
 class PlantComponent {
  public:
   explicit PlantComponent(const RunConfig& config);

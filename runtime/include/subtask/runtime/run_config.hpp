@@ -6,7 +6,8 @@
 //     "plant":      { "engine", "dt", "integrator", "viscous", "coulomb", "coulomb_velocity",
 //                     "disturbance", "seed", "command_timeout", "on_command_loss",
 //                     "enforce_limits", "realtime_priority", "lock_memory",
-//                     "answer_window" },
+//                     "answer_window",
+//                     "robot": { "urdf", "payload": { "mass", "com", "inertia" }, "mass_scale" } },
 //     "controller": { "subtask", "kp", "kv", "K_N", "k", "joint_limit_gain",
 //                     "coriolis_compensation", "null_space_law", "sigma_threshold",
 //                     "lambda_max" },
@@ -49,7 +50,13 @@ struct RunConfig {
   Vector3 tool_offset = Vector3::Zero();  // robot.tool_offset: E's origin in the tip link's frame [m]
   std::string robot_digest;   // SHA-256 (hex) of the URDF text and the chain it was read with
   std::string config_digest;  // SHA-256 (hex) of the config as read, overrides applied
-  RobotModel model;
+  RobotModel model;        // the controller's model of the arm (robot)
+  // The arm the plant simulates (plant.robot): the controller's model unless the plant has a
+  // URDF of its own, a payload or scaled link inertials; the same joints, by name. Its URDF text
+  // is plant.robot_description.
+  RobotModel plant_model;
+  std::string plant_robot_digest;   // as robot_digest, of the plant's URDF text and chain
+  std::string plant_model_differs;  // "": the plant's model is the controller's; else how it differs
   VectorN q0;              // initial joint positions [rad], at rest
   double duration = 12.0;  // simulated time [s]
   PlantParams plant;
