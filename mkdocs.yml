@@ -25,7 +25,9 @@ nav:
       - Python: python.md
       - C and Rust: c-and-rust.md
       - Safety: safety.md
-  - Results: results.md
+  - Results:
+      - The paper's runs: results.md
+      - Model error: model-error.md
   - Performance: performance.md
   - Architecture:
       - Architecture: architecture.md

@@ -33,6 +33,14 @@ for p in "${pids[@]}"; do wait "$p"; done
 cd - >/dev/null
 "$bin/subtask" sweep configs/paper_sim3.json --set controller.k=0,50,200,500,1000,2000,5000 \
   --out "$runs/sweep" >/dev/null 2>&1
+# docs/model-error.md: each paper run against a payload and a link mass scale, on two engines
+# at 1 kHz and 100 Hz.
+for n in 1 2 3; do
+  for error in payload.mass=0,0.001,0.003,0.01,0.03,0.1,0.3,1,3 mass_scale=0.7,0.8,0.9,0.95,0.98,1,1.02,1.05,1.1,1.2,1.3; do
+    "$bin/subtask" sweep "configs/paper_sim$n.json" --set "plant.robot.$error" --set plant.engine=simbody,mujoco \
+      --set plant.dt=0.001,0.01 --out "$runs/model_error_${error%%[.=]*}$n" --quiet >/dev/null 2>&1
+  done
+done
 
 rm -rf "$out" && mkdir -p "$out"
 keep() { mkdir -p "$out/$1" && for f in "${@:2}"; do cp "$runs/$1/$f.png" "$out/$1/"; done; }
@@ -41,3 +49,4 @@ keep panda fig7_manipulability
 keep pose fig_orientation_error
 keep null_space_law fig_null_space_law
 keep sweep sweep_mean_manipulability sweep_max_joint_speed_ratio
+for n in 1 2 3; do keep "model_error_payload$n" sweep_max_error_mm && keep "model_error_mass_scale$n" sweep_max_error_mm; done
