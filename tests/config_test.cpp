@@ -120,14 +120,13 @@ TEST(RunConfig, PlantRobotRefusesAnArmTheControllerCannotDrive) {
     std::ofstream(urdf) << std::regex_replace(text.str(), std::regex("arm_3_joint"), "elbow_joint");
   }
   const std::string message = error_of(nlohmann::json{{"plant", {{"robot", {{"urdf", urdf}}}}}});
-  EXPECT_EQ(message, "run.json: plant.robot: " + urdf + " (plant.robot): joint 3 of the plant's chain is 'elbow_joint', "
+  EXPECT_EQ(message, "run.json: plant.robot: " + urdf + ": joint 3 of the plant's chain is 'elbow_joint', "
                      "the controller's is 'arm_3_joint' (the plant and the controller move the same joints)");
   std::remove(urdf.c_str());
   EXPECT_EQ(error_of(R"({"plant": {"robot": {"urdf": "missing.urdf"}}})"),
             "run.json: plant.robot: " + test::source_path("configs/missing.urdf") + ": cannot open the URDF file");
   const std::string bad_inertia = error_of(R"({"plant": {"robot": {"payload": {"mass": 1, "inertia": [-1, 1, 1, 0, 0, 0]}}}})");
   EXPECT_EQ(bad_inertia.rfind("run.json: plant.robot: ", 0), 0u) << bad_inertia;
-  EXPECT_NE(bad_inertia.find("(plant.robot)"), std::string::npos) << bad_inertia;
   EXPECT_NE(bad_inertia.find("subtask_payload"), std::string::npos) << bad_inertia;
   EXPECT_EQ(error_of(R"({"plant": {"robot": {"mass_scale": 0}}})"),
             "run.json: plant.robot.mass_scale: 0 is outside the allowed range [0.01, 100]");

@@ -57,6 +57,18 @@ UrdfChainOptions read_robot(ObjectReader robot, const std::string& base_dir, Run
   return options;
 }
 
+// The plant and the controller move the same joints, in the same order.
+void require_same_joints(const RobotModel& controller, const RobotModel& plant, const std::string& path) {
+  for (int i = 0; i < std::max(controller.dof, plant.dof); ++i) {
+    const std::string mine = i < controller.dof ? controller.joint(i).name : "(none)";
+    const std::string plants = i < plant.dof ? plant.joint(i).name : "(none)";
+    if (mine != plants) {
+      throw ModelError(path + ": joint " + std::to_string(i + 1) + " of the plant's chain is '" + plants +
+                       "', the controller's is '" + mine + "' (the plant and the controller move the same joints)");
+    }
+  }
+}
+
 // The "plant.robot" section: the arm the plant simulates, c.plant_model, with its description
 // (c.plant.robot_description), digest and what differs from the controller's model.
 void read_plant_robot(ObjectReader robot, const std::string& base_dir, const UrdfChainOptions& chain, RunConfig& c) {
@@ -80,6 +92,7 @@ void read_plant_robot(ObjectReader robot, const std::string& base_dir, const Urd
   plant_chain.base_link = c.model.base_link;
   plant_chain.tip_link = c.model.tip_link;
   const RobotModel as_read = parse_urdf(text, path, plant_chain);
+  require_same_joints(c.model, as_read, path);
   std::vector<std::pair<std::string, double>> scales;
   for (int i = 0; i < n; ++i) {
     if (mass_scale[i] != 1.0) scales.emplace_back(as_read.joint(i).link, mass_scale[i]);
@@ -102,17 +115,9 @@ void read_plant_robot(ObjectReader robot, const std::string& base_dir, const Urd
     c.plant.robot_description = c.urdf_text;
     return;
   }
-  const std::string source = path + " (plant.robot)";
-  c.plant.robot_description = edited_urdf(text, source, scales, c.model.tip_link, payload);
-  c.plant_model = parse_urdf(c.plant.robot_description, source, plant_chain);
-  for (int i = 0; i < std::max(n, c.plant_model.dof); ++i) {
-    const std::string mine = i < n ? c.model.joint(i).name : "(none)";
-    const std::string plants = i < c.plant_model.dof ? c.plant_model.joint(i).name : "(none)";
-    if (mine != plants) {
-      throw ModelError(source + ": joint " + std::to_string(i + 1) + " of the plant's chain is '" + plants +
-                       "', the controller's is '" + mine + "' (the plant and the controller move the same joints)");
-    }
-  }
+  c.plant.robot_description =
+      scales.empty() && payload.mass <= 0.0 ? text : edited_urdf(text, path, scales, c.model.tip_link, payload);
+  c.plant_model = parse_urdf(c.plant.robot_description, path, plant_chain);
   UrdfChainOptions digest_chain = chain;
   if (payload.mass > 0.0) digest_chain.tip_link = kPayloadLink;
   c.plant_robot_digest = chain_digest(c.plant.robot_description, digest_chain);
