@@ -776,16 +776,28 @@ case_start_race() {
 
 case_concurrent_runs() {
   # Three different runs started together on one domain and prefix: each has a session of its
-  # own, so each finishes with its own in-process state_sha256.
-  pids=()
-  for n in 1 2 3; do
-    timeout 300 "$bin/subtask" run "$src/configs/paper_sim$n.json" --set duration=2 "${dds[@]}" \
-      >"$tmp/run$n.json" 2>"$tmp/run$n.err" &
-    pids+=($!)
-    children+=($!)
-  done
-  for n in 1 2 3; do
-    wait "${pids[$((n - 1))]}" || fail "run $n: $(cat "$tmp/run$n.err")"
+  # own, so each finishes with its own in-process state_sha256. Sharing a domain exposes them
+  # to Fast DDS 2.9.1's lease-check abort (docs/safety.md, "A middleware abort"): a set of runs
+  # that one ends that way, and only that way, is started again, up to three times.
+  for attempt in 1 2 3; do
+    pids=()
+    for n in 1 2 3; do
+      timeout 300 "$bin/subtask" run "$src/configs/paper_sim$n.json" --set duration=2 "${dds[@]}" \
+        >"$tmp/run$n.json" 2>"$tmp/run$n.err" &
+      pids+=($!)
+      children+=($!)
+    done
+    failed=""
+    for n in 1 2 3; do
+      wait "${pids[$((n - 1))]}" || failed+=" $n"
+    done
+    [ -z "$failed" ] && break
+    for n in $failed; do
+      grep -q "check_remote_participant_liveliness.*Assertion" "$tmp/run$n.err" \
+        || fail "run $n: $(cat "$tmp/run$n.err")"
+    done
+    echo "attempt $attempt: run(s)$failed ended by the middleware's lease-check abort"
+    [ "$attempt" -lt 3 ] || fail "three attempts ended by the middleware's lease-check abort"
   done
   for n in 1 2 3; do
     want=$(sim_hash "$src/configs/paper_sim$n.json" --set duration=2) || fail "sim $n"
