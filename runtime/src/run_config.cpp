@@ -36,6 +36,7 @@ std::string chain_digest(const std::string& urdf, const UrdfChainOptions& option
   return hex_sha256(text.str());
 }
 
+// `path` as the config means it: a relative path is taken from the config file's folder.
 std::string resolved(const std::string& path, const std::string& base_dir) {
   if (!std::filesystem::path(path).is_relative()) return path;
   return (std::filesystem::path(base_dir) / path).lexically_normal().string();
@@ -83,9 +84,9 @@ void read_plant_robot(ObjectReader robot, const std::string& base_dir, const Urd
   payload.I_C << I[0], I[3], I[4], I[3], I[1], I[5], I[4], I[5], I[2];
   const VectorN mass_scale = robot.per_joint("mass_scale", n, 1.0, 0.01, 100.0);
   robot.finish();
-  std::vector<std::string> changes;
-  if (!urdf.empty()) changes.push_back("its own URDF " + resolved(urdf, base_dir));
   const std::string path = urdf.empty() ? c.urdf_path : resolved(urdf, base_dir);
+  std::vector<std::string> changes;
+  if (!urdf.empty()) changes.push_back("its own URDF " + path);
   const std::string text = urdf.empty() ? c.urdf_text : read_urdf_file(path);
   // The plant's chain is the controller's by its links; a payload lengthens it by a fixed link.
   UrdfChainOptions plant_chain = chain;
@@ -185,10 +186,7 @@ void read_trajectory(ObjectReader traj, ClosedCurveParams& t) {
 }
 
 void read_dds(ObjectReader dds, const std::string& base_dir, dds::DdsConfig& d) {
-  d.profiles_file = dds.string("profiles_file", data_file("configs/dds_profiles.xml"));
-  if (std::filesystem::path(d.profiles_file).is_relative()) {
-    d.profiles_file = (std::filesystem::path(base_dir) / d.profiles_file).lexically_normal().string();
-  }
+  d.profiles_file = resolved(dds.string("profiles_file", data_file("configs/dds_profiles.xml")), base_dir);
   d.profile = dds.string("profile", d.profile);
   d.domain = static_cast<int>(dds.integer("domain", d.domain, 0, 232));
   d.prefix = dds.string("prefix", d.prefix);
@@ -206,9 +204,7 @@ void read_dds(ObjectReader dds, const std::string& base_dir, dds::DdsConfig& d) 
   }
   if (const std::string problem = dds::session_problem(d.session, d.ros2); !problem.empty()) dds.fail("session", problem);
   d.security = dds.string("security", d.security);
-  if (!d.security.empty() && std::filesystem::path(d.security).is_relative()) {
-    d.security = (std::filesystem::path(base_dir) / d.security).lexically_normal().string();
-  }
+  if (!d.security.empty()) d.security = resolved(d.security, base_dir);
   d.identity = dds.choice("identity", d.identity, {"", "plant", "controller", "trajectory", "recorder", "operator"});
   dds.finish();
 }
