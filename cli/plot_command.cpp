@@ -10,7 +10,7 @@
 
 #include "arm_frames.hpp"
 #include "commands.hpp"
-#include "python_script.hpp"
+#include "subtask/runtime/python_script.hpp"
 #include "subtask/recording/csv_export.hpp"
 #include "subtask/runtime/exit_codes.hpp"
 
@@ -55,7 +55,7 @@ int plot(const PlotOptions& o, const std::string& csv_root) {
   }
   std::vector<std::string> args{o.out};
   args.insert(args.end(), pairs.begin(), pairs.end());
-  if (!run_python_script("subtask plot", "subtask_plot.py", args)) return runtime::kExitFailure;
+  if (!runtime::run_python_script("subtask plot", "subtask_plot.py", args)) return runtime::kExitFailure;
   return runtime::kExitOk;
 }
 

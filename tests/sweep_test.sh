@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # `subtask sweep` end to end: the grid, points equal to `subtask sim` bit for bit although run in
-# parallel threads, resuming where a sweep stopped, and its refusals.
+# parallel threads, resuming where a sweep stopped, as the tasks of a job array, and its refusals.
 # usage: sweep_test.sh SUBTASK_BINARY SOURCE_DIR
 set -uo pipefail
 subtask=$1
@@ -54,6 +54,23 @@ grep -q '6 points: 3 done before, 3 to run' "$tmp/err" || fail "resuming: $(cat 
   || fail "a finished point ran again"
 cmp -s "$tmp/before.csv" "$tmp/s/sweep.csv" || fail "the resumed sweep's table differs: $(diff "$tmp/before.csv" "$tmp/s/sweep.csv")"
 
+# A job array: every point a task of its own (--point I, numbered by --list), all started at
+# once into a new folder; a run without --point then only tabulates. The same table.
+"$subtask" sweep "$cfg" "${sets[@]}" --list >"$tmp/list" || fail "--list exited $?"
+[ "$(wc -l <"$tmp/list")" = 6 ] && [ "$(head -1 "$tmp/list")" = "0 controller.k=0,controller.K_N=100" ] \
+  || fail "--list: $(cat "$tmp/list")"
+pids=()
+for i in 0 1 2 3 4 5; do
+  "$subtask" sweep "$cfg" "${sets[@]}" --out "$tmp/array" --point $i --quiet >"$tmp/point$i" 2>&1 & pids+=($!)
+done
+for i in 0 1 2 3 4 5; do wait "${pids[$i]}" || fail "--point $i exited: $(cat "$tmp/point$i")"; done
+[ ! -e "$tmp/array/sweep.csv" ] || fail "a --point task wrote the tables"
+"$subtask" sweep "$cfg" "${sets[@]}" --out "$tmp/array" >"$tmp/out" 2>"$tmp/err" || fail "joining the array: $(cat "$tmp/err")"
+grep -q '6 points: 6 done before, 0 to run' "$tmp/err" || fail "joining the array: $(cat "$tmp/err")"
+cmp -s "$tmp/before.csv" "$tmp/array/sweep.csv" || fail "the job array's table differs: $(diff "$tmp/before.csv" "$tmp/array/sweep.csv")"
+"$subtask" sweep "$cfg" "${sets[@]}" --out "$tmp/array" --point 6 >"$tmp/out" 2>&1
+[ $? -eq 2 ] && grep -q -- '--point 6: the sweep has 6 points, 0 to 5' "$tmp/out" || fail "--point 6: $(cat "$tmp/out")"
+
 # Refusals, before anything runs.
 "$subtask" sweep "$cfg" --set duration=0.5 --set controller.k=1,2 --out "$tmp/s" >"$tmp/out" 2>&1
 [ $? -eq 2 ] && grep -q 'sweep.json holds another sweep' "$tmp/out" || fail "another sweep in the folder: $(cat "$tmp/out")"
@@ -64,4 +81,4 @@ cmp -s "$tmp/before.csv" "$tmp/s/sweep.csv" || fail "the resumed sweep's table d
 [ $? -eq 2 ] && grep -q 'nothing to sweep' "$tmp/out" || fail "no axis: $(cat "$tmp/out")"
 "$subtask" sweep "$cfg" --set controller.k=1, --out "$tmp/empty" >"$tmp/out" 2>&1
 [ $? -eq 2 ] && grep -q 'an empty value' "$tmp/out" || fail "an empty value: $(cat "$tmp/out")"
-echo "sweep: 6 points equal to subtask sim, resumed, refusals"
+echo "sweep: 6 points equal to subtask sim, resumed, as a job array, refusals"

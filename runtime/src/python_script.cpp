@@ -1,4 +1,4 @@
-#include "python_script.hpp"
+#include "subtask/runtime/python_script.hpp"
 
 #include <cstdio>
 #include <spawn.h>
@@ -8,10 +8,10 @@
 
 extern char** environ;
 
-namespace subtask::cli {
+namespace subtask::runtime {
 
 bool run_python_script(const std::string& command, const std::string& script, const std::vector<std::string>& args) {
-  const std::string path = runtime::data_file("python/" + script);
+  const std::string path = data_file("python/" + script);
   std::vector<std::string> argv_s{kPython, path};
   argv_s.insert(argv_s.end(), args.begin(), args.end());
   std::vector<char*> argv;
@@ -31,4 +31,4 @@ bool run_python_script(const std::string& command, const std::string& script, co
   return true;
 }
 
-}  // namespace subtask::cli
+}  // namespace subtask::runtime

@@ -1,9 +1,9 @@
-#include "sweep_grid.hpp"
+#include "subtask/runtime/sweep_grid.hpp"
 
 #include <algorithm>
 #include <stdexcept>
 
-namespace subtask::cli {
+namespace subtask::runtime {
 namespace {
 
 // Splits at the commas outside brackets.
@@ -63,4 +63,4 @@ SweepGrid make_sweep_grid(const std::vector<std::string>& sets) {
   return grid;
 }
 
-}  // namespace subtask::cli
+}  // namespace subtask::runtime

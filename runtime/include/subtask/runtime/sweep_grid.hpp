@@ -6,7 +6,7 @@
 #include <string>
 #include <vector>
 
-namespace subtask::cli {
+namespace subtask::runtime {
 
 struct SweepAxis {
   std::string key;                  // a config key path, "controller.k"
@@ -28,4 +28,4 @@ struct SweepGrid {
 // repeats a key.
 SweepGrid make_sweep_grid(const std::vector<std::string>& sets);
 
-}  // namespace subtask::cli
+}  // namespace subtask::runtime

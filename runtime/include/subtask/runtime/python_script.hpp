@@ -5,7 +5,7 @@
 #include <string>
 #include <vector>
 
-namespace subtask::cli {
+namespace subtask::runtime {
 
 inline constexpr const char* kPython = "/usr/bin/python3";
 
@@ -13,4 +13,4 @@ inline constexpr const char* kPython = "/usr/bin/python3";
 // `command`) if it could not start or did not exit 0.
 bool run_python_script(const std::string& command, const std::string& script, const std::vector<std::string>& args);
 
-}  // namespace subtask::cli
+}  // namespace subtask::runtime
