@@ -13,13 +13,13 @@ endif()
 
 set(package_dir ${CMAKE_BINARY_DIR}/python/subtask)
 pybind11_add_module(subtask_python NO_EXTRAS src/module.cpp src/model.cpp src/controller.cpp src/simulation.cpp
-  src/recording.cpp src/samples.cpp src/participant.cpp src/driver.cpp src/trajectory_node.cpp
+  src/sweep.cpp src/recording.cpp src/samples.cpp src/participant.cpp src/driver.cpp src/trajectory_node.cpp
   src/controller_node.cpp)
 target_link_libraries(subtask_python PRIVATE subtask::core subtask::urdf subtask::runtime subtask::plant_engines
   subtask::dds_recording subtask::plant_node subtask::trajectory_node
   subtask::controller_node subtask_warnings)
 set_target_properties(subtask_python PROPERTIES OUTPUT_NAME _core LIBRARY_OUTPUT_DIRECTORY ${package_dir})
-foreach(file __init__.py node.py)
+foreach(file __init__.py node.py _sweep.py)
   configure_file(subtask/${file} ${package_dir}/${file} COPYONLY)
 endforeach()
 set(SUBTASK_PYTHON ${Python_EXECUTABLE} CACHE INTERNAL "the interpreter the module is built for")
@@ -30,4 +30,4 @@ set(SUBTASK_PYTHON ${Python_EXECUTABLE} CACHE INTERNAL "the interpreter the modu
 set(SUBTASK_PYTHON_INSTALL_DIR "lib/python${Python_VERSION_MAJOR}.${Python_VERSION_MINOR}/dist-packages"
   CACHE STRING "where `cmake --install` puts the Python package, relative to the prefix")
 install(TARGETS subtask_python LIBRARY DESTINATION ${SUBTASK_PYTHON_INSTALL_DIR}/subtask COMPONENT python)
-install(FILES subtask/__init__.py subtask/node.py DESTINATION ${SUBTASK_PYTHON_INSTALL_DIR}/subtask COMPONENT python)
+install(FILES subtask/__init__.py subtask/node.py subtask/_sweep.py DESTINATION ${SUBTASK_PYTHON_INSTALL_DIR}/subtask COMPONENT python)

@@ -9,6 +9,7 @@ packages=(
   libfastrtps-dev libfastcdr-dev fastddsgen fastdds-tools
   libgtest-dev libbenchmark-dev liborocos-kdl-dev
   pybind11-dev python3-dev python3-numpy python3-matplotlib python3-pytest
+  python3-distributed  # subtask.sweep on a Dask cluster
   zlib1g-dev libssl-dev  # CRC-32, SHA-256
   cargo rustc        # the Rust crates (rust/), offline
   pkgconf            # the C ABI's install test

@@ -295,7 +295,7 @@ endforeach()
 
 # The Python front end (tests/python, pytest), where the module is built: one test per file.
 if(TARGET subtask_python)
-  foreach(part core runs nodes docs)
+  foreach(part core runs nodes docs sweep)
     subtask_test_domains(python_domain)
     add_test(NAME python_${part} COMMAND ${SUBTASK_PYTHON} -m pytest -q -p no:cacheprovider
       ${CMAKE_CURRENT_SOURCE_DIR}/python/test_${part}.py)

@@ -94,6 +94,7 @@ py::dict run_info(const runtime::RunConfig& config);
 void bind_model(py::module_& m);
 void bind_controller(py::module_& m);
 void bind_simulation(py::module_& m);
+void bind_sweep(py::module_& m);
 void bind_recording(py::module_& m);
 void bind_participant(py::module_& m);
 void bind_driver(py::module_& m);

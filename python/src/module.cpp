@@ -38,6 +38,7 @@ PYBIND11_MODULE(_core, m) {
   subtask::python::bind_model(m);
   subtask::python::bind_controller(m);
   subtask::python::bind_simulation(m);
+  subtask::python::bind_sweep(m);
   subtask::python::bind_recording(m);
   subtask::python::bind_participant(m);
   subtask::python::bind_driver(m);
