@@ -284,6 +284,15 @@ foreach(scheduling default fifo)
     PASS_REGULAR_EXPRESSION "\"driver_paused_trip_ms\": [0-9]")
 endforeach()
 
+# The sweep bench (bench/sweep_bench.py, docs/sweeps.md) runs, on a tiny grid, and prints its one
+# JSON line (it fails if its three ways give different tables); its figures are measured by hand.
+if(TARGET subtask_python)
+  add_test(NAME sweep_bench_runs COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/bench/sweep_bench.py ${CMAKE_BINARY_DIR}
+    --points 4 --duration 0.2 --repeats 1)
+  set_tests_properties(sweep_bench_runs PROPERTIES TIMEOUT 300 ENVIRONMENT "PYTHONPATH=${CMAKE_BINARY_DIR}/python;${preload}"
+    PASS_REGULAR_EXPRESSION "\"dask_points_per_s\": [0-9]")
+endif()
+
 # Recordings (tests/recording_test.sh).
 foreach(case counts_match_steps paused_recorder paused_recorder_realtime killed_recorder bad_input damaged_files foxglove_reader plot_report
     disk_full sim_matches_run)
