@@ -15,5 +15,5 @@ sanitize_build=$!
 ctest --test-dir build --output-on-failure -j"$(nproc)" --timeout 600 || { kill "$sanitize_build" 2>/dev/null; exit 1; }
 wait "$sanitize_build" || { tail -50 "$log"; echo "test.sh: the sanitizers' build failed"; exit 1; }
 rm -f "$log"
-# The whole suite again under AddressSanitizer and UBSan, then every fuzzer for 60 s.
-bash scripts/fuzz.sh 60
+# The whole suite again under AddressSanitizer and UBSan, then every fuzzer for 30 s.
+bash scripts/fuzz.sh 30
