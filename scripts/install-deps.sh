@@ -6,6 +6,7 @@ packages=(
   cmake g++ make ninja-build
   libeigen3-dev liburdfdom-dev libtinyxml2-dev nlohmann-json3-dev libcli11-dev
   libsimbody-dev libmujoco-dev  # the plant engines simbody and mujoco
+  libwebsocketpp-dev libasio-dev  # the live view's WebSocket server (header-only)
   libfastrtps-dev libfastcdr-dev fastddsgen fastdds-tools
   libgtest-dev libbenchmark-dev liborocos-kdl-dev
   pybind11-dev python3-dev python3-numpy python3-matplotlib python3-pytest

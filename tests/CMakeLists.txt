@@ -73,6 +73,9 @@ subtask_test(mujoco_plant_test mujoco_plant_test.cpp)
 target_include_directories(mujoco_plant_test SYSTEM PRIVATE ${MUJOCO_INCLUDE_DIR})
 target_link_libraries(mujoco_plant_test PRIVATE subtask::runtime subtask::plant_engines ${MUJOCO_LIBRARY})
 
+subtask_test(foxglove_protocol_test foxglove_protocol_test.cpp)
+target_link_libraries(foxglove_protocol_test PRIVATE subtask::live nlohmann_json::nlohmann_json)
+
 subtask_test(simulation_test simulation_test.cpp)
 target_link_libraries(simulation_test PRIVATE subtask::runtime subtask::plant_engines)
 
