@@ -22,5 +22,6 @@ Run recover_command(CLI::App& app);
 Run plot_command(CLI::App& app);
 Run clean_shm_command(CLI::App& app);
 Run security_command(CLI::App& app);
+Run view_command(CLI::App& app);
 
 }  // namespace subtask::cli

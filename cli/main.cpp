@@ -26,6 +26,7 @@ const std::vector<Command>& commands() {
       {"run", "run the three DDS nodes as processes and record the run", run_command},
       {"set-subtask", "switch the running controller's subtask (and gains)", set_subtask_command},
       {"record", "record a run's topics to an MCAP file", record_command},
+      {"view", "serve a run live to Foxglove over its WebSocket protocol", view_command},
       {"info", "topics, counts, time span and step gaps of a recording", info_command},
       {"export", "a recording as one CSV per topic", export_command},
       {"recover", "rescue the complete chunks of a recording cut short", recover_command},

@@ -10,6 +10,7 @@
 #include <unistd.h>
 
 #include "child_processes.hpp"
+#include "live_feed.hpp"
 #include "shm_cleanup.hpp"
 #include "arguments.hpp"
 #include "subtask/dds/node.hpp"
@@ -39,6 +40,7 @@ struct RunOptions {
   std::vector<std::string> overrides;
   std::vector<std::string> local{"plant_node", "controller_node", "trajectory_node"};
   std::string plant_program;  // --plant: started in plant_node's place (a driver on the kit)
+  std::string live;           // --live ADDR:PORT: the run served to Foxglove while it runs
   bool record = true;
   bool quiet = false;
 };
@@ -89,8 +91,15 @@ struct Outcome {
   bool unstarted = false;  // it failed before the first step: the nodes did not find each other
 };
 
-// Starts the local nodes, records the run and watches it.
-Outcome supervise(const runtime::RunConfig& config, const RunOptions& o) {
+// The launcher's readers, which feed --live from their tap as well.
+dds::RecorderOptions live_readers(bool live) {
+  dds::RecorderOptions o;
+  o.tap_frames = live;
+  return o;
+}
+
+// Starts the local nodes, records the run and watches it (and serves it to `live`, if any).
+Outcome supervise(const runtime::RunConfig& config, const RunOptions& o, LiveFeed* live) {
   Outcome outcome;
   runtime::RunRecorder summary(config, o.out_dir);
   dds::StepCollector collector(config, summary);
@@ -98,7 +107,11 @@ Outcome supervise(const runtime::RunConfig& config, const RunOptions& o) {
   // every writer a send per sample (recorded runs went 1.5-1.7x faster without it).
   dds::Participant participant(config.dds, "subtask_run");
   dds::Recorder recorder(participant, {}, o.record ? o.out_dir + "/run.mcap" : "",
-                         [&](const std::string& topic, const std::vector<std::uint8_t>& cdr) { collector.offer(topic, cdr); });
+                         [&](const std::string& topic, const std::vector<std::uint8_t>& cdr, std::uint64_t time_ns) {
+                           collector.offer(topic, cdr);
+                           if (live) live->offer(topic, cdr, time_ns);
+                         },
+                         live_readers(live != nullptr));
   recorder.describe_robot(config);
 
   const auto now = [] { return dds::Clock::now(); };
@@ -262,13 +275,34 @@ int launch(RunOptions o) {
   }
   std::fprintf(stderr, "subtask run: session %s (a node started elsewhere joins with %s)\n", config.dds.session.c_str(),
                join_arguments(config, o.overrides).c_str());
+  std::optional<LiveFeed> live;
+  if (!o.live.empty()) {
+    try {
+      live.emplace(config, parse_listen_address(o.live));
+    } catch (const std::invalid_argument& e) {
+      std::fprintf(stderr, "subtask run: --live %s\n", e.what());
+      return runtime::kExitUsage;
+    } catch (const std::exception& e) {
+      std::fprintf(stderr, "subtask run: %s\n", e.what());
+      return runtime::kExitFailure;
+    }
+    std::fprintf(stderr, "subtask run: live at ws://%s:%u (Foxglove: Open connection, Foxglove WebSocket)\n",
+                 o.live.substr(0, o.live.rfind(':')).c_str(), live->server().port());
+  }
+  // A live client gets the run's last samples before the server closes (at most 3 s).
+  const auto served = [&](int code) {
+    if (live) live->server().drain(std::chrono::steady_clock::now() + std::chrono::seconds(3));
+    return code;
+  };
   dds::install_stop_handlers();
   // Nodes started elsewhere cannot be started again from here.
   const bool all_local = std::set<std::string>(o.local.begin(), o.local.end()).size() == 3;
   for (int attempt = 1;; ++attempt) {
-    const Outcome outcome = supervise(config, o);
+    const Outcome outcome = supervise(config, o, live ? &*live : nullptr);
     if (outcome.killed) clean_shared_memory(config.dds.domain);
-    if (!outcome.unstarted || !all_local || attempt == kStartAttempts || dds::stop_requested()) return outcome.code;
+    if (!outcome.unstarted || !all_local || attempt == kStartAttempts || dds::stop_requested()) {
+      return served(outcome.code);
+    }
     std::fprintf(stderr, "subtask run: the nodes did not find each other; starting them again (attempt %d of %d)\n",
                  attempt + 1, kStartAttempts);
   }
@@ -291,6 +325,12 @@ Run run_command(CLI::App& app) {
                  "docs/drivers.md)")
       ->type_name("PROGRAM");
   app.add_flag("--no-record", [o](std::int64_t) { o->record = false; }, "no run.mcap in DIR");
+  app.add_option("--live", o->live,
+                 "serve the run while it runs over Foxglove's WebSocket protocol (docs/live.md), as `subtask view` "
+                 "does, from this launcher's own readers")
+      ->type_name("ADDR:PORT")
+      ->expected(0, 1)
+      ->default_str("127.0.0.1:8765");
   app.add_flag("--quiet", o->quiet, "no progress on stderr (the 'stepping' line, and the progress line on a terminal)");
   return [o] { return launch(*o); };
 }

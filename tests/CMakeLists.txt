@@ -296,6 +296,12 @@ if(TARGET subtask_python)
     PASS_REGULAR_EXPRESSION "\"dask_points_per_s\": [0-9]")
 endif()
 
+# The live view, met by Foxglove's WebSocket protocol client (tests/live_test.sh; npm packages).
+subtask_test_domains(domain)
+add_test(NAME live_foxglove_client COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/live_test.sh ${CMAKE_BINARY_DIR}/bin
+  ${PROJECT_SOURCE_DIR} ${domain} ${CMAKE_BINARY_DIR})
+set_tests_properties(live_foxglove_client PROPERTIES TIMEOUT 600 SKIP_RETURN_CODE 77)
+
 # Recordings (tests/recording_test.sh).
 foreach(case counts_match_steps paused_recorder paused_recorder_realtime killed_recorder bad_input damaged_files foxglove_reader plot_report
     disk_full sim_matches_run)

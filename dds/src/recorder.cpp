@@ -35,7 +35,9 @@ class Recorder::Channel : public eprosima::fastdds::dds::DataReaderListener {
     eprosima::fastdds::dds::TypeSupport type(new RawType(t.type, t.max_size));
     auto* topic = owner.participant_.topic(t.topic, type);
     const auto& dds = owner.participant_.config();
-    reader_ = owner.participant_.subscriber()->create_datareader(topic, role_reader_qos(t.topic, "recorder", dds), this);
+    eprosima::fastdds::dds::DataReaderQos qos = role_reader_qos(t.topic, "recorder", dds);
+    if (owner.options_.best_effort && is_step) qos.reliability().kind = eprosima::fastdds::dds::BEST_EFFORT_RELIABILITY_QOS;
+    reader_ = owner.participant_.subscriber()->create_datareader(topic, qos, this);
     if (!reader_) throw DdsError("could not create a recorder reader on '" + t.topic + "'" + owner.participant_.refusal_hint());
   }
   ~Channel() override { owner_.participant_.subscriber()->delete_datareader(reader_); }
@@ -80,8 +82,8 @@ class Recorder::Channel : public eprosima::fastdds::dds::DataReaderListener {
 };
 
 Recorder::Recorder(Participant& participant, const std::vector<std::string>& topics, const std::string& path,
-                   Tap tap)
-    : participant_(participant), tap_(std::move(tap)),
+                   Tap tap, RecorderOptions options)
+    : participant_(participant), options_(options), tap_(std::move(tap)),
       state_type_(recording::parse_idl(msg::kIdlText).at(msg::JointStatePubSubType().getName())) {
   const auto& fields = state_type_.fields;
   const auto field = [&](const char* name) {
@@ -123,7 +125,7 @@ void Recorder::write(Channel& channel, const std::vector<std::uint8_t>& bytes, s
     } catch (const std::runtime_error&) {  // writer_->error() has it
     }
   }
-  if (tap_) tap_(channel.name, bytes);
+  if (tap_) tap_(channel.name, bytes, run_time_ns_);
   ++channel.count;
   if (!channel.is_state) return;
   std::vector<recording::IdlValue> values;
@@ -134,9 +136,11 @@ void Recorder::write(Channel& channel, const std::vector<std::uint8_t>& bytes, s
   }
   if (std::get<bool>(values[state_last_field_])) saw_last_ = true;
   const auto& q = std::get<std::vector<double>>(values[state_q_field_]);
-  if (!writer_ || !arm_ || static_cast<int>(q.size()) != arm_->model.dof) return;
+  if (!arm_ || static_cast<int>(q.size()) != arm_->model.dof) return;
   const std::vector<std::uint8_t> frames = recording::encode_frame_transforms(
       link_frames(arm_->model, arm_->tool_offset, Eigen::Map<const Eigen::VectorXd>(q.data(), arm_->model.dof), run_time_ns_));
+  if (tap_ && options_.tap_frames) tap_(kFrameTransformsTopic, frames, run_time_ns_);
+  if (!writer_) return;
   try {
     writer_->write(arm_->channel, run_time_ns_, static_cast<std::uint64_t>(std::max<std::int64_t>(source_ns, 0)),
                    frames.data(), frames.size());
@@ -158,10 +162,10 @@ bool Recorder::announce_when_matched(const runtime::RunConfig& config) {
 
 void Recorder::describe_robot(const runtime::RunConfig& config) {
   std::lock_guard<std::mutex> lock(mutex_);
-  if (!writer_) return;
-  recording::add_robot_description(*writer_, robot_description(config));
+  if (writer_) recording::add_robot_description(*writer_, robot_description(config));
   const bool states = std::any_of(channels_.begin(), channels_.end(), [](const auto& c) { return c->is_state; });
-  if (states) arm_.emplace(Arm{config.model, config.tool_offset, add_frame_transforms_channel(*writer_, config.dds)});
+  if (!states || (!writer_ && !options_.tap_frames)) return;
+  arm_.emplace(Arm{config.model, config.tool_offset, writer_ ? add_frame_transforms_channel(*writer_, config.dds) : std::uint16_t{0}});
 }
 
 void Recorder::flush() {

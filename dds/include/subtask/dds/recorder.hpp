@@ -42,18 +42,28 @@ class RecordingChannels {
   std::map<std::string, std::uint16_t> schemas_;  // type name -> schema id
 };
 
+struct RecorderOptions {
+  // The step topics' readers best effort: the recorder never holds up a writer, and what it
+  // cannot keep up with it misses (a live view, docs/live.md). Events and commands stay reliable.
+  bool best_effort = false;
+  // The tap gets each joint_state's link frames too, as topic kFrameTransformsTopic (once
+  // describe_robot() has named the arm), as a recording has them.
+  bool tap_frames = false;
+};
+
 class Recorder {
  public:
   // How often the open chunk is written out (flush()): at most this much is lost to a kill.
   static constexpr std::chrono::milliseconds kFlushPeriod{250};
 
-  // Called for each recorded sample, from the middleware's threads, one call at a time.
-  using Tap = std::function<void(const std::string& topic, const std::vector<std::uint8_t>& cdr)>;
+  // Called for each recorded sample with its log time [ns] (below), from the middleware's
+  // threads, one call at a time.
+  using Tap = std::function<void(const std::string& topic, const std::vector<std::uint8_t>& cdr, std::uint64_t log_time_ns)>;
 
   // Records `topics` (names without prefix; all project topics if empty) to `path` (none: only
   // to the tap).
   Recorder(Participant& participant, const std::vector<std::string>& topics, const std::string& path,
-           Tap tap = nullptr);
+           Tap tap = nullptr, RecorderOptions options = {});
   ~Recorder();
 
   // Announces this recorder to the run's plant (the start handshake, handshake.hpp) once every
@@ -63,7 +73,8 @@ class Recorder {
   bool announce_when_matched(const runtime::RunConfig& config);
 
   // Adds the run's arm to the file (attachment and metadata), so readers can rebuild it, and,
-  // if joint_state is recorded, its link frames for each state (link_frames()).
+  // if joint_state is recorded, its link frames for each state (link_frames()) to the file and,
+  // with RecorderOptions::tap_frames, to the tap.
   void describe_robot(const runtime::RunConfig& config);
   // Writes the open chunk to disk (call periodically).
   void flush();
@@ -91,6 +102,7 @@ class Recorder {
   void write(Channel& channel, const std::vector<std::uint8_t>& bytes, std::int64_t source_ns);
 
   Participant& participant_;
+  const RecorderOptions options_;
   mutable std::mutex mutex_;
   std::optional<recording::McapWriter> writer_;
   Tap tap_;
@@ -99,7 +111,7 @@ class Recorder {
   struct Arm {
     RobotModel model;
     Vector3 tool_offset;
-    std::uint16_t channel;  // of its link frames
+    std::uint16_t channel;  // of its link frames in the file
   };
   std::optional<Arm> arm_;  // once describe_robot()
   std::vector<std::unique_ptr<Channel>> channels_;

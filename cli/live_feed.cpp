@@ -1,0 +1,70 @@
+#include "live_feed.hpp"
+
+#include <nlohmann/json.hpp>
+#include <stdexcept>
+
+#include "subtask/dds/recorded_arm.hpp"
+#include "subtask/dds/topics.hpp"
+#include "subtask/recording/frame_transforms.hpp"
+#include "subtask_idl_text.hpp"
+
+namespace subtask::cli {
+namespace {
+
+constexpr const char* kRobotTopic = "robot_description";
+
+// The project topics are channels 0..n-1, in project_topics() order; then these two.
+constexpr std::uint32_t kFramesChannel = 1000, kRobotChannel = 1001;
+
+std::vector<live::Channel> channels(const dds::DdsConfig& dds) {
+  std::vector<live::Channel> out;
+  for (const dds::TopicInfo& t : dds::project_topics()) {
+    out.push_back({static_cast<std::uint32_t>(out.size()), dds.topic_name(t.topic), "cdr", t.type, msg::kIdlText,
+                   "omgidl"});
+  }
+  out.push_back({kFramesChannel, dds.topic_name(dds::kFrameTransformsTopic), "cdr", recording::kFrameTransformsSchema,
+                 recording::kFrameTransformsIdl, "omgidl"});
+  // As ROS 2's std_msgs/String, the form Foxglove's 3-D panel takes a URDF from a topic in.
+  out.push_back({kRobotChannel, dds.topic_name(kRobotTopic), "json", "std_msgs/msg/String",
+                 R"({"type":"object","properties":{"data":{"type":"string"}}})", "jsonschema"});
+  return out;
+}
+
+live::ServerOptions named(live::ServerOptions options, const runtime::RunConfig& config) {
+  options.name = "subtask (session '" + config.dds.session + "')";
+  return options;
+}
+
+}  // namespace
+
+LiveFeed::LiveFeed(const runtime::RunConfig& config, const live::ServerOptions& options)
+    : server_(named(options, config), channels(config.dds)) {
+  for (const dds::TopicInfo& t : dds::project_topics()) {
+    channel_of_[t.topic] = static_cast<std::uint32_t>(channel_of_.size());
+  }
+  channel_of_[dds::kFrameTransformsTopic] = kFramesChannel;
+  const std::string robot = nlohmann::json{{"data", dds::robot_description(config).urdf}}.dump();
+  server_.latch(kRobotChannel, 0, std::vector<std::uint8_t>(robot.begin(), robot.end()));
+}
+
+void LiveFeed::offer(const std::string& topic, const std::vector<std::uint8_t>& cdr, std::uint64_t log_time_ns) {
+  const auto channel = channel_of_.find(topic);
+  if (channel == channel_of_.end()) return;
+  server_.publish(channel->second, log_time_ns, cdr);
+  if (topic == dds::topic::kJointState) server_.time(log_time_ns);
+}
+
+live::ServerOptions parse_listen_address(const std::string& text) {
+  live::ServerOptions o;
+  const std::size_t colon = text.rfind(':');
+  const std::string port = colon == std::string::npos ? "" : text.substr(colon + 1);
+  if (colon == 0 || port.empty() || port.size() > 5 || port.find_first_not_of("0123456789") != std::string::npos ||
+      std::stoul(port) > 65535) {
+    throw std::invalid_argument(text + ": expected ADDR:PORT, such as 127.0.0.1:8765 (port 0: any free one)");
+  }
+  o.address = text.substr(0, colon);
+  o.port = static_cast<std::uint16_t>(std::stoul(port));
+  return o;
+}
+
+}  // namespace subtask::cli
