@@ -14,6 +14,7 @@ nav:
       - Replacing a node: replacing-a-node.md
       - Writing a driver: drivers.md
       - Recording and analysis: recording.md
+      - Watching a run live: live.md
       - Parameter sweeps: sweeps.md
       - Running across hosts: multi-host.md
       - ROS 2 and Foxglove: ros2-foxglove.md

@@ -302,6 +302,13 @@ add_test(NAME live_foxglove_client COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/live
   ${PROJECT_SOURCE_DIR} ${domain} ${CMAKE_BINARY_DIR})
 set_tests_properties(live_foxglove_client PROPERTIES TIMEOUT 600 SKIP_RETURN_CODE 77)
 
+# The live view's bench (bench/live_bench.py, docs/live.md) runs, briefly, and prints its one JSON
+# line; its figures are measured by hand.
+subtask_test_domains(domain)
+add_test(NAME live_bench_runs COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/bench/live_bench.py ${CMAKE_BINARY_DIR}
+  --rounds 1 --duration 0.5 --domain ${domain})
+set_tests_properties(live_bench_runs PROPERTIES TIMEOUT 600 PASS_REGULAR_EXPRESSION "\"live_over_without_median\": [0-9]")
+
 # Recordings (tests/recording_test.sh).
 foreach(case counts_match_steps paused_recorder paused_recorder_realtime killed_recorder bad_input damaged_files foxglove_reader plot_report
     disk_full sim_matches_run)

@@ -2,9 +2,10 @@
 // (@foxglove/ws-protocol) subscribes to every channel it advertises and decodes every message
 // with Foxglove's OMG IDL deserializer (CDR channels) or JSON.parse; on the server's close it
 // writes what it got as JSON (per topic: count and the decoded messages of joint_state, the link
-// frames' count, the robot description, the Time frames). `hostile` sends what a server must
+// frames' count, the robot description, the Time frames). `count` only counts each topic's
+// messages (the server's cost without the decoding's); `hostile` sends what a server must
 // refuse and reports its answers. (A stalled client is a normal one stopped with SIGSTOP.)
-//   usage: node live_client.mjs URL OUT.json [normal|hostile]
+//   usage: node live_client.mjs URL OUT.json [normal|count|hostile]
 //   (touches OUT.json.ready once subscribed)
 import wsProtocol from "@foxglove/ws-protocol"; // CommonJS: no named exports
 import { parseIDL } from "@foxglove/omgidl-parser";
@@ -49,6 +50,7 @@ client.on("advertise", (advertised) => {
 client.on("message", ({ subscriptionId, timestamp, data }) => {
   const { channel, decode } = channels.get(subscriptionId);
   got.topics[channel.topic]++;
+  if (mode === "count") return;
   const message = decode(data);
   if (channel.topic.endsWith("joint_state")) {
     got.states.push({ k: Number(message.k), t: message.t, q: Array.from(message.q), time_ns: timestamp.toString() });
