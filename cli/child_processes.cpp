@@ -55,6 +55,18 @@ bool ChildProcesses::all_exited() const {
   return true;
 }
 
+std::string ChildProcesses::running() const {
+  std::vector<std::string> names;
+  for (const Child& c : children_) {
+    if (!c.exited) names.push_back(c.name);
+  }
+  std::string text;
+  for (std::size_t i = 0; i < names.size(); ++i) {
+    text += (i == 0 ? "" : i + 1 == names.size() ? " and " : ", ") + names[i];
+  }
+  return text;
+}
+
 bool ChildProcesses::wait_all(double timeout_s) {
   const auto deadline = std::chrono::steady_clock::now() + std::chrono::duration<double>(timeout_s);
   for (;;) {
@@ -71,8 +83,10 @@ bool ChildProcesses::stop_all(double grace_s, const std::string& last, double la
     const auto chosen = [&](const Child& c) { return !c.exited && (c.name == last) == stopping_last; };
     const double grace = stopping_last ? last_grace_s : grace_s;
     reap();
-    for (const Child& c : children_) {
-      if (chosen(c)) kill(c.pid, SIGTERM);
+    for (Child& c : children_) {
+      if (!chosen(c)) continue;
+      kill(c.pid, SIGTERM);
+      c.stopped = true;
     }
     const auto deadline = std::chrono::steady_clock::now() + std::chrono::duration<double>(grace);
     while (std::any_of(children_.begin(), children_.end(), chosen) && std::chrono::steady_clock::now() < deadline) {

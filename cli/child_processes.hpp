@@ -17,6 +17,7 @@ class ChildProcesses {
     bool exited = false;
     int code = 0;    // exit code, when it exited normally
     int signal = 0;  // the signal that ended it, or 0
+    bool stopped = false;  // stop_all() signalled it: its end is the launcher's doing
 
     bool failed() const { return exited && (signal != 0 || code != 0); }
     std::string describe() const;  // "plant_node exited with code 1", "... was killed by SIGKILL"
@@ -32,6 +33,8 @@ class ChildProcesses {
   // Reaps exited children without blocking; the first that failed, if any.
   std::optional<Child> reap();
   bool all_exited() const;
+  // "controller_node and trajectory_node": the children still running, or "" if none.
+  std::string running() const;
   // Waits up to timeout_s for every child to exit; false if some still run.
   bool wait_all(double timeout_s);
   // SIGTERM to all still running, SIGKILL to those alive after grace_s; true if any was killed.

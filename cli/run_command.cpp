@@ -215,11 +215,22 @@ Outcome supervise(const runtime::RunConfig& config, const RunOptions& o, LiveFee
   }
   const double wall = std::chrono::duration<double>(now() - first_step).count();
   progress.end();
-  if (!nodes.wait_all(config.dds.peer_timeout + kStartupGrace)) return fail("the nodes did not exit after the run");
+  // Every node's end waits up to dds.peer_timeout for its last samples' acknowledgements. One
+  // still running after that is stopped and named; a run that ended in the safe state still
+  // reports that first (exit 3), as the arm's state is what the run's outcome is about.
+  const double exit_wait = config.dds.peer_timeout + kStartupGrace;
+  std::string lingering;
+  if (!nodes.wait_all(exit_wait)) {
+    char within[48];
+    std::snprintf(within, sizeof within, " within %g s of the run's end", exit_wait);
+    lingering = nodes.running() + " did not exit" + within;
+    outcome.killed |= nodes.stop_all(config.dds.peer_timeout + kStopGrace);
+  }
   nodes.reap();
   const runtime::SafetyReport& safety = collector.safety();
+  if (!lingering.empty() && safety.ok()) return fail(lingering);
   for (const auto& c : nodes.children()) {
-    if (!failed && c.failed() && !(c.code == dds::kExitUnsafe && !safety.ok())) failed = c;
+    if (!failed && c.failed() && !c.stopped && !(c.code == dds::kExitUnsafe && !safety.ok())) failed = c;
   }
   if (failed && safety.ok()) return fail(failed->describe());
   recorder.finish(dds::peer_deadline(config.dds));
@@ -228,8 +239,8 @@ Outcome supervise(const runtime::RunConfig& config, const RunOptions& o, LiveFee
   if (config.mode == dds::Mode::realtime) extra["realtime"] = collector.realtime_summary();
   std::cout << summary.finish(wall, safety, extra).dump(2) << "\n";
   if (safety.ok()) return ending(0);
-  std::fprintf(stderr, "subtask run: %s%s\n", safety.describe().c_str(),
-               failed ? ("; " + failed->describe()).c_str() : "");
+  std::fprintf(stderr, "subtask run: %s%s%s\n", safety.describe().c_str(),
+               failed ? ("; " + failed->describe()).c_str() : "", lingering.empty() ? "" : ("; " + lingering).c_str());
   return ending(dds::kExitUnsafe);
 }
 

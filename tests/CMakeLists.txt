@@ -247,7 +247,7 @@ set_target_properties(ros2_subscriber PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAK
 # The DDS system, process by process (tests/dds_test.sh, a function case_NAME per case).
 foreach(case lockstep_matches_in_process transports_agree realtime watchdog_lockstep subtask_switch two_hosts
     nodes_by_hand concurrent_runs commands_in_order plant_memory_flat handshake start_race watchdog_realtime
-    watchdog_by_hand secure ros2_wire start_again udp_arm thread_priority plant_model)
+    watchdog_by_hand secure ros2_wire start_again udp_arm thread_priority plant_model lingering_node)
   subtask_test_domains(domain)
   add_test(NAME dds_${case} COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/dds_test.sh ${case}
     ${CMAKE_BINARY_DIR}/bin ${PROJECT_SOURCE_DIR} ${domain})

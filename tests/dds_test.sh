@@ -81,6 +81,21 @@ case_plant_model() {
   pass
 }
 
+case_lingering_node() {
+  # A node that does not exit once the run is over (here a plant driver that stays on, asleep):
+  # the launcher stops it after dds.peer_timeout + 5 s, names it, and fails; nothing is left.
+  printf '#!/bin/sh\necho $$ >"%s/plant.pid"\n"%s/plant_node" "$@"\nexec sleep 600\n' "$tmp" "$bin" >"$tmp/lingering_plant"
+  chmod +x "$tmp/lingering_plant"
+  timeout 120 "$bin/subtask" run "$src/configs/paper_sim1.json" --set duration=0.2 --set dds.peer_timeout=2 \
+    --plant "$tmp/lingering_plant" "${dds[@]}" >"$tmp/run.json" 2>"$tmp/run.err"
+  code=$?
+  [ "$code" -eq 1 ] || fail "exit $code, expected 1: $(cat "$tmp/run.err")"
+  grep -q "subtask run: plant_node did not exit within 7 s of the run's end" "$tmp/run.err" \
+    || fail "the lingering node is not named: $(cat "$tmp/run.err")"
+  exited "$(cat "$tmp/plant.pid")" || fail "the lingering plant is left behind"
+  pass
+}
+
 case_transports_agree() {
   # The same lockstep run over shared memory and over UDP on loopback.
   cfg=$src/configs/paper_sim3.json
