@@ -12,18 +12,31 @@ namespace subtask::cli {
 namespace {
 
 constexpr const char* kRobotTopic = "robot_description";
-
-// The project topics are channels 0..n-1, in project_topics() order; then these two.
 constexpr std::uint32_t kFramesChannel = 1000, kRobotChannel = 1001;
 
-std::vector<live::Channel> channels(const dds::DdsConfig& dds) {
-  std::vector<live::Channel> out;
+// The topics a recorder's tap feeds (their unprefixed names) and their channels: the project
+// topics are channels 0..n-1 in project_topics() order, then the link frames.
+std::map<std::string, std::uint32_t> fed_channels() {
+  std::map<std::string, std::uint32_t> out;
   for (const dds::TopicInfo& t : dds::project_topics()) {
-    out.push_back({static_cast<std::uint32_t>(out.size()), dds.topic_name(t.topic), "cdr", t.type, msg::kIdlText,
-                   "omgidl"});
+    const auto id = static_cast<std::uint32_t>(out.size());
+    out[t.topic] = id;
   }
-  out.push_back({kFramesChannel, dds.topic_name(dds::kFrameTransformsTopic), "cdr", recording::kFrameTransformsSchema,
-                 recording::kFrameTransformsIdl, "omgidl"});
+  out[dds::kFrameTransformsTopic] = kFramesChannel;
+  return out;
+}
+
+// The channels of `fed`, named as on the wire, and the URDF's.
+std::vector<live::Channel> channels(const dds::DdsConfig& dds, const std::map<std::string, std::uint32_t>& fed) {
+  std::vector<live::Channel> out;
+  for (const auto& [topic, id] : fed) {
+    if (topic == dds::kFrameTransformsTopic) {
+      out.push_back({id, dds.topic_name(topic), "cdr", recording::kFrameTransformsSchema, recording::kFrameTransformsIdl,
+                     "omgidl"});
+    } else {
+      out.push_back({id, dds.topic_name(topic), "cdr", dds::find_topic(topic).type, msg::kIdlText, "omgidl"});
+    }
+  }
   // As ROS 2's std_msgs/String, the form Foxglove's 3-D panel takes a URDF from a topic in.
   out.push_back({kRobotChannel, dds.topic_name(kRobotTopic), "json", "std_msgs/msg/String",
                  R"({"type":"object","properties":{"data":{"type":"string"}}})", "jsonschema"});
@@ -38,11 +51,7 @@ live::ServerOptions named(live::ServerOptions options, const runtime::RunConfig&
 }  // namespace
 
 LiveFeed::LiveFeed(const runtime::RunConfig& config, const live::ServerOptions& options)
-    : server_(named(options, config), channels(config.dds)) {
-  for (const dds::TopicInfo& t : dds::project_topics()) {
-    channel_of_[t.topic] = static_cast<std::uint32_t>(channel_of_.size());
-  }
-  channel_of_[dds::kFrameTransformsTopic] = kFramesChannel;
+    : channel_of_(fed_channels()), server_(named(options, config), channels(config.dds, channel_of_)) {
   const std::string robot = nlohmann::json{{"data", dds::robot_description(config).urdf}}.dump();
   server_.latch(kRobotChannel, 0, std::vector<std::uint8_t>(robot.begin(), robot.end()));
 }

@@ -24,7 +24,7 @@ class LiveFeed {
   live::WebSocketServer& server() { return server_; }
 
  private:
-  std::map<std::string, std::uint32_t> channel_of_;  // topic (unprefixed) -> channel id
+  const std::map<std::string, std::uint32_t> channel_of_;  // topic (unprefixed) -> channel id; before server_
   live::WebSocketServer server_;
 };
 
