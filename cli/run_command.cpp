@@ -91,13 +91,6 @@ struct Outcome {
   bool unstarted = false;  // it failed before the first step: the nodes did not find each other
 };
 
-// The launcher's readers, which feed --live from their tap as well.
-dds::RecorderOptions live_readers(bool live) {
-  dds::RecorderOptions o;
-  o.tap_frames = live;
-  return o;
-}
-
 // Starts the local nodes, records the run and watches it (and serves it to `live`, if any).
 Outcome supervise(const runtime::RunConfig& config, const RunOptions& o, LiveFeed* live) {
   Outcome outcome;
@@ -106,12 +99,14 @@ Outcome supervise(const runtime::RunConfig& config, const RunOptions& o, LiveFee
   // One set of readers for the collector and the MCAP file: a second reader process costs
   // every writer a send per sample (recorded runs went 1.5-1.7x faster without it).
   dds::Participant participant(config.dds, "subtask_run");
+  dds::RecorderOptions readers;  // which feed --live from their tap as well
+  readers.tap_frames = live != nullptr;
   dds::Recorder recorder(participant, {}, o.record ? o.out_dir + "/run.mcap" : "",
                          [&](const std::string& topic, const std::vector<std::uint8_t>& cdr, std::uint64_t time_ns) {
                            collector.offer(topic, cdr);
                            if (live) live->offer(topic, cdr, time_ns);
                          },
-                         live_readers(live != nullptr));
+                         readers);
   recorder.describe_robot(config);
 
   const auto now = [] { return dds::Clock::now(); };

@@ -32,13 +32,6 @@ struct ViewOptions {
   bool until_end = false, as_recorder = false;
 };
 
-dds::RecorderOptions viewer_readers() {
-  dds::RecorderOptions o;
-  o.best_effort = true;
-  o.tap_frames = true;
-  return o;
-}
-
 int view(const ViewOptions& o) {
   runtime::RunConfig config;
   live::ServerOptions listen;
@@ -54,12 +47,14 @@ int view(const ViewOptions& o) {
   try {
     LiveFeed feed(config, listen);
     dds::Participant participant(config.dds, "subtask_view");
+    dds::RecorderOptions options;  // a view never holds up the run's writers (docs/live.md)
+    options.best_effort = options.tap_frames = true;
     dds::Recorder readers(
         participant, {}, "",
         [&](const std::string& topic, const std::vector<std::uint8_t>& cdr, std::uint64_t time_ns) {
           feed.offer(topic, cdr, time_ns);
         },
-        viewer_readers());
+        options);
     readers.describe_robot(config);
     std::fprintf(stderr, "subtask view: ws://%s:%u (session '%s')\n", listen.address.c_str(), feed.server().port(),
                  config.dds.session.c_str());
