@@ -12,12 +12,11 @@ rate is the run's steps over its summary's wall time; the figure is the median o
 ratios (goal: within 5 %). --client count: a client that only counts the messages, so that the
 figure is the server's cost alone, without the decoding's on the same cores. Runs in DDS domain 91 (--domain) with topics of its own (loopback profile), the
 server on a free port of 127.0.0.1. Needs Node.js and the npm packages of tests/foxglove
-(installed into BUILD_DIR/foxglove-live-bench).
+(installed into BUILD_DIR/foxglove, as the tests do).
 """
 import argparse
 import json
 import os
-import shutil
 import statistics
 import subprocess
 import sys
@@ -30,14 +29,10 @@ PREFIX = f"bench_live_{os.getpid()}/"  # topics of its own: two benches on one h
 
 
 def client_folder(build):
-    js = os.path.join(build, "foxglove-live-bench")
-    os.makedirs(js, exist_ok=True)
-    for f in ("package.json", "package-lock.json", "live_client.mjs"):
-        shutil.copy(os.path.join(ROOT, "tests", "foxglove", f), js)
-    if not os.path.isdir(os.path.join(js, "node_modules", "@foxglove", "ws-protocol")):
-        subprocess.run(["npm", "ci", "--no-audit", "--no-fund", "--loglevel=error"], cwd=js, check=True,
-                       capture_output=True, timeout=600)
-    return js
+    """The tests' install of tests/foxglove's packages (tests/common.sh), shared with them."""
+    subprocess.run(["bash", "-c", '. "$0/tests/common.sh" && foxglove_packages "$1" "$0"', ROOT, build], check=True,
+                   stdout=subprocess.DEVNULL, timeout=900)
+    return os.path.join(build, "foxglove")
 
 
 def summary_session(err_path):

@@ -31,3 +31,20 @@ wait_until() {
 larger_than() { [ "$(stat -c %s "$1" 2>/dev/null || echo 0)" -gt "$2" ]; }
 # exited PID: whether the process has ended.
 exited() { ! kill -0 "$1" 2>/dev/null; }
+
+# foxglove_packages BUILD SRC: tests/foxglove (its lockfile's npm packages, from the registry,
+# and its scripts) installed in BUILD/foxglove once for all the tests that use it, under a lock
+# (they may start at once); the folder in $js. Fails the test if npm ci does.
+foxglove_packages() {
+  js=$1/foxglove
+  mkdir -p "$js"
+  (
+    flock 9
+    want=$(cat "$2/tests/foxglove/package-lock.json" "$2"/tests/foxglove/*.mjs | sha256sum)
+    [ "$(cat "$js/.installed" 2>/dev/null)" = "$want" ] && exit 0
+    rm -f "$js/.installed"
+    cp "$2"/tests/foxglove/package.json "$2"/tests/foxglove/package-lock.json "$2"/tests/foxglove/*.mjs "$js/"
+    (cd "$js" && timeout 600 npm ci --no-audit --no-fund --loglevel=error >/dev/null) || exit 1
+    echo "$want" >"$js/.installed"
+  ) 9>"$js.lock" || fail "npm ci of tests/foxglove's packages into $js failed"
+}

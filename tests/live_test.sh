@@ -14,12 +14,9 @@ src=$2
 domain=$3
 build=$4
 . "$(dirname "$0")/common.sh"
-js=$build/foxglove-live  # not recording_test's folder: the two may run npm ci at once
+js=$build/foxglove
 if [ -z "${SUBTASK_LIVE_TEST_NAMESPACED:-}" ]; then
-  # The npm packages first, from the registry (the namespaces have no network).
-  mkdir -p "$js"
-  cp "$src/tests/foxglove/package.json" "$src/tests/foxglove/package-lock.json" "$src/tests/foxglove/live_client.mjs" "$js/"
-  (cd "$js" && timeout 600 npm ci --no-audit --no-fund --loglevel=error >/dev/null) || fail "npm ci (@foxglove/ws-protocol, ws)"
+  foxglove_packages "$build" "$src"  # first: the namespaces have no network
   if ! unshare -rnm true 2>/dev/null; then
     [ "${CI:-}" = "true" ] && fail "CI needs user, network and mount namespaces (unshare -rnm failed)"
     echo "SKIP: no user, network and mount namespaces here"

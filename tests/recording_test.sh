@@ -302,10 +302,7 @@ case_foxglove_reader() {
   # it carries is the URDF byte for byte.
   timeout 300 "$bin/subtask" run "$cfg" --set duration=1 --out "$tmp/run" "${dds[@]}" >/dev/null 2>&1 || fail "run"
   "$bin/subtask" export "$tmp/run/run.mcap" --csv "$tmp/csv" || fail "export"
-  js=$build/foxglove-check
-  mkdir -p "$js"
-  cp "$src/tests/foxglove/package.json" "$src/tests/foxglove/package-lock.json" "$src/tests/foxglove/check_recording.mjs" "$js/"
-  (cd "$js" && timeout 600 npm ci --no-audit --no-fund --loglevel=error >/dev/null) || fail "npm ci (@mcap/core, @foxglove/omgidl-*)"
+  foxglove_packages "$build" "$src"
   node "$js/check_recording.mjs" "$tmp/run/run.mcap" "$tmp/csv" "$src/robots/lwa4d.urdf" || fail "the Foxglove reader disagrees"
   pass
 }
