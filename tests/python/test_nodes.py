@@ -88,18 +88,20 @@ def test_the_python_controller_takes_commands_and_a_law_without_command_refuses_
                                set_args(overrides), stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
         node = subprocess.Popen([sys.executable] + command + [config(1), "--session", name] +
                                 set_args({**overrides, "dds.recorders": 1}), stderr=subprocess.PIPE, text=True)
+        switch = subprocess.Popen([CLI, "set-subtask", "min_motion", "--at-step", "2000", "--config", config(1),
+                                   "--session", name] + set_args(overrides), stdout=subprocess.PIPE,
+                                  stderr=subprocess.PIPE, text=True)
         try:
-            switch = subprocess.run([CLI, "set-subtask", "min_motion", "--at-step", "2000", "--config", config(1),
-                                     "--session", name] + set_args(overrides), capture_output=True, text=True,
-                                    timeout=DEADLINE)
             _, node_err = node.communicate(timeout=DEADLINE)
             out, err = run.communicate(timeout=DEADLINE)
+            # A refused command is never applied: set-subtask would wait for the run's silence.
+            said = switch.communicate(timeout=DEADLINE) if said_by_set else None
         finally:
-            run.kill()
-            node.kill()
+            for process in (run, node, switch):
+                process.kill()
         assert node.returncode == 0 and run.returncode == 0, f"{node_err}\n{err}"
         if said_by_set:
-            assert switch.returncode == 0 and said_by_set in switch.stdout + switch.stderr, switch
+            assert switch.returncode == 0 and said_by_set in said[0] + said[1], said
         else:
             assert "refused command" in node_err and "this controller's law takes no commands" in node_err, node_err
 
@@ -259,11 +261,12 @@ with subtask.Participant(args.config, session=args.session, set=args.set) as p:
 def test_a_plant_that_hears_no_torque_is_named_by_the_controller(dds):
     """The plant sends state 5 again and again (the lockstep's repair) because torque 5 never
     reaches it: the controller answers every repeat and, after dds.peer_timeout without a newer
-    state (10 s), exits 1 saying so, rather than that the plant sent nothing."""
-    code, _, err, node = run_with(["-c", DEAF_PLANT, "--config"], config(1), "controller_node,trajectory_node", dds, "deaf")
+    state (3 s here), exits 1 saying so, rather than that the plant sent nothing."""
+    code, _, err, node = run_with(["-c", DEAF_PLANT, "--config"], config(1), "controller_node,trajectory_node",
+                                  {**dds, "dds.peer_timeout": 3}, "deaf")
     assert node.returncode == 0, said(node, err)
     assert code != 0, err
-    said = re.search(r"plant_node sent joint_state 5 (\d+) times more and no newer one within 10\.0+ s: "
+    said = re.search(r"plant_node sent joint_state 5 (\d+) times more and no newer one within 3\.0+ s: "
                      r"joint_torque 5 does not reach it", err)
     assert said and int(said.group(1)) >= 10, err
 
