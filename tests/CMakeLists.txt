@@ -27,10 +27,12 @@ function(subtask_test_domains var)
   set(${var} ${first} PARENT_SCOPE)
 endfunction()
 
-# One executable per layer; `ctest` runs them all.
+# One executable per layer; `ctest` runs them all. At -O1 in an optimised build: the tests spend
+# their time in the libraries, which keep the build type's flags, and build a quarter faster.
 function(subtask_test name)
   add_executable(${name} ${ARGN})
   target_link_libraries(${name} PRIVATE GTest::gtest_main subtask_warnings)
+  target_compile_options(${name} PRIVATE $<$<CONFIG:Release>:-O1>)
   target_compile_definitions(${name} PRIVATE SUBTASK_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
     $<$<BOOL:${SUBTASK_SANITIZE}>:SUBTASK_TEST_SANITIZED>)
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)
@@ -320,10 +322,15 @@ endforeach()
 
 # The Python front end (tests/python, pytest), where the module is built: one test per file.
 if(TARGET subtask_python)
+  # Under the sanitizers the Python sweep runs on threads only: its Dask cases add no C++ of
+  # ours (the bindings are the threads' too) and Dask's worker processes are slow there.
+  if(SUBTASK_SANITIZE)
+    set(python_sweep_selection -k test_threads_equal_the_cli)
+  endif()
   foreach(part core runs nodes docs sweep)
     subtask_test_domains(python_domain)
     add_test(NAME python_${part} COMMAND ${SUBTASK_PYTHON} -m pytest -q -p no:cacheprovider
-      ${CMAKE_CURRENT_SOURCE_DIR}/python/test_${part}.py)
+      ${CMAKE_CURRENT_SOURCE_DIR}/python/test_${part}.py ${python_${part}_selection})
     set_tests_properties(python_${part} PROPERTIES TIMEOUT 900 ENVIRONMENT
       "PYTHONPATH=${CMAKE_BINARY_DIR}/python;SUBTASK_SOURCE_DIR=${PROJECT_SOURCE_DIR};SUBTASK_BIN_DIR=${CMAKE_BINARY_DIR}/bin;SUBTASK_TEST_DDS_DOMAIN=${python_domain};${preload}")
   endforeach()
