@@ -267,7 +267,8 @@ set_tests_properties(dds_start_race PROPERTIES ENVIRONMENT SUBTASK_TEST_SPARE_DO
 set_tests_properties(dds_thread_priority PROPERTIES RUN_SERIAL TRUE)
 if(SUBTASK_SANITIZE)  # AddressSanitizer holds freed memory in quarantine: resident size tells nothing
   set_tests_properties(dds_plant_memory_flat PROPERTIES DISABLED TRUE)
-  set_tests_properties(dds_lockstep_matches_in_process PROPERTIES ENVIRONMENT SUBTASK_TEST_SANITIZED=1)
+  set_tests_properties(dds_lockstep_matches_in_process dds_watchdog_realtime PROPERTIES ENVIRONMENT
+    SUBTASK_TEST_SANITIZED=1)
 endif()
 
 # The realtime bench (bench/realtime_bench.py) runs, briefly, and prints its one JSON line: on
@@ -323,9 +324,12 @@ endforeach()
 # The Python front end (tests/python, pytest), where the module is built: one test per file.
 if(TARGET subtask_python)
   # Under the sanitizers the Python sweep runs on threads only: its Dask cases add no C++ of
-  # ours (the bindings are the threads' too) and Dask's worker processes are slow there.
+  # ours (the bindings are the threads' too) and Dask's worker processes are slow there. The
+  # Python nodes' whole runs for bit-identity are the Release suite's: their kits' code runs
+  # under the sanitizers in the shorter cases.
   if(SUBTASK_SANITIZE)
     set(python_sweep_selection -k test_threads_equal_the_cli)
+    set(python_nodes_selection -k "not gives_the_cpp_bits and not replaces_the_cpp_one")
   endif()
   foreach(part core runs nodes docs sweep)
     subtask_test_domains(python_domain)

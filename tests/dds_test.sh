@@ -158,6 +158,11 @@ case_watchdog() {
       # Lockstep: a pause only pauses the run, and a kill ends it, on either profile.
       [ "$how/$mode" = STOP@udp/lockstep ] || [ "$how/$mode" = KILL/lockstep ] && continue
       [ "$victim/$how" = plant_node/KILL ] && continue  # the launcher's readers: see below
+      # Under the sanitizers, which look for memory errors in the nodes' ends rather than for
+      # the transports' timing, a realtime controller or trajectory is killed over shared memory
+      # and paused over UDP only.
+      [ -n "${SUBTASK_TEST_SANITIZED:-}" ] && [ "$mode" = realtime ] && [ "$victim" != plant_node ] \
+        && { [ "$how" = KILL@udp ] || [ "$how" = STOP ]; } && continue
       out=$tmp/$victim-$how
       duration=3
       [ "$sig/$mode" = KILL/lockstep ] && duration=600  # killed long before its end
