@@ -95,13 +95,13 @@ def test_the_python_controller_takes_commands_and_a_law_without_command_refuses_
             _, node_err = node.communicate(timeout=DEADLINE)
             out, err = run.communicate(timeout=DEADLINE)
             # A refused command is never applied: set-subtask would wait for the run's silence.
-            said = switch.communicate(timeout=DEADLINE) if said_by_set else None
+            answer = switch.communicate(timeout=DEADLINE) if said_by_set else None
         finally:
             for process in (run, node, switch):
                 process.kill()
         assert node.returncode == 0 and run.returncode == 0, f"{node_err}\n{err}"
         if said_by_set:
-            assert switch.returncode == 0 and said_by_set in said[0] + said[1], said
+            assert switch.returncode == 0 and said_by_set in answer[0] + answer[1], answer
         else:
             assert "refused command" in node_err and "this controller's law takes no commands" in node_err, node_err
 
