@@ -98,6 +98,22 @@ WebSocketServer::WebSocketServer(const ServerOptions& options, std::vector<Chann
     c->select_subprotocol(kSubprotocol);
     return true;
   });
+  s.server.set_http_handler([&s](Handle h) {
+    Server::connection_ptr c = s.server.get_con_from_hdl(h);
+    std::string path = c->get_resource().substr(0, c->get_resource().find('?'));
+    if (path == "/") path = "/index.html";
+    const auto file = std::find_if(s.options.files.begin(), s.options.files.end(),
+                                   [&path](const StaticFile& f) { return f.path == path; });
+    if (c->get_request().get_method() != "GET" || file == s.options.files.end()) {
+      c->set_status(websocketpp::http::status_code::not_found);
+      c->set_body("not found\n");
+      return;
+    }
+    c->set_status(websocketpp::http::status_code::ok);
+    c->append_header("Content-Type", file->content_type);
+    c->append_header("Cache-Control", "no-cache");
+    c->set_body(std::string(file->body));
+  });
   s.server.set_open_handler([&s](Handle h) {
     s.clients.emplace(h, ClientSubscriptions(s.channel_ids));
     s.client_count = s.clients.size();

@@ -2,7 +2,8 @@
 // clients connect, get Server Info and the channels, subscribe, and get each published message
 // of their channels. Publishing never waits: a message is handed to the server's thread, and a
 // client with more than `client_buffer_bytes` not yet sent loses it, for itself alone, so a
-// slow or stalled client costs nothing but its own frames. docs/live.md.
+// slow or stalled client costs nothing but its own frames. The same port answers plain HTTP
+// with ServerOptions::files (the built-in page). docs/live.md.
 #pragma once
 
 #include <chrono>
@@ -10,17 +11,26 @@
 #include <cstdint>
 #include <memory>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "subtask/live/foxglove_protocol.hpp"
 
 namespace subtask::live {
 
+// A file served over plain HTTP on the server's port (the built-in page): GET `path`.
+struct StaticFile {
+  std::string path;          // "/index.html"; "/" serves "/index.html"
+  std::string content_type;  // "text/html; charset=utf-8"
+  std::string_view body;     // must outlive the server (the page is built into the program)
+};
+
 struct ServerOptions {
   std::string address = "127.0.0.1";  // an IP address to listen on; 0.0.0.0 for every interface
   std::uint16_t port = 8765;          // 0: any free port (port() says which)
   std::string name = "subtask";       // Server Info's name
   std::size_t client_buffer_bytes = 8u << 20;  // a client's unsent frames before it loses new ones
+  std::vector<StaticFile> files;  // answered to HTTP GET; anything else is 404
 };
 
 struct ServerStats {
