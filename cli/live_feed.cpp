@@ -6,6 +6,7 @@
 #include "subtask/dds/recorded_arm.hpp"
 #include "subtask/dds/topics.hpp"
 #include "subtask/recording/frame_transforms.hpp"
+#include "subtask/web/page.hpp"
 #include "subtask_idl_text.hpp"
 
 namespace subtask::cli {
@@ -43,15 +44,17 @@ std::vector<live::Channel> channels(const dds::DdsConfig& dds, const std::map<st
   return out;
 }
 
-live::ServerOptions named(live::ServerOptions options, const runtime::RunConfig& config) {
+// Named after the session, with the built-in page.
+live::ServerOptions served(live::ServerOptions options, const runtime::RunConfig& config) {
   options.name = "subtask (session '" + config.dds.session + "')";
+  options.files = web::page_files();
   return options;
 }
 
 }  // namespace
 
 LiveFeed::LiveFeed(const runtime::RunConfig& config, const live::ServerOptions& options)
-    : channel_of_(fed_channels()), server_(named(options, config), channels(config.dds, channel_of_)) {
+    : channel_of_(fed_channels()), server_(served(options, config), channels(config.dds, channel_of_)) {
   const std::string robot = nlohmann::json{{"data", dds::robot_description(config).urdf}}.dump();
   server_.latch(kRobotChannel, 0, std::vector<std::uint8_t>(robot.begin(), robot.end()));
 }

@@ -1,6 +1,7 @@
 // A session's samples served live (docs/live.md): a Foxglove WebSocket server with a channel per
 // project topic (the recording's schema and encoding), the link frames as
-// foxglove.FrameTransforms, the URDF latched on robot_description, and the simulated time.
+// foxglove.FrameTransforms, the URDF latched on robot_description, and the simulated time;
+// its port also serves the built-in page (web/).
 // `subtask view` feeds it from readers of its own, `subtask run --live` from its recorder's.
 #pragma once
 

@@ -1,6 +1,9 @@
 #!/usr/bin/env bash
-# Installs the Debian 12 packages the project builds, tests and runs with (as root, or via sudo).
+# Installs the Debian 12 packages the project builds, tests and runs with (as root, or via sudo),
+# and the npm packages the live view's page is bundled from (web/package-lock.json, into
+# web/node_modules: the build itself fetches nothing).
 set -euo pipefail
+cd "$(dirname "$0")/.."
 
 packages=(
   cmake g++ make ninja-build
@@ -19,9 +22,10 @@ packages=(
   iproute2 procps    # the tests: network namespaces, pgrep
   rt-tests           # bench/realtime_bench.py: cyclictest, the kernel's own wake-up latency
   mkdocs             # the documentation site (mkdocs.yml; the test docs_site)
+  chromium           # the test live_page_chromium: the live view's page, headless
 )
-# The recording test reads MCAP files with npm packages; take Debian's Node.js only where no
-# node/npm is installed (another distribution's nodejs would conflict with Debian's npm).
+# The page's bundle and the tests that read MCAP files use npm packages; take Debian's Node.js
+# only where no node/npm is installed (another distribution's nodejs would conflict with Debian's npm).
 command -v npm >/dev/null 2>&1 || packages+=(nodejs npm)
 
 missing=()
@@ -30,11 +34,17 @@ for p in "${packages[@]}"; do
 done
 if [ ${#missing[@]} -eq 0 ]; then
   echo "install-deps: all ${#packages[@]} packages present"
-  exit 0
+else
+  sudo=""
+  [ "$(id -u)" -eq 0 ] || sudo="sudo"
+  echo "install-deps: installing ${missing[*]}"
+  $sudo apt-get update -qq
+  DEBIAN_FRONTEND=noninteractive $sudo apt-get install -y -qq --no-install-recommends "${missing[@]}"
 fi
 
-sudo=""
-[ "$(id -u)" -eq 0 ] || sudo="sudo"
-echo "install-deps: installing ${missing[*]}"
-$sudo apt-get update -qq
-DEBIAN_FRONTEND=noninteractive $sudo apt-get install -y -qq --no-install-recommends "${missing[@]}"
+# The page's packages, again only when its lockfile changed (the stamp is a copy of it).
+if ! cmp -s web/package-lock.json web/node_modules/.installed-lock; then
+  echo "install-deps: npm ci in web/"
+  (cd web && timeout 600 npm ci --no-audit --no-fund --loglevel=error >/dev/null)
+  cp web/package-lock.json web/node_modules/.installed-lock
+fi

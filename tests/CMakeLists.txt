@@ -78,6 +78,9 @@ target_link_libraries(mujoco_plant_test PRIVATE subtask::runtime subtask::plant_
 subtask_test(foxglove_protocol_test foxglove_protocol_test.cpp)
 target_link_libraries(foxglove_protocol_test PRIVATE subtask::live nlohmann_json::nlohmann_json)
 
+subtask_test(page_serving_test page_serving_test.cpp)
+target_link_libraries(page_serving_test PRIVATE subtask::web)
+
 subtask_test(simulation_test simulation_test.cpp)
 target_link_libraries(simulation_test PRIVATE subtask::runtime subtask::plant_engines)
 
