@@ -30,8 +30,9 @@ export UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1
 # under the sanitizers (the null-space law, the paper's claims and the engines' agreement over
 # whole runs, of which the digest's cases keep one per simulation; the docs' tables), what
 # exercises no memory of ours (the report's figures, packaging, the Rust crates' own build) and
-# the benches, whose figures mean nothing under the sanitizers.
-skip='^(NullSpaceResidual\.|Paper/ExactNullSpaceLaw\.|PaperClaims\.|SecondArm\.|Paper/PaperSimulation\.(Tracks|Keeps)|BothArms/PlantEngines\.|PoseTask\.TheSelfMotion|Subtasks/PoseTask\.|recording_plot_report$|python_docs$|cmake_package$|c_install$|python_install$|rust_crates$|rust_controller_node$|realtime_bench_runs$|realtime_bench_runs_fifo$|sweep_bench_runs$|live_bench_runs$)'
+# the benches, whose figures mean nothing under the sanitizers; the page in Chromium is
+# JavaScript (its server is page_serving_test and live_foxglove_client here).
+skip='^(NullSpaceResidual\.|Paper/ExactNullSpaceLaw\.|PaperClaims\.|SecondArm\.|Paper/PaperSimulation\.(Tracks|Keeps)|BothArms/PlantEngines\.|PoseTask\.TheSelfMotion|Subtasks/PoseTask\.|recording_plot_report$|python_docs$|cmake_package$|c_install$|python_install$|rust_crates$|rust_controller_node$|realtime_bench_runs$|realtime_bench_runs_fifo$|sweep_bench_runs$|live_bench_runs$|live_page_chromium$)'
 ctest --test-dir "$build" --output-on-failure -j"$(nproc)" --timeout 900 -E "$skip"
 export ASAN_OPTIONS=detect_leaks=1 LSAN_OPTIONS=suppressions=$PWD/fuzz/lsan.supp
 # libFuzzer's own runtime comes first in a target's libraries: the shared sanitizer runtime the

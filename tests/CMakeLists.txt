@@ -308,6 +308,13 @@ add_test(NAME live_foxglove_client COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/live
   ${PROJECT_SOURCE_DIR} ${domain} ${CMAKE_BINARY_DIR})
 set_tests_properties(live_foxglove_client PROPERTIES TIMEOUT 600 SKIP_RETURN_CODE 77)
 
+# The built-in page in Debian's headless Chromium, live and on replay (tests/page_test.sh; its
+# screenshots stay in BUILD/page_test).
+subtask_test_domains(domain)
+add_test(NAME live_page_chromium COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/page_test.sh ${CMAKE_BINARY_DIR}/bin
+  ${PROJECT_SOURCE_DIR} ${domain} ${CMAKE_BINARY_DIR})
+set_tests_properties(live_page_chromium PROPERTIES TIMEOUT 900 SKIP_RETURN_CODE 77)
+
 # The live view's bench (bench/live_bench.py, docs/live.md) runs, briefly, and prints its one JSON
 # line; its figures are measured by hand.
 subtask_test_domains(domain)
