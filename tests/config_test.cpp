@@ -215,6 +215,23 @@ TEST(RunConfig, OverridesSetNestedKeys) {
                ConfigError);
 }
 
+TEST(RunConfig, TopicNamesGiveBackTheirSession) {
+  dds::DdsConfig d;
+  for (const std::string session : {"", "run-42", "a_b"}) {
+    d.session = session;
+    EXPECT_EQ(dds::DdsConfig{}.session_of(d.topic_name("announce"), "announce"), session);
+  }
+  d.ros2 = true;
+  d.session = "run_42";
+  EXPECT_EQ(d.session_of(d.topic_name("announce"), "announce"), "run_42");
+  EXPECT_EQ(d.session_of("subtask/run_42/announce", "announce"), std::nullopt);  // no "rt/"
+  const dds::DdsConfig plain;
+  for (const char* other : {"other/run/announce", "subtask/run/joint_state", "subtask/a/b/announce",
+                            "subtask/run/xannounce", "subtask//announce", "subtask/r n/announce", "announce"}) {
+    EXPECT_EQ(plain.session_of(other, "announce"), std::nullopt) << other;
+  }
+}
+
 TEST(RunConfig, Ros2NamesTopicsAsRos2AndRefusesNamesRos2Refuses) {
   const std::string paper = test::source_path("configs/paper_sim1.json");
   const RunConfig c = load_run_config(paper, {"dds.ros2=true", "dds.session=run_42"});

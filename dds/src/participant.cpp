@@ -73,27 +73,39 @@ void secure(eprosima::fastdds::dds::DomainParticipantQos& qos, const std::string
   p.emplace_back("dds.sec.crypto.plugin", "builtin.AES-GCM-GMAC");
 }
 
-// Says on stderr when a participant that is not authenticated tries to join a secure run: it
-// gets nothing and can change nothing, but someone is trying.
-class AuthenticationReport : public eprosima::fastdds::dds::DomainParticipantListener {
+// Says on stderr when a participant that is not authenticated tries to join a secure run (it
+// gets nothing and can change nothing, but someone is trying), and passes each remote writer's
+// topic on to whoever asked for them.
+class Listener : public eprosima::fastdds::dds::DomainParticipantListener {
  public:
-  explicit AuthenticationReport(std::string name) : name_(std::move(name)) {}
+  Listener(std::string name, bool secure, Participant::WriterSeen writer_seen)
+      : name_(std::move(name)), secure_(secure), writer_seen_(std::move(writer_seen)) {}
   void onParticipantAuthentication(eprosima::fastdds::dds::DomainParticipant*,
                                    eprosima::fastrtps::rtps::ParticipantAuthenticationInfo&& info) override {
-    if (info.status != eprosima::fastrtps::rtps::ParticipantAuthenticationInfo::UNAUTHORIZED_PARTICIPANT) return;
+    if (!secure_ || info.status != eprosima::fastrtps::rtps::ParticipantAuthenticationInfo::UNAUTHORIZED_PARTICIPANT) {
+      return;
+    }
     std::ostringstream guid;
     guid << info.guid.guidPrefix;
     std::fprintf(stderr, "%s: refused participant %s: not authenticated (DDS Security)\n", name_.c_str(),
                  guid.str().c_str());
   }
+  void on_publisher_discovery(eprosima::fastdds::dds::DomainParticipant*,
+                              eprosima::fastrtps::rtps::WriterDiscoveryInfo&& info) override {
+    if (writer_seen_ && info.status == eprosima::fastrtps::rtps::WriterDiscoveryInfo::DISCOVERED_WRITER) {
+      writer_seen_(info.info.topicName().to_string());
+    }
+  }
 
  private:
   std::string name_;
+  bool secure_;
+  Participant::WriterSeen writer_seen_;
 };
 
 }  // namespace
 
-Participant::Participant(const DdsConfig& config, const std::string& name)
+Participant::Participant(const DdsConfig& config, const std::string& name, WriterSeen writer_seen)
     : config_(config) {
   log_to_stderr();
   DomainParticipantFactory* factory = DomainParticipantFactory::get_instance();
@@ -113,9 +125,9 @@ Participant::Participant(const DdsConfig& config, const std::string& name)
     identity_ = config.identity.empty() ? identity_of(name) : config.identity;
     secure(qos, config.security, identity_);
   }
-  if (!identity_.empty()) authentication_report_ = std::make_unique<AuthenticationReport>(name);
+  if (!identity_.empty() || writer_seen) listener_ = std::make_unique<Listener>(name, !identity_.empty(), std::move(writer_seen));
   participant_ = factory->create_participant(static_cast<eprosima::fastdds::dds::DomainId_t>(config.domain), qos,
-                                             authentication_report_.get(), eprosima::fastdds::dds::StatusMask::none());
+                                             listener_.get(), eprosima::fastdds::dds::StatusMask::none());
   if (!participant_) throw DdsError("could not create the DDS participant '" + name + "'");
   if (participant_->register_content_filter_factory(kStepFilterClass, &StepFilterFactory::instance()) !=
       ReturnCode_t::RETCODE_OK) {

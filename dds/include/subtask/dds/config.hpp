@@ -3,6 +3,7 @@
 // hold them).
 #pragma once
 
+#include <optional>
 #include <string>
 
 namespace subtask::dds {
@@ -32,6 +33,10 @@ struct DdsConfig {
   std::string topic_name(const std::string& topic) const {
     return (ros2 ? "rt/" : "") + prefix + (session.empty() ? "" : session + "/") + topic;
   }
+  // The session whose `topic` is the DDS topic `name` under this config's prefix (topic_name()'s
+  // inverse, whatever this config's own session): "" for hand-started nodes, nothing if `name`
+  // is not `topic` of a session (another prefix or topic, or not a session name).
+  std::optional<std::string> session_of(const std::string& name, const std::string& topic) const;
   double peer_timeout = 10.0;        // [s] a peer silent this long ends the run
   double resend_period = 0.02;       // [s] lockstep: the plant sends joint_state k again when
                                      // joint_torque k is this late (a best-effort sample lost)

@@ -11,6 +11,7 @@
 #include <fastdds/dds/subscriber/Subscriber.hpp>
 #include <fastdds/dds/topic/Topic.hpp>
 #include <fastdds/dds/topic/TypeSupport.hpp>
+#include <functional>
 #include <map>
 #include <memory>
 #include <stdexcept>
@@ -28,8 +29,11 @@ class DdsError : public std::runtime_error {
 
 class Participant {
  public:
+  // Called on the middleware's discovery thread with the DDS topic name of each remote writer
+  // as it is discovered (subtask view finds sessions with it).
+  using WriterSeen = std::function<void(const std::string& topic_name)>;
   // `name` names the participant in discovery (e.g. "plant_node").
-  Participant(const DdsConfig& config, const std::string& name);
+  Participant(const DdsConfig& config, const std::string& name, WriterSeen writer_seen = {});
   ~Participant();
   Participant(const Participant&) = delete;
   Participant& operator=(const Participant&) = delete;
@@ -52,7 +56,7 @@ class Participant {
  private:
   DdsConfig config_;
   std::string identity_;  // its DDS Security identity ("" without security)
-  std::unique_ptr<eprosima::fastdds::dds::DomainParticipantListener> authentication_report_;
+  std::unique_ptr<eprosima::fastdds::dds::DomainParticipantListener> listener_;  // security's report, writer_seen
   eprosima::fastdds::dds::DomainParticipant* participant_ = nullptr;
   eprosima::fastdds::dds::Publisher* publisher_ = nullptr;
   eprosima::fastdds::dds::Subscriber* subscriber_ = nullptr;
