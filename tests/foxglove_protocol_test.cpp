@@ -41,6 +41,11 @@ TEST(FoxgloveProtocol, SubscribesAndUnsubscribes) {
   EXPECT_EQ(c.subscription(1), std::nullopt);
   EXPECT_EQ(c.handle(R"({"op":"subscribe","subscriptions":[{"id":10,"channelId":2}]})"), "");  // an id freed is free
   EXPECT_EQ(c.subscription(2), 10u);
+  // A channel advertised later (a session the view found) can be subscribed from then on.
+  EXPECT_NE(c.handle(R"({"op":"subscribe","subscriptions":[{"id":12,"channelId":64}]})"), "");
+  c.offer({64});
+  EXPECT_EQ(c.handle(R"({"op":"subscribe","subscriptions":[{"id":12,"channelId":64}]})"), "");
+  EXPECT_EQ(c.subscription(64), 12u);
 }
 
 // Each refusal names its cause; the valid parts of a message still apply.

@@ -118,7 +118,7 @@ WebSocketServer::WebSocketServer(const ServerOptions& options, std::vector<Chann
     s.clients.emplace(h, ClientSubscriptions(s.channel_ids));
     s.client_count = s.clients.size();
     s.send_text(h, server_info(s.options.name, std::to_string(std::chrono::system_clock::now().time_since_epoch().count())));
-    s.send_text(h, advertise(s.channels));
+    s.send_text(h, live::advertise(s.channels));
   });
   const auto gone = [&s](Handle h) {
     s.clients.erase(h);
@@ -173,6 +173,21 @@ WebSocketServer::~WebSocketServer() {
 }
 
 std::uint16_t WebSocketServer::port() const { return impl_->port; }
+
+void WebSocketServer::advertise(std::vector<Channel> channels) {
+  Impl& s = *impl_;
+  asio::post(s.server.get_io_service(), [&s, channels = std::move(channels)] {
+    std::vector<std::uint32_t> ids;
+    for (const Channel& c : channels) ids.push_back(c.id);
+    s.channels.insert(s.channels.end(), channels.begin(), channels.end());
+    s.channel_ids.insert(s.channel_ids.end(), ids.begin(), ids.end());
+    const std::string message = live::advertise(channels);
+    for (auto& [h, subs] : s.clients) {
+      subs.offer(ids);
+      s.send_text(h, message);
+    }
+  });
+}
 
 void WebSocketServer::publish(std::uint32_t channel, std::uint64_t time_ns, std::vector<std::uint8_t> payload) {
   Impl& s = *impl_;

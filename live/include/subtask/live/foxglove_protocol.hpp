@@ -47,6 +47,10 @@ std::vector<std::uint8_t> time_frame(std::uint64_t time_ns);
 class ClientSubscriptions {
  public:
   explicit ClientSubscriptions(std::vector<std::uint32_t> channel_ids) : channels_(std::move(channel_ids)) {}
+  // Channels advertised later, which the client may subscribe to from now on.
+  void offer(const std::vector<std::uint32_t>& channel_ids) {
+    channels_.insert(channels_.end(), channel_ids.begin(), channel_ids.end());
+  }
 
   // What the client's text message asked for; never throws. Returns the Status message to send
   // back, naming what was wrong with it ("" if nothing was): not JSON, too long or too deep, an

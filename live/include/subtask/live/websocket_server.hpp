@@ -49,6 +49,9 @@ class WebSocketServer {
   WebSocketServer& operator=(const WebSocketServer&) = delete;
 
   std::uint16_t port() const;
+  // From any thread: more channels, advertised to the clients connected and to every later one
+  // (a session `subtask view` found). Their ids must be new.
+  void advertise(std::vector<Channel> channels);
   // From any thread, never waiting: the message on `channel`, stamped `time_ns` [ns], to each
   // client subscribed to it.
   void publish(std::uint32_t channel, std::uint64_t time_ns, std::vector<std::uint8_t> payload);
