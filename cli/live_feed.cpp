@@ -13,18 +13,23 @@ namespace subtask::cli {
 namespace {
 
 constexpr const char* kRobotTopic = "robot_description";
-constexpr std::uint32_t kFramesChannel = 1000, kRobotChannel = 1001;
+// Each session's block of channel ids: its project topics in project_topics() order, then the
+// link frames and the URDF.
+constexpr std::uint32_t kChannelsPerSession = 64;
 
-// The topics a recorder's tap feeds (their unprefixed names) and their channels: the project
-// topics are channels 0..n-1 in project_topics() order, then the link frames.
-std::map<std::string, std::uint32_t> fed_channels() {
+std::map<std::string, std::uint32_t> fed_channels(std::uint32_t first) {
   std::map<std::string, std::uint32_t> out;
   for (const dds::TopicInfo& t : dds::project_topics()) {
-    const auto id = static_cast<std::uint32_t>(out.size());
+    const auto id = static_cast<std::uint32_t>(first + out.size());
     out[t.topic] = id;
   }
-  out[dds::kFrameTransformsTopic] = kFramesChannel;
+  out[dds::kFrameTransformsTopic] = static_cast<std::uint32_t>(first + out.size());
+  if (out.size() + 1 > kChannelsPerSession) throw std::logic_error("live view: more topics than channel ids a session");
   return out;
+}
+
+std::uint32_t robot_channel(const std::map<std::string, std::uint32_t>& fed) {
+  return static_cast<std::uint32_t>(fed.at(dds::kFrameTransformsTopic) + 1);
 }
 
 // The channels of `fed`, named as on the wire, and the URDF's.
@@ -39,24 +44,24 @@ std::vector<live::Channel> channels(const dds::DdsConfig& dds, const std::map<st
     }
   }
   // As ROS 2's std_msgs/String, the form Foxglove's 3-D panel takes a URDF from a topic in.
-  out.push_back({kRobotChannel, dds.topic_name(kRobotTopic), "json", "std_msgs/msg/String",
+  out.push_back({robot_channel(fed), dds.topic_name(kRobotTopic), "json", "std_msgs/msg/String",
                  R"({"type":"object","properties":{"data":{"type":"string"}}})", "jsonschema"});
   return out;
 }
 
-// Named after the session, with the built-in page.
-live::ServerOptions served(live::ServerOptions options, const runtime::RunConfig& config) {
-  options.name = "subtask (session '" + config.dds.session + "')";
+live::ServerOptions with_page(live::ServerOptions options, const std::string& name) {
+  options.name = name;
   options.files = web::page_files();
   return options;
 }
 
 }  // namespace
 
-LiveFeed::LiveFeed(const runtime::RunConfig& config, const live::ServerOptions& options)
-    : channel_of_(fed_channels()), server_(served(options, config), channels(config.dds, channel_of_)) {
+LiveFeed::LiveFeed(const runtime::RunConfig& config, live::WebSocketServer& server, std::uint32_t first_channel)
+    : server_(server), channel_of_(fed_channels(first_channel)) {
+  server_.advertise(channels(config.dds, channel_of_));
   const std::string robot = nlohmann::json{{"data", dds::robot_description(config).urdf}}.dump();
-  server_.latch(kRobotChannel, 0, std::vector<std::uint8_t>(robot.begin(), robot.end()));
+  server_.latch(robot_channel(channel_of_), 0, std::vector<std::uint8_t>(robot.begin(), robot.end()));
 }
 
 void LiveFeed::offer(const std::string& topic, const std::vector<std::uint8_t>& cdr, std::uint64_t log_time_ns) {
@@ -64,6 +69,13 @@ void LiveFeed::offer(const std::string& topic, const std::vector<std::uint8_t>& 
   if (channel == channel_of_.end()) return;
   server_.publish(channel->second, log_time_ns, cdr);
   if (topic == dds::topic::kJointState) server_.time(log_time_ns);
+}
+
+LiveServer::LiveServer(live::ServerOptions options, const std::string& name)
+    : server_(with_page(std::move(options), name), {}) {}
+
+LiveFeed& LiveServer::add_session(const runtime::RunConfig& config) {
+  return feeds_.emplace_back(config, server_, static_cast<std::uint32_t>(feeds_.size() * kChannelsPerSession));
 }
 
 live::ServerOptions parse_listen_address(const std::string& text) {

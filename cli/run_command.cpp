@@ -281,10 +281,12 @@ int launch(RunOptions o) {
   }
   std::fprintf(stderr, "subtask run: session %s (a node started elsewhere joins with %s)\n", config.dds.session.c_str(),
                join_arguments(config, o.overrides).c_str());
-  std::optional<LiveFeed> live;
+  std::optional<LiveServer> live;
+  LiveFeed* feed = nullptr;
   if (!o.live.empty()) {
     try {
-      live.emplace(config, parse_listen_address(o.live));
+      live.emplace(parse_listen_address(o.live), "subtask run (session '" + config.dds.session + "')");
+      feed = &live->add_session(config);
     } catch (const std::invalid_argument& e) {
       std::fprintf(stderr, "subtask run: --live %s\n", e.what());
       return runtime::kExitUsage;
@@ -304,7 +306,7 @@ int launch(RunOptions o) {
   // Nodes started elsewhere cannot be started again from here.
   const bool all_local = std::set<std::string>(o.local.begin(), o.local.end()).size() == 3;
   for (int attempt = 1;; ++attempt) {
-    const Outcome outcome = supervise(config, o, live ? &*live : nullptr);
+    const Outcome outcome = supervise(config, o, feed);
     if (outcome.killed) clean_shared_memory(config.dds.domain);
     if (!outcome.unstarted || !all_local || attempt == kStartAttempts || dds::stop_requested()) {
       return served(outcome.code);

@@ -7,7 +7,8 @@
 # of them arrive, with the link frames, the URDF and the simulated time. A client that stalls
 # and one that sends what the server must refuse change nothing: the run's state_sha256 is the
 # in-process one, the server names each refusal, and the first client gets its frames. Then
-# `subtask run --live` serves a run from the launcher's own readers.
+# `subtask run --live` serves a run from the launcher's own readers, and a view told no session
+# serves the two runs it finds.
 set -uo pipefail
 bin=$1
 src=$2
@@ -117,5 +118,43 @@ states = json.load(open(f"{tmp}/live2.json"))["states"]
 assert states and states[-1]["k"] == max(recorded), (len(states), states[-1:])
 assert all(s["q"] == recorded[s["k"]] for s in states)
 print(f"run --live: {len(states)} of {len(recorded)} states, from step {states[0]['k']}")
+PY
+
+# `subtask view` told no session joins every session it finds: two runs at once, each waiting
+# for it (one more recorder), each on channels of its own, each state as its run recorded it.
+"$bin/subtask" view --config "$cfg" "${dds[@]}" --listen 127.0.0.1:8767 --until-end --as-recorder 2>"$tmp/view3.err" &
+view=$!
+children+=($view)
+wait_until 60 "$view" grep -q "ws://127.0.0.1:8767" "$tmp/view3.err" || fail "the view did not start: $(cat "$tmp/view3.err")"
+node "$js/live_client.mjs" ws://127.0.0.1:8767 "$tmp/both.json" normal 2>"$tmp/both.err" &
+client=$!
+children+=($client)
+wait_until 60 "$client" test -e "$tmp/both.json.ready" || fail "the client did not connect: $(cat "$tmp/both.err")"
+runs=()
+for s in one two; do
+  timeout 300 "$bin/subtask" run "$cfg" --set duration=4 --session "$s" "${dds[@]}" --set dds.recorders=2 \
+    --out "$tmp/run_$s" >/dev/null 2>"$tmp/run_$s.err" &
+  runs+=($!)
+  children+=($!)
+done
+for r in "${runs[@]}"; do wait "$r" || fail "a run beside the view exited $?: $(cat "$tmp"/run_*.err)"; done
+wait_until 60 "$view" exited "$view" || fail "the view did not end with both runs: $(cat "$tmp/view3.err")"
+wait "$view" || fail "the view exited $?: $(cat "$tmp/view3.err")"
+wait_until 60 "$client" exited "$client" || fail "the client did not end with the view"
+grep -q "joined session 'one'" "$tmp/view3.err" && grep -q "joined session 'two'" "$tmp/view3.err" \
+  || fail "the view did not say which sessions it joined: $(cat "$tmp/view3.err")"
+for s in one two; do "$bin/subtask" export "$tmp/run_$s/run.mcap" --csv "$tmp/csv_$s" >/dev/null || fail "export"; done
+/usr/bin/python3 - "$tmp" "$topic_prefix" <<'PY' || fail "what the view of both sessions sent: $(cat "$tmp/both.err")"
+import csv, glob, json, sys
+tmp, prefix = sys.argv[1:]
+got = json.load(open(f"{tmp}/both.json"))
+for s in ("one", "two"):
+    recorded = {int(r["k"]): [float(r[f"q_{i}"]) for i in range(7)]
+                for r in csv.DictReader(open(glob.glob(f"{tmp}/csv_{s}/*_joint_state.csv")[0]))}
+    states = [x for x in got["states"] if x["topic"] == f"{prefix}{s}/joint_state"]
+    assert states and states[-1]["k"] == max(recorded), (s, len(states), states[-1:])
+    assert all(x["q"] == recorded[x["k"]] for x in states), s
+    assert f"{prefix}{s}/robot_description" in got["topics"], (s, list(got["topics"]))
+    print(f"session {s}: {len(states)} of {len(recorded)} states, from step {states[0]['k']}")
 PY
 pass

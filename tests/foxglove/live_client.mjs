@@ -53,7 +53,8 @@ client.on("message", ({ subscriptionId, timestamp, data }) => {
   if (mode === "count") return;
   const message = decode(data);
   if (channel.topic.endsWith("joint_state")) {
-    got.states.push({ k: Number(message.k), t: message.t, q: Array.from(message.q), time_ns: timestamp.toString() });
+    got.states.push({ topic: channel.topic, k: Number(message.k), t: message.t, q: Array.from(message.q),
+                      time_ns: timestamp.toString() });
   } else if (channel.topic.endsWith("frame_transforms")) {
     got.frames++;
     lastFrames = message;
