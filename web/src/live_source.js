@@ -14,28 +14,48 @@ export function decoderOf(encoding, schemaEncoding, schemaName, schema) {
   return null;
 }
 
-// Calls onMessage(topic without its session prefix, decoded message) and onState(text).
-// Returns { close(), subscribed(): the number of channels subscribed }.
-export function connectLive(url, wanted, onMessage, onState) {
+// A channel's session: its topic up to the last "/" ("subtask/run-42/"), so a view of several
+// sessions offers each; the page shows one at a time.
+const sessionOf = (topic) => topic.slice(0, topic.lastIndexOf("/") + 1);
+
+// Calls on.message(topic without its session prefix, decoded message), on.state(text) and
+// on.sessions(the sessions offered, the one shown). Shows the first session offered until
+// choose() picks another. Returns { close(), choose(session), subscribed(): the number of
+// channels subscribed }.
+export function connectLive(url, wanted, on) {
   const ws = new WebSocket(url, [FoxgloveClient.SUPPORTED_SUBPROTOCOL]);
   const client = new FoxgloveClient({ ws });
+  const offered = new Map(); // session -> its channels the page draws
   const subscribed = new Map(); // subscription id -> { topic, decode }
-  client.on("open", () => onState("connected"));
-  client.on("serverInfo", (info) => onState(`live: ${info.name}`));
+  let shown = null;
+  const choose = (session) => {
+    for (const id of subscribed.keys()) client.unsubscribe(id);
+    subscribed.clear();
+    shown = session;
+    for (const channel of offered.get(session) ?? []) {
+      const decode = decoderOf(channel.encoding, channel.schemaEncoding, channel.schemaName, channel.schema);
+      if (decode) subscribed.set(client.subscribe(channel.id), { topic: channel.topic.split("/").pop(), decode });
+    }
+    on.sessions([...offered.keys()], shown);
+  };
+  client.on("open", () => on.state("connected"));
+  client.on("serverInfo", (info) => on.state(`live: ${info.name}`));
   client.on("advertise", (channels) => {
     for (const channel of channels) {
-      const topic = channel.topic.split("/").pop();
-      if (!wanted.has(topic)) continue;
-      const decode = decoderOf(channel.encoding, channel.schemaEncoding, channel.schemaName, channel.schema);
-      if (decode) subscribed.set(client.subscribe(channel.id), { topic, decode });
+      if (!wanted.has(channel.topic.split("/").pop())) continue;
+      const session = sessionOf(channel.topic);
+      if (!offered.has(session)) offered.set(session, []);
+      offered.get(session).push(channel);
     }
+    if (shown === null && offered.size) choose(offered.keys().next().value);
+    else on.sessions([...offered.keys()], shown);
   });
   client.on("message", ({ subscriptionId, data }) => {
     const channel = subscribed.get(subscriptionId);
     if (!channel) return;
-    onMessage(channel.topic, channel.decode(new Uint8Array(data.buffer, data.byteOffset, data.byteLength)));
+    on.message(channel.topic, channel.decode(new Uint8Array(data.buffer, data.byteOffset, data.byteLength)));
   });
-  client.on("close", () => onState("live: the server closed the connection"));
-  client.on("error", () => onState("live: no server (open a recording)"));
-  return { close: () => client.close(), subscribed: () => subscribed.size };
+  client.on("close", () => on.state("live: the server closed the connection"));
+  client.on("error", () => on.state("live: no server (open a recording)"));
+  return { close: () => client.close(), choose, subscribed: () => subscribed.size };
 }

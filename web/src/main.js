@@ -89,7 +89,22 @@ function onMessage(topic, message) {
   }
 }
 
-const live = connectLive(`ws://${location.host}/`, kTopics, (topic, m) => view.mode === "live" && onMessage(topic, m), setState);
+function showSessions(sessions, shown) {
+  const select = $("session");
+  select.replaceChildren(...sessions.map((s) => new Option(s.replace(/\/$/, "") || "(no session)", s, false, s === shown)));
+  select.hidden = sessions.length < 2;
+}
+
+const live = connectLive(`ws://${location.host}/`, kTopics, {
+  message: (topic, m) => view.mode === "live" && onMessage(topic, m),
+  state: setState,
+  sessions: showSessions,
+});
+$("session").addEventListener("change", (e) => {
+  view.run = null; // the next session's URDF starts it afresh
+  view.early = [];
+  live.choose(e.target.value);
+});
 
 async function openRecording(file) {
   live.close();
