@@ -40,7 +40,7 @@ std::string identity_of(const std::string& name) {
   for (const char* role : {"plant", "controller", "trajectory"}) {
     if (name == std::string(role) + "_node") return role;
   }
-  if (name == "subtask_run" || name == "subtask_record") return "recorder";
+  if (name == "subtask_run" || name == "subtask_record" || name == "subtask_view") return "recorder";
   return "operator";
 }
 
