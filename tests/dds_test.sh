@@ -362,6 +362,8 @@ case_secure() {
   # after the run, since a participant with an identity that leaves a secure one can have its
   # permissions freed twice there (another race in Fast DDS 2.9.1, docs/security.md). The run
   # waits up to 60 s for its peers: a generous bound on a secure start-up under the sanitizers.
+  # A live view counted as one of the run's recorders (subtask view --as-recorder) takes the
+  # recorder's identity and reads the run.
   cfg=$src/configs/paper_sim1.json
   "$bin/subtask" security init "$tmp/sec" 2>"$tmp/init.err" || fail "security init: $(cat "$tmp/init.err")"
   for f in ca.pem governance.p7s plant.cert.pem plant.key.pem plant.permissions.p7s recorder.permissions.p7s; do
@@ -391,10 +393,13 @@ case_secure() {
   fi
   ref=$(sim_hash "$cfg" --set duration=4)
   secure=(--set dds.security="$tmp/sec" --session secure)
-  "$bin/subtask" run "$cfg" --set duration=4 --set dds.peer_timeout=60 "${secure[@]}" "${dds[@]}" >"$tmp/run.json" \
-    2>"$tmp/run.err" &
+  "$bin/subtask" view --config "$cfg" "${secure[@]}" "${dds[@]}" --listen 127.0.0.1:0 --until-end --as-recorder \
+    2>"$tmp/view.err" &
+  viewer=$!
+  "$bin/subtask" run "$cfg" --set duration=4 --set dds.peer_timeout=60 --set dds.recorders=2 "${secure[@]}" "${dds[@]}" \
+    >"$tmp/run.json" 2>"$tmp/run.err" &
   launcher=$!
-  children+=("$launcher")
+  children+=("$viewer" "$launcher")
   wait_until 180 "$launcher" grep -q "^subtask run: stepping" "$tmp/run.err" \
     || fail "the secure run did not start: $(cat "$tmp/run.err")"
   "$bin/subtask" record --follow --session secure "${dds[@]}" --out "$tmp/eavesdrop.mcap" 2>"$tmp/eavesdrop.err" &
@@ -405,6 +410,12 @@ case_secure() {
   children+=("$eavesdropper" "$anonymous")
   wait "$launcher" || fail "secure run: $(cat "$tmp/run.err")"
   [ "$(field "$tmp/run.json" "['state_sha256']")" = "$ref" ] || fail "the secure run differs from the in-process one"
+  wait_until 120 "$viewer" exited "$viewer" || fail "the secure view did not end with the run: $(cat "$tmp/view.err")"
+  wait "$viewer" || fail "the secure view exited $?: $(cat "$tmp/view.err")"
+  # Best-effort readers: of the run's 20,009 samples, at least half (every one, here).
+  read=$(grep -oE "[0-9]+ messages read" "$tmp/view.err" | grep -oE "^[0-9]+")
+  [ "${read:-0}" -ge 10000 ] || fail "the secure view read ${read:-nothing}: $(cat "$tmp/view.err")"
+  echo "the secure view read $read messages"
   grep -q "plant_node: refused participant .*: not authenticated (DDS Security)" "$tmp/run.err" \
     || fail "the participants without an identity were not reported: $(cat "$tmp/run.err")"
   timeout 120 "$bin/controller_node" "${forged[@]}" "${secure[@]}" --set dds.identity=trajectory \
