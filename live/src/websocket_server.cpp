@@ -23,6 +23,17 @@ using Handle = websocketpp::connection_hdl;
 // Messages handed to the server's thread and not yet taken: beyond this, new ones are dropped
 // for every client (the thread is far behind; its queue must not grow without bound).
 constexpr std::size_t kMaxPending = 1u << 16;
+// The server's thread takes what was handed to it this often: one wake-up for a batch, not one
+// per message (a lockstep run publishes tens of thousands a second, on the run's own cores).
+constexpr auto kBatchPeriod = std::chrono::milliseconds(5);
+
+// A message, or a Time frame, handed to the server's thread.
+struct Outgoing {
+  bool is_time = false;
+  std::uint32_t channel = 0;
+  std::uint64_t time_ns = 0;
+  std::vector<std::uint8_t> payload;
+};
 
 }  // namespace
 
@@ -33,7 +44,11 @@ struct WebSocketServer::Impl {
   Server server;
   std::thread thread;
   std::uint16_t port = 0;
-  std::atomic<std::size_t> pending{0};
+  std::atomic<std::size_t> pending{0};  // handed over and not yet delivered
+  std::mutex queue_mutex;
+  std::vector<Outgoing> queue;  // handed over, not yet taken; under queue_mutex
+  std::vector<Outgoing> batch;  // the server thread's: what it took (its storage kept)
+  std::unique_ptr<asio::steady_timer> batch_timer;
   std::atomic<std::uint64_t> sent{0}, dropped{0};
   std::atomic<std::size_t> client_count{0};
   // The server thread's alone: the clients and the latched messages.
@@ -57,16 +72,35 @@ struct WebSocketServer::Impl {
     websocketpp::lib::error_code ec;
     server.send(h, text, websocketpp::frame::opcode::text, ec);
   }
-  template <typename F>
-  void post(F&& f) {
-    if (pending.load() >= kMaxPending) {
+  // From any thread: never waits beyond the moment the server's thread swaps the queue.
+  void hand_over(Outgoing o) {
+    std::lock_guard<std::mutex> lock(queue_mutex);
+    if (queue.size() >= kMaxPending) {
       dropped += std::max<std::size_t>(client_count.load(), 1);
       return;
     }
+    queue.push_back(std::move(o));
     ++pending;
-    asio::post(server.get_io_service(), [this, f = std::forward<F>(f)]() mutable {
-      --pending;
-      f();
+  }
+  // On the server's thread, every kBatchPeriod.
+  void take_batch() {
+    {
+      std::lock_guard<std::mutex> lock(queue_mutex);
+      batch.swap(queue);
+    }
+    for (const Outgoing& o : batch) {
+      if (o.is_time) {
+        const std::vector<std::uint8_t> frame = time_frame(o.time_ns);
+        for (auto& [h, subs] : clients) send(h, frame);
+      } else {
+        deliver(o.channel, o.time_ns, o.payload);
+      }
+    }
+    pending -= batch.size();
+    batch.clear();
+    batch_timer->expires_after(kBatchPeriod);
+    batch_timer->async_wait([this](const std::error_code& ec) {
+      if (!ec) take_batch();
     });
   }
   void deliver(std::uint32_t channel, std::uint64_t time_ns, const std::vector<std::uint8_t>& payload) {
@@ -153,6 +187,8 @@ WebSocketServer::WebSocketServer(const ServerOptions& options, std::vector<Chann
   s.server.start_accept(ec);
   if (ec) throw std::runtime_error("live view: cannot accept connections (" + ec.message() + ")");
   s.port = s.server.get_local_endpoint(ec).port();
+  s.batch_timer = std::make_unique<asio::steady_timer>(s.server.get_io_service());
+  asio::post(s.server.get_io_service(), [&s] { s.take_batch(); });
   s.thread = std::thread([&s] { s.server.run(); });
 }
 
@@ -160,6 +196,7 @@ WebSocketServer::~WebSocketServer() {
   Impl& s = *impl_;
   asio::post(s.server.get_io_service(), [&s] {
     websocketpp::lib::error_code ec;
+    s.batch_timer->cancel();
     s.server.stop_listening(ec);
     for (auto& [h, subs] : s.clients) s.server.close(h, websocketpp::close::status::going_away, "server stopped", ec);
   });
@@ -192,7 +229,7 @@ void WebSocketServer::advertise(std::vector<Channel> channels) {
 void WebSocketServer::publish(std::uint32_t channel, std::uint64_t time_ns, std::vector<std::uint8_t> payload) {
   Impl& s = *impl_;
   if (s.client_count.load() == 0) return;
-  s.post([&s, channel, time_ns, payload = std::move(payload)] { s.deliver(channel, time_ns, payload); });
+  s.hand_over({false, channel, time_ns, std::move(payload)});
 }
 
 void WebSocketServer::latch(std::uint32_t channel, std::uint64_t time_ns, std::vector<std::uint8_t> payload) {
@@ -206,10 +243,7 @@ void WebSocketServer::latch(std::uint32_t channel, std::uint64_t time_ns, std::v
 void WebSocketServer::time(std::uint64_t time_ns) {
   Impl& s = *impl_;
   if (s.client_count.load() == 0) return;
-  s.post([&s, time_ns] {
-    const std::vector<std::uint8_t> frame = time_frame(time_ns);
-    for (auto& [h, subs] : s.clients) s.send(h, frame);
-  });
+  s.hand_over({true, 0, time_ns, {}});
 }
 
 bool WebSocketServer::drain(std::chrono::steady_clock::time_point deadline) {
