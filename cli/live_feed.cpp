@@ -24,7 +24,7 @@ std::map<std::string, std::uint32_t> fed_channels(std::uint32_t first) {
     out[t.topic] = id;
   }
   out[dds::kFrameTransformsTopic] = static_cast<std::uint32_t>(first + out.size());
-  if (out.size() + 1 > kChannelsPerSession) throw std::logic_error("live view: more topics than channel ids a session");
+  if (out.size() + 1 > kChannelsPerSession) throw std::logic_error("live view: more topics than a session has channel ids");
   return out;
 }
 
