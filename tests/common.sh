@@ -32,6 +32,22 @@ larger_than() { [ "$(stat -c %s "$1" 2>/dev/null || echo 0)" -gt "$2" ]; }
 # exited PID: whether the process has ended.
 exited() { ! kill -0 "$1" 2>/dev/null; }
 
+# in_own_namespaces SCRIPT ARG...: unless this is already its re-run, runs SCRIPT again in user,
+# network and mount namespaces of its own (loopback up, a private /dev/shm); a test exits 77
+# (skipped) where they cannot be made, and fails under CI. Work that needs the network (npm)
+# comes before it, in `namespaced || ...`.
+namespaced() { [ -n "${SUBTASK_TEST_NAMESPACED:-}" ]; }
+in_own_namespaces() {
+  namespaced && return 0
+  if ! unshare -rnm true 2>/dev/null; then
+    [ "${CI:-}" = "true" ] && fail "CI needs user, network and mount namespaces (unshare -rnm failed)"
+    echo "SKIP: no user, network and mount namespaces here"
+    exit 77
+  fi
+  SUBTASK_TEST_NAMESPACED=1 exec unshare -rnm bash -c \
+    'ip link set lo up && mount -t tmpfs tmpfs /dev/shm && exec bash "$0" "$@"' "$@"
+}
+
 # foxglove_packages BUILD SRC: tests/foxglove (its lockfile's npm packages, from the registry,
 # and its scripts) installed in BUILD/foxglove once for all the tests that use it, under a lock
 # (they may start at once); the folder in $js. Fails the test if npm ci does.

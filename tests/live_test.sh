@@ -16,16 +16,8 @@ domain=$3
 build=$4
 . "$(dirname "$0")/common.sh"
 js=$build/foxglove
-if [ -z "${SUBTASK_LIVE_TEST_NAMESPACED:-}" ]; then
-  foxglove_packages "$build" "$src"  # first: the namespaces have no network
-  if ! unshare -rnm true 2>/dev/null; then
-    [ "${CI:-}" = "true" ] && fail "CI needs user, network and mount namespaces (unshare -rnm failed)"
-    echo "SKIP: no user, network and mount namespaces here"
-    exit 77
-  fi
-  SUBTASK_LIVE_TEST_NAMESPACED=1 exec unshare -rnm bash -c \
-    'ip link set lo up && mount -t tmpfs tmpfs /dev/shm && exec bash "$0" "$@"' "$0" "$@"
-fi
+namespaced || foxglove_packages "$build" "$src"  # first: the namespaces have no network
+in_own_namespaces "$0" "$@"
 tmp=$(mktemp -d)
 children=()
 trap 'for p in "${children[@]}"; do kill -9 "$p" 2>/dev/null; done; rm -rf "$tmp"' EXIT

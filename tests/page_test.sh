@@ -16,17 +16,9 @@ build=$4
 . "$(dirname "$0")/common.sh"
 js=$build/foxglove
 out=$build/page_test
-if [ -z "${SUBTASK_PAGE_TEST_NAMESPACED:-}" ]; then
-  foxglove_packages "$build" "$src"  # first: the namespaces have no network
-  [ -x /usr/bin/chromium ] || fail "no /usr/bin/chromium (scripts/install-deps.sh installs Debian's chromium)"
-  if ! unshare -rnm true 2>/dev/null; then
-    [ "${CI:-}" = "true" ] && fail "CI needs user, network and mount namespaces (unshare -rnm failed)"
-    echo "SKIP: no user, network and mount namespaces here"
-    exit 77
-  fi
-  SUBTASK_PAGE_TEST_NAMESPACED=1 exec unshare -rnm bash -c \
-    'ip link set lo up && mount -t tmpfs tmpfs /dev/shm && exec bash "$0" "$@"' "$0" "$@"
-fi
+namespaced || foxglove_packages "$build" "$src"  # first: the namespaces have no network
+[ -x /usr/bin/chromium ] || fail "no /usr/bin/chromium (scripts/install-deps.sh installs Debian's chromium)"
+in_own_namespaces "$0" "$@"
 rm -rf "$out"
 mkdir -p "$out"
 children=()
