@@ -23,6 +23,7 @@ const plots = {
 const view = {
   mode: "live", // or "replay"
   run: null, // RunData, once the URDF is known
+  runs: 0, // how many were started (a new one is drawn afresh)
   early: [],
   cursor: Infinity, // [s] live: the newest sample
   playing: false,
@@ -68,6 +69,7 @@ function start(urdfText) {
   const robot = parseUrdf(urdfText);
   const limits = robot.joints.filter((j) => j.type === "revolute" || j.type === "prismatic" || j.type === "continuous").map((j) => j.velocity);
   view.run = new RunData(limits);
+  view.runs++;
   arm.setRobot(robot);
 }
 
@@ -146,6 +148,8 @@ document.body.addEventListener("drop", (e) => {
 
 let lastWall = performance.now();
 let lastPlots = 0;
+let plotsStale = false;
+let shown = ""; // what the scene and plots were last given: only a change is drawn
 function frame(now) {
   const run = view.run;
   if (view.playing && run) {
@@ -155,16 +159,23 @@ function frame(now) {
   lastWall = now;
   if (run) {
     const i = Math.max(0, indexAt(run.frames.t, view.cursor));
-    if (i < run.frames.t.length) arm.pose(run.frames.transforms[i]);
-    arm.setPath("desired", run.desired, run.desired.indexAt(view.cursor) + 1);
-    arm.setPath("actual", run.actual, run.actual.indexAt(view.cursor) + 1);
-    if (now - lastPlots > 100 || view.mode === "replay") {
+    const t = Math.min(view.cursor, run.end);
+    const showing = `${view.runs} ${run.added} ${i} ${t}`;
+    if (showing !== shown) {
+      if (i < run.frames.t.length) arm.pose(run.frames.transforms[i]);
+      arm.setPath("desired", run.desired, run.desired.indexAt(view.cursor) + 1);
+      arm.setPath("actual", run.actual, run.actual.indexAt(view.cursor) + 1);
+      $("time").textContent = `t = ${t.toFixed(3)} s`;
+      if (view.mode === "replay") $("seek").value = String(t);
+      plotsStale = true;
+      shown = showing;
+    }
+    // Live plots at most 10 times a second; the last change is drawn too.
+    if (plotsStale && (now - lastPlots > 100 || view.mode === "replay")) {
       for (const [name, plot] of Object.entries(plots)) plot.draw(run[name], run[name].indexAt(view.cursor), run.end);
       lastPlots = now;
+      plotsStale = false;
     }
-    const t = Math.min(view.cursor, run.end);
-    $("time").textContent = `t = ${t.toFixed(3)} s`;
-    if (view.mode === "replay") $("seek").value = String(t);
     $("play").textContent = view.playing ? "Pause" : "Play";
   }
   arm.render();

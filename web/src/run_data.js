@@ -48,11 +48,13 @@ export class RunData {
     this.pending = { setpoint: new Map(), status: new Map() }; // by step k, until both are in
     this.end = 0; // the last time seen [s]
     this.counts = {};
+    this.added = 0; // messages taken in all
   }
 
   // One decoded message of `topic` (its name without the session's prefix).
   add(topic, m) {
     this.counts[topic] = (this.counts[topic] ?? 0) + 1;
+    this.added++;
     switch (topic) {
       case "joint_state":
         this.speed.push(m.t, Array.from(m.qd, (v, i) => (100 * Math.abs(v)) / this.limits[i]));

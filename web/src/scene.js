@@ -40,6 +40,8 @@ export class ArmScene {
     this.controls = new OrbitControls(this.camera, canvas);
     this.controls.target.set(0.1, 0, 0.5);
     this.controls.update();
+    this.dirty = true; // a frame is rendered only when it would differ from the last
+    this.controls.addEventListener("change", () => (this.dirty = true));
     this.scene.add(new THREE.HemisphereLight(0xffffff, 0x404050, 1.6));
     const sun = new THREE.DirectionalLight(0xffffff, 1.8);
     sun.position.set(2, -1, 3);
@@ -72,6 +74,7 @@ export class ArmScene {
       this.links.set(name, group);
       this.scene.add(group);
     }
+    this.dirty = true;
   }
 
   // `transforms`: foxglove.FrameTransform[] in chain order (each parent posed before its child).
@@ -94,6 +97,7 @@ export class ArmScene {
       group.matrixWorldNeedsUpdate = true;
     }
     if (!this.framed) this.frameArm();
+    this.dirty = true;
   }
 
   // Aims the camera at the arm's middle from far enough to see all of it.
@@ -126,6 +130,7 @@ export class ArmScene {
     const from = n >= drawn ? drawn : 0;
     for (let i = from; i < n; i++) positions.setXYZ(i, series.y[0][i], series.y[1][i], series.y[2][i]);
     if (n > from) positions.needsUpdate = true;
+    if (n !== drawn) this.dirty = true;
     line.geometry.setDrawRange(0, n);
   }
 
@@ -138,12 +143,16 @@ export class ArmScene {
       this.renderer.setSize(w, h, false);
       this.camera.aspect = w / Math.max(h, 1);
       this.camera.updateProjectionMatrix();
+      this.dirty = true;
     }
   }
 
+  // Renders if anything changed since the last frame (an idle page costs no GPU time).
   render() {
     this.resize();
+    if (!this.dirty) return;
     this.renderer.render(this.scene, this.camera);
+    this.dirty = false;
     this.framesRendered++;
   }
 
