@@ -25,7 +25,8 @@ children=()
 trap 'for p in "${children[@]}"; do kill -9 "$p" 2>/dev/null; done' EXIT
 case_topics "$bin" page "$domain"
 cfg=$src/configs/paper_sim3.json
-run=(--set duration=10 --session page "${dds[@]}")
+duration=4
+run=(--set duration=$duration --session page "${dds[@]}")
 
 "$bin/subtask" view --config "$cfg" "${run[@]}" --listen 127.0.0.1:8765 --until-end --as-recorder 2>"$out/view.err" &
 view=$!
@@ -45,10 +46,10 @@ wait_until 60 "$view" exited "$view" || fail "the view did not end with the run:
 "$bin/subtask" info "$out/run/run.mcap" >"$out/info.json" || fail "info"
 "$bin/subtask" export "$out/run/run.mcap" --csv "$out/csv" >/dev/null || fail "export"
 
-/usr/bin/python3 - "$out" "$topic_prefix" <<'PY' || fail "the page (screenshots and page.json in $out)"
+/usr/bin/python3 - "$out" "$topic_prefix" "$duration" <<'PY' || fail "the page (screenshots and page.json in $out)"
 import csv, glob, json, math, sys
 import matplotlib.image
-out, prefix = sys.argv[1:]
+out, prefix, duration = sys.argv[1:]
 page = json.load(open(f"{out}/page.json"))
 summary = json.load(open(f"{out}/run/summary.json"))
 info = json.load(open(f"{out}/info.json"))
@@ -69,13 +70,13 @@ for name in ("live", "replay"):
     assert inside > 0.06 and outside < 0.01, f"{name}.png: {inside:.1%} of the arm's box, {outside:.1%} elsewhere in the arm's grey"
     print(f"{name}.png: {inside:.1%} of the arm's box in the arm's grey, {outside:.2%} of the rest")
 live = page["live"]
-assert live["framesRendered"] >= 10 and live["counts"]["frame_transforms"] >= 200, live
+assert live["framesRendered"] >= 2 and live["counts"]["frame_transforms"] >= 200, live  # the empty scene, then the arm
 
 counts = {t["topic"].removeprefix(f"{prefix}page/"): t["count"] for t in info["topics"]}
 replay = page["replay"]
 for topic, n in replay["counts"].items():
     assert n == counts[topic], f"replay read {n} {topic}, the recording has {counts[topic]}"
-assert replay["end"] == 10, replay["end"]
+assert replay["end"] == float(duration), replay["end"]
 peaks = replay["peaks"]
 close = lambda a, b: abs(a - b) <= 1e-9 * max(1.0, abs(b))
 # The summary has the error's largest components; the page plots its norm.

@@ -18,6 +18,12 @@ const stats = (page) => page.evaluate(() => {
            error: v.error, peaks: v.peaks };
 });
 
+// Resolves after `n` of the page's animation frames (the page renders only what changed).
+const animationFrames = (page, n) => page.evaluate((count) => new Promise((resolve) => {
+  const next = (left) => (left === 0 ? resolve() : requestAnimationFrame(() => next(left - 1)));
+  next(count);
+}), n);
+
 const browser = await chromium.launch({
   executablePath: "/usr/bin/chromium",
   // WebGL on the CPU (SwiftShader); no network of Chromium's own on a closed machine.
@@ -32,11 +38,11 @@ try {
   await page.goto(url, { timeout: 60000 });
   await page.waitForFunction(() => window.subtaskView.subscribed >= 5, null, { timeout: 60000, polling: 100 });
   fs.writeFileSync(`${outDir}/ready`, "");
-  // Live: frames rendered with the arm posed, and a few hundred states in.
-  await page.waitForFunction(() => {
-    const v = window.subtaskView;
-    return v.framesRendered >= 10 && v.armBox && (v.counts.frame_transforms ?? 0) >= 200;
-  }, null, { timeout: 120000, polling: 100 });
+  // Live: the arm posed by a few hundred link frames, then drawn (the page renders on change,
+  // at its next animation frame).
+  await page.waitForFunction(() => window.subtaskView.armBox && (window.subtaskView.counts.frame_transforms ?? 0) >= 200,
+                             null, { timeout: 120000, polling: 100 });
+  await animationFrames(page, 2);
   report.live = await stats(page);
   await page.screenshot({ path: `${outDir}/live.png` });
   report.live.boxAtScreenshot = (await stats(page)).armBox;
@@ -56,8 +62,7 @@ try {
   await page.waitForFunction((t) => window.subtaskView.cursor > t + 0.2, middle, { timeout: 60000, polling: 50 });
   await page.click("#play"); // pause
   const paused = (await stats(page)).cursor;
-  const frames = (await stats(page)).framesRendered;
-  await page.waitForFunction((n) => window.subtaskView.framesRendered >= n + 10, frames, { timeout: 60000 });
+  await animationFrames(page, 10); // the page's own clock goes on; its time must not
   report.pause = { paused, later: (await stats(page)).cursor };
   await page.screenshot({ path: `${outDir}/replay.png` });
   report.replay.boxAtScreenshot = (await stats(page)).armBox;
