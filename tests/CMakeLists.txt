@@ -307,6 +307,9 @@ subtask_test_domains(domain)
 add_test(NAME live_foxglove_client COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/live_test.sh ${CMAKE_BINARY_DIR}/bin
   ${PROJECT_SOURCE_DIR} ${domain} ${CMAKE_BINARY_DIR})
 set_tests_properties(live_foxglove_client PROPERTIES TIMEOUT 600 SKIP_RETURN_CODE 77)
+if(SUBTASK_SANITIZE)  # it leaves `run --live`, the views' feed from another tap, to the Release suite
+  set_tests_properties(live_foxglove_client PROPERTIES ENVIRONMENT SUBTASK_TEST_SANITIZED=1)
+endif()
 
 # The built-in page in Debian's headless Chromium, live and on replay (tests/page_test.sh; its
 # screenshots stay in BUILD/page_test).
@@ -356,8 +359,9 @@ endif()
 
 # A new build folder has no test timings yet (ctest keeps them in Testing/Temporary): the longest
 # cases start first, so that none of them runs alone at the end. Rough seconds on two cores.
-foreach(case_cost readme_commands:200 dds_plant_memory_flat:120 dds_lockstep_matches_in_process:110
-    python_nodes:85 python_docs:70 docs_figures:60 rust_crates:60 recording_plot_report:50 recording_killed_recorder:45 cmake_package:35)
+foreach(case_cost readme_commands:240 docs_figures:180 dds_plant_memory_flat:120 dds_lockstep_matches_in_process:110
+    python_nodes:85 python_docs:70 live_page_chromium:60 rust_crates:60 live_foxglove_client:55 recording_plot_report:50
+    recording_killed_recorder:45 cmake_package:35)
   string(REPLACE ":" ";" case_cost ${case_cost})
   list(GET case_cost 0 case)
   list(GET case_cost 1 cost)

@@ -89,19 +89,21 @@ PY
 grep -q "frames sent, [1-9][0-9]* dropped" "$tmp/view.err" || fail "the stalled client lost nothing: $(cat "$tmp/view.err")"
 
 # `subtask run --live`: the launcher's own readers feed the server. A client that joins once it
-# listens gets the run from then on, to the final state, each state as recorded.
-timeout 300 "$bin/subtask" run "$cfg" --set duration=2 "${dds[@]}" --live 127.0.0.1:8766 --out "$tmp/run2" \
-  >/dev/null 2>"$tmp/run2.err" &
-launcher=$!
-children+=($launcher)
-wait_until 60 "$launcher" grep -q "live at ws://127.0.0.1:8766" "$tmp/run2.err" || fail "run --live: $(cat "$tmp/run2.err")"
-node "$js/live_client.mjs" ws://127.0.0.1:8766 "$tmp/live2.json" normal 2>"$tmp/live2.err" &
-client=$!
-children+=($client)
-wait "$launcher" || fail "run --live exited $?: $(cat "$tmp/run2.err")"
-wait_until 60 "$client" exited "$client" || fail "the client did not end with the run"
-"$bin/subtask" export "$tmp/run2/run.mcap" --csv "$tmp/csv2" >/dev/null || fail "export"
-/usr/bin/python3 - "$tmp" <<'PY' || fail "what run --live sent: $(cat "$tmp/live2.err")"
+# listens gets the run from then on, to the final state, each state as recorded. (In the
+# Release suite: under the sanitizers, the views below run the same feed.)
+if [ -z "${SUBTASK_TEST_SANITIZED:-}" ]; then
+  timeout 300 "$bin/subtask" run "$cfg" --set duration=2 "${dds[@]}" --live 127.0.0.1:8766 --out "$tmp/run2" \
+    >/dev/null 2>"$tmp/run2.err" &
+  launcher=$!
+  children+=($launcher)
+  wait_until 60 "$launcher" grep -q "live at ws://127.0.0.1:8766" "$tmp/run2.err" || fail "run --live: $(cat "$tmp/run2.err")"
+  node "$js/live_client.mjs" ws://127.0.0.1:8766 "$tmp/live2.json" normal 2>"$tmp/live2.err" &
+  client=$!
+  children+=($client)
+  wait "$launcher" || fail "run --live exited $?: $(cat "$tmp/run2.err")"
+  wait_until 60 "$client" exited "$client" || fail "the client did not end with the run"
+  "$bin/subtask" export "$tmp/run2/run.mcap" --csv "$tmp/csv2" >/dev/null || fail "export"
+  /usr/bin/python3 - "$tmp" <<'PY' || fail "what run --live sent: $(cat "$tmp/live2.err")"
 import csv, glob, json, sys
 tmp = sys.argv[1]
 recorded = {int(r["k"]): [float(r[f"q_{i}"]) for i in range(7)]
@@ -111,6 +113,7 @@ assert states and states[-1]["k"] == max(recorded), (len(states), states[-1:])
 assert all(s["q"] == recorded[s["k"]] for s in states)
 print(f"run --live: {len(states)} of {len(recorded)} states, from step {states[0]['k']}")
 PY
+fi
 
 # `subtask view` told no session joins every session it finds: two runs at once, each waiting
 # for it (one more recorder), each on channels of its own, each state as its run recorded it.
@@ -124,7 +127,7 @@ children+=($client)
 wait_until 60 "$client" test -e "$tmp/both.json.ready" || fail "the client did not connect: $(cat "$tmp/both.err")"
 runs=()
 for s in one two; do
-  timeout 300 "$bin/subtask" run "$cfg" --set duration=4 --session "$s" "${dds[@]}" --set dds.recorders=2 \
+  timeout 300 "$bin/subtask" run "$cfg" --set duration=2 --session "$s" "${dds[@]}" --set dds.recorders=2 \
     --out "$tmp/run_$s" >/dev/null 2>"$tmp/run_$s.err" &
   runs+=($!)
   children+=($!)
