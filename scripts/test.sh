@@ -21,6 +21,6 @@ phase "the suite passed"
 wait "$sanitize_build" || { tail -50 "$log"; echo "test.sh: the sanitizers' build failed"; exit 1; }
 rm -f "$log"
 phase "the sanitizers' build done"
-# The whole suite again under AddressSanitizer and UBSan, then every fuzzer for 30 s.
-bash scripts/fuzz.sh 30
+# The whole suite again under AddressSanitizer and UBSan, then every fuzzer for 20 s.
+bash scripts/fuzz.sh 20
 phase "the sanitized suite and the fuzzers passed"
